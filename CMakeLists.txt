@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(hscot VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Machine teaching of reward functions across many environments and feedback modalities")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HSCOT_BUILD_TESTS "Build the unit and CLI tests" ON)
+option(HSCOT_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
+option(HSCOT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(HSCOT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+include(cmake/HscotWarnings.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(src)
+add_subdirectory(apps/hscot)
+
+if(HSCOT_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: benchmarks are not built")
+  endif()
+endif()
+
+if(HSCOT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,11 @@
+# The hscot command-line tool: a thin layer that parses options and calls the library.
+add_executable(hscot_cli
+  DemoCommand.cpp
+  EnvCommands.cpp
+  MdpSource.cpp
+  SolveCommand.cpp
+  main.cpp
+)
+set_target_properties(hscot_cli PROPERTIES OUTPUT_NAME hscot)
+target_link_libraries(hscot_cli PRIVATE hscot::hscot CLI11::CLI11)
+hscot_set_warnings(hscot_cli)

@@ -1,0 +1,34 @@
+// hscot: machine teaching of reward functions across many environments and feedback modalities.
+// Exit status: 0 success, 2 bad input or failure (one line on stderr naming the problem).
+#include "Commands.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <exception>
+
+int main(int argc, char** argv) {
+  CLI::App app{"hscot: machine teaching of reward functions across many environments and feedback modalities.\n"
+               "Run `hscot demo` for the main job; see docs/cli.md for every command."};
+  app.set_version_flag("--version", std::string("hscot ") + HSCOT_VERSION);
+  app.require_subcommand(1);
+  hscot::cli::addEnvCommands(app);
+  hscot::cli::addSolveCommand(app);
+  hscot::cli::addDemoCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::CallForAllHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::CallForVersion& version) {
+    return app.exit(version);
+  } catch (const CLI::ParseError& error) {
+    fmt::print(stderr, "hscot: error: {} (see hscot --help)\n", error.what());
+    return 2;
+  } catch (const std::exception& error) {
+    fmt::print(stderr, "hscot: error: {}\n", error.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,38 @@
+#pragma once
+// LavaWorld, the paper's "LavaMiniGrid" (docs/environments/lavaworld.md): an N×N board (default 8) with four
+// absolute moves, passable but costly lava, one absorbing goal and the four lava features (env/LavaFeatures.hpp).
+//
+// The first ⌊K·lavaWallShare⌋ layouts (default half) are "lava wall" layouts, the rest "random lava":
+//   lava wall:   a full interior line (vertical or horizontal with probability ½, at an interior index c) of lava
+//                with 1–2 distinct holes; goal in the last interior column x = N−2, on a uniformly drawn interior row
+//                whose cell there is not lava.
+//   random lava: ⌊n/3⌋ of the n interior cells other than the start corner (1, 1) are lava, chosen uniformly; the goal
+//                is uniform over the remaining ones.
+// walls = true (default, as the paper intends): the outer ring is wall, S = (N−2)². walls = false reproduces the
+// authors' as-run board, on which the outer ring is floor: S = N².
+
+#include "hscot/core/Rng.hpp"
+#include "hscot/env/EnvironmentFamily.hpp"
+#include "hscot/env/GridLayout.hpp"
+
+namespace hscot {
+
+enum class LavaLayoutKind { LavaWall, RandomLava };
+
+struct LavaWorldParams {
+  int size = 8;               ///< N
+  bool walls = true;          ///< outer ring of walls
+  double gamma = 0.99;
+  double slip = 0.0;
+  int numLayouts = 50;        ///< K
+  double lavaWallShare = 0.5;  ///< fraction of layouts (the first ones) that are lava-wall layouts
+
+  void validate() const;
+};
+
+[[nodiscard]] GridLayout sampleLavaWorldLayout(const LavaWorldParams& params, LavaLayoutKind kind, Rng& rng);
+[[nodiscard]] Mdp buildLavaWorldMdp(const GridLayout& layout, const LavaWorldParams& params, std::string name = {});
+/// K layouts from streams ("layout", i) of `seed`; w* is the paper's (lavaTrueReward()).
+[[nodiscard]] EnvironmentFamily makeLavaWorldFamily(const LavaWorldParams& params, std::uint64_t seed);
+
+}  // namespace hscot

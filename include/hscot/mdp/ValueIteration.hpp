@@ -1,0 +1,40 @@
+#pragma once
+// Value iteration for the entering-reward convention (mdp/Mdp.hpp):
+//   Q_k(s,a)  = Σ_s' T(s'|s,a) (w·φ(s') + γ V_k(s'))      for non-terminal s;  Q(t,·) = 0, V(t) = 0
+//   V_{k+1}(s) = max_a Q_k(s,a)
+// Synchronous (Jacobi) sweeps from V_0 = 0, stopped at the first k with ‖V_{k+1} − V_k‖∞ ≤ ε(1−γ)/γ, which bounds
+// ‖V_{k+1} − V*‖∞ ≤ ε. The returned Q is formed from the returned V.
+
+#include "hscot/core/Status.hpp"
+#include "hscot/core/Tolerances.hpp"
+#include "hscot/core/Types.hpp"
+#include "hscot/mdp/Mdp.hpp"
+
+#include <vector>
+
+namespace hscot {
+
+struct ValueIterationOptions {
+  double epsilon = tolerance::kValueIteration;       ///< ε of the stopping rule
+  double tieTolerance = tolerance::kOptimalActionTie;  ///< a is optimal when Q(s,a) ≥ max Q(s,·) − tieTolerance
+  int maxIterations = 1'000'000;
+};
+
+struct ValueIterationResult {
+  Vector values;                                     ///< V*, S entries (0 at terminals)
+  Matrix q;                                          ///< Q*, S × A (0 rows at terminals)
+  std::vector<std::vector<ActionId>> optimalActions;  ///< per state, ascending; empty at terminals
+  double residual = 0.0;                             ///< ‖V_{k+1} − V_k‖∞ of the last sweep
+  int iterations = 0;                                ///< sweeps performed
+  SolveStatus status = SolveStatus::Converged;
+};
+
+/// Solves the MDP for reward weights w (d entries). Throws std::invalid_argument on bad w or options.
+[[nodiscard]] ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w,
+                                                       const ValueIterationOptions& options = {});
+
+/// The optimal actions of every state given Q (ties within `tieTolerance`); empty lists at terminals.
+[[nodiscard]] std::vector<std::vector<ActionId>> optimalActionsFromQ(const Mdp& mdp, const Matrix& q,
+                                                                     double tieTolerance);
+
+}  // namespace hscot

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# scripts/setup.sh PRESET — make this machine ready to build hscot, then configure and build the CMake preset
+# (release, debug or asan). As root on Debian it installs the missing packages with apt-get; as another user it
+# prints the exact apt-get line and stops. Rebuilds are incremental.
+set -euo pipefail
+preset=${1:-release}
+cd "$(dirname "$0")/.."
+
+# Debian (bookworm) packages hscot builds and tests with.
+packages=(
+  g++ cmake ninja-build
+  libeigen3-dev nlohmann-json3-dev libfmt-dev libcli11-dev
+  libgtest-dev libbenchmark-dev
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$package" 2>/dev/null || true)
+  [ "$status" = "install ok installed" ] || missing+=("$package")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" -eq 0 ]; then
+    echo "setup: installing ${missing[*]}"
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update
+    apt-get install -y --no-install-recommends "${missing[@]}"
+  else
+    echo "setup: hscot needs these Debian packages; install them as root, then rerun:" >&2
+    echo "  apt-get update && apt-get install -y --no-install-recommends ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+
+if [ ! -f "build/$preset/CMakeCache.txt" ]; then
+  cmake --preset "$preset"
+fi
+cmake --build --preset "$preset" -j "$(nproc)"

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# scripts/test.sh — set up, build and run every test: the debug build (warnings as errors), then the same tests
+# built with AddressSanitizer + UndefinedBehaviorSanitizer. Exits non-zero if anything fails.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+for preset in debug asan; do
+  echo "== $preset: build"
+  scripts/setup.sh "$preset"
+  echo "== $preset: test"
+  ctest --preset "$preset" -j "$jobs"
+done
+echo "== all tests passed (debug and asan)"

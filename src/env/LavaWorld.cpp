@@ -1,0 +1,89 @@
+#include "hscot/env/LavaWorld.hpp"
+
+#include "hscot/core/Error.hpp"
+#include "hscot/env/FourMoveGrid.hpp"
+#include "hscot/env/LavaFeatures.hpp"
+
+#include <cmath>
+
+namespace hscot {
+
+void LavaWorldParams::validate() const {
+  if (size < 4) throwInvalid("LavaWorld: size must be at least 4, got {}", size);
+  if (numLayouts < 1) throwInvalid("LavaWorld: numLayouts must be at least 1, got {}", numLayouts);
+  if (!(lavaWallShare >= 0.0 && lavaWallShare <= 1.0))
+    throwInvalid("LavaWorld: lavaWallShare must be in [0, 1], got {}", lavaWallShare);
+}
+
+GridLayout sampleLavaWorldLayout(const LavaWorldParams& params, LavaLayoutKind kind, Rng& rng) {
+  params.validate();
+  const int n = params.size;
+  GridLayout layout = GridLayout::filled(n, n);
+  if (params.walls) layout.addOuterWall();
+  const int interiorSpan = n - 2;  // interior indices are 1..n−2
+
+  if (kind == LavaLayoutKind::LavaWall) {
+    const bool vertical = rng.uniform() < 0.5;
+    const int line = static_cast<int>(rng.integer(1, n - 1));
+    const int holes = static_cast<int>(rng.integer(1, 3));
+    std::vector<bool> isHole(static_cast<std::size_t>(interiorSpan), false);
+    for (const std::size_t h : rng.sampleWithoutReplacement(static_cast<std::size_t>(interiorSpan),
+                                                           static_cast<std::size_t>(holes)))
+      isHole[h] = true;
+    for (int k = 0; k < interiorSpan; ++k) {
+      if (isHole[static_cast<std::size_t>(k)]) continue;
+      if (vertical) layout.set(line, 1 + k, Cell::Lava);
+      else layout.set(1 + k, line, Cell::Lava);
+    }
+    std::vector<int> goalRows;
+    for (int y = 1; y <= n - 2; ++y)
+      if (layout.at(n - 2, y) != Cell::Lava) goalRows.push_back(y);
+    layout.set(n - 2, goalRows[static_cast<std::size_t>(rng.below(goalRows.size()))], Cell::Goal);
+  } else {
+    std::vector<std::pair<int, int>> candidates;
+    for (int y = 1; y <= n - 2; ++y)
+      for (int x = 1; x <= n - 2; ++x)
+        if (!(x == 1 && y == 1)) candidates.emplace_back(x, y);
+    const std::size_t lavaCount = candidates.size() / 3;
+    const auto order = rng.sampleWithoutReplacement(candidates.size(), lavaCount);
+    std::vector<bool> isLava(candidates.size(), false);
+    for (const std::size_t i : order) {
+      isLava[i] = true;
+      layout.set(candidates[i].first, candidates[i].second, Cell::Lava);
+    }
+    std::vector<std::size_t> rest;
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      if (!isLava[i]) rest.push_back(i);
+    const auto goal = candidates[rest[static_cast<std::size_t>(rng.below(rest.size()))]];
+    layout.set(goal.first, goal.second, Cell::Goal);
+  }
+  return layout;
+}
+
+Mdp buildLavaWorldMdp(const GridLayout& layout, const LavaWorldParams& params, std::string name) {
+  FourMoveGridOptions options;
+  options.gamma = params.gamma;
+  options.slip = params.slip;
+  options.name = std::move(name);
+  options.featureNames = lavaFeatureNames();
+  return buildFourMoveGridMdp(layout, lavaCellFeatures(layout), options);
+}
+
+EnvironmentFamily makeLavaWorldFamily(const LavaWorldParams& params, std::uint64_t seed) {
+  params.validate();
+  const Rng root(seed);
+  EnvironmentFamily family;
+  family.name = params.walls ? "lavaworld" : "lavaworld-open";
+  family.seed = seed;
+  family.trueReward = lavaTrueReward();
+  const auto wallLayouts = static_cast<int>(std::floor(params.numLayouts * params.lavaWallShare));
+  for (int i = 0; i < params.numLayouts; ++i) {
+    Rng layoutRng = root.child("layout", {static_cast<std::uint64_t>(i)});
+    const auto kind = i < wallLayouts ? LavaLayoutKind::LavaWall : LavaLayoutKind::RandomLava;
+    family.layouts.push_back(sampleLavaWorldLayout(params, kind, layoutRng));
+    family.mdps.push_back(buildLavaWorldMdp(family.layouts.back(), params, fmt::format("{}[{}]", family.name, i)));
+  }
+  return family;
+}
+
+}  // namespace hscot

@@ -1,0 +1,248 @@
+#include "hscot/env/MdpJson.hpp"
+
+#include "hscot/core/AtomicFile.hpp"
+#include "hscot/core/Error.hpp"
+#include "hscot/env/LayoutText.hpp"
+
+namespace hscot {
+namespace {
+
+using Json = nlohmann::json;
+
+constexpr const char* kFormat = "hscot-mdp";
+constexpr int kVersion = 1;
+
+// Typed access that names the JSON path of a problem.
+const Json& member(const Json& object, const char* key, const std::string& path) {
+  const auto it = object.find(key);
+  if (it == object.end()) throwInvalid("{}: missing field \"{}\"", path.empty() ? "document" : path, key);
+  return *it;
+}
+
+std::string child(const std::string& path, std::size_t index) { return fmt::format("{}[{}]", path, index); }
+
+const Json& requireArray(const Json& value, const std::string& path) {
+  if (!value.is_array()) throwInvalid("{}: expected an array, got {}", path, value.type_name());
+  return value;
+}
+
+double asDouble(const Json& value, const std::string& path) {
+  if (!value.is_number()) throwInvalid("{}: expected a number, got {}", path, value.type_name());
+  return value.get<double>();
+}
+
+std::int64_t asInteger(const Json& value, const std::string& path) {
+  if (!value.is_number_integer()) throwInvalid("{}: expected an integer, got {}", path, value.type_name());
+  return value.get<std::int64_t>();
+}
+
+int asIndex(const Json& value, const std::string& path, std::int64_t bound, const char* what) {
+  const std::int64_t v = asInteger(value, path);
+  if (v < 0 || v >= bound) throwInvalid("{}: {} {} is out of range [0, {})", path, what, v, bound);
+  return static_cast<int>(v);
+}
+
+std::string asString(const Json& value, const std::string& path) {
+  if (!value.is_string()) throwInvalid("{}: expected a string, got {}", path, value.type_name());
+  return value.get<std::string>();
+}
+
+Vector asVector(const Json& value, const std::string& path) {
+  requireArray(value, path);
+  Vector v(static_cast<Eigen::Index>(value.size()));
+  for (std::size_t i = 0; i < value.size(); ++i) v(static_cast<Eigen::Index>(i)) = asDouble(value[i], child(path, i));
+  return v;
+}
+
+std::vector<std::string> asStrings(const Json& value, const std::string& path) {
+  requireArray(value, path);
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < value.size(); ++i) out.push_back(asString(value[i], child(path, i)));
+  return out;
+}
+
+Json vectorJson(const Vector& v) {
+  Json out = Json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
+  return out;
+}
+
+}  // namespace
+
+nlohmann::ordered_json toJson(const MdpDocument& document) {
+  const MdpSpec& spec = document.mdp.spec();
+  nlohmann::ordered_json out;
+  out["format"] = kFormat;
+  out["version"] = kVersion;
+  out["name"] = spec.name;
+  if (document.family) out["family"] = *document.family;
+  if (document.index) out["index"] = *document.index;
+  if (document.seed) out["seed"] = *document.seed;
+  if (document.trueReward) out["true_reward"] = vectorJson(*document.trueReward);
+  out["num_states"] = spec.numStates;
+  out["num_actions"] = spec.numActions;
+  out["action_names"] = spec.actionNames;
+  out["gamma"] = spec.gamma;
+  out["feature_names"] = spec.featureNames;
+  Json features = Json::array();
+  for (Eigen::Index s = 0; s < spec.features.rows(); ++s) features.push_back(vectorJson(spec.features.row(s).transpose()));
+  out["features"] = std::move(features);
+  Json transitions = Json::array();
+  for (StateId s = 0; s < spec.numStates; ++s) {
+    Json perAction = Json::array();
+    for (ActionId a = 0; a < spec.numActions; ++a) {
+      Json successors = Json::array();
+      for (const Transition& tr : document.mdp.transitions(s, a)) successors.push_back(Json::array({tr.next, tr.probability}));
+      perAction.push_back(std::move(successors));
+    }
+    transitions.push_back(std::move(perAction));
+  }
+  out["transitions"] = std::move(transitions);
+  out["terminals"] = spec.terminals;
+  out["start_distribution"] = vectorJson(spec.startDistribution);
+  if (!spec.labels.empty()) {
+    Json labels = Json::array();
+    for (const StateLabel& label : spec.labels) labels.push_back(Json::array({label.x, label.y, label.direction}));
+    out["labels"] = std::move(labels);
+  }
+  if (document.layout) {
+    Json rows = Json::array();
+    const std::string ascii = toAsciiLayout(*document.layout);
+    std::size_t start = 0;
+    for (std::size_t end = ascii.find('\n'); end != std::string::npos; end = ascii.find('\n', start)) {
+      rows.push_back(ascii.substr(start, end - start));
+      start = end + 1;
+    }
+    out["layout"] = std::move(rows);
+  }
+  return out;
+}
+
+MdpDocument mdpDocumentFromJson(const nlohmann::json& json) {
+  if (!json.is_object()) throwInvalid("document: expected a JSON object, got {}", json.type_name());
+  const std::string format = asString(member(json, "format", ""), "format");
+  if (format != kFormat) throwInvalid("format: got \"{}\", expected \"{}\"", format, kFormat);
+  const std::int64_t version = asInteger(member(json, "version", ""), "version");
+  if (version != kVersion) throwInvalid("version: got {}, expected {}", version, kVersion);
+
+  MdpSpec spec;
+  if (json.contains("name")) spec.name = asString(json["name"], "name");
+  const std::int64_t S = asInteger(member(json, "num_states", ""), "num_states");
+  const std::int64_t A = asInteger(member(json, "num_actions", ""), "num_actions");
+  if (S < 1 || S > 100'000'000) throwInvalid("num_states: got {}, expected a positive count", S);
+  if (A < 1 || A > 1'000'000) throwInvalid("num_actions: got {}, expected a positive count", A);
+  spec.numStates = static_cast<int>(S);
+  spec.numActions = static_cast<int>(A);
+  if (json.contains("action_names")) spec.actionNames = asStrings(json["action_names"], "action_names");
+  spec.gamma = asDouble(member(json, "gamma", ""), "gamma");
+  if (json.contains("feature_names")) spec.featureNames = asStrings(json["feature_names"], "feature_names");
+
+  const Json& features = requireArray(member(json, "features", ""), "features");
+  if (features.size() != static_cast<std::size_t>(S))
+    throwInvalid("features: {} rows, expected num_states = {}", features.size(), S);
+  std::size_t d = 0;
+  for (std::size_t s = 0; s < features.size(); ++s) {
+    const Vector row = asVector(features[s], child("features", s));
+    if (s == 0) {
+      d = static_cast<std::size_t>(row.size());
+      if (d == 0) throwInvalid("features[0]: empty, expected at least one feature");
+      spec.features.resize(S, static_cast<Eigen::Index>(d));
+    } else if (static_cast<std::size_t>(row.size()) != d) {
+      throwInvalid("features[{}]: {} entries, expected {} like features[0]", s, row.size(), d);
+    }
+    spec.features.row(static_cast<Eigen::Index>(s)) = row.transpose();
+  }
+
+  const Json& transitions = requireArray(member(json, "transitions", ""), "transitions");
+  if (transitions.size() != static_cast<std::size_t>(S))
+    throwInvalid("transitions: {} states, expected num_states = {}", transitions.size(), S);
+  spec.transitions.resize(static_cast<std::size_t>(S * A));
+  for (std::size_t s = 0; s < transitions.size(); ++s) {
+    const std::string statePath = child("transitions", s);
+    const Json& perAction = requireArray(transitions[s], statePath);
+    if (perAction.size() != static_cast<std::size_t>(A))
+      throwInvalid("{}: {} actions, expected num_actions = {}", statePath, perAction.size(), A);
+    for (std::size_t a = 0; a < perAction.size(); ++a) {
+      const std::string actionPath = child(statePath, a);
+      auto& list = spec.transitions[s * static_cast<std::size_t>(A) + a];
+      for (std::size_t k = 0; k < requireArray(perAction[a], actionPath).size(); ++k) {
+        const std::string entryPath = child(actionPath, k);
+        const Json& entry = requireArray(perAction[a][k], entryPath);
+        if (entry.size() != 2) throwInvalid("{}: expected [next_state, probability], got {} values", entryPath, entry.size());
+        list.push_back({asIndex(entry[0], child(entryPath, std::size_t{0}), S, "state"), asDouble(entry[1], child(entryPath, std::size_t{1}))});
+      }
+    }
+  }
+
+  if (json.contains("terminals")) {
+    const Json& terminals = requireArray(json["terminals"], "terminals");
+    for (std::size_t i = 0; i < terminals.size(); ++i)
+      spec.terminals.push_back(asIndex(terminals[i], child("terminals", i), S, "state"));
+  }
+  if (json.contains("start_distribution")) spec.startDistribution = asVector(json["start_distribution"], "start_distribution");
+  if (json.contains("labels")) {
+    const Json& labels = requireArray(json["labels"], "labels");
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      const std::string path = child("labels", i);
+      const Json& label = requireArray(labels[i], path);
+      if (label.size() != 3) throwInvalid("{}: expected [x, y, direction], got {} values", path, label.size());
+      spec.labels.push_back({static_cast<int>(asInteger(label[0], child(path, std::size_t{0}))),
+                             static_cast<int>(asInteger(label[1], child(path, std::size_t{1}))),
+                             static_cast<int>(asInteger(label[2], child(path, std::size_t{2})))});
+    }
+  }
+
+  std::optional<Vector> trueReward;
+  if (json.contains("true_reward")) {
+    trueReward = asVector(json["true_reward"], "true_reward");
+    if (trueReward->size() != spec.features.cols())
+      throwInvalid("true_reward: {} entries, expected d = {} (the width of features)", trueReward->size(),
+                   spec.features.cols());
+  }
+  std::optional<std::uint64_t> seed;
+  if (json.contains("seed")) {
+    if (!json["seed"].is_number_unsigned()) throwInvalid("seed: expected a non-negative integer, got {}", json["seed"].dump());
+    seed = json["seed"].get<std::uint64_t>();
+  }
+  std::optional<std::string> family;
+  if (json.contains("family")) family = asString(json["family"], "family");
+  std::optional<int> index;
+  if (json.contains("index")) index = static_cast<int>(asInteger(json["index"], "index"));
+  std::optional<GridLayout> layout;
+  if (json.contains("layout")) {
+    std::string ascii;
+    for (const std::string& row : asStrings(json["layout"], "layout")) ascii += row + "\n";
+    try {
+      layout = parseAsciiLayout(ascii);
+    } catch (const std::invalid_argument& error) {
+      throwInvalid("layout: {}", error.what());
+    }
+  }
+
+  try {
+    return MdpDocument{Mdp(std::move(spec)), std::move(trueReward), seed, std::move(family), index, std::move(layout)};
+  } catch (const std::invalid_argument& error) {
+    throwInvalid("invalid MDP: {}", error.what());
+  }
+}
+
+void writeMdpDocument(const MdpDocument& document, const std::filesystem::path& path) {
+  writeFileAtomically(path, toJson(document).dump(1) + "\n");
+}
+
+MdpDocument readMdpDocument(const std::filesystem::path& path) {
+  const std::string text = readTextFile(path);
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& error) {
+    throwInvalid("{}: invalid JSON: {}", path.string(), error.what());
+  }
+  try {
+    return mdpDocumentFromJson(json);
+  } catch (const std::invalid_argument& error) {
+    throwInvalid("{}: {}", path.string(), error.what());
+  }
+}
+
+}  // namespace hscot

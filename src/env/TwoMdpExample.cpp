@@ -1,0 +1,38 @@
+#include "hscot/env/TwoMdpExample.hpp"
+
+#include "hscot/env/FourMoveGrid.hpp"
+#include "hscot/env/LayoutText.hpp"
+
+namespace hscot {
+namespace {
+
+constexpr int kRed = 0;
+
+Mdp buildExampleMdp(const GridLayout& layout, std::string name) {
+  Matrix cellFeatures = Matrix::Zero(static_cast<Eigen::Index>(layout.cells.size()), 2);
+  for (std::size_t cell = 0; cell < layout.cells.size(); ++cell)
+    cellFeatures(static_cast<Eigen::Index>(cell), layout.colors[cell] == kRed ? 0 : 1) = 1.0;
+  FourMoveGridOptions options;
+  options.gamma = 0.99;
+  options.name = std::move(name);
+  options.featureNames = {"red", "blue"};
+  return buildFourMoveGridMdp(layout, cellFeatures, options);
+}
+
+}  // namespace
+
+EnvironmentFamily makeTwoMdpExample(std::uint64_t seed) {
+  EnvironmentFamily family;
+  family.name = "two-mdp";
+  family.seed = seed;
+  family.trueReward = Vector(2);
+  family.trueReward << -0.9701425, -0.24253563;
+  // Colour 0 = red, 1 = blue; a letter marks the terminal cell (ASCII layout format).
+  family.layouts.push_back(parseAsciiLayout("10B\n111\n"));
+  family.layouts.push_back(parseAsciiLayout("B11\n110\n"));
+  family.mdps.push_back(buildExampleMdp(family.layouts[0], "two-mdp[0]"));
+  family.mdps.push_back(buildExampleMdp(family.layouts[1], "two-mdp[1]"));
+  return family;
+}
+
+}  // namespace hscot

@@ -1,0 +1,116 @@
+#include "hscot/mdp/ValueIteration.hpp"
+
+#include "hscot/core/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hscot {
+namespace {
+
+// The Bellman backup in a flat form over the non-terminal states only: entry i = k·A + a of the k-th non-terminal
+// state holds Q(s,a) = c_i + γ Σ_j p_j V(s'_j), with c_i = Σ_j p_j w·φ(s'_j) fixed. Terminal successors are kept;
+// their V stays 0. When every (s,a) has one successor (deterministic worlds), `next` has one entry per i and the
+// sweep needs no inner loop; multiplying by p = 1 is exact, so both paths compute the same numbers.
+struct FlatBackup {
+  std::vector<StateId> states;       // the non-terminal states, ascending
+  std::vector<double> immediate;     // c_i
+  std::vector<std::size_t> offsets;  // successors of entry i are [offsets[i], offsets[i+1])
+  std::vector<StateId> next;
+  std::vector<double> probability;
+  bool deterministic = true;
+};
+
+FlatBackup flatten(const Mdp& mdp, const Vector& reward) {
+  FlatBackup flat;
+  for (StateId s = 0; s < mdp.numStates(); ++s) {
+    if (mdp.isTerminal(s)) continue;
+    flat.states.push_back(s);
+    for (ActionId a = 0; a < mdp.numActions(); ++a) {
+      flat.offsets.push_back(flat.next.size());
+      double c = 0.0;
+      const auto successors = mdp.transitions(s, a);
+      flat.deterministic = flat.deterministic && successors.size() == 1;
+      for (const Transition& tr : successors) {
+        c += tr.probability * reward(tr.next);
+        flat.next.push_back(tr.next);
+        flat.probability.push_back(tr.probability);
+      }
+      flat.immediate.push_back(c);
+    }
+  }
+  flat.offsets.push_back(flat.next.size());
+  return flat;
+}
+
+// Q(s,a) of entry i for values v.
+inline double backup(const FlatBackup& flat, std::size_t i, const std::vector<double>& v, double gamma) {
+  if (flat.deterministic) return flat.immediate[i] + gamma * v[static_cast<std::size_t>(flat.next[i])];
+  double expected = 0.0;
+  for (std::size_t j = flat.offsets[i]; j < flat.offsets[i + 1]; ++j)
+    expected += flat.probability[j] * v[static_cast<std::size_t>(flat.next[j])];
+  return flat.immediate[i] + gamma * expected;
+}
+
+}  // namespace
+
+std::vector<std::vector<ActionId>> optimalActionsFromQ(const Mdp& mdp, const Matrix& q, double tieTolerance) {
+  std::vector<std::vector<ActionId>> actions(static_cast<std::size_t>(mdp.numStates()));
+  for (StateId s = 0; s < mdp.numStates(); ++s) {
+    if (mdp.isTerminal(s)) continue;
+    const double best = q.row(s).maxCoeff();
+    for (ActionId a = 0; a < mdp.numActions(); ++a)
+      if (q(s, a) >= best - tieTolerance) actions[static_cast<std::size_t>(s)].push_back(a);
+  }
+  return actions;
+}
+
+ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const ValueIterationOptions& options) {
+  requireRewardWeights(mdp, w, "solveValueIteration");
+  if (!(options.epsilon > 0.0)) throwInvalid("solveValueIteration: epsilon must be positive, got {}", options.epsilon);
+  if (!(options.tieTolerance >= 0.0))
+    throwInvalid("solveValueIteration: tieTolerance must be non-negative, got {}", options.tieTolerance);
+  if (options.maxIterations < 1)
+    throwInvalid("solveValueIteration: maxIterations must be at least 1, got {}", options.maxIterations);
+
+  const auto S = static_cast<std::size_t>(mdp.numStates());
+  const auto A = static_cast<std::size_t>(mdp.numActions());
+  const double gamma = mdp.gamma();
+  const FlatBackup flat = flatten(mdp, mdp.stateRewards(w));
+  const double threshold =
+      gamma > 0.0 ? options.epsilon * (1.0 - gamma) / gamma : std::numeric_limits<double>::infinity();
+
+  std::vector<double> v(S, 0.0);
+  std::vector<double> vNext(S, 0.0);
+  ValueIterationResult result;
+  result.status = SolveStatus::IterationLimit;
+  for (int k = 1; k <= options.maxIterations; ++k) {
+    double change = 0.0;
+    std::size_t i = 0;
+    for (const StateId s : flat.states) {
+      double best = backup(flat, i++, v, gamma);
+      for (std::size_t a = 1; a < A; ++a) best = std::max(best, backup(flat, i++, v, gamma));
+      const auto su = static_cast<std::size_t>(s);
+      vNext[su] = best;
+      change = std::max(change, std::abs(best - v[su]));
+    }
+    v.swap(vNext);
+    result.iterations = k;
+    result.residual = change;
+    if (change <= threshold) {
+      result.status = SolveStatus::Converged;
+      break;
+    }
+  }
+
+  result.values = Eigen::Map<const Vector>(v.data(), static_cast<Eigen::Index>(S));
+  result.q = Matrix::Zero(static_cast<Eigen::Index>(S), static_cast<Eigen::Index>(A));
+  std::size_t i = 0;
+  for (const StateId s : flat.states)
+    for (std::size_t a = 0; a < A; ++a) result.q(s, static_cast<Eigen::Index>(a)) = backup(flat, i++, v, gamma);
+  result.optimalActions = optimalActionsFromQ(mdp, result.q, options.tieTolerance);
+  return result;
+}
+
+}  // namespace hscot

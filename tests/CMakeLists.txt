@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One unit-test executable; every tests/<stage>/<Concept>Test.cpp is part of it.
+file(GLOB HSCOT_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*Test.cpp)
+add_executable(hscot_tests ${HSCOT_UNIT_TEST_SOURCES})
+target_include_directories(hscot_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(hscot_tests PRIVATE HSCOT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(hscot_tests PRIVATE hscot::hscot GTest::gtest_main)
+hscot_set_warnings(hscot_tests)
+gtest_discover_tests(hscot_tests DISCOVERY_TIMEOUT 60)
+
+# End-to-end tests of the CLI binary.
+foreach(cli_case help env-list env-show export-import solve demo-determinism bad-input)
+  add_test(NAME cli.${cli_case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:hscot_cli> ${cli_case})
+endforeach()
+
+# The benchmark binary runs (timings are measured with it directly, not here; see docs/performance.md).
+if(TARGET hscot_bench)
+  add_test(NAME bench.smoke COMMAND hscot_bench --benchmark_filter=LavaWorldFamily --benchmark_min_time=0.01)
+endif()

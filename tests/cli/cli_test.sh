@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# End-to-end tests of the hscot CLI: cli_test.sh HSCOT_BINARY CASE. Each case exits non-zero on failure.
+set -uo pipefail
+hscot=$1
+case_name=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+fail() { echo "FAIL [$case_name]: $*" >&2; exit 1; }
+
+# expect_error EXPECTED_TEXT ARGS...: exit status 2, exactly one line on stderr containing EXPECTED_TEXT.
+expect_error() {
+  local expected=$1; shift
+  "$hscot" "$@" >"$work/out" 2>"$work/err"
+  local status=$?
+  [ "$status" -eq 2 ] || fail "hscot $* exited $status, expected 2"
+  [ "$(wc -l <"$work/err")" -eq 1 ] || fail "hscot $* printed $(wc -l <"$work/err") lines on stderr: $(cat "$work/err")"
+  grep -qF -- "$expected" "$work/err" || fail "hscot $*: stderr '$(cat "$work/err")' lacks '$expected'"
+}
+
+case $case_name in
+  help)
+    "$hscot" --help | grep -q "demo" || fail "--help does not list demo"
+    "$hscot" --version | grep -qE '^hscot [0-9]+\.[0-9]+\.[0-9]+$' || fail "--version"
+    "$hscot" env --help >/dev/null || fail "env --help"
+    ;;
+  env-list)
+    out=$("$hscot" env list) || fail "env list failed"
+    for name in gridworld lavaworld lavaworld-open lavagap-s5 lavacrossing-s11n5 two-mdp; do
+      grep -q "^$name " <<<"$out" || fail "env list lacks $name"
+    done
+    ;;
+  env-show)
+    out=$("$hscot" env show two-mdp) || fail "env show two-mdp failed"
+    # MDP 1's policy row 0: s0 DOWN, s1 RIGHT (a red cell), terminal; row 1: RIGHT RIGHT UP.
+    grep -q '^1v 0> B$' <<<"$out" || fail "two-mdp policy row 0 wrong: $out"
+    grep -q '^1> 1> 1^$' <<<"$out" || fail "two-mdp policy row 1 wrong: $out"
+    grep -q 'w\* = \[-0.970143, -0.242536\]' <<<"$out" || fail "w* missing"
+    "$hscot" env show lavacrossing-s9n1 --index 3 --seed 5 | grep -q 'facing up' || fail "oriented policy picture"
+    ;;
+  export-import)
+    "$hscot" env export lavaworld --seed 1340 --index 7 --out "$work/a.json" >/dev/null || fail "export"
+    "$hscot" env export lavaworld --seed 1340 --index 7 --out "$work/b.json" >/dev/null || fail "export again"
+    cmp -s "$work/a.json" "$work/b.json" || fail "same seed exported different bytes"
+    "$hscot" env export lavaworld --seed 1341 --index 7 --out "$work/c.json" >/dev/null || fail "export other seed"
+    ! cmp -s "$work/a.json" "$work/c.json" || fail "different seeds exported the same layout"
+    "$hscot" env import "$work/a.json" | grep -q '^valid$' || fail "import"
+    "$hscot" solve "$work/a.json" | grep -q 'converged' || fail "solve FILE.json"
+    ;;
+  solve)
+    out=$("$hscot" solve gridworld --index 4 --actions) || fail "solve"
+    grep -q 'value iteration: converged' <<<"$out" || fail "solve summary: $out"
+    [ "$(grep -c '^[0-9]' <<<"$out")" -eq 36 ] || fail "--actions should list 36 states"
+    ;;
+  demo-determinism)
+    "$hscot" demo --family gridworld --family lavagap-s6 --threads 1 --out "$work/one" >/dev/null || fail "demo 1 thread"
+    "$hscot" demo --family gridworld --family lavagap-s6 --threads 2 --out "$work/two" >/dev/null || fail "demo 2 threads"
+    cmp -s "$work/one/summary.json" "$work/two/summary.json" || fail "demo output depends on the thread count"
+    grep -q '"seed": 1337' "$work/one/summary.json" || fail "root seed not recorded"
+    ;;
+  bad-input)
+    expect_error "unknown environment 'nowhere'" env show nowhere
+    expect_error "no such file" env import "$work/missing.json"
+    echo '{"format": "hscot-mdp",' >"$work/broken.json"
+    expect_error "invalid JSON" env import "$work/broken.json"
+    cat >"$work/bad-rows.json" <<'JSON'
+{"format": "hscot-mdp", "version": 1, "num_states": 2, "num_actions": 1, "gamma": 0.9,
+ "features": [[0.0], [1.0]], "terminals": [1],
+ "transitions": [[[[0, 0.3], [1, 0.4]]], [[[1, 1.0]]]]}
+JSON
+    expect_error "sum to 0.7" env import "$work/bad-rows.json"
+    expect_error "--index 50 is out of range" env show gridworld --index 50
+    expect_error "see hscot --help" env show
+    expect_error "see hscot --help" solve gridworld --epsilon -1
+    expect_error "see hscot --help" frobnicate
+    # A failed export leaves no file.
+    : >"$work/plainfile"
+    expect_error "plainfile" env export two-mdp --out "$work/plainfile/out.json"
+    [ ! -e "$work/plainfile/out.json" ] || fail "a failed export left a file"
+    ;;
+  *)
+    fail "unknown case"
+    ;;
+esac
+echo "ok [$case_name]"
