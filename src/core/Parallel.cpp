@@ -28,7 +28,11 @@ void parallelFor(std::size_t n, unsigned threads, const std::function<void(std::
   std::size_t firstErrorIndex = n;
   std::mutex errorMutex;
   auto work = [&] {
-    for (std::size_t i = next++; i < n && !failed; i = next++) {
+    // Check for failure *before* claiming an index, and run every index claimed: indices are claimed in increasing
+    // order, so every index below a failing one is run and the lowest failing index is always the one reported.
+    while (!failed) {
+      const std::size_t i = next++;
+      if (i >= n) break;
       try {
         body(i);
       } catch (...) {

@@ -2,6 +2,7 @@
 
 #include "hscot/core/Error.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 
@@ -74,8 +75,10 @@ std::uint64_t Rng::nextU64() {
 double Rng::uniform() { return static_cast<double>(nextU64() >> 11) * 0x1.0p-53; }
 
 double Rng::uniform(double lo, double hi) {
-  if (!(lo <= hi)) throwInvalid("Rng::uniform: empty interval [{}, {})", lo, hi);
-  return lo + (hi - lo) * uniform();
+  if (!(lo <= hi) || !std::isfinite(hi - lo)) throwInvalid("Rng::uniform: need finite lo ≤ hi, got [{}, {})", lo, hi);
+  if (lo == hi) return lo;
+  const double x = lo + (hi - lo) * uniform();
+  return x < hi ? x : std::nextafter(hi, lo);  // lo + (hi − lo)·u can round up to hi
 }
 
 std::uint64_t Rng::below(std::uint64_t n) {
@@ -113,18 +116,21 @@ double Rng::normal() {
 }
 
 std::size_t Rng::categorical(std::span<const double> weights) {
-  double total = 0.0;
+  double largest = 0.0;
   for (const double w : weights) {
     if (!(w >= 0.0) || !std::isfinite(w)) throwInvalid("Rng::categorical: weight {} is not a finite non-negative number", w);
-    total += w;
+    largest = std::max(largest, w);
   }
-  if (!(total > 0.0)) throwInvalid("Rng::categorical: weights sum to {}, expected a positive sum", total);
+  if (!(largest > 0.0)) throwInvalid("Rng::categorical: all {} weights are zero, expected a positive sum", weights.size());
+  // Weights are scaled by the largest one, so that their sum cannot overflow.
+  double total = 0.0;
+  for (const double w : weights) total += w / largest;
   const double target = uniform() * total;
   double cumulative = 0.0;
   std::size_t last = 0;
   for (std::size_t i = 0; i < weights.size(); ++i) {
     if (weights[i] <= 0.0) continue;
-    cumulative += weights[i];
+    cumulative += weights[i] / largest;
     last = i;
     if (target < cumulative) return i;
   }

@@ -42,17 +42,34 @@ Policy Policy::deterministic(const Mdp& mdp, const std::vector<ActionId>& action
   return {mdp, std::move(p)};
 }
 
+namespace {
+
+// Throws unless `solution` has a non-empty list of in-range optimal actions for every non-terminal state of `mdp`.
+void requireOptimalActions(const Mdp& mdp, const ValueIterationResult& solution, const char* what) {
+  if (solution.optimalActions.size() != static_cast<std::size_t>(mdp.numStates()))
+    throwInvalid("{}: solution has {} states, expected S = {}", what, solution.optimalActions.size(), mdp.numStates());
+  for (StateId s = 0; s < mdp.numStates(); ++s) {
+    if (mdp.isTerminal(s)) continue;
+    const auto& best = solution.optimalActions[static_cast<std::size_t>(s)];
+    if (best.empty()) throwInvalid("{}: non-terminal state {} has no optimal action in the solution", what, s);
+    for (const ActionId a : best)
+      if (a < 0 || a >= mdp.numActions())
+        throwInvalid("{}: optimal action {} of state {} is out of range [0, {})", what, a, s, mdp.numActions());
+  }
+}
+
+}  // namespace
+
 Policy Policy::greedy(const Mdp& mdp, const ValueIterationResult& solution) {
+  requireOptimalActions(mdp, solution, "Policy::greedy");
   std::vector<ActionId> actions(static_cast<std::size_t>(mdp.numStates()), 0);
   for (StateId s = 0; s < mdp.numStates(); ++s)
-    if (!mdp.isTerminal(s)) actions[static_cast<std::size_t>(s)] = solution.optimalActions.at(static_cast<std::size_t>(s)).front();
+    if (!mdp.isTerminal(s)) actions[static_cast<std::size_t>(s)] = solution.optimalActions[static_cast<std::size_t>(s)].front();
   return deterministic(mdp, actions);
 }
 
 Policy Policy::tieAveraged(const Mdp& mdp, const ValueIterationResult& solution) {
-  if (solution.optimalActions.size() != static_cast<std::size_t>(mdp.numStates()))
-    throwInvalid("Policy::tieAveraged: solution has {} states, expected S = {}", solution.optimalActions.size(),
-                 mdp.numStates());
+  requireOptimalActions(mdp, solution, "Policy::tieAveraged");
   Matrix p = Matrix::Zero(mdp.numStates(), mdp.numActions());
   for (StateId s = 0; s < mdp.numStates(); ++s) {
     if (mdp.isTerminal(s)) continue;

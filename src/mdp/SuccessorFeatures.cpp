@@ -10,6 +10,8 @@ SuccessorFeatures computeSuccessorFeatures(const Mdp& mdp, const Policy& policy,
   result.numActions = mdp.numActions();
   result.methodUsed = sums.methodUsed;
   result.residual = sums.residual;
+  result.iterations = sums.iterations;
+  result.status = sums.status;
   return result;
 }
 

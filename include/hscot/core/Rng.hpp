@@ -34,7 +34,7 @@ class Rng {
   std::uint64_t nextU64();
   /// Uniform on [0, 1) with 53 random bits.
   double uniform();
-  /// Uniform on [lo, hi).
+  /// Uniform on [lo, hi); lo == hi returns lo.
   double uniform(double lo, double hi);
   /// Uniform integer in [0, n), unbiased; n > 0.
   std::uint64_t below(std::uint64_t n);

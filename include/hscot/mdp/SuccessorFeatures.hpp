@@ -13,7 +13,9 @@ struct SuccessorFeatures {
   Matrix action;  ///< ψ^π(s,a): (S·A) × d, row s·A + a
   int numActions = 0;
   LinearSolveMethod methodUsed = LinearSolveMethod::Exact;
-  double residual = 0.0;
+  double residual = 0.0;  ///< relative residual of the linear solve
+  int iterations = 0;     ///< 0 for exact solves
+  SolveStatus status = SolveStatus::Converged;
 
   /// ψ^π(s,a) as a row.
   [[nodiscard]] auto at(StateId s, ActionId a) const {

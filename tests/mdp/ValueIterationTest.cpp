@@ -1,0 +1,233 @@
+// Value iteration: hand-solved MDPs under the entering-reward convention (r = w·φ(s'), V(terminal) = 0), the
+// stopping rule and its error bound, the iteration cap, tie detection, γ = 0, terminal rows and option checks.
+
+#include "hscot/mdp/ValueIteration.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace hscot {
+namespace {
+
+// A chain s0 → s1 → s2 (terminal) with actions a0 = "right" and a1 = "stay" (a self-loop), 1 feature, w = [1]:
+//   φ = [0, −1, 10], γ = 0.9.
+// By hand: V(2) = 0; V(1) = r(2) + γ·0 = 10 (right; stay is worth −1/(1−γ) = −10);
+//          V(0) = r(1) + γ V(1) = −1 + 9 = 8 (right; stay is worth 0).
+//   Q(0, right) = 8, Q(0, stay) = r(0) + γ V(0) = 7.2, Q(1, right) = 10, Q(1, stay) = −1 + γ V(1) = 8.
+Mdp chainMdp(double gamma = 0.9) {
+  MdpSpec spec;
+  spec.numStates = 3;
+  spec.numActions = 2;
+  spec.transitions = {{{1, 1.0}}, {{0, 1.0}}, {{2, 1.0}}, {{1, 1.0}}, {{2, 1.0}}, {{2, 1.0}}};
+  spec.features = Matrix(3, 1);
+  spec.features << 0.0, -1.0, 10.0;
+  spec.gamma = gamma;
+  spec.terminals = {2};
+  return Mdp(std::move(spec));
+}
+
+// One state whose only action re-enters it: V = r + γV, so V = r/(1−γ).
+Mdp selfLoopMdp(double reward, double gamma) {
+  MdpSpec spec;
+  spec.numStates = 1;
+  spec.numActions = 1;
+  spec.transitions = {{{0, 1.0}}};
+  spec.features = Matrix::Constant(1, 1, reward);
+  spec.gamma = gamma;
+  return Mdp(std::move(spec));
+}
+
+// Two states that alternate, φ = [1, 3]: V(0) = 3 + γV(1), V(1) = 1 + γV(0), so
+// V(0) = (3 + γ)/(1 − γ²), V(1) = (1 + 3γ)/(1 − γ²).
+Mdp cycleMdp(double gamma) {
+  MdpSpec spec;
+  spec.numStates = 2;
+  spec.numActions = 1;
+  spec.transitions = {{{1, 1.0}}, {{0, 1.0}}};
+  spec.features = Matrix(2, 1);
+  spec.features << 1.0, 3.0;
+  spec.gamma = gamma;
+  return Mdp(std::move(spec));
+}
+
+// s0 chooses between s1 (a0) and s2 (a1); s1 and s2 both lead to terminal s3. φ(s1) = [1, 0], φ(s2) = [0, 1],
+// φ(s3) = [0, 0]. With w = [1, 1 − δ] the two choices differ by exactly δ.
+Mdp forkMdp() {
+  MdpSpec spec;
+  spec.numStates = 4;
+  spec.numActions = 2;
+  spec.transitions = {{{1, 1.0}}, {{2, 1.0}}, {{3, 1.0}}, {{3, 1.0}},
+                      {{3, 1.0}}, {{3, 1.0}}, {{3, 1.0}}, {{3, 1.0}}};
+  spec.features = Matrix::Zero(4, 2);
+  spec.features(1, 0) = 1.0;
+  spec.features(2, 1) = 1.0;
+  spec.gamma = 0.9;
+  spec.terminals = {3};
+  return Mdp(std::move(spec));
+}
+
+const Vector kOne = Vector::Constant(1, 1.0);
+
+TEST(ValueIteration, SolvesTheChainByHand) {
+  const Mdp mdp = chainMdp();
+  const auto result = solveValueIteration(mdp, kOne);
+  EXPECT_EQ(result.status, SolveStatus::Converged);
+  ASSERT_EQ(result.values.size(), 3);
+  EXPECT_NEAR(result.values(0), 8.0, 1e-9);
+  EXPECT_NEAR(result.values(1), 10.0, 1e-9);
+  EXPECT_EQ(result.values(2), 0.0);
+  ASSERT_EQ(result.q.rows(), 3);
+  ASSERT_EQ(result.q.cols(), 2);
+  EXPECT_NEAR(result.q(0, 0), 8.0, 1e-9);
+  EXPECT_NEAR(result.q(0, 1), 7.2, 1e-9);
+  EXPECT_NEAR(result.q(1, 0), 10.0, 1e-9);
+  EXPECT_NEAR(result.q(1, 1), 8.0, 1e-9);
+  EXPECT_EQ(result.optimalActions[0], std::vector<ActionId>{0});
+  EXPECT_EQ(result.optimalActions[1], std::vector<ActionId>{0});
+}
+
+// Negating the reward (r = [0, 1, −10]): at s1 staying (worth 1/(1−γ) = 10) beats entering the terminal (−10), so
+// "stay" becomes optimal there; at s0 going right is worth r(s1) + γ·10 = 10 and staying γ·10 = 9.
+TEST(ValueIteration, SolvesTheNegatedChainByHand) {
+  const auto result = solveValueIteration(chainMdp(), -kOne);
+  EXPECT_NEAR(result.values(1), 10.0, 1e-8);
+  EXPECT_NEAR(result.values(0), 10.0, 1e-8);
+  EXPECT_NEAR(result.q(1, 0), -10.0, 1e-8);
+  EXPECT_NEAR(result.q(1, 1), 10.0, 1e-8);
+  EXPECT_NEAR(result.q(0, 0), 10.0, 1e-8);
+  EXPECT_NEAR(result.q(0, 1), 9.0, 1e-8);
+  EXPECT_EQ(result.optimalActions[0], std::vector<ActionId>{0});
+  EXPECT_EQ(result.optimalActions[1], std::vector<ActionId>{1});
+}
+
+// A rewarded self-loop is worth r/(1−γ), to within ε (re-entering a state earns its reward again).
+TEST(ValueIteration, SelfLoopIsWorthRewardOverOneMinusGamma) {
+  for (const double gamma : {0.5, 0.9, 0.99}) {
+    SCOPED_TRACE("gamma " + std::to_string(gamma));
+    const double epsilon = 1e-6;
+    const auto result = solveValueIteration(selfLoopMdp(2.0, gamma), kOne, {.epsilon = epsilon});
+    EXPECT_EQ(result.status, SolveStatus::Converged);
+    EXPECT_NEAR(result.values(0), 2.0 / (1.0 - gamma), epsilon);
+    EXPECT_NEAR(result.q(0, 0), 2.0 / (1.0 - gamma), epsilon);
+  }
+}
+
+// On the self-loop V_k = r(1 − γ^k)/(1 − γ), so sweep k changes V by r·γ^(k−1): the stopping rule
+// ‖V_k − V_{k−1}‖ ≤ ε(1−γ)/γ is first met at a sweep count we can compute, and the solver must stop exactly there.
+TEST(ValueIteration, StopsAtTheFirstSweepMeetingTheRule) {
+  const double r = 2.0;
+  const double gamma = 0.9;
+  const double epsilon = 1e-4;
+  int expectedSweeps = 1;
+  while (r * std::pow(gamma, expectedSweeps - 1) > epsilon * (1.0 - gamma) / gamma) ++expectedSweeps;
+  const auto result = solveValueIteration(selfLoopMdp(r, gamma), kOne, {.epsilon = epsilon});
+  EXPECT_EQ(result.iterations, expectedSweeps);
+  EXPECT_NEAR(result.residual, r * std::pow(gamma, expectedSweeps - 1), 1e-12);
+}
+
+// When converged: residual ≤ ε(1−γ)/γ, and the returned V is within ε of the closed-form V* (a loose ε, so the
+// bound is actually exercised, on two MDPs with slow convergence).
+TEST(ValueIteration, ConvergedResultIsWithinEpsilonOfTheClosedForm) {
+  for (const double gamma : {0.9, 0.99}) {
+    for (const double epsilon : {1e-2, 1e-5}) {
+      SCOPED_TRACE("gamma " + std::to_string(gamma) + ", epsilon " + std::to_string(epsilon));
+      const auto cycle = solveValueIteration(cycleMdp(gamma), kOne, {.epsilon = epsilon});
+      ASSERT_EQ(cycle.status, SolveStatus::Converged);
+      EXPECT_LE(cycle.residual, epsilon * (1.0 - gamma) / gamma);
+      EXPECT_NEAR(cycle.values(0), (3.0 + gamma) / (1.0 - gamma * gamma), epsilon);
+      EXPECT_NEAR(cycle.values(1), (1.0 + 3.0 * gamma) / (1.0 - gamma * gamma), epsilon);
+
+      const auto loop = solveValueIteration(selfLoopMdp(-3.0, gamma), kOne, {.epsilon = epsilon});
+      ASSERT_EQ(loop.status, SolveStatus::Converged);
+      EXPECT_LE(loop.residual, epsilon * (1.0 - gamma) / gamma);
+      EXPECT_NEAR(loop.values(0), -3.0 / (1.0 - gamma), epsilon);
+    }
+  }
+}
+
+// maxIterations = 1 stops after one sweep from V_0 = 0: V_1 = max immediate reward, status IterationLimit.
+TEST(ValueIteration, IterationCapGivesIterationLimit) {
+  const auto result = solveValueIteration(chainMdp(), kOne, {.maxIterations = 1});
+  EXPECT_EQ(result.status, SolveStatus::IterationLimit);
+  EXPECT_EQ(result.iterations, 1);
+  EXPECT_DOUBLE_EQ(result.values(0), 0.0);   // max(r(s1) = −1, r(s0) = 0)
+  EXPECT_DOUBLE_EQ(result.values(1), 10.0);  // max(r(s2) = 10, r(s1) = −1)
+  EXPECT_DOUBLE_EQ(result.residual, 10.0);
+  EXPECT_EQ(toString(result.status), "iteration-limit");
+}
+
+// Two actions leading to symmetric states are both optimal; a gap larger than tieTolerance breaks the tie, a gap
+// smaller than it does not. Lists are ascending.
+TEST(ValueIteration, DetectsTies) {
+  const Mdp mdp = forkMdp();
+  const auto tied = solveValueIteration(mdp, Vector{{1.0, 1.0}});
+  EXPECT_EQ(tied.optimalActions[0], (std::vector<ActionId>{0, 1}));
+  EXPECT_EQ(tied.optimalActions[1], (std::vector<ActionId>{0, 1}));  // both actions of s1 go to the terminal
+
+  const Vector w{{1.0, 1.0 - 1e-6}};
+  const auto strict = solveValueIteration(mdp, w);
+  EXPECT_EQ(strict.optimalActions[0], std::vector<ActionId>{0});
+  const auto loose = solveValueIteration(mdp, w, {.tieTolerance = 1e-5});
+  EXPECT_EQ(loose.optimalActions[0], (std::vector<ActionId>{0, 1}));
+
+  const auto flipped = solveValueIteration(mdp, Vector{{1.0 - 1e-6, 1.0}});
+  EXPECT_EQ(flipped.optimalActions[0], std::vector<ActionId>{1});
+}
+
+// γ = 0: the future is worthless, V(s) = max_a Σ p r(s'), after one sweep.
+TEST(ValueIteration, GammaZeroGivesMaxImmediateReward) {
+  const auto result = solveValueIteration(chainMdp(0.0), kOne);
+  EXPECT_EQ(result.status, SolveStatus::Converged);
+  EXPECT_EQ(result.iterations, 1);
+  EXPECT_DOUBLE_EQ(result.values(0), 0.0);
+  EXPECT_DOUBLE_EQ(result.values(1), 10.0);
+  EXPECT_DOUBLE_EQ(result.q(0, 0), -1.0);
+  EXPECT_DOUBLE_EQ(result.q(1, 1), -1.0);
+  EXPECT_EQ(result.optimalActions[0], std::vector<ActionId>{1});
+}
+
+// Terminal states: V = 0, Q rows 0 and no optimal actions, however rewarding the terminal itself is.
+TEST(ValueIteration, TerminalsHaveZeroValueAndNoActions) {
+  for (const double sign : {1.0, -1.0}) {
+    const auto result = solveValueIteration(chainMdp(), sign * kOne);
+    EXPECT_EQ(result.values(2), 0.0);
+    EXPECT_EQ(result.q(2, 0), 0.0);
+    EXPECT_EQ(result.q(2, 1), 0.0);
+    ASSERT_EQ(result.optimalActions.size(), 3U);
+    EXPECT_TRUE(result.optimalActions[2].empty());
+  }
+}
+
+// optimalActionsFromQ on a given Q: ties within the tolerance, nothing at terminals.
+TEST(ValueIteration, OptimalActionsFromQ) {
+  const Mdp mdp = chainMdp();
+  Matrix q(3, 2);
+  q << 1.0, 1.0 - 1e-9,  //
+      -2.0, 5.0,         //
+      7.0, 7.0;          // terminal: ignored
+  const auto actions = optimalActionsFromQ(mdp, q, 1e-8);
+  EXPECT_EQ(actions[0], (std::vector<ActionId>{0, 1}));
+  EXPECT_EQ(actions[1], std::vector<ActionId>{1});
+  EXPECT_TRUE(actions[2].empty());
+  EXPECT_EQ(optimalActionsFromQ(mdp, q, 0.0)[0], std::vector<ActionId>{0});
+}
+
+TEST(ValueIteration, RejectsBadOptionsAndWeights) {
+  const Mdp mdp = chainMdp();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW((void)solveValueIteration(mdp, kOne, {.epsilon = 0.0}), std::invalid_argument);
+  EXPECT_THROW((void)solveValueIteration(mdp, kOne, {.epsilon = -1e-6}), std::invalid_argument);
+  EXPECT_THROW((void)solveValueIteration(mdp, kOne, {.epsilon = nan}), std::invalid_argument);
+  EXPECT_THROW((void)solveValueIteration(mdp, kOne, {.tieTolerance = -1e-9}), std::invalid_argument);
+  EXPECT_THROW((void)solveValueIteration(mdp, kOne, {.tieTolerance = nan}), std::invalid_argument);
+  EXPECT_THROW((void)solveValueIteration(mdp, kOne, {.maxIterations = 0}), std::invalid_argument);
+  EXPECT_THROW((void)solveValueIteration(mdp, Vector::Zero(2), {}), std::invalid_argument);
+  EXPECT_THROW((void)solveValueIteration(mdp, Vector::Constant(1, nan), {}), std::invalid_argument);
+  EXPECT_NO_THROW((void)solveValueIteration(mdp, kOne, {.tieTolerance = 0.0}));
+}
+
+}  // namespace
+}  // namespace hscot
