@@ -50,7 +50,8 @@ Rng Rng::child(std::string_view name, std::initializer_list<std::uint64_t> indic
     bool first = true;
     for (const auto index : indices) {
       key = mix64(key ^ mix64(index + 0x632be59bd9b4e019ULL));
-      path += (first ? "" : ",") + std::to_string(index);
+      if (!first) path += ',';
+      path += std::to_string(index);
       first = false;
     }
     path += "]";

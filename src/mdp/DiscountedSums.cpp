@@ -12,7 +12,7 @@ namespace {
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor>;
 
 /// Below this many non-terminal states a dense LU is faster than a sparse one.
-constexpr int kDenseSolveMaxStates = 300;
+constexpr int kDenseSolveMaxStates = 64;
 
 }  // namespace
 

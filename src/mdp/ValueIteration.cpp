@@ -45,12 +45,29 @@ FlatBackup flatten(const Mdp& mdp, const Vector& reward) {
 }
 
 // Q(s,a) of entry i for values v.
-inline double backup(const FlatBackup& flat, std::size_t i, const std::vector<double>& v, double gamma) {
-  if (flat.deterministic) return flat.immediate[i] + gamma * v[static_cast<std::size_t>(flat.next[i])];
-  double expected = 0.0;
-  for (std::size_t j = flat.offsets[i]; j < flat.offsets[i + 1]; ++j)
-    expected += flat.probability[j] * v[static_cast<std::size_t>(flat.next[j])];
-  return flat.immediate[i] + gamma * expected;
+template <bool Deterministic>
+inline double backup(const FlatBackup& flat, std::size_t i, const double* v, double gamma) {
+  if constexpr (Deterministic) {
+    return flat.immediate[i] + gamma * v[flat.next[i]];
+  } else {
+    double expected = 0.0;
+    for (std::size_t j = flat.offsets[i]; j < flat.offsets[i + 1]; ++j) expected += flat.probability[j] * v[flat.next[j]];
+    return flat.immediate[i] + gamma * expected;
+  }
+}
+
+// One synchronous sweep vNext = max_a Q(·, a; v) over the non-terminal states; returns ‖vNext − v‖∞.
+template <bool Deterministic>
+double sweep(const FlatBackup& flat, std::size_t numActions, const double* v, double* vNext, double gamma) {
+  double change = 0.0;
+  std::size_t i = 0;
+  for (const StateId s : flat.states) {
+    double best = backup<Deterministic>(flat, i++, v, gamma);
+    for (std::size_t a = 1; a < numActions; ++a) best = std::max(best, backup<Deterministic>(flat, i++, v, gamma));
+    vNext[s] = best;
+    change = std::max(change, std::abs(best - v[s]));
+  }
+  return change;
 }
 
 }  // namespace
@@ -86,15 +103,8 @@ ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const 
   ValueIterationResult result;
   result.status = SolveStatus::IterationLimit;
   for (int k = 1; k <= options.maxIterations; ++k) {
-    double change = 0.0;
-    std::size_t i = 0;
-    for (const StateId s : flat.states) {
-      double best = backup(flat, i++, v, gamma);
-      for (std::size_t a = 1; a < A; ++a) best = std::max(best, backup(flat, i++, v, gamma));
-      const auto su = static_cast<std::size_t>(s);
-      vNext[su] = best;
-      change = std::max(change, std::abs(best - v[su]));
-    }
+    const double change = flat.deterministic ? sweep<true>(flat, A, v.data(), vNext.data(), gamma)
+                                             : sweep<false>(flat, A, v.data(), vNext.data(), gamma);
     v.swap(vNext);
     result.iterations = k;
     result.residual = change;
@@ -108,7 +118,9 @@ ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const 
   result.q = Matrix::Zero(static_cast<Eigen::Index>(S), static_cast<Eigen::Index>(A));
   std::size_t i = 0;
   for (const StateId s : flat.states)
-    for (std::size_t a = 0; a < A; ++a) result.q(s, static_cast<Eigen::Index>(a)) = backup(flat, i++, v, gamma);
+    for (std::size_t a = 0; a < A; ++a)
+      result.q(s, static_cast<Eigen::Index>(a)) = flat.deterministic ? backup<true>(flat, i++, v.data(), gamma)
+                                                                     : backup<false>(flat, i++, v.data(), gamma);
   result.optimalActions = optimalActionsFromQ(mdp, result.q, options.tieTolerance);
   return result;
 }

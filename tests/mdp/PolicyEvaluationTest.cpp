@@ -132,7 +132,7 @@ TEST(PolicyEvaluation, QIsTheOneStepBackupOfV) {
   }
 }
 
-// Above 300 non-terminal states the exact solve is a sparse LU: it must satisfy the Bellman equation and agree
+// Above 64 non-terminal states the exact solve is a sparse LU: it must satisfy the Bellman equation and agree
 // with the iterative solver too.
 TEST(PolicyEvaluation, SparseExactSolveOnLargerMdps) {
   for (const auto seed : testSeeds(2)) {
