@@ -38,8 +38,9 @@ void runSolve(const SolveOptions& options) {
     hi = std::max(hi, solution.values(s));
     if (solution.optimalActions[static_cast<std::size_t>(s)].size() > 1) ++tied;
   }
-  fmt::print("{}: S = {}, A = {}, d = {}, gamma = {}\n", mdp.name().empty() ? options.name : mdp.name(),
-             mdp.numStates(), mdp.numActions(), mdp.featureDim(), mdp.gamma());
+  fmt::print("{}: S = {}, A = {}, d = {}, gamma = {}{}\n", mdp.name().empty() ? options.name : mdp.name(),
+             mdp.numStates(), mdp.numActions(), mdp.featureDim(), mdp.gamma(),
+             document.seed ? fmt::format(", seed {}", *document.seed) : std::string());
   fmt::print("w* = {}\n", formatVector(*document.trueReward));
   fmt::print("value iteration: {} after {} sweeps, residual {:.3g} (stop at {:.3g})\n", toString(solution.status),
              solution.iterations, solution.residual,
