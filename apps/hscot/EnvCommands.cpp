@@ -15,18 +15,6 @@
 namespace hscot::cli {
 namespace {
 
-struct MdpArgument {
-  std::string name;
-  std::uint64_t seed = kDefaultSeed;
-  int index = 0;
-};
-
-void addMdpArgument(CLI::App& command, MdpArgument& argument, const char* what) {
-  command.add_option("NAME", argument.name, what)->required();
-  command.add_option("--seed", argument.seed, "root seed of the family")->capture_default_str();
-  command.add_option("--index", argument.index, "which member of the family")->capture_default_str();
-}
-
 void printSummary(const MdpDocument& document) {
   const Mdp& mdp = document.mdp;
   fmt::print("{}\n", mdp.name().empty() ? "(unnamed MDP)" : mdp.name());
@@ -39,7 +27,7 @@ void printSummary(const MdpDocument& document) {
 }
 
 void runShow(const MdpArgument& argument) {
-  const MdpDocument document = loadMdp(argument.name, argument.seed, argument.index);
+  const MdpDocument document = loadMdp(argument);
   printSummary(document);
   if (document.layout) fmt::print("\nlayout:\n{}", toAsciiLayout(*document.layout));
   if (!document.trueReward) {
@@ -84,7 +72,7 @@ void addEnvCommands(CLI::App& app) {
   addMdpArgument(*exportCommand, *exported, "registry name");
   exportCommand->add_option("--out", *out, "output JSON file")->required();
   exportCommand->callback([exported, out] {
-    const MdpDocument document = loadMdp(exported->name, exported->seed, exported->index);
+    const MdpDocument document = loadMdp(*exported);
     writeMdpDocument(document, *out);
     fmt::print("wrote {} ({} states, seed {})\n", *out, document.mdp.numStates(), exported->seed);
   });

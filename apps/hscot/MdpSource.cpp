@@ -1,7 +1,6 @@
 #include "MdpSource.hpp"
 
 #include "hscot/core/Error.hpp"
-#include "hscot/env/Registry.hpp"
 
 namespace hscot::cli {
 
@@ -9,14 +8,21 @@ bool looksLikeFile(const std::string& argument) {
   return argument.ends_with(".json") || argument.find('/') != std::string::npos;
 }
 
-MdpDocument loadMdp(const std::string& argument, std::uint64_t seed, int index) {
-  if (looksLikeFile(argument)) return readMdpDocument(argument);
-  EnvironmentFamily family = makeEnvironmentFamily(argument, seed);
+void addMdpArgument(CLI::App& command, MdpArgument& argument, const char* what) {
+  command.add_option("NAME", argument.name, what)->required();
+  command.add_option("--seed", argument.seed, "root seed of the family")->capture_default_str();
+  command.add_option("--index", argument.index, "which member of the family")->capture_default_str();
+}
+
+MdpDocument loadMdp(const MdpArgument& argument) {
+  if (looksLikeFile(argument.name)) return readMdpDocument(argument.name);
+  EnvironmentFamily family = makeEnvironmentFamily(argument.name, argument.seed);
+  const int index = argument.index;
   if (index < 0 || static_cast<std::size_t>(index) >= family.size())
-    throwInvalid("--index {} is out of range: {} has {} members (0..{})", index, argument, family.size(),
+    throwInvalid("--index {} is out of range: {} has {} members (0..{})", index, argument.name, family.size(),
                  family.size() - 1);
   const auto i = static_cast<std::size_t>(index);
-  MdpDocument document{family.mdps[i], family.trueReward, seed, family.name, index, std::nullopt};
+  MdpDocument document{family.mdps[i], family.trueReward, argument.seed, family.name, index, std::nullopt};
   if (i < family.layouts.size()) document.layout = family.layouts[i];
   return document;
 }

@@ -13,17 +13,15 @@ namespace hscot::cli {
 namespace {
 
 struct SolveOptions {
-  std::string name;
-  std::uint64_t seed = kDefaultSeed;
-  int index = 0;
+  MdpArgument mdp;
   double epsilon = tolerance::kValueIteration;
   bool listActions = false;
 };
 
 void runSolve(const SolveOptions& options) {
-  const MdpDocument document = loadMdp(options.name, options.seed, options.index);
+  const MdpDocument document = loadMdp(options.mdp);
   if (!document.trueReward)
-    throwInvalid("{}: no \"true_reward\" to solve for; add one to the file", options.name);
+    throwInvalid("{}: no \"true_reward\" to solve for; add one to the file", options.mdp.name);
   const Mdp& mdp = document.mdp;
   ValueIterationOptions viOptions;
   viOptions.epsilon = options.epsilon;
@@ -38,7 +36,7 @@ void runSolve(const SolveOptions& options) {
     hi = std::max(hi, solution.values(s));
     if (solution.optimalActions[static_cast<std::size_t>(s)].size() > 1) ++tied;
   }
-  fmt::print("{}: S = {}, A = {}, d = {}, gamma = {}{}\n", mdp.name().empty() ? options.name : mdp.name(),
+  fmt::print("{}: S = {}, A = {}, d = {}, gamma = {}{}\n", mdp.name().empty() ? options.mdp.name : mdp.name(),
              mdp.numStates(), mdp.numActions(), mdp.featureDim(), mdp.gamma(),
              document.seed ? fmt::format(", seed {}", *document.seed) : std::string());
   fmt::print("w* = {}\n", formatVector(*document.trueReward));
@@ -63,9 +61,7 @@ void runSolve(const SolveOptions& options) {
 void addSolveCommand(CLI::App& app) {
   auto options = std::make_shared<SolveOptions>();
   CLI::App* solve = app.add_subcommand("solve", "value iteration under w*: V* range, optimal actions, sweeps, residual");
-  solve->add_option("NAME", options->name, "registry name or MDP JSON file (with a true_reward)")->required();
-  solve->add_option("--seed", options->seed, "root seed of the family")->capture_default_str();
-  solve->add_option("--index", options->index, "which member of the family")->capture_default_str();
+  addMdpArgument(*solve, options->mdp, "registry name or MDP JSON file (with a true_reward)");
   solve->add_option("--epsilon", options->epsilon, "stop when ‖V_{k+1} − V_k‖∞ ≤ ε(1−γ)/γ")
       ->check(CLI::PositiveNumber.description(""))
       ->capture_default_str();

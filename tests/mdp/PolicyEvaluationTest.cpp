@@ -7,6 +7,7 @@
 #include "hscot/mdp/ValueIteration.hpp"
 
 #include "RandomMdp.hpp"
+#include "SmallMdps.hpp"
 #include "TestSeed.hpp"
 
 #include <gtest/gtest.h>
@@ -153,15 +154,7 @@ TEST(PolicyEvaluation, SparseExactSolveOnLargerMdps) {
 //   V(1) = ½·10 + ½(−1 + γV(1))            ⇒ V(1) = 4.5 / (1 − γ/2)
 //   V(0) = ½(−1 + γV(1)) + ½(0 + γV(0))    ⇒ V(0) = ½(−1 + γV(1)) / (1 − γ/2)
 TEST(PolicyEvaluation, UniformPolicyOnTheChainByHand) {
-  MdpSpec spec;
-  spec.numStates = 3;
-  spec.numActions = 2;
-  spec.transitions = {{{1, 1.0}}, {{0, 1.0}}, {{2, 1.0}}, {{1, 1.0}}, {{2, 1.0}}, {{2, 1.0}}};
-  spec.features = Matrix(3, 1);
-  spec.features << 0.0, -1.0, 10.0;
-  spec.gamma = 0.9;
-  spec.terminals = {2};
-  const Mdp mdp(std::move(spec));
+  const Mdp mdp = testing::chainMdp(0.9);
   const double g = 0.9;
   const double v1 = 4.5 / (1.0 - g / 2.0);
   const double v0 = 0.5 * (-1.0 + g * v1) / (1.0 - g / 2.0);

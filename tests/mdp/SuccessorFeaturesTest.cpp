@@ -8,6 +8,7 @@
 #include "hscot/mdp/ValueIteration.hpp"
 
 #include "RandomMdp.hpp"
+#include "SmallMdps.hpp"
 #include "TestSeed.hpp"
 
 #include <gtest/gtest.h>
@@ -137,26 +138,15 @@ TEST(SuccessorFeatures, IterationCapIsReportedInTheStatus) {
 // ψ(s0, a0) = [1, 0] and ψ(s0, a1) = [0, 1]. With φ(s3) = [2, 3] instead: ψ(s1) = ψ(s2) = φ(s3) = [2, 3] and
 // ψ(s0, a) = φ(successor) + γ [2, 3].
 TEST(SuccessorFeatures, TieAveragingByHand) {
-  MdpSpec spec;
-  spec.numStates = 4;
-  spec.numActions = 2;
-  spec.transitions = {{{1, 1.0}}, {{2, 1.0}}, {{3, 1.0}}, {{3, 1.0}},
-                      {{3, 1.0}}, {{3, 1.0}}, {{3, 1.0}}, {{3, 1.0}}};
-  spec.features = Matrix::Zero(4, 2);
-  spec.features(1, 0) = 1.0;
-  spec.features(2, 1) = 1.0;
-  spec.gamma = 0.5;
-  spec.terminals = {3};
   {
-    const Mdp mdp(spec);
+    const Mdp mdp = testing::forkMdp(0.5);
     const auto psi = computeOptimalSuccessorFeatures(mdp, solveValueIteration(mdp, Vector{{1.0, 1.0}}));
     EXPECT_NEAR(psi.state(0, 0), 0.5, 1e-12);
     EXPECT_NEAR(psi.state(0, 1), 0.5, 1e-12);
     EXPECT_NEAR(psi.at(0, 0)(0), 1.0, 1e-12);
     EXPECT_NEAR(psi.at(0, 1)(1), 1.0, 1e-12);
   }
-  spec.features.row(3) << 2.0, 3.0;
-  const Mdp mdp(spec);
+  const Mdp mdp = testing::forkMdp(0.5, 2.0, 3.0);
   const auto psi = computeSuccessorFeatures(mdp, Policy::deterministic(mdp, {0, 0, 0, 0}));
   EXPECT_NEAR(psi.state(1, 0), 2.0, 1e-12);
   EXPECT_NEAR(psi.state(1, 1), 3.0, 1e-12);

@@ -3,6 +3,8 @@
 
 #include "hscot/mdp/ValueIteration.hpp"
 
+#include "SmallMdps.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,22 +14,9 @@
 namespace hscot {
 namespace {
 
-// A chain s0 → s1 → s2 (terminal) with actions a0 = "right" and a1 = "stay" (a self-loop), 1 feature, w = [1]:
-//   φ = [0, −1, 10], γ = 0.9.
-// By hand: V(2) = 0; V(1) = r(2) + γ·0 = 10 (right; stay is worth −1/(1−γ) = −10);
-//          V(0) = r(1) + γ V(1) = −1 + 9 = 8 (right; stay is worth 0).
-//   Q(0, right) = 8, Q(0, stay) = r(0) + γ V(0) = 7.2, Q(1, right) = 10, Q(1, stay) = −1 + γ V(1) = 8.
-Mdp chainMdp(double gamma = 0.9) {
-  MdpSpec spec;
-  spec.numStates = 3;
-  spec.numActions = 2;
-  spec.transitions = {{{1, 1.0}}, {{0, 1.0}}, {{2, 1.0}}, {{1, 1.0}}, {{2, 1.0}}, {{2, 1.0}}};
-  spec.features = Matrix(3, 1);
-  spec.features << 0.0, -1.0, 10.0;
-  spec.gamma = gamma;
-  spec.terminals = {2};
-  return Mdp(std::move(spec));
-}
+using testing::chainMdp;
+using testing::forkMdp;
+
 
 // One state whose only action re-enters it: V = r + γV, so V = r/(1−γ).
 Mdp selfLoopMdp(double reward, double gamma) {
@@ -50,22 +39,6 @@ Mdp cycleMdp(double gamma) {
   spec.features = Matrix(2, 1);
   spec.features << 1.0, 3.0;
   spec.gamma = gamma;
-  return Mdp(std::move(spec));
-}
-
-// s0 chooses between s1 (a0) and s2 (a1); s1 and s2 both lead to terminal s3. φ(s1) = [1, 0], φ(s2) = [0, 1],
-// φ(s3) = [0, 0]. With w = [1, 1 − δ] the two choices differ by exactly δ.
-Mdp forkMdp() {
-  MdpSpec spec;
-  spec.numStates = 4;
-  spec.numActions = 2;
-  spec.transitions = {{{1, 1.0}}, {{2, 1.0}}, {{3, 1.0}}, {{3, 1.0}},
-                      {{3, 1.0}}, {{3, 1.0}}, {{3, 1.0}}, {{3, 1.0}}};
-  spec.features = Matrix::Zero(4, 2);
-  spec.features(1, 0) = 1.0;
-  spec.features(2, 1) = 1.0;
-  spec.gamma = 0.9;
-  spec.terminals = {3};
   return Mdp(std::move(spec));
 }
 
