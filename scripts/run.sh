@@ -3,5 +3,5 @@
 # Output: a table on stdout and results/demo/summary.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh release >/dev/null
+scripts/setup.sh release >&2  # set-up and build progress on stderr; the job's output on stdout
 exec build/release/bin/hscot demo "$@"
