@@ -13,6 +13,9 @@ inline constexpr double kValueIteration = 1e-10;
 /// An action a is optimal at s when Q(s,a) ≥ max_b Q(s,b) − kOptimalActionTie (absolute; Q is O(1/(1−γ))).
 inline constexpr double kOptimalActionTie = 1e-8;
 
+/// A constraint row v with ‖v‖₂ below this is treated as zero (it constrains nothing) and dropped.
+inline constexpr double kZeroRow = 1e-12;
+
 /// Relative residual at which iterative linear solves (policy evaluation on large MDPs) stop.
 inline constexpr double kIterativeSolve = 1e-12;
 
