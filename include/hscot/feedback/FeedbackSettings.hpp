@@ -52,6 +52,9 @@ struct FeedbackSettings {
   // E-stops.
   EStopHalt estopHalt = EStopHalt::Stay;
   EStopRule estopRule = EStopRule::BestHaltedReturn;
+  /// β of the authors' rule (EStopRule::Reference only): GridWorld 10, the MiniGrid script as run 2. The rule is
+  /// deterministic; it does not use betaOf(EStop).
+  double estopReferenceBeta = 10.0;
 
   // Corrections: the best of the pool trajectories with the same start and correctionTrials fresh rollouts of the
   // same horizon.

@@ -1,0 +1,210 @@
+// The CLP backend of the LP facade: the only file of the library that includes a CLP header.
+//
+// Speed: CLP allocates its work arrays per model, and building a new model for every tiny LP costs several times
+// the solve (glibc returns the freed arrays to the kernel; see ../shared/reference/dependencies.md §1). So one
+// ClpSimplex lives as long as the solver object, and consecutive problems are diffed against the one it holds:
+//   same n, and the held rows are a prefix of the new rows (bit-identical)  →  update in place:
+//       changed column/row bounds and objective coefficients are set, new rows are appended, and CLP re-solves from
+//       its last basis — primal simplex when the change keeps that basis primal feasible (only the objective
+//       changed, or bounds were only relaxed), dual simplex otherwise (rows added, bounds tightened);
+//   anything else (other n, fewer rows, a changed row, or the last solve was not optimal)  →  reload the model.
+// That matches how the cone algorithms use the facade: Clarkson's redundancy removal appends one row at a time and
+// changes the objective per candidate; leave-one-out tests relax one row's bound.
+//
+// Robustness: a warm start that does not end optimal is repeated from a freshly loaded model, and a solve that CLP
+// reports optimal only in its scaled form (secondary status 2–4) is repeated without scaling. Only then is the
+// outcome reported, so Failed means CLP failed from scratch too.
+
+#include "hscot/lp/LpSolver.hpp"
+
+#include "hscot/core/Tolerances.hpp"
+
+#include <coin/ClpSimplex.hpp>
+#include <coin/CoinFinite.hpp>
+
+#include <cstring>
+#include <vector>
+
+namespace hscot {
+namespace {
+
+double clpBound(double value) {
+  if (value == kLpInfinity) return COIN_DBL_MAX;
+  if (value == -kLpInfinity) return -COIN_DBL_MAX;
+  return value;
+}
+
+bool sameRow(const Matrix& a, Eigen::Index i, const Matrix& b, Eigen::Index k) {
+  return std::memcmp(a.row(i).data(), b.row(k).data(), static_cast<std::size_t>(a.cols()) * sizeof(double)) == 0;
+}
+
+class ClpSolver final : public LpSolver {
+ public:
+  ClpSolver() { configure(); }
+
+  LpResult solve(const LpProblem& problem) override {
+    validateLpProblem(problem);
+    if (hasCrossedBounds(problem)) return {LpStatus::Infeasible, std::numeric_limits<double>::quiet_NaN(), {}};
+
+    bool keepsPrimalFeasibility = false;
+    const bool warm = loaded_ && lastOptimal_ && updateInPlace(problem, keepsPrimalFeasibility);
+    if (!warm) load(problem);
+    run(warm && keepsPrimalFeasibility);
+    LpResult result = read(problem);
+    if (result.status != LpStatus::Optimal && warm) {  // distrust a warm start that did not end optimal
+      load(problem);
+      run(false);
+      result = read(problem);
+    }
+    if (result.status == LpStatus::Failed) {  // last resort: from scratch, unscaled
+      load(problem);
+      model_.scaling(0);
+      run(false);
+      result = read(problem);
+      model_.scaling(kDefaultScaling);
+    }
+    lastOptimal_ = result.status == LpStatus::Optimal;
+    return result;
+  }
+
+ private:
+  static constexpr int kDefaultScaling = 3;  // CLP's "auto"
+
+  void configure() {
+    model_.setLogLevel(0);
+    model_.messageHandler()->setLogLevel(0);
+    model_.setPrimalTolerance(tolerance::kLpFeasibility);
+    model_.setDualTolerance(tolerance::kLpFeasibility);
+    model_.scaling(kDefaultScaling);
+  }
+
+  /// Loads `p` from scratch (column-major copy of the dense rows, zeros skipped).
+  void load(const LpProblem& p) {
+    const auto n = static_cast<int>(p.numVariables());
+    const auto m = static_cast<int>(p.numRows());
+    std::vector<CoinBigIndex> start(static_cast<std::size_t>(n) + 1, 0);
+    std::vector<int> index;
+    std::vector<double> value;
+    index.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(m));
+    value.reserve(index.capacity());
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < m; ++i) {
+        const double a = p.rows(i, j);
+        if (a != 0.0) {
+          index.push_back(i);
+          value.push_back(a);
+        }
+      }
+      start[static_cast<std::size_t>(j) + 1] = static_cast<CoinBigIndex>(index.size());
+    }
+    std::vector<double> colLower(static_cast<std::size_t>(n)), colUpper(colLower.size()), objective(colLower.size());
+    for (int j = 0; j < n; ++j) {
+      colLower[static_cast<std::size_t>(j)] = clpBound(p.columnLower(j));
+      colUpper[static_cast<std::size_t>(j)] = clpBound(p.columnUpper(j));
+      objective[static_cast<std::size_t>(j)] = p.objective(j);
+    }
+    std::vector<double> rowLower(static_cast<std::size_t>(m)), rowUpper(rowLower.size());
+    for (int i = 0; i < m; ++i) {
+      rowLower[static_cast<std::size_t>(i)] = clpBound(p.rowLower(i));
+      rowUpper[static_cast<std::size_t>(i)] = clpBound(p.rowUpper(i));
+    }
+    model_.loadProblem(n, m, start.data(), index.data(), value.data(), colLower.data(), colUpper.data(),
+                       objective.data(), rowLower.data(), rowUpper.data());
+    model_.setOptimizationDirection(p.sense == LpSense::Maximise ? -1.0 : 1.0);
+    held_ = p;
+    loaded_ = true;
+  }
+
+  /// Brings the held model to `p` when the held rows are a prefix of p's rows; false (model untouched) otherwise.
+  bool updateInPlace(const LpProblem& p, bool& keepsPrimalFeasibility) {
+    const Eigen::Index n = p.numVariables();
+    const Eigen::Index mOld = held_.numRows();
+    const Eigen::Index mNew = p.numRows();
+    if (n != held_.numVariables() || mNew < mOld) return false;
+    for (Eigen::Index i = 0; i < mOld; ++i)
+      if (!sameRow(p.rows, i, held_.rows, i)) return false;
+
+    bool relaxOnly = true;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double lo = p.columnLower(j), hi = p.columnUpper(j);
+      if (lo != held_.columnLower(j) || hi != held_.columnUpper(j)) {
+        relaxOnly = relaxOnly && lo <= held_.columnLower(j) && hi >= held_.columnUpper(j);
+        model_.setColumnBounds(static_cast<int>(j), clpBound(lo), clpBound(hi));
+      }
+      if (p.objective(j) != held_.objective(j)) model_.setObjectiveCoefficient(static_cast<int>(j), p.objective(j));
+    }
+    for (Eigen::Index i = 0; i < mOld; ++i) {
+      const double lo = p.rowLower(i), hi = p.rowUpper(i);
+      if (lo != held_.rowLower(i) || hi != held_.rowUpper(i)) {
+        relaxOnly = relaxOnly && lo <= held_.rowLower(i) && hi >= held_.rowUpper(i);
+        model_.setRowBounds(static_cast<int>(i), clpBound(lo), clpBound(hi));
+      }
+    }
+    if (mNew > mOld) {
+      relaxOnly = false;
+      std::vector<CoinBigIndex> start{0};
+      std::vector<int> column;
+      std::vector<double> value, lower, upper;
+      for (Eigen::Index i = mOld; i < mNew; ++i) {
+        for (Eigen::Index j = 0; j < n; ++j) {
+          if (p.rows(i, j) != 0.0) {
+            column.push_back(static_cast<int>(j));
+            value.push_back(p.rows(i, j));
+          }
+        }
+        start.push_back(static_cast<CoinBigIndex>(column.size()));
+        lower.push_back(clpBound(p.rowLower(i)));
+        upper.push_back(clpBound(p.rowUpper(i)));
+      }
+      model_.addRows(static_cast<int>(mNew - mOld), lower.data(), upper.data(), start.data(), column.data(),
+                     value.data());
+    }
+    if (p.sense != held_.sense) model_.setOptimizationDirection(p.sense == LpSense::Maximise ? -1.0 : 1.0);
+    keepsPrimalFeasibility = relaxOnly;
+    held_ = p;
+    return true;
+  }
+
+  /// startFinishOptions bit 1: keep the work areas and the factorization after the solve. CLP's factorization
+  /// allocates ~160–320 KB even for tiny LPs; freeing it after every solve makes glibc return the memory to the
+  /// kernel and page-fault it back in on the next one, which costs more than the solve itself.
+  static constexpr int kKeepWorkAreas = 1;
+
+  void run(bool primal) {
+    if (primal) {
+      model_.primal(0, kKeepWorkAreas);
+    } else {
+      model_.dual(0, kKeepWorkAreas);
+    }
+  }
+
+  LpResult read(const LpProblem& p) const {
+    LpResult result;
+    switch (model_.status()) {
+      case 0: {
+        const int secondary = model_.secondaryStatus();
+        if (secondary >= 2 && secondary <= 4) return result;  // optimal only when scaled: Failed
+        const auto n = p.numVariables();
+        result.x = Eigen::Map<const Vector>(model_.primalColumnSolution(), n);
+        if (!result.x.allFinite()) return LpResult{};
+        result.status = LpStatus::Optimal;
+        result.objective = p.objective.dot(result.x);
+        return result;
+      }
+      case 1: result.status = LpStatus::Infeasible; return result;
+      case 2: result.status = LpStatus::Unbounded; return result;
+      default: return result;
+    }
+  }
+
+  ClpSimplex model_;
+  LpProblem held_;  ///< the problem model_ currently holds
+  bool loaded_ = false;
+  bool lastOptimal_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<LpSolver> makeClpSolver() { return std::make_unique<ClpSolver>(); }
+
+}  // namespace hscot
