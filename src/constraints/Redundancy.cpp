@@ -89,6 +89,7 @@
 #include "hscot/constraints/Redundancy.hpp"
 
 #include "hscot/constraints/CanonicalKey.hpp"
+#include "hscot/constraints/ConeImplication.hpp"
 #include "hscot/core/Error.hpp"
 
 #include <Eigen/SVD>
@@ -113,6 +114,7 @@ class CountingSolver final : public LpSolver {
     ++count;
     return inner_.solve(problem);
   }
+  void reset() override { inner_.reset(); }
   std::size_t count = 0;
 
  private:
@@ -157,20 +159,39 @@ class SpanTracker {
     basis_.row(basis_.rows() - 1) = (residual / norm).transpose();
   }
   [[nodiscard]] Index rank() const { return basis_.rows(); }
+  /// rank × d, orthonormal rows.
+  [[nodiscard]] const Matrix& basis() const { return basis_; }
 
  private:
   Matrix basis_;
 };
 
-/// Drops exact-direction duplicates among unit rows: rows[i] is a duplicate when an earlier candidate has the same
-/// canonical key and lies within `tolerance` in ‖·‖₁. Returns the flags.
+/// Duplicate flags among unit rows: rows[i] is a duplicate when an earlier row has the same canonical key
+/// (CanonicalKey.hpp: round(u_k · 2^30); the rows are unit already) and lies within `tolerance` in ‖·‖₁. The keys
+/// are hashed in place rather than built as CanonicalKey objects (this runs on every input row).
 std::vector<bool> duplicateFlags(const Matrix& unitRows, double tolerance) {
-  std::unordered_map<CanonicalKey, Index, CanonicalKeyHash> first;
-  first.reserve(static_cast<std::size_t>(unitRows.rows()));
-  std::vector<bool> duplicate(static_cast<std::size_t>(unitRows.rows()), false);
-  for (Index i = 0; i < unitRows.rows(); ++i) {
-    const auto [it, inserted] = first.emplace(canonicalKey(unitRows.row(i).transpose()), i);
-    if (!inserted && (unitRows.row(i) - unitRows.row(it->second)).lpNorm<1>() <= tolerance)
+  const Index n = unitRows.rows(), d = unitRows.cols();
+  const double scale = std::ldexp(1.0, kCanonicalKeyBits);
+  std::vector<std::int64_t> key(static_cast<std::size_t>(n * d));
+  for (Index i = 0; i < n; ++i)
+    for (Index k = 0; k < d; ++k) key[static_cast<std::size_t>(i * d + k)] = std::llround(unitRows(i, k) * scale);
+  const auto keyOf = [&](Index i) { return key.data() + i * d; };
+  std::unordered_map<std::uint64_t, Index> first;
+  first.reserve(static_cast<std::size_t>(n));
+  std::vector<bool> duplicate(static_cast<std::size_t>(n), false);
+  for (Index i = 0; i < n; ++i) {
+    std::uint64_t h = 0x9E3779B97F4A7C15ULL;
+    for (Index k = 0; k < d; ++k) {
+      std::uint64_t x = h ^ static_cast<std::uint64_t>(keyOf(i)[k]);
+      x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+      x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+      h = x ^ (x >> 31);
+    }
+    const auto [it, inserted] = first.emplace(h, i);
+    if (inserted) continue;
+    const Index j = it->second;  // same hash: a duplicate only if the keys are equal and the rows close
+    if (std::equal(keyOf(i), keyOf(i) + d, keyOf(j)) &&
+        (unitRows.row(i) - unitRows.row(j)).lpNorm<1>() <= tolerance)
       duplicate[static_cast<std::size_t>(i)] = true;
   }
   return duplicate;
@@ -252,7 +273,9 @@ struct Face {
   std::vector<Index> equality;    ///< rows of E (indices into the unit rows), ascending
   std::vector<Index> inequality;  ///< rows of I, ascending
   Index hullDimension = 0;        ///< d' = dim N
-  Matrix coordinates;             ///< d × D: orthonormal basis of the span of the projected inequality rows
+  Index coordinates = 0;          ///< D = dim of the span of the projected inequality rows (d' − lineality)
+  bool projected = false;         ///< false when the D coordinates are the original ones (N = R^d, no lineality)
+  Matrix rows;                    ///< x_i: the inequality rows in the D coordinates, unit
   Vector interior;                ///< z in those coordinates: x_i·z > 0 for every inequality row
 };
 
@@ -317,15 +340,24 @@ Face findFace(const Matrix& U, LpSolver& solver, const RedundancyOptions& option
   face.hullDimension = basis.cols();
   face.inequality = undecided;
   std::sort(face.equality.begin(), face.equality.end());
-  // Remove the lineality space: coordinates of the span of the projected inequality rows.
-  const SpaceSplit split = splitSpace(reduced, basis.cols());
-  face.coordinates = basis * split.rowSpace;
-  face.interior = split.rowSpace.transpose() * inHull;
-  if (!face.inequality.empty()) {
-    const Matrix x = selectRows(U, face.inequality) * face.coordinates;
-    for (Index i = 0; i < x.rows(); ++i)
-      if (x.row(i).dot(face.interior) <= 0.0) return face;  // no usable interior point: treated as a failure
+  // Remove the lineality space: coordinates of the span of the projected inequality rows (Gram–Schmidt over the
+  // rows in order; usually they span N after a few rows and the coordinates stay as they are).
+  SpanTracker span(basis.cols());
+  for (Index i = 0; i < reduced.rows() && span.rank() < basis.cols(); ++i) span.add(reduced.row(i).transpose());
+  face.coordinates = span.rank();
+  face.projected = !face.equality.empty();
+  if (span.rank() == basis.cols()) {
+    face.rows = std::move(reduced);
+    face.interior = inHull;
+  } else {
+    face.projected = true;
+    const Matrix rowSpace = span.basis().transpose();  // d' × D
+    face.rows = reduced * rowSpace;
+    face.rows.rowwise().normalize();
+    face.interior = rowSpace.transpose() * inHull;
   }
+  if (face.rows.rows() > 0 && (face.rows * face.interior).minCoeff() <= 0.0)
+    return face;  // no usable interior point: treated as a failure
   face.ok = true;
   return face;
 }
@@ -341,17 +373,25 @@ void setBit(Bits& bits, std::size_t p) { bits[p / 64] |= std::uint64_t{1} << (p 
 bool testBit(const Bits& bits, std::size_t p) { return (bits[p / 64] >> (p % 64)) & 1U; }
 
 struct Ray {
+  Ray(Vector unitDirection, Bits tightRows) : direction(std::move(unitDirection)), tight(std::move(tightRows)) {}
   Vector direction;  ///< unit
   Bits tight;        ///< bit p: row K[p] is tight on this ray
+  /// Cache for certificates on this ray's facet of cone(K): the tight rows as columns (D × k) and their
+  /// pseudo-inverse (k × D). Built on first use; dropped when `tight` changes.
+  mutable bool cached = false;
+  mutable Eigen::MatrixXd tightColumns;
+  mutable Eigen::MatrixXd pseudoInverse;
 };
 
 class FacetSearch {
  public:
-  FacetSearch(const Matrix& x, const Vector& z, LpSolver& solver, const RedundancyOptions& options)
+  /// x: unit rows, z: x z > 0. `deduplicate`: rows may coincide in these coordinates (parallel modulo W).
+  FacetSearch(const Matrix& x, const Vector& z, bool deduplicate, LpSolver& solver, const RedundancyOptions& options)
       : x_(x), z_(z), solver_(solver), options_(options), dim_(x.cols()),
         state_(static_cast<std::size_t>(x.rows()), RowState::Undecided), atZ_(x * z) {
     lp_ = LpProblem::withVariables(dim_, -1.0, 1.0);
     csum_ = Vector::Zero(dim_);
+    if (!deduplicate) return;
     const std::vector<bool> duplicate = duplicateFlags(x_, options_.implicationTolerance);
     for (std::size_t i = 0; i < duplicate.size(); ++i)
       if (duplicate[i]) state_[i] = RowState::Redundant;
@@ -396,18 +436,17 @@ class FacetSearch {
       }
     }
     if (witness.size() == 0) {
-      for (Index q = 0; q < lp_.numRows(); ++q) lp_.rowLower(q) = 0.0;
       lp_.objective = h;
-      const LpResult solved = solver_.solve(lp_);
-      if (solved.status != LpStatus::Optimal) {
+      ConeImplicationResult test = decideImplicationLp(lp_, solver_, {options_.implicationTolerance});
+      if (test.status == ImplicationStatus::SolverFailed) {
         state(i) = RowState::Failed;
         return;
       }
-      if (solved.objective >= -options_.implicationTolerance) {
+      if (test.implied()) {
         state(i) = RowState::Redundant;
         return;
       }
-      witness = solved.x;
+      witness = std::move(test.witness);
     }
     Vector exit;
     const Index hit = shoot(witness, exit);
@@ -510,6 +549,7 @@ class FacetSearch {
         minus.push_back(r);
       } else {
         setBit(rays_[r].tight, p);
+        rays_[r].cached = false;
       }
     }
     if (minus.empty()) return;  // the row cuts nothing off C(K) (the final pass will look at it)
@@ -573,18 +613,19 @@ class FacetSearch {
       }
     }
     if (best == rays_.size()) return false;
-    const Vector rest = h - std::max(bestRatio, 0.0) * csum_;
-    std::vector<Index> tightRows;
-    for (std::size_t p = 0; p < facetRows_.size(); ++p)
-      if (testBit(rays_[best].tight, p)) tightRows.push_back(facetRows_[p]);
-    Vector residual = rest;
-    if (!tightRows.empty()) {
-      const Eigen::MatrixXd a = selectRows(x_, tightRows).transpose();  // D × |tight|
-      Eigen::VectorXd lambda = a.colPivHouseholderQr().solve(rest);
-      lambda = lambda.cwiseMax(0.0);
-      residual = rest - a * lambda;
+    const Ray& ray = rays_[best];
+    if (!ray.cached) {
+      std::vector<Index> tightRows;
+      for (std::size_t p = 0; p < facetRows_.size(); ++p)
+        if (testBit(ray.tight, p)) tightRows.push_back(facetRows_[p]);
+      ray.tightColumns = selectRows(x_, tightRows).transpose();
+      ray.pseudoInverse = tightRows.empty() ? Eigen::MatrixXd(0, dim_)
+                                            : Eigen::MatrixXd(ray.tightColumns.completeOrthogonalDecomposition().pseudoInverse());
+      ray.cached = true;
     }
-    return residual.lpNorm<1>() <= options_.implicationTolerance;
+    const Vector rest = h - std::max(bestRatio, 0.0) * csum_;
+    const Eigen::VectorXd lambda = (ray.pseudoInverse * rest).cwiseMax(0.0);  // clamped: only λ ≥ 0 is a proof
+    return (rest - ray.tightColumns * lambda).lpNorm<1>() <= options_.implicationTolerance;
   }
 
   // Final pass.
@@ -618,10 +659,10 @@ class FacetSearch {
       for (std::size_t q = 0; q < facetRows_.size(); ++q)
         lp_.rowLower(static_cast<Index>(q)) = active[q] && q != p ? 0.0 : -kLpInfinity;
       lp_.objective = x_.row(facetRows_[p]).transpose();
-      const LpResult solved = solver_.solve(lp_);
-      if (solved.status != LpStatus::Optimal) {
+      const ConeImplicationResult test = decideImplicationLp(lp_, solver_, {options_.implicationTolerance});
+      if (test.status == ImplicationStatus::SolverFailed) {
         state(facetRows_[p]) = RowState::Failed;
-      } else if (solved.objective >= -options_.implicationTolerance) {
+      } else if (test.implied()) {
         active[p] = false;
         state(facetRows_[p]) = RowState::Redundant;
       }
@@ -670,9 +711,9 @@ EqualityPart spanEqualities(const Matrix& U, const std::vector<Index>& equality,
     }
     if (!anyRow) return u.norm() == 0.0 ? 1 : 0;  // min over the box alone is −‖u‖₁
     lp.objective = u;
-    const LpResult solved = solver.solve(lp);
-    if (solved.status != LpStatus::Optimal) return -1;
-    return solved.objective >= -tol * u.norm() ? 1 : 0;
+    const ConeImplicationResult test = decideImplicationLp(lp, solver, {tol});
+    if (test.status == ImplicationStatus::SolverFailed) return -1;
+    return test.implied() ? 1 : 0;
   };
 
   bool spanning = false;
@@ -777,7 +818,7 @@ RedundancyResult removeRedundantRows(const Matrix& V, LpSolver& solver, const Re
   for (const Index e : face.equality) result.equalities.push_back(original[static_cast<std::size_t>(e)]);
   std::sort(result.equalities.begin(), result.equalities.end());
   result.coneDimension = static_cast<int>(face.hullDimension);
-  result.linealityDimension = static_cast<int>(face.hullDimension - face.coordinates.cols());
+  result.linealityDimension = static_cast<int>(face.hullDimension - face.coordinates);
 
   std::vector<std::size_t> kept, failed;
   const auto mapTo = [&](const std::vector<Index>& local, const std::vector<Index>& rows,
@@ -786,12 +827,7 @@ RedundancyResult removeRedundantRows(const Matrix& V, LpSolver& solver, const Re
   };
 
   if (!face.inequality.empty()) {
-    const Matrix x = [&] {
-      Matrix projected = selectRows(unit, face.inequality) * face.coordinates;
-      projected.rowwise().normalize();
-      return projected;
-    }();
-    FacetSearch search(x, face.interior, counting, options);
+    FacetSearch search(face.rows, face.interior, face.projected, counting, options);
     search.run();
     mapTo(search.facets(), face.inequality, kept);
     mapTo(search.failed(), face.inequality, failed);

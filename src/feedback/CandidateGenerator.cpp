@@ -15,9 +15,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 struct EnvironmentWork {
   EnvironmentCandidates candidates;
@@ -105,7 +103,8 @@ CandidateAtoms generateCandidateAtoms(const EnvironmentFamily& family, const std
   for (std::size_t i = 0; i < trainingEnvironments.size(); ++i) {
     const int k = trainingEnvironments[i];
     if (k < 0 || static_cast<std::size_t>(k) >= family.size())
-      throwInvalid("generateCandidateAtoms: trainingEnvironments[{}] = {} is out of range [0, {})", i, k, family.size());
+      throwInvalid("generateCandidateAtoms: trainingEnvironments[{}] = {} is out of range [0, {})", i, k,
+                   family.size());
     if (seen[static_cast<std::size_t>(k)] != 0)
       throwInvalid("generateCandidateAtoms: trainingEnvironments lists family index {} twice (entry {})", k, i);
     seen[static_cast<std::size_t>(k)] = 1;

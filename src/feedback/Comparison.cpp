@@ -9,8 +9,9 @@ namespace hscot {
 std::vector<Atom> generateComparisonAtoms(const TrajectoryPool& pool, const Vector& trueReward, int environment,
                                           int queries, double beta, Rng& rng) {
   if (queries < 0) throwInvalid("generateComparisonAtoms: queries is {}, expected ≥ 0", queries);
-  if (!pool.empty()) requireEqual(trueReward.size(), static_cast<Eigen::Index>(pool.featureDim()),
-                                  "generateComparisonAtoms: true reward entries");
+  if (!pool.empty())
+    requireEqual(trueReward.size(), static_cast<Eigen::Index>(pool.featureDim()),
+                 "generateComparisonAtoms: true reward entries");
   std::vector<Atom> atoms;
   const auto n = static_cast<std::uint64_t>(pool.size());
   if (n < 2) return atoms;

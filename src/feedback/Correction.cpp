@@ -84,7 +84,7 @@ std::vector<Atom> generateCorrectionAtoms(const Mdp& mdp, const TrajectoryPool& 
     }
     if (!haveBest) continue;
     const double gain = bestReturn - pool.returnOf(i);
-    if (gain == 0.0) continue;  // nothing to prefer
+    if (gain == 0.0) continue;                                                 // nothing to prefer
     if (sampleBinaryChoice(beta, gain, rng) != BinaryChoice::First) continue;  // the teacher keeps ξ_R
     if (bestIndex >= 0) bestFeatures = pool.feature(bestIndex).transpose();
     Vector v = bestFeatures - pool.feature(i).transpose();

@@ -28,8 +28,8 @@ void requireSolvedFor(const Mdp& mdp, const SolvedEnvironment& solved) {
   requireEqual(solved.optimal.q.cols(), static_cast<Eigen::Index>(mdp.numActions()), where + ": Q* columns");
   requireEqual(solved.optimal.optimalActions.size(), static_cast<std::size_t>(mdp.numStates()),
                where + ": optimal-action lists");
-  requireEqual(solved.successorFeatures.action.rows(),
-               static_cast<Eigen::Index>(mdp.numStates()) * mdp.numActions(), where + ": ψ(s,a) rows");
+  requireEqual(solved.successorFeatures.action.rows(), static_cast<Eigen::Index>(mdp.numStates()) * mdp.numActions(),
+               where + ": ψ(s,a) rows");
   requireEqual(solved.successorFeatures.action.cols(), static_cast<Eigen::Index>(mdp.featureDim()),
                where + ": ψ(s,a) columns");
   requireEqual(solved.successorFeatures.numActions, mdp.numActions(), where + ": ψ action count");
@@ -59,8 +59,8 @@ bool demonstrationTied(const SolvedEnvironment& solved, StateId s, ActionId demo
   return std::abs(solved.optimal.q(s, demonstrated) - solved.optimal.q(s, b)) <= tolerance::kOptimalActionTie;
 }
 
-std::vector<Vector> demonstrationRows(const Mdp& mdp, const SolvedEnvironment& solved, StateId s,
-                                      ActionId demonstrated, bool tieRows) {
+std::vector<Vector> demonstrationRows(const Mdp& mdp, const SolvedEnvironment& solved, StateId s, ActionId demonstrated,
+                                      bool tieRows) {
   if (s < 0 || s >= mdp.numStates() || mdp.isTerminal(s))
     throwInvalid("demonstrationRows in Mdp '{}': state {} is not a non-terminal state of the {} states", mdp.name(), s,
                  mdp.numStates());
@@ -79,9 +79,8 @@ std::vector<Vector> demonstrationRows(const Mdp& mdp, const SolvedEnvironment& s
   return rows;
 }
 
-std::vector<Atom> generateDemonstrationAtoms(const Mdp& mdp, const SolvedEnvironment& solved,
-                                             const Vector& trueReward, int environment,
-                                             const FeedbackSettings& settings, Rng& rng) {
+std::vector<Atom> generateDemonstrationAtoms(const Mdp& mdp, const SolvedEnvironment& solved, const Vector& trueReward,
+                                             int environment, const FeedbackSettings& settings, Rng& rng) {
   requireSolvedFor(mdp, solved);
   requireRewardWeights(mdp, trueReward, "demonstrations (true reward)");
   const double beta = settings.betaOf(Modality::Demonstration);
@@ -106,7 +105,8 @@ std::vector<Atom> generateDemonstrationAtoms(const Mdp& mdp, const SolvedEnviron
       break;
     case DemonstrationCandidates::SampledStates: {
       const auto count = std::min(static_cast<std::size_t>(settings.demoCount), nonTerminal.size());
-      for (const std::size_t k : rng.sampleWithoutReplacement(nonTerminal.size(), count)) demonstrateState(nonTerminal[k]);
+      for (const std::size_t k : rng.sampleWithoutReplacement(nonTerminal.size(), count))
+        demonstrateState(nonTerminal[k]);
       break;
     }
     case DemonstrationCandidates::Trajectories:
@@ -118,7 +118,8 @@ std::vector<Atom> generateDemonstrationAtoms(const Mdp& mdp, const SolvedEnviron
           const StateId s = shown.states()[static_cast<std::size_t>(t)];
           const ActionId a = shown.actions()[static_cast<std::size_t>(t)];
           bool seen = false;
-          for (std::size_t j = 0; j < demo.states.size() && !seen; ++j) seen = demo.states[j] == s && demo.actions[j] == a;
+          for (std::size_t j = 0; j < demo.states.size() && !seen; ++j)
+            seen = demo.states[j] == s && demo.actions[j] == a;
           if (seen) continue;
           demo.states.push_back(s);
           demo.actions.push_back(a);

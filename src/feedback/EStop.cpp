@@ -14,7 +14,8 @@ namespace {
 void requireHaltTime(std::span<const StateId> states, int haltTime, std::string_view where) {
   if (states.empty()) throwInvalid("{}: the state sequence is empty, expected s_0..s_L", where);
   const int length = static_cast<int>(states.size()) - 1;
-  if (haltTime < 0 || haltTime > length) throwInvalid("{}: halt time {} is outside [0, L = {}]", where, haltTime, length);
+  if (haltTime < 0 || haltTime > length)
+    throwInvalid("{}: halt time {} is outside [0, L = {}]", where, haltTime, length);
 }
 
 }  // namespace
@@ -53,7 +54,9 @@ HaltChoice bestHalt(const Mdp& mdp, std::span<const StateId> states, const Vecto
   if (states.size() < 2) throwInvalid("bestHalt: the rollout has length {}, expected ≥ 1", states.size() - 1);
   const auto length = states.size() - 1;
   const Matrix& features = mdp.features();
-  auto reward = [&](StateId s) { return detail::orderedDot(w, features.data() + static_cast<std::size_t>(s) * w.size()); };
+  auto reward = [&](StateId s) {
+    return detail::orderedDot(w, features.data() + static_cast<std::size_t>(s) * w.size());
+  };
   // Suffix sums from the end: G_t = Σ_{k=t}^{L−1} γ^k r(s_{k+1}), Γ_t = Σ_{k=t}^{L−1} γ^k, so that
   //   Stay:     R(halted_t) − R(ξ_R) = r(s_t) Γ_t − G_t,     Truncate:  −G_t.
   std::vector<double> discount(length);

@@ -19,8 +19,8 @@ void FeedbackSettings::validate() const {
       throwInvalid("FeedbackSettings.modalities[{}]: value {} is not a modality, expected 0..3", i, m);
     for (std::size_t j = 0; j < i; ++j)
       if (modalities[j] == modalities[i])
-        throwInvalid("FeedbackSettings.modalities: \"{}\" is listed twice (entries {} and {})",
-                     toString(modalities[i]), j, i);
+        throwInvalid("FeedbackSettings.modalities: \"{}\" is listed twice (entries {} and {})", toString(modalities[i]),
+                     j, i);
   }
   auto requireAtLeast = [](int value, int least, std::string_view name) {
     if (value < least) throwInvalid("FeedbackSettings.{}: got {}, expected ≥ {}", name, value, least);
@@ -34,9 +34,11 @@ void FeedbackSettings::validate() const {
   switch (demoCandidates) {
     case DemonstrationCandidates::EveryState:
     case DemonstrationCandidates::SampledStates:
-    case DemonstrationCandidates::Trajectories: break;
-    default: throwInvalid("FeedbackSettings.demoCandidates: value {} is not a choice, expected 0..2",
-                          static_cast<int>(demoCandidates));
+    case DemonstrationCandidates::Trajectories:
+      break;
+    default:
+      throwInvalid("FeedbackSettings.demoCandidates: value {} is not a choice, expected 0..2",
+                   static_cast<int>(demoCandidates));
   }
   if (estopHalt != EStopHalt::Stay && estopHalt != EStopHalt::Truncate)
     throwInvalid("FeedbackSettings.estopHalt: value {} is not a choice, expected 0..1", static_cast<int>(estopHalt));

@@ -63,8 +63,7 @@ Trajectory randomRollout(const Mdp& mdp, StateId start, int horizon, Rng& rng) {
   return policyRollout(mdp, start, horizon, rng, [&mdp](StateId, Rng& r) { return sampleUniformAction(mdp, r); });
 }
 
-Trajectory optimalRollout(const Mdp& mdp, const ValueIterationResult& solution, StateId start, int horizon,
-                          Rng& rng) {
+Trajectory optimalRollout(const Mdp& mdp, const ValueIterationResult& solution, StateId start, int horizon, Rng& rng) {
   requireEqual(solution.optimalActions.size(), static_cast<std::size_t>(mdp.numStates()),
                fmt::format("optimalRollout in Mdp '{}': optimalActions lists", mdp.name()));
   return policyRollout(mdp, start, horizon, rng, [&solution, &mdp](StateId s, Rng& r) {

@@ -28,7 +28,8 @@ class RolloutKernel {
       terminal_[static_cast<std::size_t>(s)] = mdp.isTerminal(s) ? 1 : 0;
       for (ActionId a = 0; a < mdp.numActions(); ++a) {
         const auto successors = mdp.transitions(s, a);
-        if (successors.size() == 1) next_[static_cast<std::size_t>(s) * actions_ + static_cast<std::size_t>(a)] = successors.front().next;
+        if (successors.size() == 1)
+          next_[static_cast<std::size_t>(s) * actions_ + static_cast<std::size_t>(a)] = successors.front().next;
       }
     }
   }
@@ -62,7 +63,7 @@ class RolloutKernel {
   std::size_t dimension_;
   const double* features_;
   double gamma_;
-  std::vector<StateId> next_;            ///< the successor of (s, a) when it is unique, else −1
+  std::vector<StateId> next_;  ///< the successor of (s, a) when it is unique, else −1
   std::vector<unsigned char> terminal_;
 };
 

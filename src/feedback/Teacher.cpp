@@ -61,8 +61,7 @@ BinaryChoice sampleBinaryChoice(double beta, double gain, Rng& rng) {
   return rng.uniform() < preferenceProbability(beta, gain) ? BinaryChoice::First : BinaryChoice::Second;
 }
 
-ActionId sampleDemonstratorAction(double beta, std::span<const double> q, std::span<const ActionId> optimal,
-                                  Rng& rng) {
+ActionId sampleDemonstratorAction(double beta, std::span<const double> q, std::span<const ActionId> optimal, Rng& rng) {
   requireBeta(beta, "sampleDemonstratorAction");
   if (isRationalTeacher(beta)) {
     if (optimal.empty()) throwInvalid("sampleDemonstratorAction: no optimal action, expected at least one");

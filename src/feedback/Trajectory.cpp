@@ -36,9 +36,10 @@ void Trajectory::validate(const Mdp& mdp) const {
     for (const Transition& tr : mdp.transitions(s, a))
       if (tr.next == next) probability = tr.probability;
     if (!(probability > 0.0))
-      throwInvalid("Trajectory in Mdp '{}': step {} is {} --{}--> {} with probability {}, expected a possible "
-                   "transition",
-                   name, t, s, a, next, probability);
+      throwInvalid(
+          "Trajectory in Mdp '{}': step {} is {} --{}--> {} with probability {}, expected a possible "
+          "transition",
+          name, t, s, a, next, probability);
   }
   if (endedInTerminal_ != mdp.isTerminal(states_.back()))
     throwInvalid("Trajectory in Mdp '{}': endedInTerminal is {}, but the last state {} is {}", name, endedInTerminal_,

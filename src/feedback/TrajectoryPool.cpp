@@ -18,9 +18,10 @@ TrajectoryPool TrajectoryPool::build(const Mdp& mdp, const Vector& trueReward, c
   requireRewardWeights(mdp, trueReward, "TrajectoryPool (true reward)");
   const auto total = static_cast<std::int64_t>(mdp.numNonTerminal()) * options.trajsPerState;
   if (total > std::numeric_limits<int>::max())
-    throwInvalid("TrajectoryPool in Mdp '{}': {} non-terminal states × {} rollouts = {} trajectories, expected at "
-                 "most {}",
-                 mdp.name(), mdp.numNonTerminal(), options.trajsPerState, total, std::numeric_limits<int>::max());
+    throwInvalid(
+        "TrajectoryPool in Mdp '{}': {} non-terminal states × {} rollouts = {} trajectories, expected at "
+        "most {}",
+        mdp.name(), mdp.numNonTerminal(), options.trajsPerState, total, std::numeric_limits<int>::max());
 
   TrajectoryPool pool;
   pool.mdp_ = std::make_shared<const Mdp>(mdp);

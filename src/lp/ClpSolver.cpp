@@ -11,9 +11,13 @@
 // That matches how the cone algorithms use the facade: Clarkson's redundancy removal appends one row at a time and
 // changes the objective per candidate; leave-one-out tests relax one row's bound.
 //
-// Robustness: a warm start that does not end optimal is repeated from a freshly loaded model, and a solve that CLP
-// reports optimal only in its scaled form (secondary status 2–4) is repeated without scaling. Only then is the
-// outcome reported, so Failed means CLP failed from scratch too.
+// Scaling is off by default. The LPs of this library are built from unit rows and unit boxes and need none, and
+// CLP's automatic scaling misbehaves on rounding-noise coefficients (~1e-17, as projections produce): it reported
+// min{h·u : Xu ≥ 0, −1 ≤ u ≤ 1}, which u = 0 satisfies, as infeasible; unscaled it solves correctly.
+//
+// Robustness: a warm start that does not end optimal is repeated from a freshly loaded model; a cold solve that
+// fails (numerical trouble, or optimal only with unscaled infeasibilities, secondary status 2–4) is repeated once
+// with CLP's automatic scaling. Only then is the outcome reported, so Failed means CLP failed from scratch twice.
 
 #include "hscot/lp/LpSolver.hpp"
 
@@ -42,6 +46,8 @@ class ClpSolver final : public LpSolver {
  public:
   ClpSolver() { configure(); }
 
+  void reset() override { loaded_ = false; }
+
   LpResult solve(const LpProblem& problem) override {
     validateLpProblem(problem);
     if (hasCrossedBounds(problem)) return {LpStatus::Infeasible, std::numeric_limits<double>::quiet_NaN(), {}};
@@ -56,26 +62,27 @@ class ClpSolver final : public LpSolver {
       run(false);
       result = read(problem);
     }
-    if (result.status == LpStatus::Failed) {  // last resort: from scratch, unscaled
+    if (result.status == LpStatus::Failed) {  // last resort: from scratch, with CLP's automatic scaling
       load(problem);
-      model_.scaling(0);
+      model_.scaling(kAutomaticScaling);
       run(false);
       result = read(problem);
-      model_.scaling(kDefaultScaling);
+      model_.scaling(kNoScaling);
     }
     lastOptimal_ = result.status == LpStatus::Optimal;
     return result;
   }
 
  private:
-  static constexpr int kDefaultScaling = 3;  // CLP's "auto"
+  static constexpr int kNoScaling = 0;
+  static constexpr int kAutomaticScaling = 3;  // CLP's default
 
   void configure() {
     model_.setLogLevel(0);
     model_.messageHandler()->setLogLevel(0);
     model_.setPrimalTolerance(tolerance::kLpFeasibility);
     model_.setDualTolerance(tolerance::kLpFeasibility);
-    model_.scaling(kDefaultScaling);
+    model_.scaling(kNoScaling);
   }
 
   /// Loads `p` from scratch (column-major copy of the dense rows, zeros skipped).
@@ -165,16 +172,11 @@ class ClpSolver final : public LpSolver {
     return true;
   }
 
-  /// startFinishOptions bit 1: keep the work areas and the factorization after the solve. CLP's factorization
-  /// allocates ~160–320 KB even for tiny LPs; freeing it after every solve makes glibc return the memory to the
-  /// kernel and page-fault it back in on the next one, which costs more than the solve itself.
-  static constexpr int kKeepWorkAreas = 1;
-
   void run(bool primal) {
     if (primal) {
-      model_.primal(0, kKeepWorkAreas);
+      model_.primal();
     } else {
-      model_.dual(0, kKeepWorkAreas);
+      model_.dual();
     }
   }
 

@@ -59,10 +59,11 @@ TEST(CanonicalKey, NoiseAndScaleCollideDistinctDirectionsDoNot) {
       for (Eigen::Index j = 0; j < d; ++j) noisy(j) += 1e-13 * rng.uniform(-1.0, 1.0);
       EXPECT_EQ(key, canonicalKey(noisy));
       EXPECT_EQ(CanonicalKeyHash{}(key), CanonicalKeyHash{}(canonicalKey(noisy)));
-      // A direction 1e-7 away (a hundred grid steps) is distinct.
-      Vector other = v;
-      other(static_cast<Eigen::Index>(rng.below(static_cast<std::uint64_t>(d)))) += 1e-7;
-      EXPECT_NE(key, canonicalKey(other));
+      // A direction at an angle of 1e-7 (some component moves by ≥ 1e-7/√d, dozens of grid steps) is distinct.
+      Vector orthogonal(d);
+      for (Eigen::Index j = 0; j < d; ++j) orthogonal(j) = rng.normal();
+      orthogonal = (orthogonal - orthogonal.dot(v) * v).normalized();
+      EXPECT_NE(key, canonicalKey(v + 1e-7 * orthogonal));
     }
   }
 }

@@ -244,8 +244,9 @@ TEST(Redundancy, RandomConesKeepTheSameConeIrredundantly) {
       if (result.coneDimension == 0) ++seen[name(kind) + "/zero"];
     }
   }
-  for (int k = 0; k < kKinds; ++k) EXPECT_GT(seen[name(static_cast<Kind>(k))], 200) << name(static_cast<Kind>(k));
-  EXPECT_GT(seen["sphere/zero"], 50);  // the empty-interior case w = 0 is well covered
+  const auto seeds = static_cast<int>(testSeeds().size());
+  for (int k = 0; k < kKinds; ++k) EXPECT_GT(seen[name(static_cast<Kind>(k))], 40 * seeds) << name(static_cast<Kind>(k));
+  EXPECT_GT(seen["sphere/zero"], 10 * seeds);  // the empty-interior case w = 0 is well covered
 }
 
 TEST(Redundancy, ClpAndGlpkBackendsKeepTheSameRows) {
@@ -293,7 +294,7 @@ TEST(Redundancy, ExtremeRayPrefilterOnlyChangesTheWork) {
       lpsWithout += without.lpsSolved;
     }
   }
-  EXPECT_GT(rayDecisions, 500U);
+  EXPECT_GT(rayDecisions, 100 * testSeeds().size());
   EXPECT_LT(lpsWith * 3, lpsWithout);  // the prefilter saves most LPs
 }
 
@@ -370,8 +371,8 @@ TEST(Redundancy, AgreesWithCddlibExactCanonicalForm) {
       }
     }
   }
-  EXPECT_GT(fullDimensional, 60);
-  EXPECT_GT(withEqualities, 60);
+  EXPECT_GT(fullDimensional, 12 * static_cast<int>(testSeeds().size()));
+  EXPECT_GT(withEqualities, 12 * static_cast<int>(testSeeds().size()));
 }
 
 TEST(Redundancy, Section129CounterexampleKeepsOneOfTheTwoRows) {
@@ -526,6 +527,7 @@ class Flaky final : public LpSolver {
     }
     return inner_->solve(problem);
   }
+  void reset() override { inner_->reset(); }
   std::size_t calls = 0, failures = 0;
 
  private:
@@ -578,9 +580,9 @@ TEST(Redundancy, FlakySolverNeverDropsARowBecauseOfAFailure) {
       }
     }
   }
-  EXPECT_GT(failures, 100U);
-  EXPECT_GT(reported, 50U);
-  EXPECT_GT(dropped, 500U);
+  EXPECT_GT(failures, 20 * testSeeds().size());
+  EXPECT_GT(reported, 10 * testSeeds().size());
+  EXPECT_GT(dropped, 100 * testSeeds().size());
 }
 
 TEST(Redundancy, ManyRedundantRowsAreDecidedWithoutLps) {

@@ -4,6 +4,10 @@
 #include "FeedbackFixtures.hpp"
 #include "TestSeed.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"
+#include "hscot/feedback/Comparison.hpp"
+#include "hscot/feedback/Correction.hpp"
+#include "hscot/feedback/Demonstration.hpp"
+#include "hscot/feedback/EStop.hpp"
 
 #include <gtest/gtest.h>
 
@@ -134,7 +138,8 @@ TEST(CandidateGenerator, SameSeedSameAtomsWithOneOrTwoThreads) {
     EXPECT_EQ(one.rows, two.rows);
     EXPECT_EQ(one.inconsistentAtoms, two.inconsistentAtoms);
     // Another seed gives other atoms.
-    const CandidateAtoms other = generateCandidateAtoms(fixture.family, fixture.solved, training, settings, seed + 100, 1);
+    const CandidateAtoms other =
+        generateCandidateAtoms(fixture.family, fixture.solved, training, settings, seed + 100, 1);
     EXPECT_FALSE(other.environments[0].atomsOf(Modality::Comparison).front() ==
                  one.environments[0].atomsOf(Modality::Comparison).front());
   }
@@ -177,6 +182,34 @@ TEST(CandidateGenerator, AnEnvironmentsAtomsDoNotDependOnItsPlaceInTheTrainingLi
     ASSERT_GE(big.size(), small.size());
     expectSameAtoms(small, big.first(small.size()));
   }
+}
+
+TEST(CandidateGenerator, UsesTheDocumentedStreams) {
+  // Pool: Rng(seed).child("pool", {k}); modality m: Rng(seed).child("feedback", {k, m}) — rebuilt by hand here.
+  const auto& fixture = testing::registryFixture("gridworld");
+  FeedbackSettings settings = testing::smallSettings(40);
+  settings.beta = {1.0, 1.0, 1.0, 1.0};
+  const std::uint64_t seed = 77;
+  const int k = 6;
+  const CandidateAtoms candidates = generateCandidateAtoms(fixture.family, fixture.solved, {k}, settings, seed, 1);
+  const EnvironmentCandidates& env = candidates.environments[0];
+  const Mdp& mdp = fixture.family.mdps[k];
+  const Vector& w = fixture.family.trueReward;
+  const Rng root(seed);
+  const TrajectoryPool pool =
+      TrajectoryPool::build(mdp, w, {settings.trajsPerState, settings.maxHorizon}, root.child("pool", {k}));
+  EXPECT_EQ(pool.features(), env.pool.features());
+  auto stream = [&](Modality m) { return root.child("feedback", {k, static_cast<std::uint64_t>(m)}); };
+  Rng demo = stream(Modality::Demonstration);
+  expectSameAtoms(env.atomsOf(Modality::Demonstration),
+                  generateDemonstrationAtoms(mdp, fixture.solved[k], w, 0, settings, demo));
+  Rng comparison = stream(Modality::Comparison);
+  expectSameAtoms(env.atomsOf(Modality::Comparison), generateComparisonAtoms(pool, w, 0, 40, 1.0, comparison));
+  Rng estop = stream(Modality::EStop);
+  expectSameAtoms(env.atomsOf(Modality::EStop), generateEStopAtoms(mdp, pool, w, 0, 40, settings, estop));
+  Rng correction = stream(Modality::Correction);
+  expectSameAtoms(env.atomsOf(Modality::Correction),
+                  generateCorrectionAtoms(mdp, pool, w, 0, 40, settings, correction));
 }
 
 TEST(CandidateGenerator, RejectsBadInput) {

@@ -55,7 +55,7 @@ TEST(Correction, RationalCorrectionsAreStrictImprovementsFromTheSameStart) {
         const Vector phi = discountedFeatureCount(mdp, c.corrected);
         EXPECT_GT(w.dot(phi), pool.returnOf(c.rollout));
         ASSERT_EQ(atom.rows.size(), 1U);
-        EXPECT_TRUE(atom.rows[0].isApprox(phi - pool.feature(c.rollout).transpose(), 1e-12));
+        EXPECT_EQ(atom.rows[0], (phi - pool.feature(c.rollout).transpose()).eval());  // Φ stored bit for bit
         EXPECT_GT(w.dot(atom.rows[0]), 0.0);
         EXPECT_TRUE(atom.consistentWithTruth);
         if (c.correctedPoolIndex >= 0) {

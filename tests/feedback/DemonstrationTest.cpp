@@ -56,37 +56,38 @@ TEST(Demonstration, TieRowsAreSatisfiedWithEquality) {
   settings.demoTieRows = true;
   std::size_t tieRows = 0;
   for (const char* name : {"gridworld", "lavaworld"}) {
-  const auto& fixture = testing::registryFixture(name);
-  for (std::size_t k = 0; k < fixture.family.size(); ++k) {
-    const Mdp& mdp = fixture.family.mdps[k];
-    Rng rng = Rng(1337).child("demo", {k});
-    for (const Atom& atom : generateDemonstrationAtoms(mdp, fixture.solved[k], fixture.family.trueReward,
-                                                       static_cast<int>(k), settings, rng)) {
-      const auto& demo = std::get<DemonstrationAtom>(atom.payload);
-      ASSERT_EQ(demo.states.size(), 1U);
-      const StateId s = demo.states[0];
-      const ActionId a = demo.actions[0];
-      ASSERT_TRUE(isOptimal(fixture.solved[k], s, a));
-      std::size_t r = 0;
-      for (ActionId b = 0; b < mdp.numActions(); ++b) {
-        if (b == a) continue;
-        const Vector v = (fixture.solved[k].successorFeatures.at(s, a) - fixture.solved[k].successorFeatures.at(s, b)).transpose();
-        if (v.norm() < tolerance::kZeroRow) continue;
-        ASSERT_LT(r, atom.rows.size());
-        EXPECT_TRUE(atom.rows[r].isApprox(v));
-        const double margin = fixture.family.trueReward.dot(atom.rows[r]);
-        if (isOptimal(fixture.solved[k], s, b)) {
-          EXPECT_NEAR(margin, 0.0, 2e-8) << "tied row, state " << s;
-          ++tieRows;
-        } else {
-          EXPECT_GT(margin, 0.0);
+    const auto& fixture = testing::registryFixture(name);
+    for (std::size_t k = 0; k < fixture.family.size(); ++k) {
+      const Mdp& mdp = fixture.family.mdps[k];
+      Rng rng = Rng(1337).child("demo", {k});
+      for (const Atom& atom : generateDemonstrationAtoms(mdp, fixture.solved[k], fixture.family.trueReward,
+                                                         static_cast<int>(k), settings, rng)) {
+        const auto& demo = std::get<DemonstrationAtom>(atom.payload);
+        ASSERT_EQ(demo.states.size(), 1U);
+        const StateId s = demo.states[0];
+        const ActionId a = demo.actions[0];
+        ASSERT_TRUE(isOptimal(fixture.solved[k], s, a));
+        std::size_t r = 0;
+        for (ActionId b = 0; b < mdp.numActions(); ++b) {
+          if (b == a) continue;
+          const Vector v =
+              (fixture.solved[k].successorFeatures.at(s, a) - fixture.solved[k].successorFeatures.at(s, b)).transpose();
+          if (v.norm() < tolerance::kZeroRow) continue;
+          ASSERT_LT(r, atom.rows.size());
+          EXPECT_TRUE(atom.rows[r].isApprox(v));
+          const double margin = fixture.family.trueReward.dot(atom.rows[r]);
+          if (isOptimal(fixture.solved[k], s, b)) {
+            EXPECT_NEAR(margin, 0.0, 2e-8) << "tied row, state " << s;
+            ++tieRows;
+          } else {
+            EXPECT_GT(margin, 0.0);
+          }
+          ++r;
         }
-        ++r;
+        EXPECT_EQ(r, atom.rows.size());
+        EXPECT_TRUE(atom.consistentWithTruth);
       }
-      EXPECT_EQ(r, atom.rows.size());
-      EXPECT_TRUE(atom.consistentWithTruth);
     }
-  }
   }
   // With exact ψ most tied actions have identical ψ (their walks enter cells of the same features), so their rows
   // are zero and dropped: 1 GridWorld and 12 LavaWorld tie rows remain at seed 1337. (The authors' iterative ψ
@@ -168,7 +169,8 @@ TEST(Demonstration, NoisyDemonstratorClaimsItsActionIsOptimal) {
       const ActionId a = std::get<DemonstrationAtom>(atom.payload).actions[0];
       // Rows: every b ≠ a* not tied with a*.
       std::size_t expected = 0;
-      for (ActionId b = 0; b < mdp.numActions(); ++b) expected += (b != a && !demonstrationTied(solved, s, a, b)) ? 1 : 0;
+      for (ActionId b = 0; b < mdp.numActions(); ++b)
+        expected += (b != a && !demonstrationTied(solved, s, a, b)) ? 1 : 0;
       EXPECT_EQ(atom.rows.size(), expected);
       // Wrong exactly when a* is not optimal.
       EXPECT_EQ(atom.consistentWithTruth, isOptimal(solved, s, a)) << "state " << s << " action " << a;
@@ -176,8 +178,8 @@ TEST(Demonstration, NoisyDemonstratorClaimsItsActionIsOptimal) {
       ++total;
     }
   }
-  EXPECT_GT(wrong, 0U);      // at β = 1 the demonstrator errs sometimes …
-  EXPECT_LT(wrong, total);   // … but not always
+  EXPECT_GT(wrong, 0U);     // at β = 1 the demonstrator errs sometimes …
+  EXPECT_LT(wrong, total);  // … but not always
 }
 
 }  // namespace

@@ -66,8 +66,8 @@ TEST(EStop, BestHaltMatchesBruteForce) {
         EXPECT_NEAR(choice.gain, best, 1e-10);
         EXPECT_NEAR(choice.gain, w.dot(estopRow(mdp, states, choice.haltTime, halt)), 1e-12);
         // The halted return minus the rollout's return, from the two feature counts.
-        EXPECT_NEAR(choice.gain,
-                    w.dot(haltedFeatureCount(mdp, states, choice.haltTime, halt)) - pool.returnOf(i), 1e-10);
+        EXPECT_NEAR(choice.gain, w.dot(haltedFeatureCount(mdp, states, choice.haltTime, halt)) - pool.returnOf(i),
+                    1e-10);
       }
     }
   }

@@ -32,7 +32,10 @@ TEST(FeedbackSettings, DefaultsAreValidAndRequestOnlyDemonstrations) {
 TEST(FeedbackSettings, ValidateNamesTheBadSetting) {
   const std::vector<std::pair<std::function<void(FeedbackSettings&)>, std::string>> cases = {
       {[](FeedbackSettings& s) { s.modalities.clear(); }, "modalities: empty"},
-      {[](FeedbackSettings& s) { s.modalities = {Modality::EStop, Modality::EStop}; }, "\"estop\" is listed twice"},
+      {[](FeedbackSettings& s) {
+         s.modalities = {Modality::EStop, Modality::EStop};
+       },
+       "\"estop\" is listed twice"},
       {[](FeedbackSettings& s) { s.modalities = {static_cast<Modality>(7)}; }, "modalities[0]"},
       {[](FeedbackSettings& s) { s.trajsPerState = 0; }, "trajsPerState: got 0"},
       {[](FeedbackSettings& s) { s.maxHorizon = -3; }, "maxHorizon: got -3"},

@@ -82,8 +82,8 @@ TEST(Rollout, DeterministicPerStream) {
       fromC.push_back(randomRollout(mdp, s, 100, c));
     }
     EXPECT_EQ(fromA, fromB);
-    EXPECT_NE(fromA, fromC);  // another stream, other walks (36 of them: never all equal by chance)
-    EXPECT_EQ(a.nextU64(), b.nextU64());           // and the streams advanced alike
+    EXPECT_NE(fromA, fromC);              // another stream, other walks (36 of them: never all equal by chance)
+    EXPECT_EQ(a.nextU64(), b.nextU64());  // and the streams advanced alike
   }
 }
 

@@ -49,10 +49,16 @@ TEST(Trajectory, ValidateNamesTheStepAndBothSides) {
   EXPECT_NO_THROW(Trajectory({0, 0}, {kUp}, false).validate(mdp));
   expectInvalid([&] { Trajectory({3, 9}, {kUp}, false).validate(mdp); }, {"s_1 = 9", "S = 6"});
   expectInvalid([&] { Trajectory({3, 0}, {7}, false).validate(mdp); }, {"a_0 = 7", "A = 4"});
-  expectInvalid([&] { Trajectory({3, 0, 4}, {kUp, kRight}, false).validate(mdp); },
-                {"step 1", "0 --3--> 4", "probability 0"});
-  expectInvalid([&] { Trajectory({1, 2, 2}, {kRight, kRight}, true).validate(mdp); },
-                {"step 1 leaves terminal state 2"});
+  expectInvalid(
+      [&] {
+        Trajectory({3, 0, 4}, {kUp, kRight}, false).validate(mdp);
+      },
+      {"step 1", "0 --3--> 4", "probability 0"});
+  expectInvalid(
+      [&] {
+        Trajectory({1, 2, 2}, {kRight, kRight}, true).validate(mdp);
+      },
+      {"step 1 leaves terminal state 2"});
   expectInvalid([&] { Trajectory({1, 2}, {kRight}, false).validate(mdp); }, {"endedInTerminal is false", "terminal"});
   expectInvalid([&] { Trajectory({1, 0}, {kLeft}, true).validate(mdp); }, {"endedInTerminal is true", "not terminal"});
 }

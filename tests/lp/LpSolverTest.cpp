@@ -123,6 +123,28 @@ TEST(LpSolver, FreeVariablesAndEqualityRows) {
   }
 }
 
+TEST(LpSolver, RoundingNoiseCoefficientsDoNotBreakFeasibility) {
+  // Found by the redundancy tests: rows projected onto a subspace carry ~1e-17 noise entries. CLP's automatic
+  // scaling then reported this LP — which u = 0 satisfies — infeasible. Optimum (GLPK): −0.737934305900568.
+  LpProblem lp = LpProblem::withVariables(5, -1.0, 1.0);
+  lp.objective = Vector{{1.0, 0.0, 2.7755575615628907e-17, -5.5511151231257815e-17, -2.7755575615628907e-17}};
+  lp.addRow(Vector{{0.57719740359187077, -0.12041437785222198, 0.8076778657938235, 7.6327832942979512e-17,
+                    -6.591949208711867e-17}},
+            0.0, kLpInfinity);
+  lp.addRow(Vector{{0.33502656640495698, 0.94220868166394267, 6.9388939039072271e-17, -2.0816681711721682e-17,
+                    -5.2041704279304205e-18}},
+            0.0, kLpInfinity);
+  lp.addRow(Vector{{0.20673222047347278, 0.042008190914098173, -0.86004999543673299, 0.21907319010354823,
+                    -0.40965600647538691}},
+            0.0, kLpInfinity);
+  for (const Backend& backend : backends()) {
+    SCOPED_TRACE(backend.name);
+    const LpResult result = backend.make()->solve(lp);
+    ASSERT_EQ(result.status, LpStatus::Optimal) << toString(result.status);
+    EXPECT_NEAR(result.objective, -0.737934305900568, 1e-9);
+  }
+}
+
 TEST(LpSolver, RejectsMalformedProblems) {
   const auto solver = makeClpSolver();
   LpProblem good = chvatal();

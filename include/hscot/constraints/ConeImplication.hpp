@@ -13,8 +13,13 @@
 // the box-truncated cone by at most that depth. u = 0 is implied without an LP (with n = 0 rows, C = R^d and only
 // u = 0 is implied).
 //
-// A solver failure (or a solver claiming this always-feasible, bounded LP is infeasible or unbounded) is reported as
-// ImplicationStatus::SolverFailed: the caller decides what that means (redundancy removal keeps the row).
+// Checking the LP's answer. When μ < −tol the minimiser must be a genuine witness: by homogeneity an optimal w with
+// u·w < 0 has ‖w‖∞ = 1 (otherwise w/‖w‖∞ would be better), so w/‖w‖∞ has to satisfy every row up to
+// tolerance::kConeWitness. Simplex answers on nearly degenerate cones can fail this — a tiny w, feasible only within
+// the LP tolerance, whose objective −3e-8 is an artefact (seen with CLP warm starts when C is almost {0}) — and are
+// then re-solved from scratch (LpSolver::reset) once; if the answer is still not a witness, the status is
+// SolverFailed. A solver failure (or a solver claiming this always-feasible, bounded LP is infeasible or unbounded)
+// is SolverFailed too: the caller decides what that means (redundancy removal keeps the row).
 
 #include "hscot/core/Tolerances.hpp"
 #include "hscot/core/Types.hpp"
@@ -57,5 +62,11 @@ struct ConeImplicationResult {
 /// finite.
 [[nodiscard]] ConeImplicationResult coneImplies(const Matrix& V, const Vector& u, LpSolver& solver,
                                                 const ConeImplicationOptions& options = {});
+
+/// The same decision for an implication LP the caller has built (to reuse one LP object across many tests and keep
+/// the solver's warm start): minimise u·w (u = lp.objective) over −1 ≤ w ≤ 1 and rows with rowLower ∈ {0, −∞} and
+/// rowUpper = +∞ (a row with rowLower = −∞ is switched off). Throws std::invalid_argument for another shape.
+[[nodiscard]] ConeImplicationResult decideImplicationLp(const LpProblem& lp, LpSolver& solver,
+                                                        const ConeImplicationOptions& options = {});
 
 }  // namespace hscot

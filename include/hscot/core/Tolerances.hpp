@@ -29,6 +29,10 @@ inline constexpr double kLpFeasibility = 1e-9;
 /// dropping the row u loosens the box-truncated cone by at most this depth.
 inline constexpr double kConeImplication = 1e-9;
 
+/// A witness w of "u is not implied" (V w ≥ 0, u·w < 0), scaled to ‖w‖∞ = 1, may violate a row v_i·w ≥ 0 by at most
+/// this; an LP answer that does not scale to such a witness is re-solved from scratch (see ConeImplication.hpp).
+inline constexpr double kConeWitness = 1e-8;
+
 /// A cone whose largest margin max { t : v̂_i·w ≥ t ∀i, −1 ≤ w ≤ 1 } is at most this is treated as having an empty
 /// interior (redundancy removal then looks for implicit equalities). Must exceed kConeImplication.
 inline constexpr double kConeInterior = 1e-8;

@@ -65,9 +65,9 @@ using AtomPayload = std::variant<DemonstrationAtom, ComparisonAtom, EStopAtom, C
 struct Atom {
   int environment = 0;  ///< index in the list of training environments given to the generator
   Modality modality = Modality::Demonstration;
-  AtomPayload payload;   ///< the alternative of `modality`
+  AtomPayload payload;       ///< the alternative of `modality`
   std::vector<Vector> rows;  ///< each v means w·v ≥ 0 (preferred minus other), not normalised, never zero
-  double beta = 0.0;         ///< the rationality of the teacher who gave it (+∞ = rational)
+  double beta = 0.0;  ///< the rationality of the teacher who gave it (+∞ = rational; EStopRule::Reference: its β)
   /// Every row satisfies w*·v ≥ −slack (rowsConsistentWith). Always true for the rational teacher's comparisons,
   /// corrections, demonstrations and best-halted-return E-stops; a Boltzmann teacher's atom may be false (the
   /// teacher made a mistake), as may an E-stop of the authors' rule (EStopRule::Reference).

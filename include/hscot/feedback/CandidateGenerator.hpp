@@ -9,10 +9,12 @@
 // modalities are generated: no demonstrations unless requested (python-reference §12.1).
 //
 // Streams (core/Rng.hpp), for the environment with index k in the family and modality m (Modality's order):
-//   pool:           Rng(seed).child("pool", {k}), then .child("state", {s}) per start state (TrajectoryPool.hpp)
+//   pool:           Rng(seed).child("pool", {k}), then .child("state", {s}) per start state, then one seed per
+//                   rollout (TrajectoryPool.hpp)
 //   modality m:     Rng(seed).child("feedback", {k, m})
-// so every atom depends only on (seed, k, m, settings): not on the thread count, not on the order or number of
-// training environments, not on which other modalities are requested. The pool is built only when a requested
+// so every atom depends only on (seed, k, m, settings, its budget share): not on the thread count, not on which
+// other modalities are requested, not on the other training environments (its place in the list only sets its
+// share, and a larger share extends the atoms of a smaller one). The pool is built only when a requested
 // non-demonstration modality has a positive budget in that environment; when built it is always the same.
 //
 // Order of an environment's atoms: demonstrations, comparisons, E-stops, corrections (modalityRange gives each
@@ -40,11 +42,11 @@ using ModalityCounts = std::array<std::size_t, 4>;
 
 /// The candidates of one training environment.
 struct EnvironmentCandidates {
-  int environment = 0;   ///< position in trainingEnvironments (= Atom::environment)
-  int familyIndex = 0;   ///< index of the MDP in the family
-  TrajectoryPool pool;   ///< empty when no requested modality needed it
-  std::vector<Atom> atoms;  ///< demonstrations, then comparisons, E-stops, corrections
-  std::array<int, 4> queries{};        ///< per modality: the budget share (demonstrations: 0, not budgeted)
+  int environment = 0;                       ///< position in trainingEnvironments (= Atom::environment)
+  int familyIndex = 0;                       ///< index of the MDP in the family
+  TrajectoryPool pool;                       ///< empty when no requested modality needed it
+  std::vector<Atom> atoms;                   ///< demonstrations, then comparisons, E-stops, corrections
+  std::array<int, 4> queries{};              ///< per modality: the budget share (demonstrations: 0, not budgeted)
   std::array<PoolRange, 4> modalityRange{};  ///< per modality: its block of `atoms`
 
   [[nodiscard]] std::span<const Atom> atomsOf(Modality m) const {
@@ -62,11 +64,11 @@ struct CandidateTimings {
 
 struct CandidateAtoms {
   std::uint64_t seed = 0;
-  FeedbackSettings settings;  ///< the settings used
+  FeedbackSettings settings;                        ///< the settings used
   std::vector<EnvironmentCandidates> environments;  ///< in the order of trainingEnvironments
-  ModalityCounts atoms{};                ///< atoms per modality, over all environments
-  ModalityCounts rows{};                 ///< rows per modality
-  ModalityCounts inconsistentAtoms{};    ///< atoms with consistentWithTruth == false, per modality
+  ModalityCounts atoms{};                           ///< atoms per modality, over all environments
+  ModalityCounts rows{};                            ///< rows per modality
+  ModalityCounts inconsistentAtoms{};               ///< atoms with consistentWithTruth == false, per modality
   CandidateTimings timings;
 
   [[nodiscard]] std::size_t totalAtoms() const;

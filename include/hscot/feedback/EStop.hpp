@@ -60,8 +60,8 @@ struct HaltChoice {
 [[nodiscard]] int referenceHaltTime(std::span<const double> stepRewards, double beta);
 
 /// The E-stop atoms of one environment from `queries` rollouts of its pool.
-[[nodiscard]] std::vector<Atom> generateEStopAtoms(const Mdp& mdp, const TrajectoryPool& pool,
-                                                   const Vector& trueReward, int environment, int queries,
-                                                   const FeedbackSettings& settings, Rng& rng);
+[[nodiscard]] std::vector<Atom> generateEStopAtoms(const Mdp& mdp, const TrajectoryPool& pool, const Vector& trueReward,
+                                                   int environment, int queries, const FeedbackSettings& settings,
+                                                   Rng& rng);
 
 }  // namespace hscot

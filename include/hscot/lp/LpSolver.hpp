@@ -87,6 +87,10 @@ class LpSolver {
 
   /// Solves one LP. Throws std::invalid_argument only for bad input; every solver outcome is an LpStatus.
   [[nodiscard]] virtual LpResult solve(const LpProblem& problem) = 0;
+
+  /// Forgets any state kept between solves (CLP: the loaded model and its basis), so that the next solve starts
+  /// from scratch. Callers use it to re-check an answer that looks inconsistent. Backends without state ignore it.
+  virtual void reset() {}
 };
 
 /// The CLP backend. One ClpSimplex model per solver object: when a problem has the same variables and starts with
