@@ -2,7 +2,6 @@
 add_executable(hscot_cli
   DemoCommand.cpp
   EnvCommands.cpp
-  FeedbackCommand.cpp
   MdpSource.cpp
   SolveCommand.cpp
   main.cpp
