@@ -27,6 +27,9 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)  # COIN-OR CLP (EPL): the LP solver the library ships
 
 add_subdirectory(src)
 add_subdirectory(apps/hscot)

@@ -1,4 +1,6 @@
-# Benchmarks (Google Benchmark). Run: build/release/bin/hscot_bench   (see docs/performance.md)
-add_executable(hscot_bench SolveBench.cpp)
+# Benchmarks (Google Benchmark), one program: every bench/*Bench.cpp. Run: build/release/bin/hscot_bench
+# (see docs/performance.md).
+file(GLOB HSCOT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Bench.cpp)
+add_executable(hscot_bench ${HSCOT_BENCH_SOURCES})
 target_link_libraries(hscot_bench PRIVATE hscot::hscot benchmark::benchmark_main)
 hscot_set_warnings(hscot_bench)

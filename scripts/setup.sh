@@ -8,9 +8,9 @@ cd "$(dirname "$0")/.."
 
 # Debian (bookworm) packages hscot builds and tests with.
 packages=(
-  g++ cmake ninja-build
-  libeigen3-dev nlohmann-json3-dev libfmt-dev libcli11-dev
-  libgtest-dev libbenchmark-dev
+  g++ cmake ninja-build pkg-config
+  libeigen3-dev nlohmann-json3-dev libfmt-dev libcli11-dev libtomlplusplus-dev coinor-libclp-dev
+  libgtest-dev libbenchmark-dev libglpk-dev libcdd-dev
 )
 
 missing=()

@@ -1,17 +1,25 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One unit-test executable; every tests/<stage>/<Concept>Test.cpp is part of it.
-file(GLOB HSCOT_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*Test.cpp)
+# Test-only oracles, never linked into the library: GLPK (GPL-3) as a second LP backend, cddlib (GPL-2, exact GMP
+# arithmetic) for redundancy removal.
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
+pkg_check_modules(CDD REQUIRED IMPORTED_TARGET cddlib)
+
+# One unit-test executable: every tests/<stage>/*.cpp (<Concept>Test.cpp files and their test-only support code).
+file(GLOB HSCOT_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 add_executable(hscot_tests ${HSCOT_UNIT_TEST_SOURCES})
+target_include_directories(hscot_tests SYSTEM PRIVATE ${GLPK_INCLUDE_DIR})
 target_include_directories(hscot_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(hscot_tests PRIVATE HSCOT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(hscot_tests PRIVATE hscot::hscot GTest::gtest_main)
+target_compile_definitions(hscot_tests PRIVATE HSCOT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                               HSCOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(hscot_tests PRIVATE hscot::hscot GTest::gtest_main ${GLPK_LIBRARY} PkgConfig::CDD)
 hscot_set_warnings(hscot_tests)
 gtest_discover_tests(hscot_tests DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the CLI binary.
-foreach(cli_case help env-list env-show export-import solve demo-determinism bad-input)
+foreach(cli_case help env-list env-show export-import solve demo-determinism feedback bad-input)
   add_test(NAME cli.${cli_case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:hscot_cli> ${cli_case})
 endforeach()
 

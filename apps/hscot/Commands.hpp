@@ -9,5 +9,6 @@ namespace hscot::cli {
 void addEnvCommands(CLI::App& app);
 void addSolveCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
+void addFeedbackCommand(CLI::App& app);
 
 }  // namespace hscot::cli

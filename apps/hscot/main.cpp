@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   hscot::cli::addEnvCommands(app);
   hscot::cli::addSolveCommand(app);
   hscot::cli::addDemoCommand(app);
+  hscot::cli::addFeedbackCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

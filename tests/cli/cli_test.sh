@@ -58,6 +58,30 @@ case $case_name in
     cmp -s "$work/one/summary.json" "$work/two/summary.json" || fail "demo output depends on the thread count"
     grep -q '"seed": 1337' "$work/one/summary.json" || fail "root seed not recorded"
     ;;
+  feedback)
+    cat >"$work/small.toml" <<'TOML'
+[environment]
+family = "lavaworld"
+seed = 1340
+[feedback]
+modalities = ["demonstration", "comparison", "estop", "correction"]
+trajs_per_state = 10
+max_horizon = 40
+total_budget = 200
+TOML
+    out=$("$hscot" feedback "$work/small.toml" --threads 1 --out "$work/one.json") || fail "feedback (1 thread)"
+    grep -q '^|U| = ' <<<"$out" || fail "feedback summary lacks |U|: $out"
+    grep -q '^comparison ' <<<"$out" || fail "feedback summary lacks the comparison row"
+    "$hscot" feedback "$work/small.toml" --threads 2 --out "$work/two.json" >/dev/null || fail "feedback (2 threads)"
+    cmp -s "$work/one.json" "$work/two.json" || fail "feedback JSON depends on the thread count"
+    grep -q '"seed":1340' "$work/one.json" || fail "root seed not recorded"
+    printf '[feedback]\ntrajs_per_stat = 3\n' >"$work/typo.toml"
+    expect_error "unknown key 'feedback.trajs_per_stat'" feedback "$work/typo.toml"
+    printf '[feedback]\nmodalities = ["demo"]\n' >"$work/badmodality.toml"
+    expect_error 'unknown modality "demo"' feedback "$work/badmodality.toml" --out "$work/none.json"
+    [ ! -e "$work/none.json" ] || fail "a failed feedback run left an output file"
+    expect_error "no such file" feedback "$work/missing.toml"
+    ;;
   bad-input)
     expect_error "unknown environment 'nowhere'" env show nowhere
     expect_error "no such file" env import "$work/missing.json"

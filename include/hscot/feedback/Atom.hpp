@@ -1,0 +1,82 @@
+#pragma once
+// Atom: one unit of teacher feedback that a teaching algorithm may select (paper §5: x = (k, f, c)), with the
+// linear preference constraints it implies.
+//
+// Every row v of an atom means w·v ≥ 0: "the features of what the teacher preferred minus those of the
+// alternative", in the entering-reward convention (Φ(τ) = Σ_{t<L} γ^t φ(s_{t+1}); ψ(s,a) as in
+// mdp/SuccessorFeatures.hpp). Rows are NOT normalised (constraints/ConstraintSet normalises them); rows with
+// ‖v‖₂ < tolerance::kZeroRow are never emitted, and an atom has at least one row.
+//
+// Payload per modality (pool indices refer to the environment's TrajectoryPool):
+//   Demonstration  states s and the teacher's actions a* at them;  rows ψ(s,a*) − ψ(s,b)
+//   Comparison     (preferred, other) pool indices;                  row  Φ(τ+) − Φ(τ−)
+//   EStop          pool index of ξ_R, halt time t, halt semantics;   row  Φ(ξ_halted) − Φ(ξ_R)
+//   Correction     pool index of ξ_R and the corrected trajectory;   row  Φ(ξ_corr) − Φ(ξ_R)
+// (feedback/Demonstration.hpp, Comparison.hpp, EStop.hpp and Correction.hpp define the rows exactly.)
+
+#include "hscot/core/Types.hpp"
+#include "hscot/feedback/FeedbackSettings.hpp"
+#include "hscot/feedback/Modality.hpp"
+#include "hscot/feedback/Trajectory.hpp"
+
+#include <variant>
+#include <vector>
+
+namespace hscot {
+
+/// A row v counts as satisfied by w when w·v ≥ −kTruthConsistencySlack·‖w‖₂‖v‖₂ (a cosine threshold, so it does
+/// not depend on the rows' scale): it absorbs the rounding of w·v for rows that w satisfies with equality.
+inline constexpr double kTruthConsistencySlack = 1e-9;
+
+/// The demonstrated (state, action) pairs, in the order demonstrated; equal sizes. One pair in the paper's setting
+/// (DemonstrationCandidates::EveryState / SampledStates); every distinct (s_t, a_t) of a demonstrated trajectory
+/// for DemonstrationCandidates::Trajectories.
+struct DemonstrationAtom {
+  std::vector<StateId> states;
+  std::vector<ActionId> actions;
+  bool operator==(const DemonstrationAtom&) const = default;
+};
+
+/// Two distinct pool trajectories, the one the teacher preferred first.
+struct ComparisonAtom {
+  int preferred = 0;
+  int other = 0;
+  bool operator==(const ComparisonAtom&) const = default;
+};
+
+/// The teacher halted rollout `rollout` (a pool index) at time t: after s_0..s_t, 0 ≤ t < L.
+struct EStopAtom {
+  int rollout = 0;
+  int haltTime = 0;
+  EStopHalt halt = EStopHalt::Stay;  ///< what the halted trajectory does after s_t (feedback/EStop.hpp)
+  bool operator==(const EStopAtom&) const = default;
+};
+
+/// The teacher replaced rollout `rollout` (a pool index) by `corrected`, a trajectory from the same start.
+struct CorrectionAtom {
+  int rollout = 0;
+  Trajectory corrected;
+  int correctedPoolIndex = -1;  ///< the pool index of `corrected`, or −1 for a fresh rollout
+  bool operator==(const CorrectionAtom&) const = default;
+};
+
+using AtomPayload = std::variant<DemonstrationAtom, ComparisonAtom, EStopAtom, CorrectionAtom>;
+
+struct Atom {
+  int environment = 0;  ///< index in the list of training environments given to the generator
+  Modality modality = Modality::Demonstration;
+  AtomPayload payload;       ///< the alternative of `modality`
+  std::vector<Vector> rows;  ///< each v means w·v ≥ 0 (preferred minus other), not normalised, never zero
+  double beta = 0.0;  ///< the rationality of the teacher who gave it (+∞ = rational; EStopRule::Reference: its β)
+  /// Every row satisfies w*·v ≥ −slack (rowsConsistentWith). Always true for the rational teacher's comparisons,
+  /// corrections, demonstrations and best-halted-return E-stops; a Boltzmann teacher's atom may be false (the
+  /// teacher made a mistake), as may an E-stop of the authors' rule (EStopRule::Reference).
+  bool consistentWithTruth = true;
+
+  bool operator==(const Atom&) const = default;
+};
+
+/// Whether w satisfies every row within kTruthConsistencySlack (see above).
+[[nodiscard]] bool rowsConsistentWith(const std::vector<Vector>& rows, const Vector& w);
+
+}  // namespace hscot

@@ -1,0 +1,24 @@
+#pragma once
+// Comparison atoms (paper §2.2, Bradley–Terry): the teacher says which of two pool trajectories it prefers.
+//
+// Each query draws two distinct pool indices i ≠ j uniformly (i = below(n), then j uniform over the rest), with
+// gain R_i − R_j (returns under w*, stored in the pool):
+//   an exact tie R_i == R_j gives no atom, for every teacher (the query is consumed, no retry: python-reference
+//   §4.1.5);
+//   otherwise the teacher prefers i with probability σ(β (R_i − R_j)) (rational: the higher return) and the atom
+//   is (τ+, τ−) with the single row  v = Φ(τ+) − Φ(τ−).
+// Pairs may repeat across queries. A Boltzmann teacher's row is violated by w* with probability σ(−β |R_i − R_j|).
+
+#include "hscot/core/Rng.hpp"
+#include "hscot/feedback/Atom.hpp"
+#include "hscot/feedback/TrajectoryPool.hpp"
+
+#include <vector>
+
+namespace hscot {
+
+/// `queries` comparison queries on the pool (none when it has fewer than two trajectories).
+[[nodiscard]] std::vector<Atom> generateComparisonAtoms(const TrajectoryPool& pool, const Vector& trueReward,
+                                                        int environment, int queries, double beta, Rng& rng);
+
+}  // namespace hscot

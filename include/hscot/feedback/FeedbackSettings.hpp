@@ -1,0 +1,73 @@
+#pragma once
+// Settings of candidate-feedback generation. Defaults are the paper's settings (python-reference.md §4); the
+// authors' as-run behaviours that differ from the paper are options, collected by the reference profile.
+
+#include "hscot/feedback/Modality.hpp"
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace hscot {
+
+/// How demonstration candidates are formed.
+enum class DemonstrationCandidates {
+  EveryState,    ///< one atom per non-terminal state (the paper's setting)
+  SampledStates,  ///< `demoCount` states drawn uniformly without replacement (capped at the number of states)
+  Trajectories,   ///< `demoCount` optimal rollouts of `demoLength` steps from uniform non-terminal starts
+};
+
+/// What the halted trajectory of an E-stop does after the halt.
+enum class EStopHalt {
+  Stay,      ///< stays at s_t for the rest of the rollout's length (the paper's definition)
+  Truncate,  ///< ends at s_t (the authors' code)
+};
+
+/// How the E-stop teacher picks the halt time t.
+enum class EStopRule {
+  BestHaltedReturn,  ///< rational: the t maximising the discounted return of the halted trajectory; none if
+                     ///< continuing is at least as good. Boltzmann: halt-versus-continue at that t.
+  Reference,         ///< the authors' rule: t = argmax_t [β c_t − logsumexp(β F, β c_t)] with undiscounted prefix
+                     ///< returns c_t, full return F, evaluated in double precision (it saturates)
+};
+
+struct FeedbackSettings {
+  std::vector<Modality> modalities{Modality::Demonstration};  ///< requested; only these are generated
+
+  // Trajectory pool: trajsPerState random rollouts from every non-terminal state, at most maxHorizon steps.
+  int trajsPerState = 500;
+  int maxHorizon = 150;  ///< paper: GridWorld 150, LavaWorld 400
+
+  // Budgets: totalBudget candidates per non-demonstration modality, split uniformly over the training
+  // environments (the first environments get one more when it does not divide).
+  int totalBudget = 10'000;
+
+  // Demonstrations.
+  DemonstrationCandidates demoCandidates = DemonstrationCandidates::EveryState;
+  int demoCount = 1'800;
+  int demoLength = 1;
+  bool demoTieRows = false;  ///< also emit ψ(s,a*) − ψ(s,b) for tied optimal b (the authors' code; reference only)
+
+  // E-stops.
+  EStopHalt estopHalt = EStopHalt::Stay;
+  EStopRule estopRule = EStopRule::BestHaltedReturn;
+  /// β of the authors' rule (EStopRule::Reference only): GridWorld 10, the MiniGrid script as run 2. The rule is
+  /// deterministic; it does not use betaOf(EStop).
+  double estopReferenceBeta = 10.0;
+
+  // Corrections: the best of the pool trajectories with the same start and correctionTrials fresh rollouts of the
+  // same horizon.
+  int correctionTrials = 5;
+
+  /// Teacher rationality β per modality, indexed by Modality; +∞ = the rational teacher.
+  std::array<double, 4> beta{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                             std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+
+  [[nodiscard]] double betaOf(Modality m) const { return beta[static_cast<std::size_t>(m)]; }
+  [[nodiscard]] bool requested(Modality m) const;
+  /// Throws std::invalid_argument naming the bad setting.
+  void validate() const;
+};
+
+}  // namespace hscot

@@ -1,0 +1,202 @@
+#include "hscot/experiment/FeedbackRun.hpp"
+
+#include "hscot/env/Registry.hpp"
+#include "hscot/env/SolvedFamily.hpp"
+#include "hscot/lp/LpSolver.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <set>
+
+namespace hscot {
+namespace {
+
+using Json = nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+Json vectorJson(const Eigen::Ref<const Vector>& v) {
+  Json out = Json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
+  return out;
+}
+
+// β as JSON: a number, or null for the rational teacher (JSON has no infinity).
+Json betaJson(double beta) { return std::isinf(beta) ? Json(nullptr) : Json(beta); }
+
+Json trajectoryJson(std::span<const StateId> states, std::span<const ActionId> actions) {
+  Json out;
+  out["states"] = std::vector<StateId>(states.begin(), states.end());
+  out["actions"] = std::vector<ActionId>(actions.begin(), actions.end());
+  return out;
+}
+
+// The payload of an atom, and the pool trajectories it refers to (added to `referenced`).
+Json payloadJson(const AtomPayload& payload, std::set<int>& referenced) {
+  Json out;
+  if (const auto* demo = std::get_if<DemonstrationAtom>(&payload)) {
+    out["states"] = demo->states;
+    out["actions"] = demo->actions;
+  } else if (const auto* comparison = std::get_if<ComparisonAtom>(&payload)) {
+    out["preferred"] = comparison->preferred;
+    out["other"] = comparison->other;
+    referenced.insert({comparison->preferred, comparison->other});
+  } else if (const auto* estop = std::get_if<EStopAtom>(&payload)) {
+    out["rollout"] = estop->rollout;
+    out["halt_time"] = estop->haltTime;
+    out["halt"] = estop->halt == EStopHalt::Stay ? "stay" : "truncate";
+    referenced.insert(estop->rollout);
+  } else if (const auto* correction = std::get_if<CorrectionAtom>(&payload)) {
+    out["rollout"] = correction->rollout;
+    referenced.insert(correction->rollout);
+    if (correction->correctedPoolIndex >= 0) {
+      out["corrected_pool_index"] = correction->correctedPoolIndex;
+      referenced.insert(correction->correctedPoolIndex);
+    } else {
+      out["corrected"] = trajectoryJson(correction->corrected.states(), correction->corrected.actions());
+    }
+  }
+  return out;
+}
+
+Json countsJson(const UniverseCounts& c) {
+  Json out;
+  out["raw_rows"] = c.rawRows;
+  out["zero_rows"] = c.zeroRows;
+  out["distinct_rows"] = c.distinctRows;
+  out["non_redundant_rows"] = c.nonRedundantRows;
+  out["universe_elements"] = c.universeElements;
+  return out;
+}
+
+}  // namespace
+
+FeedbackRunResult runFeedback(const FeedbackConfig& config) {
+  config.feedback.validate();
+  FeedbackRunResult result;
+  result.config = config;
+
+  auto start = Clock::now();
+  result.family = makeEnvironmentFamily(config.family, config.seed);
+  result.seconds.family = secondsSince(start);
+
+  start = Clock::now();
+  const std::vector<SolvedEnvironment> solved = solveFamily(result.family, config.threads);
+  result.seconds.solve = secondsSince(start);
+
+  result.split = splitEnvironments(static_cast<int>(result.family.size()), config.heldoutFraction, config.seed);
+  start = Clock::now();
+  result.candidates = generateCandidateAtoms(result.family, solved, result.split.training, config.feedback,
+                                             config.seed, config.threads);
+  result.seconds.candidates = secondsSince(start);
+
+  start = Clock::now();
+  const auto solver = makeClpSolver();
+  result.universe = buildConstraintUniverse(result.candidates, static_cast<int>(result.family.trueReward.size()), *solver);
+  result.seconds.universe = secondsSince(start);
+  return result;
+}
+
+Json toJson(const FeedbackRunResult& result) {
+  const FeedbackConfig& config = result.config;
+  const FeedbackSettings& fb = config.feedback;
+  const ConstraintUniverse& universe = result.universe;
+  Json out;
+  out["job"] = "feedback";
+  out["seed"] = config.seed;
+  out["family"] = config.family;
+  out["true_reward"] = vectorJson(result.family.trueReward);
+
+  Json settings;
+  settings["heldout_fraction"] = config.heldoutFraction;
+  Json modalities = Json::array();
+  for (const Modality m : fb.modalities) modalities.push_back(std::string(toString(m)));
+  settings["modalities"] = modalities;
+  settings["trajs_per_state"] = fb.trajsPerState;
+  settings["max_horizon"] = fb.maxHorizon;
+  settings["total_budget"] = fb.totalBudget;
+  settings["correction_trials"] = fb.correctionTrials;
+  settings["demo_candidates"] = fb.demoCandidates == DemonstrationCandidates::EveryState      ? "every-state"
+                                : fb.demoCandidates == DemonstrationCandidates::SampledStates ? "sampled-states"
+                                                                                              : "trajectories";
+  settings["demo_count"] = fb.demoCount;
+  settings["demo_length"] = fb.demoLength;
+  settings["demo_tie_rows"] = fb.demoTieRows;
+  settings["estop_halt"] = fb.estopHalt == EStopHalt::Stay ? "stay" : "truncate";
+  settings["estop_rule"] = fb.estopRule == EStopRule::BestHaltedReturn ? "best-halted-return" : "reference";
+  Json beta;
+  for (const Modality m : kAllModalities) beta[std::string(toString(m))] = betaJson(fb.betaOf(m));
+  settings["beta"] = beta;
+  out["settings"] = settings;
+  out["training_environments"] = result.split.training;
+  out["heldout_environments"] = result.split.heldOut;
+
+  Json environments = Json::array();
+  for (std::size_t k = 0; k < result.candidates.environments.size(); ++k) {
+    const EnvironmentCandidates& env = result.candidates.environments[k];
+    Json e;
+    e["environment"] = env.environment;
+    e["family_index"] = env.familyIndex;
+    e["universe_elements"] = universe.environmentElements[k];
+    std::set<int> referenced;
+    Json atoms = Json::array();
+    for (std::size_t i = 0; i < env.atoms.size(); ++i) {
+      const Atom& atom = env.atoms[i];
+      Json a;
+      a["modality"] = std::string(toString(atom.modality));
+      a["beta"] = betaJson(atom.beta);
+      a["consistent_with_truth"] = atom.consistentWithTruth;
+      a["payload"] = payloadJson(atom.payload, referenced);
+      Json rows = Json::array();
+      for (const Vector& row : atom.rows) rows.push_back(vectorJson(row));
+      a["rows"] = rows;
+      a["universe_elements"] = universe.atomElements[k][i];
+      atoms.push_back(std::move(a));
+    }
+    e["atoms"] = std::move(atoms);
+    Json trajectories = Json::array();
+    for (const int index : referenced) {
+      Json t = trajectoryJson(env.pool.states(index), env.pool.actions(index));
+      t["pool_index"] = index;
+      trajectories.push_back(std::move(t));
+    }
+    e["pool_trajectories"] = std::move(trajectories);
+    environments.push_back(std::move(e));
+  }
+  out["environments"] = std::move(environments);
+
+  Json rows = Json::array();
+  for (std::size_t r = 0; r < universe.rows.size(); ++r) {
+    const RowProvenance& p = universe.rows.provenance()[r];
+    Json row;
+    row["v"] = vectorJson(universe.rows.row(r));
+    row["environment"] = p.environment;
+    row["modality"] = std::string(toString(p.modality));
+    row["atom"] = p.atom;
+    row["atom_row"] = p.atomRow;
+    row["element"] = universe.elementOfRow[r];
+    rows.push_back(std::move(row));
+  }
+  out["rows"] = std::move(rows);
+
+  Json u;
+  Json elements = Json::array();
+  for (const std::size_t r : universe.elements) {
+    Json element;
+    element["row"] = r;
+    element["v"] = vectorJson(universe.rows.row(r));
+    elements.push_back(std::move(element));
+  }
+  u["elements"] = std::move(elements);
+  u["kept_because_lp_failed"] = universe.keptBecauseLpFailed;
+  Json counts;
+  for (const Modality m : kAllModalities)
+    counts[std::string(toString(m))] = countsJson(universe.perModality[static_cast<std::size_t>(m)]);
+  counts["all"] = countsJson(universe.total);
+  u["counts"] = std::move(counts);
+  out["universe"] = std::move(u);
+  return out;
+}
+
+}  // namespace hscot

@@ -1,0 +1,144 @@
+#include "hscot/feedback/CandidateGenerator.hpp"
+
+#include "hscot/core/Error.hpp"
+#include "hscot/core/Parallel.hpp"
+#include "hscot/core/Rng.hpp"
+#include "hscot/feedback/Comparison.hpp"
+#include "hscot/feedback/Correction.hpp"
+#include "hscot/feedback/Demonstration.hpp"
+#include "hscot/feedback/EStop.hpp"
+
+#include <chrono>
+
+namespace hscot {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+struct EnvironmentWork {
+  EnvironmentCandidates candidates;
+  double poolSeconds = 0.0;
+  std::array<double, 4> modalitySeconds{};
+};
+
+EnvironmentWork generateForEnvironment(const EnvironmentFamily& family, const SolvedEnvironment& solved,
+                                       int environment, int familyIndex, const std::array<int, 4>& queries,
+                                       const FeedbackSettings& settings, std::uint64_t seed) {
+  const Mdp& mdp = family.mdps[static_cast<std::size_t>(familyIndex)];
+  const Vector& w = family.trueReward;
+  const Rng root(seed);
+  const auto k = static_cast<std::uint64_t>(familyIndex);
+  EnvironmentWork work;
+  EnvironmentCandidates& out = work.candidates;
+  out.environment = environment;
+  out.familyIndex = familyIndex;
+  out.queries = queries;
+
+  bool needPool = false;
+  for (const Modality m : {Modality::Comparison, Modality::EStop, Modality::Correction})
+    needPool = needPool || (settings.requested(m) && queries[static_cast<std::size_t>(m)] > 0);
+  if (needPool) {
+    const auto start = Clock::now();
+    out.pool = TrajectoryPool::build(mdp, w, TrajectoryPoolOptions{settings.trajsPerState, settings.maxHorizon},
+                                     root.child("pool", {k}));
+    work.poolSeconds = secondsSince(start);
+  }
+
+  for (const Modality m : kAllModalities) {  // the order of the atom list
+    const auto mi = static_cast<std::size_t>(m);
+    const int begin = static_cast<int>(out.atoms.size());
+    if (settings.requested(m)) {
+      const auto start = Clock::now();
+      Rng rng = root.child("feedback", {k, static_cast<std::uint64_t>(mi)});
+      std::vector<Atom> atoms;
+      switch (m) {
+        case Modality::Demonstration:
+          atoms = generateDemonstrationAtoms(mdp, solved, w, environment, settings, rng);
+          break;
+        case Modality::Comparison:
+          atoms = generateComparisonAtoms(out.pool, w, environment, queries[mi], settings.betaOf(m), rng);
+          break;
+        case Modality::EStop:
+          atoms = generateEStopAtoms(mdp, out.pool, w, environment, queries[mi], settings, rng);
+          break;
+        case Modality::Correction:
+          atoms = generateCorrectionAtoms(mdp, out.pool, w, environment, queries[mi], settings, rng);
+          break;
+      }
+      for (Atom& atom : atoms) out.atoms.push_back(std::move(atom));
+      work.modalitySeconds[mi] = secondsSince(start);
+    }
+    out.modalityRange[mi] = PoolRange{begin, static_cast<int>(out.atoms.size())};
+  }
+  return work;
+}
+
+}  // namespace
+
+std::vector<int> splitBudget(int total, int parts) {
+  if (total < 0) throwInvalid("splitBudget: total is {}, expected ≥ 0", total);
+  if (parts < 1) throwInvalid("splitBudget: {} parts, expected ≥ 1", parts);
+  std::vector<int> shares(static_cast<std::size_t>(parts), total / parts);
+  for (int i = 0; i < total % parts; ++i) ++shares[static_cast<std::size_t>(i)];
+  return shares;
+}
+
+std::size_t CandidateAtoms::totalAtoms() const {
+  std::size_t n = 0;
+  for (const std::size_t a : atoms) n += a;
+  return n;
+}
+
+CandidateAtoms generateCandidateAtoms(const EnvironmentFamily& family, const std::vector<SolvedEnvironment>& solved,
+                                      const std::vector<int>& trainingEnvironments, const FeedbackSettings& settings,
+                                      std::uint64_t seed, unsigned threads) {
+  const auto wallStart = Clock::now();
+  settings.validate();
+  requireEqual(solved.size(), family.size(), "generateCandidateAtoms: solved environments (one per family member)");
+  if (trainingEnvironments.empty())
+    throwInvalid("generateCandidateAtoms: trainingEnvironments is empty, expected at least one family index");
+  std::vector<unsigned char> seen(family.size(), 0);
+  for (std::size_t i = 0; i < trainingEnvironments.size(); ++i) {
+    const int k = trainingEnvironments[i];
+    if (k < 0 || static_cast<std::size_t>(k) >= family.size())
+      throwInvalid("generateCandidateAtoms: trainingEnvironments[{}] = {} is out of range [0, {})", i, k,
+                   family.size());
+    if (seen[static_cast<std::size_t>(k)] != 0)
+      throwInvalid("generateCandidateAtoms: trainingEnvironments lists family index {} twice (entry {})", k, i);
+    seen[static_cast<std::size_t>(k)] = 1;
+  }
+
+  const int count = static_cast<int>(trainingEnvironments.size());
+  const std::vector<int> share = splitBudget(settings.totalBudget, count);
+  std::vector<EnvironmentWork> work(trainingEnvironments.size());
+  parallelFor(trainingEnvironments.size(), threads, [&](std::size_t i) {
+    std::array<int, 4> queries{};
+    for (const Modality m : {Modality::Comparison, Modality::EStop, Modality::Correction})
+      if (settings.requested(m)) queries[static_cast<std::size_t>(m)] = share[i];
+    const int k = trainingEnvironments[i];
+    work[i] = generateForEnvironment(family, solved[static_cast<std::size_t>(k)], static_cast<int>(i), k, queries,
+                                     settings, seed);
+  });
+
+  CandidateAtoms result;
+  result.seed = seed;
+  result.settings = settings;
+  result.environments.reserve(work.size());
+  for (EnvironmentWork& w : work) {
+    result.timings.pool += w.poolSeconds;
+    for (std::size_t m = 0; m < 4; ++m) result.timings.modality[m] += w.modalitySeconds[m];
+    for (const Atom& atom : w.candidates.atoms) {
+      const auto m = static_cast<std::size_t>(atom.modality);
+      ++result.atoms[m];
+      result.rows[m] += atom.rows.size();
+      if (!atom.consistentWithTruth) ++result.inconsistentAtoms[m];
+    }
+    result.environments.push_back(std::move(w.candidates));
+  }
+  result.timings.wall = secondsSince(wallStart);
+  return result;
+}
+
+}  // namespace hscot

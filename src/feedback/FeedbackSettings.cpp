@@ -1,0 +1,56 @@
+#include "hscot/feedback/FeedbackSettings.hpp"
+
+#include "hscot/core/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hscot {
+
+bool FeedbackSettings::requested(Modality m) const {
+  return std::find(modalities.begin(), modalities.end(), m) != modalities.end();
+}
+
+void FeedbackSettings::validate() const {
+  if (modalities.empty()) throwInvalid("FeedbackSettings.modalities: empty, expected at least one modality");
+  for (std::size_t i = 0; i < modalities.size(); ++i) {
+    const auto m = static_cast<std::size_t>(modalities[i]);
+    if (m >= kAllModalities.size())
+      throwInvalid("FeedbackSettings.modalities[{}]: value {} is not a modality, expected 0..3", i, m);
+    for (std::size_t j = 0; j < i; ++j)
+      if (modalities[j] == modalities[i])
+        throwInvalid("FeedbackSettings.modalities: \"{}\" is listed twice (entries {} and {})", toString(modalities[i]),
+                     j, i);
+  }
+  auto requireAtLeast = [](int value, int least, std::string_view name) {
+    if (value < least) throwInvalid("FeedbackSettings.{}: got {}, expected ≥ {}", name, value, least);
+  };
+  requireAtLeast(trajsPerState, 1, "trajsPerState");
+  requireAtLeast(maxHorizon, 1, "maxHorizon");
+  requireAtLeast(totalBudget, 0, "totalBudget");
+  requireAtLeast(demoCount, 1, "demoCount");
+  requireAtLeast(demoLength, 1, "demoLength");
+  requireAtLeast(correctionTrials, 0, "correctionTrials");
+  switch (demoCandidates) {
+    case DemonstrationCandidates::EveryState:
+    case DemonstrationCandidates::SampledStates:
+    case DemonstrationCandidates::Trajectories:
+      break;
+    default:
+      throwInvalid("FeedbackSettings.demoCandidates: value {} is not a choice, expected 0..2",
+                   static_cast<int>(demoCandidates));
+  }
+  if (estopHalt != EStopHalt::Stay && estopHalt != EStopHalt::Truncate)
+    throwInvalid("FeedbackSettings.estopHalt: value {} is not a choice, expected 0..1", static_cast<int>(estopHalt));
+  if (estopRule != EStopRule::BestHaltedReturn && estopRule != EStopRule::Reference)
+    throwInvalid("FeedbackSettings.estopRule: value {} is not a choice, expected 0..1", static_cast<int>(estopRule));
+  for (const Modality m : kAllModalities) {
+    const double b = betaOf(m);
+    if (!(b > 0.0))
+      throwInvalid("FeedbackSettings.beta[{}]: got {}, expected β > 0 (inf for the rational teacher)", toString(m), b);
+  }
+  if (!(estopReferenceBeta > 0.0) || !std::isfinite(estopReferenceBeta))
+    throwInvalid("FeedbackSettings.estopReferenceBeta: got {}, expected a finite β > 0", estopReferenceBeta);
+}
+
+}  // namespace hscot
