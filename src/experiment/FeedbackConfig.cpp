@@ -3,8 +3,7 @@
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/env/Registry.hpp"
-
-#include <toml++/toml.h>
+#include "FeedbackSections.hpp"
 
 #include <cmath>
 #include <limits>
@@ -12,121 +11,13 @@
 #include <set>
 
 namespace hscot {
-namespace {
 
-// A TOML table read strictly: every key must be one of `known`, and reads check types.
-class Section {
- public:
-  Section(const toml::table* table, std::string name, std::string source, std::set<std::string> known)
-      : table_(table), name_(std::move(name)), source_(std::move(source)) {
-    if (table_ == nullptr) return;
-    for (const auto& [key, value] : *table_) {
-      const std::string k(key.str());
-      if (!known.count(k)) {
-        std::string list;
-        for (const auto& knownKey : known) list += (list.empty() ? "" : ", ") + knownKey;
-        throwInvalid("{}: unknown key '{}' (known: {})", source_, qualified(k), list);
-      }
-    }
-  }
+using config::Section;
 
-  [[nodiscard]] const toml::node* find(const std::string& key) const {
-    return table_ == nullptr ? nullptr : table_->get(key);
-  }
-  [[nodiscard]] const toml::table* table(const std::string& key) const {
-    const toml::node* node = find(key);
-    if (node == nullptr) return nullptr;
-    if (!node->is_table()) fail(key, "expected a table");
-    return node->as_table();
-  }
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throwInvalid("{}: {}: {}", source_, qualified(key), problem);
-  }
-  [[nodiscard]] std::string qualified(const std::string& key) const { return name_.empty() ? key : name_ + "." + key; }
-  [[nodiscard]] const std::string& source() const { return source_; }
-
-  void read(const std::string& key, std::int64_t& out, std::int64_t min, std::int64_t max) const {
-    const toml::node* node = find(key);
-    if (node == nullptr) return;
-    const auto value = node->value_exact<std::int64_t>();
-    if (!value) fail(key, fmt::format("expected an integer, got {}", typeName(*node)));
-    if (*value < min || *value > max) fail(key, fmt::format("{} is out of range [{}, {}]", *value, min, max));
-    out = *value;
-  }
-  void read(const std::string& key, int& out, int min, int max) const {
-    std::int64_t wide = out;
-    read(key, wide, min, max);
-    out = static_cast<int>(wide);
-  }
-  void read(const std::string& key, double& out) const {
-    const toml::node* node = find(key);
-    if (node == nullptr) return;
-    const auto value = node->value<double>();  // integers are accepted as numbers
-    if (!value || node->is_boolean()) fail(key, fmt::format("expected a number, got {}", typeName(*node)));
-    if (std::isnan(*value)) fail(key, "expected a number, got nan");
-    out = *value;
-  }
-  void read(const std::string& key, bool& out) const {
-    const toml::node* node = find(key);
-    if (node == nullptr) return;
-    const auto value = node->value_exact<bool>();
-    if (!value) fail(key, fmt::format("expected true or false, got {}", typeName(*node)));
-    out = *value;
-  }
-  void read(const std::string& key, std::string& out) const {
-    const toml::node* node = find(key);
-    if (node == nullptr) return;
-    const auto value = node->value_exact<std::string>();
-    if (!value) fail(key, fmt::format("expected a string, got {}", typeName(*node)));
-    out = *value;
-  }
-  template <typename Enum>
-  void readChoice(const std::string& key, Enum& out, const std::map<std::string, Enum>& choices) const {
-    std::string text;
-    read(key, text);
-    if (text.empty() && find(key) == nullptr) return;
-    const auto it = choices.find(text);
-    if (it == choices.end()) {
-      std::string list;
-      for (const auto& [name, value] : choices) list += (list.empty() ? "\"" : ", \"") + name + "\"";
-      fail(key, fmt::format("unknown value \"{}\" (expected one of {})", text, list));
-    }
-    out = it->second;
-  }
-
- private:
-  static std::string typeName(const toml::node& node) {
-    switch (node.type()) {
-      case toml::node_type::string: return "a string";
-      case toml::node_type::integer: return "an integer";
-      case toml::node_type::floating_point: return "a floating-point number";
-      case toml::node_type::boolean: return "a boolean";
-      case toml::node_type::array: return "an array";
-      case toml::node_type::table: return "a table";
-      default: return "a date or time";
-    }
-  }
-
-  const toml::table* table_;
-  std::string name_;
-  std::string source_;
-};
-
-}  // namespace
-
-FeedbackConfig parseFeedbackConfig(std::string_view text, std::string_view source) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& error) {
-    const auto& where = error.source().begin;
-    throwInvalid("{}:{}:{}: invalid TOML: {}", source, where.line, where.column, error.description());
-  }
-  const std::string src(source);
-  FeedbackConfig config;
-  const Section top(&root, "", src, {"environment", "feedback", "run"});
-
-  const Section environment(top.table("environment"), "environment", src, {"family", "seed", "heldout_fraction"});
+void readFeedbackSections(const Section& top, FeedbackConfig& config) {
+  const std::string& src = top.source();
+  const Section environment(top.table("environment"), "environment", src,
+                            {"family", "seed", "count", "heldout_fraction"});
   environment.read("family", config.family);
   bool known = false;
   for (const RegistryEntry& entry : environmentRegistry()) known = known || entry.name == config.family;
@@ -138,6 +29,7 @@ FeedbackConfig parseFeedbackConfig(std::string_view text, std::string_view sourc
   std::int64_t seed = static_cast<std::int64_t>(config.seed);
   environment.read("seed", seed, 0, std::numeric_limits<std::int64_t>::max());
   config.seed = static_cast<std::uint64_t>(seed);
+  environment.read("count", config.environments, 0, 1'000'000);
   environment.read("heldout_fraction", config.heldoutFraction);
   if (!(config.heldoutFraction >= 0.0 && config.heldoutFraction < 1.0))
     environment.fail("heldout_fraction", fmt::format("{} is not in [0, 1)", config.heldoutFraction));
@@ -203,13 +95,32 @@ FeedbackConfig parseFeedbackConfig(std::string_view text, std::string_view sourc
   try {
     fb.validate();
   } catch (const std::invalid_argument& error) {
-    throwInvalid("{}: {}", source, error.what());
+    throwInvalid("{}: {}", src, error.what());
   }
+}
+
+FeedbackConfig parseFeedbackConfig(std::string_view text, std::string_view source) {
+  const toml::table root = config::parseToml(text, source);
+  FeedbackConfig config;
+  readFeedbackSections(Section(&root, "", std::string(source), {"environment", "feedback", "run"}), config);
   return config;
 }
 
 FeedbackConfig readFeedbackConfig(const std::filesystem::path& path) {
   return parseFeedbackConfig(readTextFile(path), path.string());
+}
+
+EnvironmentFamily makeConfiguredFamily(const FeedbackConfig& config) {
+  EnvironmentFamily family = makeEnvironmentFamily(config.family, config.seed);
+  if (config.environments > 0) {
+    const auto count = static_cast<std::size_t>(config.environments);
+    if (count > family.size())
+      throwInvalid("environment.count = {}: family '{}' has only {} members", count, config.family, family.size());
+    family.mdps.erase(family.mdps.begin() + static_cast<std::ptrdiff_t>(count), family.mdps.end());
+    if (family.layouts.size() > count)
+      family.layouts.erase(family.layouts.begin() + static_cast<std::ptrdiff_t>(count), family.layouts.end());
+  }
+  return family;
 }
 
 }  // namespace hscot

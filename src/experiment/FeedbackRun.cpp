@@ -1,6 +1,7 @@
 #include "hscot/experiment/FeedbackRun.hpp"
 
 #include "hscot/env/Registry.hpp"
+#include "hscot/experiment/ResultJson.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/lp/LpSolver.hpp"
 
@@ -16,60 +17,6 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-Json vectorJson(const Eigen::Ref<const Vector>& v) {
-  Json out = Json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
-  return out;
-}
-
-// β as JSON: a number, or null for the rational teacher (JSON has no infinity).
-Json betaJson(double beta) { return std::isinf(beta) ? Json(nullptr) : Json(beta); }
-
-Json trajectoryJson(std::span<const StateId> states, std::span<const ActionId> actions) {
-  Json out;
-  out["states"] = std::vector<StateId>(states.begin(), states.end());
-  out["actions"] = std::vector<ActionId>(actions.begin(), actions.end());
-  return out;
-}
-
-// The payload of an atom, and the pool trajectories it refers to (added to `referenced`).
-Json payloadJson(const AtomPayload& payload, std::set<int>& referenced) {
-  Json out;
-  if (const auto* demo = std::get_if<DemonstrationAtom>(&payload)) {
-    out["states"] = demo->states;
-    out["actions"] = demo->actions;
-  } else if (const auto* comparison = std::get_if<ComparisonAtom>(&payload)) {
-    out["preferred"] = comparison->preferred;
-    out["other"] = comparison->other;
-    referenced.insert({comparison->preferred, comparison->other});
-  } else if (const auto* estop = std::get_if<EStopAtom>(&payload)) {
-    out["rollout"] = estop->rollout;
-    out["halt_time"] = estop->haltTime;
-    out["halt"] = estop->halt == EStopHalt::Stay ? "stay" : "truncate";
-    referenced.insert(estop->rollout);
-  } else if (const auto* correction = std::get_if<CorrectionAtom>(&payload)) {
-    out["rollout"] = correction->rollout;
-    referenced.insert(correction->rollout);
-    if (correction->correctedPoolIndex >= 0) {
-      out["corrected_pool_index"] = correction->correctedPoolIndex;
-      referenced.insert(correction->correctedPoolIndex);
-    } else {
-      out["corrected"] = trajectoryJson(correction->corrected.states(), correction->corrected.actions());
-    }
-  }
-  return out;
-}
-
-Json countsJson(const UniverseCounts& c) {
-  Json out;
-  out["raw_rows"] = c.rawRows;
-  out["zero_rows"] = c.zeroRows;
-  out["distinct_rows"] = c.distinctRows;
-  out["non_redundant_rows"] = c.nonRedundantRows;
-  out["universe_elements"] = c.universeElements;
-  return out;
-}
-
 }  // namespace
 
 FeedbackRunResult runFeedback(const FeedbackConfig& config) {
@@ -78,7 +25,7 @@ FeedbackRunResult runFeedback(const FeedbackConfig& config) {
   result.config = config;
 
   auto start = Clock::now();
-  result.family = makeEnvironmentFamily(config.family, config.seed);
+  result.family = makeConfiguredFamily(config);
   result.seconds.family = secondsSince(start);
 
   start = Clock::now();
@@ -98,17 +45,10 @@ FeedbackRunResult runFeedback(const FeedbackConfig& config) {
   return result;
 }
 
-Json toJson(const FeedbackRunResult& result) {
-  const FeedbackConfig& config = result.config;
+Json feedbackSettingsJson(const FeedbackConfig& config) {
   const FeedbackSettings& fb = config.feedback;
-  const ConstraintUniverse& universe = result.universe;
-  Json out;
-  out["job"] = "feedback";
-  out["seed"] = config.seed;
-  out["family"] = config.family;
-  out["true_reward"] = vectorJson(result.family.trueReward);
-
   Json settings;
+  settings["environments"] = config.environments;
   settings["heldout_fraction"] = config.heldoutFraction;
   Json modalities = Json::array();
   for (const Modality m : fb.modalities) modalities.push_back(std::string(toString(m)));
@@ -128,7 +68,19 @@ Json toJson(const FeedbackRunResult& result) {
   Json beta;
   for (const Modality m : kAllModalities) beta[std::string(toString(m))] = betaJson(fb.betaOf(m));
   settings["beta"] = beta;
-  out["settings"] = settings;
+  return settings;
+}
+
+Json toJson(const FeedbackRunResult& result) {
+  const FeedbackConfig& config = result.config;
+  const ConstraintUniverse& universe = result.universe;
+  Json out;
+  out["job"] = "feedback";
+  out["seed"] = config.seed;
+  out["family"] = config.family;
+  out["true_reward"] = vectorJson(result.family.trueReward);
+
+  out["settings"] = feedbackSettingsJson(config);
   out["training_environments"] = result.split.training;
   out["heldout_environments"] = result.split.heldOut;
 

@@ -36,4 +36,8 @@ struct FeedbackRunResult {
 /// gives the same bytes whatever the thread count.
 [[nodiscard]] nlohmann::ordered_json toJson(const FeedbackRunResult& result);
 
+/// The settings part of a config as JSON (environment count, held-out fraction and every feedback setting; β = null
+/// for the rational teacher): the "settings" object of the feedback JSON, echoed by every result file.
+[[nodiscard]] nlohmann::ordered_json feedbackSettingsJson(const FeedbackConfig& config);
+
 }  // namespace hscot

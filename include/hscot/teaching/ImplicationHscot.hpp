@@ -1,0 +1,52 @@
+#pragma once
+// HSCOT with implication coverage (beyond the paper; prior-work.md §7 R2).
+//
+// An element u of U counts as covered by D when the cone of D's rows implies it: u ∈ cone(D), one LP
+// (constraints/ConeImplication.hpp). The teacher
+//   1. selects environments exactly as HSCOT's stage 1 (Hscot.hpp; implication by one environment's rows equals exact
+//      coverage for the facets of a pointed cone, see Coverage.hpp);
+//   2. greedily adds the atom of the selected environments that newly implies the most elements (ties to the first
+//      in stage-1 order, then generation order), until every element is implied or no atom implies a new one (then
+//      the elements left are reported). Joint implication is monotone but not submodular, so this is a heuristic
+//      evaluated naively, not lazily;
+//   3. prunes by reverse deletion: walking the chosen atoms from the last to the first, an atom is dropped when the
+//      remaining atoms still imply every element the full set implied. Pruning never shrinks the implied set.
+//
+// Cost. A gain is |{u not yet implied : u ∈ cone(D ∪ a)}|. Most candidate atoms are settled without an LP:
+//   - a row of a with u's canonical key implies u (exact coverage);
+//   - a certificate point w_u with D w_u ≥ 0, a w_u ≥ 0 and u·w_u < 0 proves a does not help with u. w_u is first
+//     taken just across u's facet of C(U): max t s.t. e·w ≥ t for the other elements e, u·w = −δ, −1 ≤ w ≤ 1
+//     (δ = kImplicationWitnessDepth), which violates only rows within a small angle of u; when D cuts it off, w_u is
+//     re-derived from the implication LP of D alone (its minimiser). Every use of w_u is checked row by row.
+// Only the remaining (atom, element) pairs take an LP.
+
+#include "hscot/constraints/Universe.hpp"
+#include "hscot/core/Tolerances.hpp"
+#include "hscot/lp/LpSolver.hpp"
+#include "hscot/teaching/SetCover.hpp"
+#include "hscot/teaching/TeachingSet.hpp"
+
+namespace hscot {
+
+/// How far across u's facet the first certificate point lies (u·w_u = −δ with ‖w_u‖∞ ≤ 1).
+inline constexpr double kImplicationWitnessDepth = 1e-3;
+
+struct ImplicationHscotOptions {
+  double tolerance = tolerance::kConeImplication;  ///< implication tolerance (ConeImplication.hpp)
+  bool prune = true;                               ///< reverse-delete pruning (step 3)
+};
+
+struct ImplicationHscotResult {
+  TeachingSet teaching;                   ///< after pruning; selectedEnvironments = stage 1's picks
+  SetCoverResult environmentCover;        ///< stage 1
+  std::vector<ChosenAtom> beforePruning;  ///< step 2's picks, in order
+  std::vector<int> implied;               ///< elements implied by the final set, ascending
+  std::size_t lpsSolved = 0;
+  std::size_t lpFailures = 0;  ///< implication LPs that failed (the pair counted as not implied; the atom is kept)
+};
+
+[[nodiscard]] ImplicationHscotResult teachHscotByImplication(const CandidateAtoms& candidates,
+                                                             const ConstraintUniverse& universe, LpSolver& solver,
+                                                             const ImplicationHscotOptions& options = {});
+
+}  // namespace hscot

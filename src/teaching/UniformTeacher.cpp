@@ -1,0 +1,26 @@
+#include "hscot/teaching/UniformTeacher.hpp"
+
+#include "hscot/core/Error.hpp"
+
+#include <algorithm>
+
+namespace hscot {
+
+TeachingSet teachUniform(const CandidateAtoms& candidates, std::size_t count, Rng& rng) {
+  // Offsets of each environment's block in the flattened list.
+  std::vector<std::size_t> offset(candidates.environments.size() + 1, 0);
+  for (std::size_t k = 0; k < candidates.environments.size(); ++k)
+    offset[k + 1] = offset[k] + candidates.environments[k].atoms.size();
+  const std::size_t total = offset.back();
+  if (count > total) throwInvalid("uniform teaching: {} atoms requested, only {} candidates", count, total);
+
+  TeachingSet set;
+  for (const std::size_t flat : rng.sampleWithoutReplacement(total, count)) {
+    const auto k = static_cast<std::size_t>(std::upper_bound(offset.begin(), offset.end(), flat) - offset.begin()) - 1;
+    set.atoms.push_back({static_cast<int>(k), static_cast<int>(flat - offset[k])});
+  }
+  set.selectedEnvironments = environmentsUsed(set);
+  return set;
+}
+
+}  // namespace hscot

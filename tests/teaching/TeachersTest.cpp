@@ -1,0 +1,175 @@
+// The teachers on real candidates: HSCOT covers all of U with atoms of its selected environments only, in the naive
+// greedy's order; implication HSCOT implies all of U with a minimal set; uniform draws exactly |D| distinct atoms;
+// single-environment SCOT covers its own universe from one environment; coverage is measured the same way for all.
+#include "hscot/constraints/ConeImplication.hpp"
+#include "hscot/teaching/Coverage.hpp"
+#include "hscot/teaching/Hscot.hpp"
+#include "hscot/teaching/ImplicationHscot.hpp"
+#include "hscot/teaching/Scot.hpp"
+#include "hscot/teaching/UniformTeacher.hpp"
+
+#include "feedback/FeedbackFixtures.hpp"
+#include "lp/GlpkSolver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numeric>
+#include <set>
+
+namespace hscot {
+namespace {
+
+struct Cell {
+  CandidateAtoms candidates;
+  ConstraintUniverse universe{4};
+};
+
+/// Candidates of 10 training environments of a registry family (small pools), all four modalities, and U.
+const Cell& smallCell(const std::string& name) {
+  static std::map<std::string, Cell> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) {
+    const testing::SolvedFixture& fixture = testing::registryFixture(name);
+    Cell cell;
+    const std::vector<int> training{1, 4, 6, 9, 12, 17, 23, 30, 38, 44};
+    cell.candidates = generateCandidateAtoms(fixture.family, fixture.solved, training, testing::smallSettings(400),
+                                             1337, 2);
+    const auto solver = makeClpSolver();
+    cell.universe = buildConstraintUniverse(cell.candidates, 4, *solver);
+    it = cache.emplace(name, std::move(cell)).first;
+  }
+  return it->second;
+}
+
+class Teachers : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Teachers, HscotCoversAllOfUWithAtomsOfItsSelectedEnvironmentsInGreedyOrder) {
+  const Cell& cell = smallCell(GetParam());
+  ASSERT_GT(cell.universe.size(), 0U);
+  const HscotResult result = teachHscot(cell.candidates, cell.universe);
+  EXPECT_TRUE(result.teaching.complete);
+  EXPECT_TRUE(result.teaching.uncoveredElements.empty());
+  EXPECT_EQ(exactlyCoveredElements(result.teaching, cell.universe).size(), cell.universe.size());
+  EXPECT_LE(result.teaching.size(), cell.universe.size());
+
+  // Stage 1 is the greedy environment cover; stage 2 uses only its environments.
+  std::vector<int> all(cell.universe.size());
+  std::iota(all.begin(), all.end(), 0);
+  const int n = static_cast<int>(cell.universe.size());
+  EXPECT_EQ(result.teaching.selectedEnvironments,
+            naiveGreedySetCover(cell.universe.environmentElements, all, n).chosen);
+  const std::set<int> selected(result.teaching.selectedEnvironments.begin(), result.teaching.selectedEnvironments.end());
+  for (const ChosenAtom& a : result.teaching.atoms) EXPECT_TRUE(selected.count(a.environment)) << a.environment;
+  EXPECT_LE(environmentsUsed(result.teaching).size(), selected.size());
+
+  // Stage 2 equals the naive greedy over the same candidate order.
+  const std::vector<ChosenAtom> pool = atomsOfEnvironments(cell.candidates, result.teaching.selectedEnvironments);
+  std::vector<std::vector<int>> sets;
+  for (const ChosenAtom& a : pool)
+    sets.push_back(cell.universe.atomElements[static_cast<std::size_t>(a.environment)][static_cast<std::size_t>(a.atom)]);
+  const SetCoverResult naive = naiveGreedySetCover(sets, all, n);
+  ASSERT_EQ(naive.chosen.size(), result.teaching.atoms.size());
+  for (std::size_t i = 0; i < naive.chosen.size(); ++i)
+    EXPECT_EQ(pool[static_cast<std::size_t>(naive.chosen[i])], result.teaching.atoms[i]);
+
+  // Every chosen atom's rows hold for w* (rational teacher) and the rows imply every element.
+  const Matrix rows = teachingRows(result.teaching, cell.candidates, 4);
+  const auto glpk = testing::makeGlpkSolver();
+  const CoverageResult coverage = measureCoverage(result.teaching, rows, cell.universe, *glpk);
+  EXPECT_DOUBLE_EQ(coverage.exactFraction, 1.0);
+  EXPECT_DOUBLE_EQ(coverage.impliedFraction, 1.0);
+}
+
+TEST_P(Teachers, ImplicationHscotImpliesAllOfUWithAMinimalSet) {
+  const Cell& cell = smallCell(GetParam());
+  const auto clp = makeClpSolver();
+  const ImplicationHscotResult result = teachHscotByImplication(cell.candidates, cell.universe, *clp);
+  EXPECT_TRUE(result.teaching.complete);
+  EXPECT_EQ(result.implied.size(), cell.universe.size());
+  EXPECT_LE(result.teaching.size(), result.beforePruning.size());
+  const HscotResult exact = teachHscot(cell.candidates, cell.universe);
+  EXPECT_EQ(result.teaching.selectedEnvironments, exact.teaching.selectedEnvironments);
+  EXPECT_LE(result.teaching.size(), exact.teaching.size());
+
+  // Checked independently with GLPK: the set implies every element, and no atom can be dropped.
+  const auto glpk = testing::makeGlpkSolver();
+  const Matrix elements = cell.universe.elementRows();
+  const auto impliesAll = [&](const TeachingSet& set) {
+    const Matrix rows = teachingRows(set, cell.candidates, 4);
+    for (Eigen::Index u = 0; u < elements.rows(); ++u)
+      if (!coneImplies(rows, elements.row(u).transpose(), *glpk, {1e-7}).implied()) return false;
+    return true;
+  };
+  EXPECT_TRUE(impliesAll(result.teaching));
+  for (std::size_t i = 0; i < result.teaching.size(); ++i) {
+    TeachingSet smaller = result.teaching;
+    smaller.atoms.erase(smaller.atoms.begin() + static_cast<std::ptrdiff_t>(i));
+    EXPECT_FALSE(impliesAll(smaller)) << "atom " << i << " could be dropped";
+  }
+}
+
+TEST_P(Teachers, UniformDrawsExactlyTheRequestedDistinctAtomsReproducibly) {
+  const Cell& cell = smallCell(GetParam());
+  const std::size_t total = cell.candidates.totalAtoms();
+  for (const std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{7}, total}) {
+    Rng rng = Rng(1337).child("uniform", {0});
+    const TeachingSet set = teachUniform(cell.candidates, count, rng);
+    EXPECT_EQ(set.size(), count);
+    const std::set<ChosenAtom> distinct(set.atoms.begin(), set.atoms.end());
+    EXPECT_EQ(distinct.size(), count);
+    for (const ChosenAtom& a : set.atoms) EXPECT_NO_THROW((void)atomOf(cell.candidates, a));
+    Rng again = Rng(1337).child("uniform", {0});
+    EXPECT_EQ(teachUniform(cell.candidates, count, again).atoms, set.atoms);
+  }
+  Rng trial0 = Rng(1337).child("uniform", {0});
+  Rng trial1 = Rng(1337).child("uniform", {1});
+  EXPECT_NE(teachUniform(cell.candidates, 7, trial0).atoms, teachUniform(cell.candidates, 7, trial1).atoms);
+  Rng rng(1);
+  EXPECT_THROW((void)teachUniform(cell.candidates, total + 1, rng), std::invalid_argument);
+}
+
+TEST_P(Teachers, ScotCoversItsOwnEnvironmentsUniverseOnly) {
+  const Cell& cell = smallCell(GetParam());
+  const auto clp = makeClpSolver();
+  const int k = largestUniverseEnvironment(cell.universe);
+  for (std::size_t j = 0; j < cell.universe.environmentElements.size(); ++j)
+    EXPECT_LE(cell.universe.environmentElements[j].size(),
+              cell.universe.environmentElements[static_cast<std::size_t>(k)].size());
+  const ScotResult result = teachScotInEnvironment(cell.candidates, k, *clp);
+  EXPECT_TRUE(result.teaching.complete);
+  EXPECT_GT(result.ownUniverseSize, 0U);
+  for (const ChosenAtom& a : result.teaching.atoms) EXPECT_EQ(a.environment, k);
+  // The chosen rows imply every row of environment k (they cover k's own non-redundant rows).
+  const Matrix rows = teachingRows(result.teaching, cell.candidates, 4);
+  const auto glpk = testing::makeGlpkSolver();
+  for (const Atom& atom : cell.candidates.environments[static_cast<std::size_t>(k)].atoms)
+    for (const Vector& v : atom.rows) EXPECT_TRUE(coneImplies(rows, v.normalized(), *glpk, {1e-7}).implied());
+  EXPECT_THROW((void)teachScotInEnvironment(cell.candidates, -1, *clp), std::invalid_argument);
+  Rng rng = Rng(1337).child("scot-environment");
+  const int drawn = randomTrainingEnvironment(cell.candidates, rng);
+  EXPECT_GE(drawn, 0);
+  EXPECT_LT(drawn, static_cast<int>(cell.candidates.environments.size()));
+}
+
+TEST_P(Teachers, CoverageIsOneDefinitionForEveryMethod) {
+  const Cell& cell = smallCell(GetParam());
+  const auto clp = makeClpSolver();
+  const TeachingSet empty;
+  const CoverageResult none = measureCoverage(empty, Matrix(0, 4), cell.universe, *clp);
+  EXPECT_EQ(none.exactFraction, 0.0);
+  EXPECT_EQ(none.impliedFraction, 0.0);
+  for (std::uint64_t trial = 0; trial < 5; ++trial) {
+    Rng rng = Rng(1337).child("uniform", {trial});
+    const TeachingSet set = teachUniform(cell.candidates, 5, rng);
+    const CoverageResult coverage = measureCoverage(set, teachingRows(set, cell.candidates, 4), cell.universe, *clp);
+    EXPECT_TRUE(std::includes(coverage.implied.begin(), coverage.implied.end(), coverage.exact.begin(),
+                              coverage.exact.end()));
+    EXPECT_LE(coverage.exactFraction, coverage.impliedFraction);
+    EXPECT_TRUE(coverage.impliedUnknown.empty());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Families, Teachers, ::testing::Values("gridworld", "lavaworld"));
+
+}  // namespace
+}  // namespace hscot
