@@ -82,6 +82,38 @@ TOML
     [ ! -e "$work/none.json" ] || fail "a failed feedback run left an output file"
     expect_error "no such file" feedback "$work/missing.toml"
     ;;
+  run)
+    cat >"$work/cell.toml" <<'TOML'
+[cell]
+name = "small"
+[environment]
+family = "gridworld"
+count = 10
+heldout_fraction = 0.3
+[feedback]
+modalities = ["demonstration", "comparison"]
+trajs_per_state = 8
+max_horizon = 40
+total_budget = 100
+[teaching]
+methods = ["hscot", "uniform", "scot-largest"]
+uniform_trials = 3
+TOML
+    out=$("$hscot" run "$work/cell.toml" --threads 1 --seed 1340 --out "$work/one") || fail "run (1 thread)"
+    grep -q '^hscot ' <<<"$out" || fail "run table lacks the hscot row: $out"
+    grep -q '^uniform ' <<<"$out" || fail "run table lacks the uniform row"
+    [ -s "$work/one/small/seed_1340.json" ] || fail "run wrote no result file"
+    [ -s "$work/one/small/seed_1340.timings.json" ] || fail "run wrote no timings file"
+    "$hscot" run "$work/cell.toml" --threads 2 --seed 1340 --out "$work/two" >/dev/null || fail "run (2 threads)"
+    cmp -s "$work/one/small/seed_1340.json" "$work/two/small/seed_1340.json" || fail "run JSON depends on the thread count"
+    grep -q '"seed":1340' "$work/one/small/seed_1340.json" || fail "seed not recorded"
+    printf '[teaching]\nmethods = ["hscot", "random"]\n' >"$work/badmethod.toml"
+    expect_error 'teaching.methods: unknown method "random"' run "$work/badmethod.toml" --out "$work/none"
+    [ ! -e "$work/none" ] || fail "a failed run left output"
+    printf '[learner]\nobjectiv = "max-margin"\n' >"$work/typo.toml"
+    expect_error "unknown key 'learner.objectiv'" run "$work/typo.toml"
+    expect_error "no such file" run "$work/missing.toml"
+    ;;
   bad-input)
     expect_error "unknown environment 'nowhere'" env show nowhere
     expect_error "no such file" env import "$work/missing.json"
