@@ -49,4 +49,40 @@ inline constexpr double kEqualitySupport = 1e-9;
 /// prefilter of redundancy removal; every decision it suggests is verified, so this only affects speed).
 inline constexpr double kExtremeRayZero = 1e-10;
 
+// --- Reward learning and regret (learning/, evaluation/) ---
+// Learner LPs see unit rows v̂ and the ball ‖w‖₁ ≤ 1, so every margin v̂·w lies in [−1, 1] and these are absolute.
+
+/// The max-margin optimum t* = max { t : v̂_i·w ≥ t ∀i, ‖w‖₁ ≤ 1 } counts as positive (the rows are strictly
+/// separable) when t* > kLearnerMargin; at or below it the cone of the rows is treated as having an empty interior.
+inline constexpr double kLearnerMargin = 1e-8;
+
+/// The learned ŵ violates the unit row v̂ when v̂·ŵ < −kLearnerViolation·‖ŵ‖₁ (rows ŵ satisfies with equality, e.g.
+/// implicit equalities, sit at ±1e-12 after the LP and must not count).
+inline constexpr double kLearnerViolation = 1e-8;
+
+/// Target margin τ of the soft-margin fallback: maximise t − Σ ξ_i with v̂_i·w ≥ t − ξ_i, t ≥ τ, ‖w‖₁ ≤ 1
+/// (learning/MaxMarginLearner.hpp). Rows with margin below τ pay the hinge τ − v̂·w.
+inline constexpr double kSoftMarginTarget = 1e-3;
+
+/// Per-state regret V*(s) − V^π(s) in [−kRegretNegative, 0) is rounding (V* from value iteration is within
+/// kValueIteration of the optimum) and is clamped to 0; anything more negative means the solution passed in does
+/// not belong to the MDP and reward (the evaluation rejects it).
+inline constexpr double kRegretNegative = 1e-7;
+
+/// Worst-case tie evaluation switches an action only when it lowers Q^π(s,·) by more than this (policy iteration for
+/// the minimising player; exact evaluation rounds at ~1e-13·|V|).
+inline constexpr double kPolicyImprovement = 1e-10;
+
+// --- reward-ambiguity analysis (analysis/) ---
+
+/// An arc of the unit circle (or of a great circle) shorter than this (radians) has measure zero: exact cone volumes
+/// treat it as empty, and a row whose arc is this short is not a facet.
+inline constexpr double kVolumeArc = 1e-12;
+
+/// Two unit rows with a·b ≤ −1 + kAntiparallelRows are an equality pair (a and −a): the cone lies in a hyperplane.
+inline constexpr double kAntiparallelRows = 1e-12;
+
+/// A hit-and-run chord shorter than this is a step that could not move (the walk counts it as stuck).
+inline constexpr double kHitAndRunChord = 1e-14;
+
 }  // namespace hscot::tolerance

@@ -1,0 +1,149 @@
+#pragma once
+// Reward learning from a teaching set D by a linear program (the paper's max-margin IRL, §7 "Reward Learning").
+//
+// Input: the rows of D as an n × d matrix V; row v_i means w·v_i ≥ 0. Every LP below sees the unit rows
+// v̂_i = v_i/‖v_i‖₂ (rows with ‖v_i‖₂ < tolerance::kZeroRow constrain nothing and are dropped), so all margins are
+// comparable and lie in [−1, 1] on the ball ‖w‖₁ ≤ 1. ‖w‖₁ ≤ 1 is written as −u_j ≤ w_j ≤ u_j, Σ_j u_j ≤ 1.
+//
+// Objectives (LearnerObjective):
+//   MaxMargin (default, the paper's)   maximise t   s.t. v̂_i·w ≥ t ∀i,  ‖w‖₁ ≤ 1.
+//   ReferenceMeanMargin (the authors'  maximise (1/n) Σ_i v̂_i·w   s.t. v̂_i·w ≥ ε ∀i,  ‖w‖₁ ≤ 1
+//     GridWorld LP, python-reference   (their Σ_j a_j = 1 with a_j ≥ ±w_j is exactly ‖w‖₁ ≤ 1). ε = 1e-6 for HSCOT,
+//     §9.1)                             1e-3 for the uniform baseline (§8.2, §12.3).
+//   ReferenceMaximin (the authors'     maximise m   s.t. v̂_i·w ≥ m ∀i,  m ≥ ε,  ‖w‖₁ ≤ 1;   ε = 1e-6 (§2.1, §9.2).
+//     LavaWorld LP, §9.2)
+// The authors return w = 0 whenever their LP is not optimal (§9.3: all Q = 0, the "always UP" policy). Here that
+// happens only when asked for (LearnerOptions::referenceZeroOnFailure, status ReferenceZero); otherwise a reference
+// LP that is not optimal falls back to the chain below, and `primaryFellBack` records it.
+//
+// The max-margin chain. t* ≥ 0 always (w = 0, t = 0 is feasible).
+//   1. t* > kLearnerMargin: the rows are strictly separable, ŵ = the LP's w (‖ŵ‖₁ = 1). Status Separated.
+//   2. t* ≤ kLearnerMargin: the cone C = {w : V̂w ≥ 0} has an empty interior. Its implicit equalities E (rows with
+//      v̂·w = 0 on all of C) are found by Gordan's alternative, as in constraints/Redundancy: with I = the other rows,
+//        either  max { t : v̂_i·w ≥ t (i ∈ I), v̂_e·w = 0 (e ∈ E), ‖w‖₁ ≤ 1 } > kLearnerMargin,
+//        or      y ≥ 0, Σ y = 1, z free with Σ_I y_i v̂_i + Σ_E z_e v̂_e = 0, and every i with y_i > kEqualitySupport
+//                is an implicit equality (0 = Σ y_i v̂_i·w with every term ≥ 0 on C); move them to E and repeat.
+//      Each round moves at least one row. It ends with
+//        a) the first LP positive: ŵ is the max-margin point of the relative interior (margin > 0 on I, 0 on E).
+//           Status ZeroMarginOnly (e.g. demonstration ties v, −v: python-reference §12.7, which w* meets with
+//           equality and the authors' ε > 0 excludes).
+//        b) I empty and rank V̂_E < d: C is the linear subspace null(V̂_E); ŵ = a unit vector of it (the last right
+//           singular vector, ‖ŵ‖₁ = 1, first non-negligible entry positive). Status ZeroMarginOnly.
+//        c) rank V̂_E = d: only w = 0 satisfies every row — the rows contradict each other (a noisy teacher, an E-stop
+//           of the authors' rule). Go to 3.
+//   3. Soft margin (also after an LP failure):
+//        maximise t − Σ_i ξ_i   s.t. v̂_i·w ≥ t − ξ_i,  ξ_i ≥ 0,  t ≥ τ,  ‖w‖₁ ≤ 1        (τ = kSoftMarginTarget)
+//      For a fixed w with margins m_i the best ξ_i = (t − m_i)⁺, and the objective's slope in t is 1 − #{m_i < t}:
+//      t rises until one row binds. With contradictory rows some m_i ≤ 0 < τ, so t = τ and the LP minimises the
+//      hinge loss Σ_i (τ − v̂_i·w)⁺ over the ball: the total violation of the rows, each row asked to hold with the
+//      small margin τ (the L1-ball-constrained homogeneous hinge-loss SVM). The floor τ > 0 is what keeps w away
+//      from 0: at w = 0 the loss is nτ and its slope along Σ_i v̂_i is −‖Σ_i v̂_i‖₂², so ŵ ≠ 0 unless the unit rows
+//      sum to zero (perfectly balanced contradictions, e.g. only v and −v). When the rows are separable (an LP
+//      failure brought us here) the same LP is the max-margin LP with the floor τ. ŵ is rescaled to ‖ŵ‖₁ = 1
+//      (only its direction matters for the greedy policy). Status SoftMargin; if ŵ is still 0, Failed.
+//
+// Every result reports the violated rows (v̂_i·ŵ < −kLearnerViolation·‖ŵ‖₁) and the margin min_i v̂_i·ŵ of the
+// returned ŵ, so a caller never mistakes a fallback for a clean fit.
+//
+// Empty input (n = 0, or only zero rows): no LP is solved, ŵ = 0 (d entries), status EmptyInput — "no constraints,
+// nothing learned"; callers decide what a zero reward means (with it every action ties). A matrix without columns,
+// or a non-finite entry, throws std::invalid_argument naming the place.
+//
+// Deterministic: the same V and options give the same ŵ. When the LP has many optimal w (a degenerate optimum, e.g.
+// a sparse vertex of the L1 ball tying with another), ŵ is the one the backend returns, which is deterministic for
+// a given backend and problem (CLP: dual simplex from the loaded model; a solver object warm-starts from its previous
+// problem only when the new one extends it, which the learner's first LP does not do for a different V).
+
+#include "hscot/core/Tolerances.hpp"
+#include "hscot/core/Types.hpp"
+#include "hscot/lp/LpSolver.hpp"
+
+#include <cstddef>
+#include <limits>
+#include <string_view>
+
+namespace hscot {
+
+enum class LearnerObjective {
+  MaxMargin,            ///< the paper's max-margin LP (default)
+  ReferenceMeanMargin,  ///< the authors' GridWorld LP: mean margin subject to every margin ≥ ε
+  ReferenceMaximin,     ///< the authors' LavaWorld LP: max-min margin m with m ≥ ε
+};
+
+[[nodiscard]] constexpr std::string_view toString(LearnerObjective objective) {
+  switch (objective) {
+    case LearnerObjective::MaxMargin: return "max-margin";
+    case LearnerObjective::ReferenceMeanMargin: return "reference-mean-margin";
+    case LearnerObjective::ReferenceMaximin: return "reference-maximin";
+  }
+  return "unknown";
+}
+
+/// The authors' LP margin ε: 1e-6 (GridWorld HSCOT `--lp-epsilon`, LavaWorld `--epsilon`; python-reference §1.1,
+/// §2.1, §9). Their GridWorld uniform baseline hard-codes kReferenceBaselineEpsilon (§8.2, §12.3).
+inline constexpr double kReferenceEpsilon = 1e-6;
+inline constexpr double kReferenceBaselineEpsilon = 1e-3;
+
+struct LearnerOptions {
+  LearnerObjective objective = LearnerObjective::MaxMargin;
+  double referenceEpsilon = kReferenceEpsilon;  ///< ε of the two reference objectives (ignored by MaxMargin)
+  /// The authors' rule: a reference LP that is not optimal gives ŵ = 0 (status ReferenceZero) instead of falling
+  /// back. Only for reproducing their figures.
+  bool referenceZeroOnFailure = false;
+  double marginTolerance = tolerance::kLearnerMargin;       ///< t* above this: strictly separable
+  double violationTolerance = tolerance::kLearnerViolation;  ///< v̂·ŵ < −this·‖ŵ‖₁: row violated
+  double softMarginTarget = tolerance::kSoftMarginTarget;    ///< τ of the soft-margin LP, in (0, 1)
+};
+
+enum class LearnerStatus {
+  Separated,       ///< the objective's LP was optimal with every row strictly satisfied (margin > 0)
+  ZeroMarginOnly,  ///< the rows admit a non-zero w only on the boundary: ŵ ≠ 0 satisfies every row, some with equality
+  SoftMargin,      ///< the rows contradict each other (or an LP failed): soft-margin ŵ ≠ 0, see violatedRows
+  ReferenceZero,   ///< referenceZeroOnFailure and the reference LP was not optimal: ŵ = 0, as the authors do
+  Failed,          ///< no LP produced a non-zero w (LP failures, or contradictions balanced to Σ v̂_i = 0): ŵ = 0
+  EmptyInput,      ///< no non-zero rows: nothing to learn, ŵ = 0
+};
+
+[[nodiscard]] constexpr std::string_view toString(LearnerStatus status) {
+  switch (status) {
+    case LearnerStatus::Separated: return "separated";
+    case LearnerStatus::ZeroMarginOnly: return "zero-margin-only";
+    case LearnerStatus::SoftMargin: return "soft-margin";
+    case LearnerStatus::ReferenceZero: return "reference-zero";
+    case LearnerStatus::Failed: return "failed";
+    case LearnerStatus::EmptyInput: return "empty-input";
+  }
+  return "unknown";
+}
+
+struct LearnerResult {
+  LearnerStatus status = LearnerStatus::EmptyInput;
+  Vector weights;  ///< ŵ, d entries (0 for ReferenceZero, Failed, EmptyInput)
+  /// min_i v̂_i·ŵ over the non-zero rows for the returned ŵ (t* for Separated max-margin; 0 up to rounding for
+  /// ZeroMarginOnly; negative for SoftMargin). NaN when there are no rows.
+  double margin = std::numeric_limits<double>::quiet_NaN();
+  /// The optimum of the objective's LP (t*, the mean margin, or m*) when it was optimal, NaN otherwise.
+  double primaryObjective = std::numeric_limits<double>::quiet_NaN();
+  LpStatus primaryLpStatus = LpStatus::Failed;  ///< outcome of the objective's LP (Failed also when none was solved)
+  bool primaryFellBack = false;  ///< a reference objective's LP was not optimal and the max-margin chain took over
+
+  std::size_t inputRows = 0;     ///< n
+  std::size_t zeroRows = 0;      ///< rows dropped because ‖v‖₂ < kZeroRow
+  std::size_t usedRows = 0;      ///< n − zeroRows
+  /// Rows with v̂·ŵ < −violationTolerance·‖ŵ‖₁. 0 when ŵ = 0 (it meets every row trivially; the status says
+  /// that it is not a fit).
+  std::size_t violatedRows = 0;
+  std::size_t equalityRows = 0;  ///< implicit equalities found in step 2 (ZeroMarginOnly, or before SoftMargin)
+  std::size_t lpsSolved = 0;
+
+  /// True when ŵ satisfies every row (Separated or ZeroMarginOnly).
+  [[nodiscard]] bool consistent() const {
+    return status == LearnerStatus::Separated || status == LearnerStatus::ZeroMarginOnly;
+  }
+};
+
+/// Learns ŵ from the rows of D (see the header comment). Throws std::invalid_argument when `rows` has no columns or
+/// a non-finite entry, or the options are out of range.
+[[nodiscard]] LearnerResult learnReward(const Matrix& rows, LpSolver& solver, const LearnerOptions& options = {});
+
+}  // namespace hscot

@@ -1,0 +1,345 @@
+// Reward learning by linear programs; the objectives, the chain of fallbacks and the maths are in the header
+// (include/hscot/learning/MaxMarginLearner.hpp). This file builds the LPs.
+//
+// Variable layout of every LP with a weight vector: x = [ w (d, free) | u (d, ≥ 0) | extras ], and the L1 ball
+// ‖w‖₁ ≤ 1 is the 2d + 1 rows
+//     u_j − w_j ≥ 0,   u_j + w_j ≥ 0   (so u_j ≥ |w_j|),     Σ_j u_j ≤ 1.
+// (The authors write Σ_j a_j = 1 with a_j ≥ ±w_j; since a_j may exceed |w_j| that is the same set of w.)
+
+#include "hscot/learning/MaxMarginLearner.hpp"
+
+#include "hscot/core/Error.hpp"
+
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace hscot {
+namespace {
+
+using Index = Eigen::Index;
+
+/// Appends the L1-ball rows for w = x[0..d), u = x[d..2d).
+void addL1Ball(LpProblem& lp, Index d) {
+  const Index n = lp.numVariables();
+  Vector row = Vector::Zero(n);
+  for (Index j = 0; j < d; ++j) {
+    row.setZero();
+    row(d + j) = 1.0;
+    row(j) = -1.0;
+    lp.addRow(row, 0.0, kLpInfinity);  // u_j − w_j ≥ 0
+    row(j) = 1.0;
+    lp.addRow(row, 0.0, kLpInfinity);  // u_j + w_j ≥ 0
+  }
+  row.setZero();
+  row.segment(d, d).setOnes();
+  lp.addRow(row, -kLpInfinity, 1.0);  // Σ u_j ≤ 1
+}
+
+/// [w free | u ≥ 0 | `extras` free] with zero objective and no rows.
+LpProblem weightProblem(Index d, Index extras) {
+  LpProblem lp = LpProblem::withVariables(2 * d + extras);
+  lp.columnLower.segment(d, d).setZero();
+  return lp;
+}
+
+/// Counts the solves handed to the caller's solver.
+struct CountingSolve {
+  LpSolver& solver;
+  std::size_t count = 0;
+  LpResult operator()(const LpProblem& lp) {
+    ++count;
+    return solver.solve(lp);
+  }
+};
+
+/// max { t : v̂_i·w ≥ t (inequality[i]), v̂_i·w = 0 (otherwise), ‖w‖₁ ≤ 1 }, t = x[2d].
+LpResult marginLp(const Matrix& unit, const std::vector<char>& inequality, CountingSolve& solve) {
+  const Index d = unit.cols();
+  LpProblem lp = weightProblem(d, 1);
+  lp.sense = LpSense::Maximise;
+  lp.objective(2 * d) = 1.0;
+  Vector row = Vector::Zero(lp.numVariables());
+  for (Index i = 0; i < unit.rows(); ++i) {
+    row.head(d) = unit.row(i).transpose();
+    if (inequality[static_cast<std::size_t>(i)] != 0) {
+      row(2 * d) = -1.0;
+      lp.addRow(row, 0.0, kLpInfinity);  // v̂_i·w − t ≥ 0
+    } else {
+      row(2 * d) = 0.0;
+      lp.addRow(row, 0.0, 0.0);  // v̂_e·w = 0
+    }
+  }
+  addL1Ball(lp, d);
+  return solve(lp);
+}
+
+/// Gordan's system over the inequality rows I with the equality rows E:
+///   y_i ≥ 0 (i ∈ I), z_e free (e ∈ E),  Σ_I y_i v̂_i + Σ_E z_e v̂_e = 0,  Σ_I y_i = 1.
+/// Variables are the rows in index order (y or z by the row's kind).
+LpResult gordanLp(const Matrix& unit, const std::vector<char>& inequality, CountingSolve& solve) {
+  const Index n = unit.rows();
+  const Index d = unit.cols();
+  LpProblem lp = LpProblem::withVariables(n);
+  for (Index i = 0; i < n; ++i)
+    if (inequality[static_cast<std::size_t>(i)] != 0) lp.columnLower(i) = 0.0;
+  for (Index j = 0; j < d; ++j) lp.addRow(unit.col(j), 0.0, 0.0);
+  Vector sum = Vector::Zero(n);
+  for (Index i = 0; i < n; ++i)
+    if (inequality[static_cast<std::size_t>(i)] != 0) sum(i) = 1.0;
+  lp.addRow(sum, 1.0, 1.0);
+  return solve(lp);
+}
+
+/// Soft margin: maximise t − Σ ξ_i s.t. v̂_i·w − t + ξ_i ≥ 0, ξ ≥ 0, t ≥ τ, ‖w‖₁ ≤ 1.  x = [w | u | t | ξ].
+LpResult softMarginLp(const Matrix& unit, double target, CountingSolve& solve) {
+  const Index n = unit.rows();
+  const Index d = unit.cols();
+  LpProblem lp = weightProblem(d, 1 + n);
+  lp.sense = LpSense::Maximise;
+  lp.objective(2 * d) = 1.0;
+  lp.columnLower(2 * d) = target;
+  lp.objective.tail(n).setConstant(-1.0);
+  lp.columnLower.tail(n).setZero();
+  Vector row = Vector::Zero(lp.numVariables());
+  for (Index i = 0; i < n; ++i) {
+    row.setZero();
+    row.head(d) = unit.row(i).transpose();
+    row(2 * d) = -1.0;
+    row(2 * d + 1 + i) = 1.0;
+    lp.addRow(row, 0.0, kLpInfinity);
+  }
+  addL1Ball(lp, d);
+  return solve(lp);
+}
+
+/// The authors' GridWorld LP (python-reference §9.1): max (1/n) Σ v̂_i·w s.t. v̂_i·w ≥ ε, ‖w‖₁ ≤ 1.
+LpResult referenceMeanMarginLp(const Matrix& unit, double epsilon, CountingSolve& solve) {
+  const Index n = unit.rows();
+  const Index d = unit.cols();
+  LpProblem lp = weightProblem(d, 0);
+  lp.sense = LpSense::Maximise;
+  lp.objective.head(d) = unit.colwise().sum().transpose() / static_cast<double>(n);
+  Vector row = Vector::Zero(lp.numVariables());
+  for (Index i = 0; i < n; ++i) {
+    row.head(d) = unit.row(i).transpose();
+    lp.addRow(row, epsilon, kLpInfinity);
+  }
+  addL1Ball(lp, d);
+  return solve(lp);
+}
+
+/// The authors' LavaWorld LP (python-reference §9.2): max m s.t. v̂_i·w ≥ m, m ≥ ε, ‖w‖₁ ≤ 1.  x = [w | u | m].
+LpResult referenceMaximinLp(const Matrix& unit, double epsilon, CountingSolve& solve) {
+  const Index d = unit.cols();
+  LpProblem lp = weightProblem(d, 1);
+  lp.sense = LpSense::Maximise;
+  lp.objective(2 * d) = 1.0;
+  lp.columnLower(2 * d) = epsilon;
+  Vector row = Vector::Zero(lp.numVariables());
+  row(2 * d) = -1.0;
+  for (Index i = 0; i < unit.rows(); ++i) {
+    row.head(d) = unit.row(i).transpose();
+    lp.addRow(row, 0.0, kLpInfinity);
+  }
+  addL1Ball(lp, d);
+  return solve(lp);
+}
+
+/// Rank of the rows of `unit` marked as equalities, and (when it is below d) a unit vector of their null space.
+struct EqualitySpan {
+  Index rank = 0;
+  Vector nullVector;  ///< empty when rank = d
+};
+
+EqualitySpan equalitySpan(const Matrix& unit, const std::vector<char>& inequality) {
+  const Index d = unit.cols();
+  std::vector<Index> rows;
+  for (Index i = 0; i < unit.rows(); ++i)
+    if (inequality[static_cast<std::size_t>(i)] == 0) rows.push_back(i);
+  Eigen::MatrixXd e(static_cast<Index>(rows.size()), d);
+  for (Index k = 0; k < e.rows(); ++k) e.row(k) = unit.row(rows[static_cast<std::size_t>(k)]);
+  EqualitySpan span;
+  Eigen::MatrixXd basis;
+  if (e.rows() == 0) {
+    basis = Eigen::MatrixXd::Identity(d, d);
+  } else {
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(e, Eigen::ComputeFullV);
+    const auto& sigma = svd.singularValues();
+    const double cutoff = tolerance::kRank * (sigma.size() > 0 ? sigma(0) : 0.0);
+    for (Index k = 0; k < sigma.size(); ++k)
+      if (sigma(k) > cutoff) ++span.rank;
+    basis = svd.matrixV();
+  }
+  if (span.rank == d) return span;
+  // The right singular vectors past the rank span the null space; take the last one, ‖·‖₁ = 1, and fix its sign so
+  // that the first entry larger than kRank (relative to the largest) is positive.
+  Vector v = basis.col(d - 1);
+  v /= v.lpNorm<1>();
+  const double largest = v.cwiseAbs().maxCoeff();
+  for (Index j = 0; j < d; ++j) {
+    if (std::abs(v(j)) > tolerance::kRank * largest) {
+      if (v(j) < 0.0) v = -v;
+      break;
+    }
+  }
+  span.nullVector = std::move(v);
+  return span;
+}
+
+void validate(const Matrix& rows, const LearnerOptions& options) {
+  if (rows.cols() == 0) throwInvalid("learnReward: the rows have 0 columns, expected the feature dimension d ≥ 1");
+  for (Index i = 0; i < rows.rows(); ++i)
+    for (Index j = 0; j < rows.cols(); ++j)
+      if (!std::isfinite(rows(i, j)))
+        throwInvalid("learnReward: row {} has a non-finite entry {} in column {}", i, rows(i, j), j);
+  const bool reference = options.objective != LearnerObjective::MaxMargin;
+  if (reference && !(std::isfinite(options.referenceEpsilon) && options.referenceEpsilon > 0.0 &&
+                     options.referenceEpsilon < 1.0))
+    throwInvalid("learnReward: referenceEpsilon is {}, expected 0 < ε < 1", options.referenceEpsilon);
+  if (!(options.marginTolerance >= 0.0 && options.marginTolerance < 1.0))
+    throwInvalid("learnReward: marginTolerance is {}, expected 0 ≤ tol < 1", options.marginTolerance);
+  if (!(options.violationTolerance >= 0.0 && options.violationTolerance < 1.0))
+    throwInvalid("learnReward: violationTolerance is {}, expected 0 ≤ tol < 1", options.violationTolerance);
+  if (!(options.softMarginTarget > 0.0 && options.softMarginTarget < 1.0))
+    throwInvalid("learnReward: softMarginTarget is {}, expected 0 < τ < 1", options.softMarginTarget);
+}
+
+/// Fills margin and violatedRows for the chosen ŵ.
+void finish(LearnerResult& result, const Matrix& unit, const LearnerOptions& options) {
+  if (unit.rows() == 0) return;
+  const Vector margins = unit * result.weights;
+  result.margin = margins.minCoeff();
+  const double slack = options.violationTolerance * result.weights.lpNorm<1>();
+  result.violatedRows = 0;
+  for (Index i = 0; i < margins.size(); ++i)
+    if (margins(i) < -slack) ++result.violatedRows;
+}
+
+/// Steps 1–3 of the header comment.
+void maxMarginChain(LearnerResult& result, const Matrix& unit, const LearnerOptions& options, CountingSolve& solve,
+                    bool recordPrimary) {
+  const Index n = unit.rows();
+  const Index d = unit.cols();
+  std::vector<char> inequality(static_cast<std::size_t>(n), 1);
+
+  // Step 1 and the rounds of step 2 (each round moves ≥ 1 row to E, so at most n rounds).
+  bool lpFailed = false;
+  for (Index round = 0; round <= n; ++round) {
+    const bool anyInequality = std::find(inequality.begin(), inequality.end(), 1) != inequality.end();
+    if (!anyInequality) break;
+    const LpResult margin = marginLp(unit, inequality, solve);
+    if (round == 0 && recordPrimary) {
+      result.primaryLpStatus = margin.status;
+      if (margin.status == LpStatus::Optimal) result.primaryObjective = margin.objective;
+    }
+    if (margin.status != LpStatus::Optimal) {
+      lpFailed = true;
+      break;
+    }
+    if (margin.objective > options.marginTolerance) {
+      result.weights = margin.x.head(d);
+      result.status = round == 0 ? LearnerStatus::Separated : LearnerStatus::ZeroMarginOnly;
+      return;
+    }
+    const LpResult gordan = gordanLp(unit, inequality, solve);
+    if (gordan.status != LpStatus::Optimal) {  // thin but (numerically) not flat, or a failure: soft margin decides
+      lpFailed = true;
+      break;
+    }
+    std::size_t moved = 0;
+    for (Index i = 0; i < n; ++i) {
+      if (inequality[static_cast<std::size_t>(i)] != 0 && gordan.x(i) > tolerance::kEqualitySupport) {
+        inequality[static_cast<std::size_t>(i)] = 0;
+        ++moved;
+      }
+    }
+    result.equalityRows += moved;
+    if (moved == 0) {
+      lpFailed = true;
+      break;
+    }
+    if (equalitySpan(unit, inequality).rank == d) break;  // C = {0}: contradictory (step 2c)
+  }
+
+  if (!lpFailed) {
+    const EqualitySpan span = equalitySpan(unit, inequality);
+    if (span.rank < d) {  // step 2b: every row an equality, C = null(V̂_E) ≠ {0}
+      result.weights = span.nullVector;
+      result.status = LearnerStatus::ZeroMarginOnly;
+      return;
+    }
+  }
+
+  // Step 3: soft margin.
+  const LpResult soft = softMarginLp(unit, options.softMarginTarget, solve);
+  if (soft.status == LpStatus::Optimal) {
+    const Vector w = soft.x.head(d);
+    const double norm = w.lpNorm<1>();
+    if (norm > tolerance::kZeroRow) {
+      result.weights = w / norm;
+      result.status = LearnerStatus::SoftMargin;
+      return;
+    }
+  }
+  result.weights = Vector::Zero(d);
+  result.status = LearnerStatus::Failed;
+}
+
+}  // namespace
+
+LearnerResult learnReward(const Matrix& rows, LpSolver& solver, const LearnerOptions& options) {
+  validate(rows, options);
+  const Index d = rows.cols();
+  LearnerResult result;
+  result.inputRows = static_cast<std::size_t>(rows.rows());
+  result.weights = Vector::Zero(d);
+
+  // Unit rows; zero rows constrain nothing.
+  std::vector<Index> kept;
+  for (Index i = 0; i < rows.rows(); ++i) {
+    if (rows.row(i).norm() < tolerance::kZeroRow) {
+      ++result.zeroRows;
+    } else {
+      kept.push_back(i);
+    }
+  }
+  result.usedRows = kept.size();
+  Matrix unit(static_cast<Index>(kept.size()), d);
+  for (Index k = 0; k < unit.rows(); ++k) {
+    const auto source = rows.row(kept[static_cast<std::size_t>(k)]);
+    unit.row(k) = source / source.norm();
+  }
+  if (unit.rows() == 0) {
+    result.status = LearnerStatus::EmptyInput;
+    return result;
+  }
+
+  CountingSolve solve{solver};
+  if (options.objective == LearnerObjective::MaxMargin) {
+    maxMarginChain(result, unit, options, solve, true);
+  } else {
+    const LpResult primary = options.objective == LearnerObjective::ReferenceMeanMargin
+                                 ? referenceMeanMarginLp(unit, options.referenceEpsilon, solve)
+                                 : referenceMaximinLp(unit, options.referenceEpsilon, solve);
+    result.primaryLpStatus = primary.status;
+    if (primary.status == LpStatus::Optimal) {
+      result.primaryObjective = primary.objective;
+      result.weights = primary.x.head(d);
+      result.status = LearnerStatus::Separated;  // every row ≥ ε > 0 (to the LP's feasibility tolerance)
+    } else if (options.referenceZeroOnFailure) {
+      result.status = LearnerStatus::ReferenceZero;  // python-reference §9.1–9.3: w = 0
+    } else {
+      result.primaryFellBack = true;
+      maxMarginChain(result, unit, options, solve, false);
+    }
+  }
+  result.lpsSolved = solve.count;
+  finish(result, unit, options);
+  return result;
+}
+
+}  // namespace hscot
