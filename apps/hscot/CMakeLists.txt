@@ -4,6 +4,7 @@ add_executable(hscot_cli
   EnvCommands.cpp
   FeedbackCommand.cpp
   MdpSource.cpp
+  ReportCommand.cpp
   RunCommand.cpp
   SolveCommand.cpp
   main.cpp

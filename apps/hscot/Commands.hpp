@@ -11,5 +11,6 @@ void addSolveCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addFeedbackCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
+void addReportCommand(CLI::App& app);
 
 }  // namespace hscot::cli

@@ -1,14 +1,25 @@
-// hscot run [CONFIG]: one experiment cell end to end (experiment/CellRun.hpp). Without CONFIG, the built-in default
-// (the paper's GridWorld demonstration cell, HSCOT vs uniform; configs/run/default.toml spells it out).
+// hscot run [CONFIG]: one experiment cell end to end (experiment/CellRun.hpp), or a sweep of cells
+// (experiment/Sweep.hpp). Without CONFIG, the built-in default (the paper's GridWorld demonstration cell, HSCOT vs
+// uniform; configs/run/default.toml spells it out).
 #include "Commands.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Parallel.hpp"
+#include "hscot/core/Error.hpp"
 #include "hscot/experiment/CellRun.hpp"
+#include "hscot/experiment/Report.hpp"
+#include "hscot/experiment/Sweep.hpp"
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <map>
+#include <mutex>
 #include <filesystem>
 #include <optional>
 
@@ -20,13 +31,81 @@ struct RunOptions {
   std::string out = "results";
   std::optional<std::uint64_t> seed;
   std::optional<unsigned> threads;
+  std::string only;
+  std::string seeds;
+  bool quiet = false;
 };
 
 std::string number(double value, int decimals) {
   return std::isnan(value) ? std::string("-") : fmt::format("{:.{}f}", value, decimals);
 }
 
+std::string clock(double seconds) {
+  const auto s = static_cast<long>(std::lround(seconds));
+  return fmt::format("{}:{:02}", s / 60, s % 60);
+}
+
+/// Many cells: run (or resume) them in parallel, with a progress line on a terminal, then print the aggregate table.
+void runSweepCommand(const SweepConfig& sweep, const RunOptions& options) {
+  SweepOptions sweepOptions;
+  sweepOptions.out = options.out;
+  sweepOptions.only = options.only;
+  if (!options.seeds.empty()) sweepOptions.seeds = parseSeedList(options.seeds);
+  const unsigned threads = options.threads ? *options.threads : sweep.cells.front().base.threads;
+  sweepOptions.threads = threads;
+  const std::size_t selected = selectCells(sweep, sweepOptions).size();
+  fmt::print("hscot run: {} of {} cells, {} thread{}, results in {}\n", selected, sweep.cells.size(),
+             threads == 0 ? defaultThreadCount() : threads, threads == 1 ? "" : "s", options.out);
+  std::fflush(stdout);
+  const bool showProgress = !options.quiet && isatty(fileno(stderr)) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  std::mutex printing;
+  if (showProgress) {
+    sweepOptions.progress = [&](std::size_t done, std::size_t total, const std::string&, std::uint64_t, bool) {
+      const std::lock_guard<std::mutex> lock(printing);
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double eta = done == 0 ? 0.0 : elapsed / static_cast<double>(done) * static_cast<double>(total - done);
+      fmt::print(stderr, "\r{}/{} cells, {} elapsed, ETA {}   ", done, total, clock(elapsed), clock(eta));
+      std::fflush(stderr);
+    };
+  }
+  const SweepResult result = runSweep(sweep, sweepOptions);
+  if (showProgress) fmt::print(stderr, "\n");
+  fmt::print("{} cells computed, {} already finished (skipped), {:.1f} s\n", result.computed, result.skipped,
+             result.seconds);
+  const ReportResult report = writeReport(options.out);
+  fmt::print("\n{:<10} {:<25} {:>17} {:>17} {:>11} {:>11}\n", "domain", "setting", "HSCOT held-out", "uniform held-out",
+             "HSCOT envs", "unif. envs");
+  std::map<std::string, const AggregateRow*> rows;
+  for (const AggregateRow& row : report.rows) rows[row.domain + "/" + row.setting + "/" + row.method + "/" + row.metric] = &row;
+  std::vector<std::pair<std::string, std::string>> groups;
+  for (const AggregateRow& row : report.rows)
+    if (std::find(groups.begin(), groups.end(), std::make_pair(row.domain, row.setting)) == groups.end())
+      groups.emplace_back(row.domain, row.setting);
+  const auto cell = [&](const std::string& d, const std::string& s, const char* m, const char* metric, int decimals) {
+    const auto it = rows.find(d + "/" + s + "/" + m + "/" + metric);
+    if (it == rows.end() || it->second->n == 0) return std::string("-");
+    return fmt::format("{:.{}f} ± {:.{}f}", it->second->mean, decimals, it->second->se, decimals);
+  };
+  for (const auto& [d, s] : groups)
+    fmt::print("{:<10} {:<25} {:>17} {:>17} {:>11} {:>11}\n", d, s, cell(d, s, "hscot", "heldout_regret", 4),
+               cell(d, s, "uniform", "heldout_regret", 4), cell(d, s, "hscot", "environments", 1),
+               cell(d, s, "uniform", "environments", 1));
+  fmt::print("\n(mean ± standard error over seeds) wrote {}/summary.csv and {}/report.md\n", options.out, options.out);
+  if (!report.missing.empty()) fmt::print("{} expected cells are missing (listed in report.md)\n", report.missing.size());
+}
+
 void runRunCommand(const RunOptions& options) {
+  if (!options.config.empty()) {
+    SweepConfig sweep = readSweepConfig(options.config);
+    if (options.seed)
+      for (CellConfig& cell : sweep.cells) cell.base.seed = *options.seed;
+    if (sweep.cells.size() > 1 || !options.only.empty() || !options.seeds.empty()) {
+      if (options.seed) throwInvalid("run: --seed sets the seed of one cell; select seeds of a sweep with --seeds");
+      runSweepCommand(sweep, options);
+      return;
+    }
+  }
   CellConfig config = options.config.empty() ? parseCellConfig("", "the built-in default config")
                                              : readCellConfig(options.config);
   if (options.seed) config.base.seed = *options.seed;
@@ -84,6 +163,9 @@ void addRunCommand(CLI::App& app) {
   run->add_option("--seed", options->seed, "root seed; overrides environment.seed");
   run->add_option("--out", options->out, "results folder (default: results); writes OUT/<cell>/seed_<S>.json");
   run->add_option("--threads", options->threads, "threads (0 = every core); overrides run.threads");
+  run->add_option("--only", options->only, "sweep: run only the cells whose name matches this glob ('*', '?')");
+  run->add_option("--seeds", options->seeds, "sweep: run only these seeds, e.g. 1337,1340 or 1337-1339");
+  run->add_flag("--quiet", options->quiet, "no progress line");
   run->callback([options] { runRunCommand(*options); });
 }
 

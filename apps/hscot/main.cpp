@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   hscot::cli::addDemoCommand(app);
   hscot::cli::addFeedbackCommand(app);
   hscot::cli::addRunCommand(app);
+  hscot::cli::addReportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

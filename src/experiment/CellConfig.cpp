@@ -1,6 +1,7 @@
 #include "hscot/experiment/CellConfig.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
+#include "CellConfigTable.hpp"
 #include "FeedbackSections.hpp"
 
 #include <algorithm>
@@ -43,11 +44,11 @@ std::string cellName(const CellConfig& config) {
   return name;
 }
 
-CellConfig parseCellConfig(std::string_view text, std::string_view source) {
-  const toml::table root = config::parseToml(text, source);
-  const std::string src(source);
+CellConfig parseCellConfigTable(const toml::table& root, const std::string& src, bool allowSweep) {
   CellConfig config;
-  const Section top(&root, "", src, {"cell", "environment", "feedback", "teaching", "learner", "evaluation", "run"});
+  std::set<std::string> topKeys{"cell", "environment", "feedback", "teaching", "learner", "evaluation", "run"};
+  if (allowSweep) topKeys.insert("sweep");
+  const Section top(&root, "", src, topKeys);
 
   const Section cell(top.table("cell"), "cell", src, {"name"});
   cell.read("name", config.name);
@@ -101,6 +102,10 @@ CellConfig parseCellConfig(std::string_view text, std::string_view source) {
                                                            {"mdp-start", RegretStart::MdpStart}});
   evaluation.read("worst_case_ties", config.evaluation.worstCaseTies);
   return config;
+}
+
+CellConfig parseCellConfig(std::string_view text, std::string_view source) {
+  return parseCellConfigTable(config::parseToml(text, source), std::string(source), false);
 }
 
 CellConfig readCellConfig(const std::filesystem::path& path) {

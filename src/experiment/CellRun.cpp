@@ -5,6 +5,7 @@
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/core/Rng.hpp"
+#include "hscot/env/LayoutText.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/experiment/FeedbackRun.hpp"
 #include "hscot/experiment/ResultJson.hpp"
@@ -13,6 +14,8 @@
 #include "hscot/teaching/ImplicationHscot.hpp"
 #include "hscot/teaching/Scot.hpp"
 #include "hscot/teaching/UniformTeacher.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
@@ -308,14 +311,7 @@ Json summaryJson(const MethodSummary& s) {
 
 }  // namespace
 
-Json toJson(const CellResult& result) {
-  const CellConfig& config = result.config;
-  Json out;
-  out["job"] = "run";
-  out["version"] = HSCOT_VERSION;
-  out["cell"] = cellName(config);
-  out["seed"] = config.base.seed;
-
+Json cellConfigJson(const CellConfig& config) {
   Json echo;
   echo["family"] = config.base.family;
   echo["settings"] = feedbackSettingsJson(config.base);
@@ -332,9 +328,37 @@ Json toJson(const CellResult& result) {
   evaluation["start"] = std::string(toString(config.evaluation.start));
   evaluation["worst_case_ties"] = config.evaluation.worstCaseTies;
   echo["evaluation"] = evaluation;
-  out["config"] = echo;
+  return echo;
+}
+
+std::string cellConfigHash(const CellConfig& config) {
+  // FNV-1a (64 bit) of the version, the cell, the seed and the config echo: any change of a setting or of hscot
+  // changes it.
+  const std::string text = fmt::format("{}\n{}\n{}\n{}", HSCOT_VERSION, cellName(config), config.base.seed,
+                                       cellConfigJson(config).dump());
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (const char c : text) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ULL;
+  }
+  return fmt::format("{:016x}", hash);
+}
+
+Json toJson(const CellResult& result) {
+  const CellConfig& config = result.config;
+  Json out;
+  out["job"] = "run";
+  out["version"] = HSCOT_VERSION;
+  out["cell"] = cellName(config);
+  out["seed"] = config.base.seed;
+
+  out["config"] = cellConfigJson(config);
+  out["config_hash"] = cellConfigHash(config);
 
   out["true_reward"] = vectorJson(result.family.trueReward);
+  Json layouts = Json::array();  // ASCII (docs/layout-format.md), for the teaching maps of the report
+  for (const GridLayout& layout : result.family.layouts) layouts.push_back(toAsciiLayout(layout));
+  out["layouts"] = layouts;
   out["training_environments"] = result.split.training;
   out["heldout_environments"] = result.split.heldOut;
 

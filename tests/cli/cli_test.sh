@@ -114,6 +114,48 @@ TOML
     expect_error "unknown key 'learner.objectiv'" run "$work/typo.toml"
     expect_error "no such file" run "$work/missing.toml"
     ;;
+  sweep-kill)
+    # A sweep killed with SIGKILL midway and restarted gives the same result files as an uninterrupted one.
+    cat >"$work/sweep.toml" <<'TOML'
+[environment]
+family = "gridworld"
+count = 8
+heldout_fraction = 0.25
+[feedback]
+trajs_per_state = 10
+max_horizon = 40
+total_budget = 80
+[teaching]
+methods = ["hscot", "uniform"]
+uniform_trials = 3
+[sweep]
+modalities = [["demonstration"], ["comparison"], ["estop"], ["correction"]]
+seeds = [1, 2, 3]
+TOML
+    "$hscot" run "$work/sweep.toml" --threads 2 --quiet --out "$work/whole" >/dev/null || fail "uninterrupted sweep"
+    "$hscot" run "$work/sweep.toml" --threads 1 --quiet --out "$work/killed" >/dev/null &
+    pid=$!
+    for _ in $(seq 1 600); do  # wait for the first finished cell, then kill
+      [ -n "$(find "$work/killed" -name 'seed_*.json' ! -name '*.timings.json' 2>/dev/null | head -1)" ] && break
+      sleep 0.05
+    done
+    kill -9 "$pid" 2>/dev/null
+    wait "$pid" 2>/dev/null
+    finished=$(find "$work/killed" -name 'seed_*.json' ! -name '*.timings.json' | wc -l)
+    [ "$finished" -lt 12 ] || fail "the sweep finished before it could be killed"
+    out=$("$hscot" run "$work/sweep.toml" --threads 2 --quiet --out "$work/killed") || fail "restarted sweep"
+    grep -q "already finished (skipped)" <<<"$out" || fail "restart did not report skipped cells: $out"
+    for f in $(cd "$work/whole" && find . -name 'seed_*.json' ! -name '*.timings.json'); do
+      cmp -s "$work/whole/$f" "$work/killed/$f" || fail "$f differs after kill and restart"
+    done
+    [ "$(find "$work/killed" -name 'seed_*.json' ! -name '*.timings.json' | wc -l)" -eq 12 ] || fail "cells missing after restart"
+    "$hscot" report "$work/killed" >/dev/null || fail "report"
+    [ -s "$work/killed/summary.csv" ] && [ -s "$work/killed/report.md" ] || fail "report files missing"
+    expect_error "no cell of the sweep matches" run "$work/sweep.toml" --only 'lava*' --out "$work/none"
+    mkdir "$work/empty"
+    expect_error "holds no result file" report "$work/empty"
+    expect_error "no such folder" report "$work/missing"
+    ;;
   bad-input)
     expect_error "unknown environment 'nowhere'" env show nowhere
     expect_error "no such file" env import "$work/missing.json"

@@ -83,6 +83,14 @@ struct CellResult {
 /// whatever the thread count; timingsJson has them.
 [[nodiscard]] nlohmann::ordered_json toJson(const CellResult& result);
 
+/// The config as recorded in the result file: family, seed-independent settings, methods, learner, evaluation.
+/// (The seed is recorded beside it.)
+[[nodiscard]] nlohmann::ordered_json cellConfigJson(const CellConfig& config);
+
+/// A hash of the hscot version, the cell name, the seed and cellConfigJson: a result file whose "config_hash"
+/// equals it was computed from this config (a sweep skips such cells when resumed).
+[[nodiscard]] std::string cellConfigHash(const CellConfig& config);
+
 /// Seconds per stage and per method run (the `.timings.json` file beside the result).
 [[nodiscard]] nlohmann::ordered_json timingsJson(const CellResult& result);
 

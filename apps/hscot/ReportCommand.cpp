@@ -1,0 +1,33 @@
+// hscot report DIR: aggregate a results folder into summary.csv and report.md (experiment/Report.hpp).
+#include "Commands.hpp"
+
+#include "hscot/experiment/Report.hpp"
+
+#include <fmt/format.h>
+
+namespace hscot::cli {
+namespace {
+
+void runReportCommand(const std::string& folder) {
+  const ReportResult report = writeReport(folder);
+  std::size_t groups = 0;
+  for (const AggregateRow& row : report.rows) groups += row.metric == std::string(kReportMetrics[0]) ? 1 : 0;
+  fmt::print("hscot report: {} result files, {} (domain, setting, method) groups\n", report.files, groups);
+  if (!report.missing.empty()) {
+    fmt::print("{} expected cells are missing:", report.missing.size());
+    for (const std::string& m : report.missing) fmt::print(" {};", m);
+    fmt::print("\n");
+  }
+  fmt::print("wrote {}/summary.csv and {}/report.md\n", folder, folder);
+}
+
+}  // namespace
+
+void addReportCommand(CLI::App& app) {
+  auto folder = std::make_shared<std::string>();
+  CLI::App* report = app.add_subcommand("report", "aggregate a results folder: summary.csv, report.md");
+  report->add_option("DIR", *folder, "the results folder of hscot run")->required();
+  report->callback([folder] { runReportCommand(*folder); });
+}
+
+}  // namespace hscot::cli

@@ -1,0 +1,16 @@
+#pragma once
+// Reading a cell config from a parsed TOML table (private to the library): shared by the cell and the sweep readers.
+
+#include "hscot/experiment/CellConfig.hpp"
+
+#include <toml++/toml.h>
+
+#include <string>
+
+namespace hscot {
+
+/// The cell config in `root` (see CellConfig.hpp). With allowSweep, a top-level [sweep] table is accepted (and
+/// ignored here: SweepConfig reads it). Throws std::invalid_argument naming `source` and the key.
+[[nodiscard]] CellConfig parseCellConfigTable(const toml::table& root, const std::string& source, bool allowSweep);
+
+}  // namespace hscot
