@@ -84,7 +84,8 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
   if (listed(TeachingMethod::Uniform) && !listed(TeachingMethod::Hscot))
     teaching.fail("methods", "\"uniform\" draws as many atoms as HSCOT chose: list \"hscot\" too");
 
-  const Section learner(top.table("learner"), "learner", src, {"objective", "epsilon", "zero_on_failure"});
+  const Section learner(top.table("learner"), "learner", src,
+                        {"objective", "epsilon", "uniform_epsilon", "zero_on_failure"});
   learner.readChoice("objective", config.learner.objective,
                      std::map<std::string, LearnerObjective>{
                          {"max-margin", LearnerObjective::MaxMargin},
@@ -94,6 +95,12 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
   if (!(config.learner.referenceEpsilon > 0.0 && config.learner.referenceEpsilon < 1.0))
     learner.fail("epsilon", fmt::format("{} is not in (0, 1)", config.learner.referenceEpsilon));
   learner.read("zero_on_failure", config.learner.referenceZeroOnFailure);
+  if (learner.find("uniform_epsilon") != nullptr) {
+    double epsilon = 0.0;
+    learner.read("uniform_epsilon", epsilon);
+    if (!(epsilon > 0.0 && epsilon < 1.0)) learner.fail("uniform_epsilon", fmt::format("{} is not in (0, 1)", epsilon));
+    config.uniformEpsilon = epsilon;
+  }
 
   const Section evaluation(top.table("evaluation"), "evaluation", src, {"start", "worst_case_ties"});
   evaluation.readChoice("start", config.evaluation.start,

@@ -58,13 +58,14 @@ Matrix learnerRows(const Matrix& rows, const LearnerOptions& options, LpSolver& 
 }
 
 /// Learn from `run.teaching` and evaluate; `threads` for the regret evaluations.
-void learnAndEvaluate(MethodRun& run, const CellContext& cell, LpSolver& solver, unsigned threads) {
+void learnAndEvaluate(MethodRun& run, const CellContext& cell, const LearnerOptions& learner, LpSolver& solver,
+                      unsigned threads) {
   auto start = Clock::now();
   const Matrix rows = teachingRows(run.teaching, cell.candidates, cell.dimension);
   run.teachingRows = static_cast<std::size_t>(rows.rows());
-  const Matrix seen = learnerRows(rows, cell.config.learner, solver);
+  const Matrix seen = learnerRows(rows, learner, solver);
   run.learnerRows = static_cast<std::size_t>(seen.rows());
-  run.learned = learnReward(seen, solver, cell.config.learner);
+  run.learned = learnReward(seen, solver, learner);
   run.seconds.learn = secondsSince(start);
 
   start = Clock::now();
@@ -110,13 +111,15 @@ MethodRun runTeacher(TeachingMethod method, const CellContext& cell, LpSolver& s
       break;  // runUniform
   }
   run.seconds.teach = secondsSince(start);
-  learnAndEvaluate(run, cell, solver, threads);
+  learnAndEvaluate(run, cell, cell.config.learner, solver, threads);
   return run;
 }
 
 std::vector<MethodRun> runUniform(std::size_t count, const CellContext& cell, unsigned threads) {
   const auto trials = static_cast<std::size_t>(cell.config.uniformTrials);
   std::vector<MethodRun> runs(trials);
+  LearnerOptions learner = cell.config.learner;
+  if (cell.config.uniformEpsilon) learner.referenceEpsilon = *cell.config.uniformEpsilon;
   parallelFor(trials, threads, [&](std::size_t t) {
     const auto solver = makeClpSolver();
     MethodRun& run = runs[t];
@@ -124,7 +127,7 @@ std::vector<MethodRun> runUniform(std::size_t count, const CellContext& cell, un
     Rng rng = Rng(cell.config.base.seed).child("uniform", {static_cast<std::uint64_t>(t)});
     run.teaching = teachUniform(cell.candidates, count, rng);
     run.seconds.teach = secondsSince(start);
-    learnAndEvaluate(run, cell, *solver, 1);
+    learnAndEvaluate(run, cell, learner, *solver, 1);
   });
   return runs;
 }
@@ -322,6 +325,7 @@ Json cellConfigJson(const CellConfig& config) {
   Json learner;
   learner["objective"] = std::string(toString(config.learner.objective));
   learner["epsilon"] = config.learner.referenceEpsilon;
+  learner["uniform_epsilon"] = config.uniformEpsilon ? Json(*config.uniformEpsilon) : Json(nullptr);
   learner["zero_on_failure"] = config.learner.referenceZeroOnFailure;
   echo["learner"] = learner;
   Json evaluation;

@@ -36,8 +36,8 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config) {
 
   FeedbackSettings& fb = config.feedback;
   const Section feedback(top.table("feedback"), "feedback", src,
-                         {"modalities", "trajs_per_state", "max_horizon", "total_budget", "correction_trials",
-                          "demonstration", "estop", "beta"});
+                         {"modalities", "always_add_demonstrations", "trajs_per_state", "max_horizon", "total_budget",
+                          "correction_trials", "demonstration", "estop", "beta"});
   if (const toml::node* node = feedback.find("modalities")) {
     const toml::array* list = node->as_array();
     if (list == nullptr) feedback.fail("modalities", "expected an array of modality names");
@@ -54,6 +54,7 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config) {
     }
     if (fb.modalities.empty()) feedback.fail("modalities", "is empty: request at least one modality");
   }
+  feedback.read("always_add_demonstrations", fb.alwaysAddDemonstrations);
   constexpr int kMaxCount = 100'000'000;
   feedback.read("trajs_per_state", fb.trajsPerState, 1, kMaxCount);
   feedback.read("max_horizon", fb.maxHorizon, 1, kMaxCount);
@@ -70,12 +71,16 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config) {
   demo.read("length", fb.demoLength, 1, kMaxCount);
   demo.read("tie_rows", fb.demoTieRows);
 
-  const Section estop(feedback.table("estop"), "feedback.estop", src, {"halt", "rule"});
+  const Section estop(feedback.table("estop"), "feedback.estop", src, {"halt", "rule", "reference_beta"});
   estop.readChoice("halt", fb.estopHalt,
                    std::map<std::string, EStopHalt>{{"stay", EStopHalt::Stay}, {"truncate", EStopHalt::Truncate}});
   estop.readChoice("rule", fb.estopRule,
                    std::map<std::string, EStopRule>{{"best-halted-return", EStopRule::BestHaltedReturn},
                                                     {"reference", EStopRule::Reference}});
+  estop.read("reference_beta", fb.estopReferenceBeta);
+  if (!(fb.estopReferenceBeta > 0.0) || std::isinf(fb.estopReferenceBeta))
+    estop.fail("reference_beta", fmt::format("β of the reference rule must be positive and finite, got {}",
+                                             fb.estopReferenceBeta));
 
   std::set<std::string> modalityNames;
   for (const Modality m : kAllModalities) modalityNames.insert(std::string(toString(m)));

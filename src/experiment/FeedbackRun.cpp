@@ -53,6 +53,7 @@ Json feedbackSettingsJson(const FeedbackConfig& config) {
   Json modalities = Json::array();
   for (const Modality m : fb.modalities) modalities.push_back(std::string(toString(m)));
   settings["modalities"] = modalities;
+  settings["always_add_demonstrations"] = fb.alwaysAddDemonstrations;
   settings["trajs_per_state"] = fb.trajsPerState;
   settings["max_horizon"] = fb.maxHorizon;
   settings["total_budget"] = fb.totalBudget;
@@ -65,6 +66,7 @@ Json feedbackSettingsJson(const FeedbackConfig& config) {
   settings["demo_tie_rows"] = fb.demoTieRows;
   settings["estop_halt"] = fb.estopHalt == EStopHalt::Stay ? "stay" : "truncate";
   settings["estop_rule"] = fb.estopRule == EStopRule::BestHaltedReturn ? "best-halted-return" : "reference";
+  settings["estop_reference_beta"] = fb.estopReferenceBeta;
   Json beta;
   for (const Modality m : kAllModalities) beta[std::string(toString(m))] = betaJson(fb.betaOf(m));
   settings["beta"] = beta;

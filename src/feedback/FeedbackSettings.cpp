@@ -8,6 +8,7 @@
 namespace hscot {
 
 bool FeedbackSettings::requested(Modality m) const {
+  if (m == Modality::Demonstration && alwaysAddDemonstrations) return true;
   return std::find(modalities.begin(), modalities.end(), m) != modalities.end();
 }
 

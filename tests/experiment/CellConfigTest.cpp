@@ -117,5 +117,28 @@ TEST(CellConfig, ShippedConfigsParse) {
   EXPECT_GE(count, 3);
 }
 
+TEST(CellConfig, ReferenceProfileOptionsAreRead) {
+  const CellConfig config = parseCellConfig(R"(
+[feedback]
+always_add_demonstrations = true
+modalities = ["comparison"]
+[feedback.estop]
+reference_beta = 2
+[learner]
+uniform_epsilon = 1e-3
+)",
+                                            "r.toml");
+  EXPECT_TRUE(config.base.feedback.alwaysAddDemonstrations);
+  EXPECT_TRUE(config.base.feedback.requested(Modality::Demonstration));
+  EXPECT_EQ(cellName(config), "gridworld-comparison");  // the setting stays the requested modalities
+  EXPECT_EQ(config.base.feedback.estopReferenceBeta, 2.0);
+  ASSERT_TRUE(config.uniformEpsilon.has_value());
+  EXPECT_EQ(*config.uniformEpsilon, 1e-3);
+  EXPECT_FALSE(parseCellConfig("", "e.toml").uniformEpsilon.has_value());
+  EXPECT_NE(errorOf("[learner]\nuniform_epsilon = 2\n").find("learner.uniform_epsilon"), std::string::npos);
+  EXPECT_NE(errorOf("[feedback.estop]\nreference_beta = inf\n").find("feedback.estop.reference_beta"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace hscot

@@ -70,6 +70,17 @@ TEST(Sweep, IncludesConcatenateAndDuplicatesAreErrors) {
   std::filesystem::remove_all(folder);
 }
 
+TEST(Sweep, ShippedPaperSweepsHaveTheirCells) {
+  const std::filesystem::path configs = std::filesystem::path(HSCOT_SOURCE_DIR) / "configs";
+  for (const char* profile : {"paper", "paper-reference"}) {
+    SCOPED_TRACE(profile);
+    const SweepConfig all = readSweepConfig(configs / profile / "all.toml");
+    ASSERT_EQ(all.cells.size(), 140U);  // 2 domains × 7 settings × 10 seeds
+    EXPECT_EQ(all.cells.front().base.seed, 1337U);
+    EXPECT_EQ(all.cells.back().base.seed, 1346U);
+  }
+}
+
 TEST(Sweep, SelectionBySeedsAndGlob) {
   EXPECT_EQ(parseSeedList("1337-1339,1345"), (std::vector<std::uint64_t>{1337, 1338, 1339, 1345}));
   EXPECT_THROW((void)parseSeedList("13a"), std::invalid_argument);

@@ -8,7 +8,7 @@
 //   [environment] family, seed, count, heldout_fraction          (FeedbackConfig)
 //   [feedback]    ...                                            (FeedbackConfig)
 //   [teaching]    methods = ["hscot", "uniform"], uniform_trials = 10
-//   [learner]     objective = "max-margin", epsilon = 1e-6, zero_on_failure = false
+//   [learner]     objective = "max-margin", epsilon = 1e-6, uniform_epsilon (unset), zero_on_failure = false
 //   [evaluation]  start = "non-terminal" | "all-states" | "mdp-start", worst_case_ties = true
 //   [run]         threads = 0
 
@@ -41,6 +41,9 @@ struct CellConfig {
   std::vector<TeachingMethod> methods{TeachingMethod::Hscot, TeachingMethod::Uniform};
   int uniformTrials = 10;  ///< R
   LearnerOptions learner;
+  /// ε of the reference objectives for the uniform baseline only: the authors' GridWorld baseline hard-codes 1e-3
+  /// (python-reference.md §8.2, §12.3; reference profile). Unset: the same learner as every other method.
+  std::optional<double> uniformEpsilon;
   RegretOptions evaluation;
 };
 

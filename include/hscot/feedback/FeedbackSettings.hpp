@@ -34,6 +34,9 @@ enum class EStopRule {
 
 struct FeedbackSettings {
   std::vector<Modality> modalities{Modality::Demonstration};  ///< requested; only these are generated
+  /// Generate demonstrations even when they are not requested, as the authors' GridWorld script does
+  /// (python-reference.md §12.1; reference profile only). The cell's setting (its name) stays the requested list.
+  bool alwaysAddDemonstrations = false;
 
   // Trajectory pool: trajsPerState random rollouts from every non-terminal state, at most maxHorizon steps.
   int trajsPerState = 500;
