@@ -9,7 +9,7 @@ namespace hscot::cli {
 namespace {
 
 void runReportCommand(const std::string& folder) {
-  const ReportResult report = writeReport(folder);
+  const ReportResult report = writeReport(folder, /*drawFigures=*/true);
   std::size_t groups = 0;
   for (const AggregateRow& row : report.rows) groups += row.metric == std::string(kReportMetrics[0]) ? 1 : 0;
   fmt::print("hscot report: {} result files, {} (domain, setting, method) groups\n", report.files, groups);
@@ -18,7 +18,7 @@ void runReportCommand(const std::string& folder) {
     for (const std::string& m : report.missing) fmt::print(" {};", m);
     fmt::print("\n");
   }
-  fmt::print("wrote {}/summary.csv and {}/report.md\n", folder, folder);
+  fmt::print("wrote {}/summary.csv and {}/report.md; {}\n", folder, folder, report.figures);
 }
 
 }  // namespace

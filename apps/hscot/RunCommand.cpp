@@ -73,7 +73,7 @@ void runSweepCommand(const SweepConfig& sweep, const RunOptions& options) {
   if (showProgress) fmt::print(stderr, "\n");
   fmt::print("{} cells computed, {} already finished (skipped), {:.1f} s\n", result.computed, result.skipped,
              result.seconds);
-  const ReportResult report = writeReport(options.out);
+  const ReportResult report = writeReport(options.out, /*drawFigures=*/true);
   fmt::print("\n{:<10} {:<25} {:>17} {:>17} {:>11} {:>11}\n", "domain", "setting", "HSCOT held-out", "uniform held-out",
              "HSCOT envs", "unif. envs");
   std::map<std::string, const AggregateRow*> rows;
@@ -91,7 +91,8 @@ void runSweepCommand(const SweepConfig& sweep, const RunOptions& options) {
     fmt::print("{:<10} {:<25} {:>17} {:>17} {:>11} {:>11}\n", d, s, cell(d, s, "hscot", "heldout_regret", 4),
                cell(d, s, "uniform", "heldout_regret", 4), cell(d, s, "hscot", "environments", 1),
                cell(d, s, "uniform", "environments", 1));
-  fmt::print("\n(mean ± standard error over seeds) wrote {}/summary.csv and {}/report.md\n", options.out, options.out);
+  fmt::print("\n(mean ± standard error over seeds) wrote {}/summary.csv and {}/report.md; {}\n", options.out,
+             options.out, report.figures);
   if (!report.missing.empty()) fmt::print("{} expected cells are missing (listed in report.md)\n", report.missing.size());
 }
 

@@ -2,6 +2,7 @@
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/experiment/PlotScript.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -266,7 +267,7 @@ std::vector<AggregateRow> aggregateResults(const std::vector<ResultRecord>& reco
   return rows;
 }
 
-ReportResult writeReport(const std::filesystem::path& folder) {
+ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) {
   ReportResult result;
   result.records = readResults(folder);
   result.rows = aggregateResults(result.records);
@@ -344,6 +345,21 @@ ReportResult writeReport(const std::filesystem::path& folder) {
   metricTable(md, result.rows, index, "implied_coverage", true, 3);
   md << "\n## Atoms chosen |D| (mean ± standard error)\n";
   metricTable(md, result.rows, index, "atoms", true, 1);
+  if (drawFigures) {
+    const std::filesystem::path figures = folder / "figures";
+    const PlotScriptResult plot = runPlotScript("report", {folder.string(), "--out", figures.string()});
+    result.figures = plot.drawn ? fmt::format("figures in {}", figures.string()) : plot.message;
+    if (plot.drawn) {
+      md << "\n## Figures\n\n";
+      std::vector<std::string> names;
+      for (const auto& entry : std::filesystem::directory_iterator(figures))
+        if (entry.path().extension() == ".png") names.push_back(entry.path().filename().string());
+      std::sort(names.begin(), names.end());
+      for (const std::string& name : names) md << "![" << name << "](figures/" << name << ")\n";
+    } else {
+      md << "\n(Figures were not drawn: " << plot.message << ")\n";
+    }
+  }
   writeFileAtomically(folder / "report.md", md.str());
   return result;
 }

@@ -3,6 +3,7 @@
 // of every (domain, setting, method, metric) are aggregated over seeds, and written as
 //   DIR/summary.csv   domain,setting,method,metric,mean,std,se,n   (one row per group; std is the population
 //                     standard deviation and se = std/√n, as the authors' figures use, python-reference §10.6)
+//   DIR/figures/  Fig. 5 (held-out regret), Fig. 6 (coverage) per domain and the teaching maps, PNG and SVG
 //   DIR/report.md     the paper's Table 1 (environments activated, mean ± std), held-out regret and coverage tables
 //                     (mean ± se), with the paper's published values beside ours where python-reference §13 gives
 //                     them, and the cells a sweep expected but the folder lacks.
@@ -38,6 +39,7 @@ struct AggregateRow {
 };
 
 struct ReportResult {
+  std::string figures;  ///< one line: the figures drawn, or why they were skipped (empty when not asked for)
   std::vector<ResultRecord> records;
   std::vector<AggregateRow> rows;
   std::vector<std::string> missing;  ///< "<cell> seed <S>" expected by DIR/sweep.json but absent
@@ -52,8 +54,11 @@ struct ReportResult {
 /// order (hscot, hscot-implication, uniform, scot-largest, scot-random), then metric order.
 [[nodiscard]] std::vector<AggregateRow> aggregateResults(const std::vector<ResultRecord>& records);
 
-/// Reads, aggregates and writes summary.csv and report.md into `folder` (atomically).
-ReportResult writeReport(const std::filesystem::path& folder);
+/// Reads, aggregates and writes summary.csv and report.md into `folder` (atomically). With drawFigures, then draws
+/// the paper's Fig. 5 and Fig. 6 and the teaching maps into folder/figures with python/hscot/plots/report.py
+/// (matplotlib; experiment/PlotScript.hpp); when that is not possible the tables are still written and `figures`
+/// says why in one line.
+ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures = false);
 
 /// The file listing the cells of a sweep (written by `hscot run` into the results folder): one "<cell> <seed>" per
 /// line. `report` compares it with what is there.
