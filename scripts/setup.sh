@@ -11,6 +11,7 @@ packages=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev nlohmann-json3-dev libfmt-dev libcli11-dev libtomlplusplus-dev coinor-libclp-dev
   libgtest-dev libbenchmark-dev libglpk-dev libcdd-dev
+  python3-matplotlib python3-numpy
 )
 
 missing=()

@@ -1,0 +1,1 @@
+"""Figures drawn from the JSON/CSV files that the hscot commands write."""

@@ -1,0 +1,433 @@
+"""Figures of the experiment report (reads only the files `hscot run` and `hscot report` write).
+
+Usage: python3 -m hscot.plots.report RESULTS_DIR [--out FIGURES_DIR] [--seed S] [--high-regret R]
+
+From RESULTS_DIR/summary.csv (columns domain,setting,method,metric,mean,std,se,n) it draws, per domain,
+  fig5_heldout_regret_<domain>.png/.svg  held-out regret, mean and standard error over seeds (paper Fig. 5);
+  fig6_coverage_<domain>.png/.svg        exact coverage of the constraint universe U (paper Fig. 6);
+each with a single-modality panel and a mixed panel (demonstration + another modality); HSCOT solid bars,
+uniform dashed and hatched, other teachers further hatches. From RESULTS_DIR/<cell>/seed_<S>.json (the smallest
+seed present, or --seed) it draws the teaching map of every cell with grid layouts (paper appendix):
+  maps_<cell>_seed<S>.png/.svg           every family member, HSCOT's environments outlined in orange, held-out
+                                         ones in dashed cyan with an 'H', high-regret training ones in yellow,
+                                         the per-environment HSCOT regret in each panel title.
+Written files are listed on stdout, one per line; every skipped item gets one line on stderr. Exit status 0,
+2 when RESULTS_DIR is not a directory, 3 when matplotlib cannot be imported.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import sys
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    MPL_ERROR: Optional[str] = None
+except Exception as error:  # pragma: no cover - depends on the machine
+    MPL_ERROR = f"{type(error).__name__}: {error}"
+
+SINGLE_SETTINGS = ["demonstration", "comparison", "estop", "correction"]
+MIXED_SETTINGS = ["demonstration+comparison", "demonstration+estop", "demonstration+correction"]
+METHOD_ORDER = ["hscot", "uniform", "hscot-implication", "scot-largest", "scot-random"]
+METHOD_LABELS = {"hscot": "HSCOT", "uniform": "Uniform", "hscot-implication": "HSCOT (implication)",
+                 "scot-largest": "SCOT (largest env.)", "scot-random": "SCOT (random env.)"}
+# (hatch, edge line style) per method; HSCOT is the solid bar, uniform the dashed one as in the paper.
+METHOD_STYLES = {"hscot": ("", "solid"), "uniform": ("///", "dashed"), "hscot-implication": ("...", "solid"),
+                 "scot-largest": ("xx", "dotted"), "scot-random": ("\\\\\\", "dashdot")}
+EXTRA_HATCHES = ["++", "oo", "--", "||", "**"]
+MODALITY_COLOURS = {"demonstration": "tab:blue", "comparison": "tab:orange", "correction": "tab:green",
+                    "estop": "tab:red"}
+MODALITY_LABELS = {"demonstration": "Demo", "comparison": "Comparison", "correction": "Correction",
+                   "estop": "E-stop"}
+DOMAIN_LABELS = {"gridworld": "GridWorld", "lavaworld": "LavaWorld (LavaMiniGrid)",
+                 "lavaworld-open": "LavaWorld (open)"}
+METRICS = {"heldout_regret": ("fig5_heldout_regret", "Held-out regret", "Held-out regret (lower is better)"),
+           "exact_coverage": ("fig6_coverage", "Constraint coverage", "Coverage of U (higher is better)")}
+CELL_COLOURS = {"#": (0.25, 0.25, 0.25), ".": (1.0, 1.0, 1.0), "L": (0.86, 0.16, 0.12), "G": (0.15, 0.68, 0.25)}
+COLOUR_PALETTE = ["#c6dbef", "#fdd0a2", "#c7e9c0", "#dadaeb", "#fcbba1", "#d9d9d9", "#f2e394", "#b3e2cd",
+                  "#fbb4c4", "#cccc99"]
+START_MARKERS = {">": ">", "v": "v", "<": "<", "^": "^"}
+SELECTED_COLOUR, HELDOUT_COLOUR, HIGH_COLOUR = "#ff7f0e", "#17becf", "#ffd700"
+
+Summary = Dict[Tuple[str, str, str, str], Tuple[float, float, int]]
+
+
+def warn(message: str) -> None:
+    """Print one 'skipped' line to stderr."""
+    print(f"skipped: {message}", file=sys.stderr)
+
+
+def to_float(text: Any) -> float:
+    """A number from a CSV/JSON field; empty, null, 'nan' or garbage give NaN."""
+    try:
+        return float(text) if text not in (None, "") else math.nan
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def read_summary(path: str) -> Summary:
+    """summary.csv as {(domain, setting, method, metric): (mean, se, n)}; {} (with a line) when unreadable."""
+    if not os.path.isfile(path):
+        warn(f"figures 5 and 6: {path} not found")
+        return {}
+    table: Summary = {}
+    with open(path, newline="", encoding="utf-8") as f:
+        reader = csv.DictReader(f)
+        need = {"domain", "setting", "method", "metric", "mean", "se", "n"}
+        if not need.issubset(reader.fieldnames or []):
+            warn(f"figures 5 and 6: {path} lacks columns {sorted(need - set(reader.fieldnames or []))}")
+            return {}
+        for row in reader:
+            n = to_float(row["n"])
+            key = (row["domain"], row["setting"], row["method"], row["metric"])
+            table[key] = (to_float(row["mean"]), to_float(row["se"]), 0 if math.isnan(n) else int(n))
+    return table
+
+
+def ordered(items: Sequence[str], preferred: Sequence[str]) -> List[str]:
+    """The distinct items, those of `preferred` first in its order, then the others sorted."""
+    present = set(items)
+    return [p for p in preferred if p in present] + sorted(present - set(preferred))
+
+
+def setting_label(setting: str) -> str:
+    """'demonstration+estop' -> 'Demo+E-stop'."""
+    return "+".join(MODALITY_LABELS.get(part, part) for part in setting.split("+"))
+
+
+def setting_colour(setting: str) -> str:
+    """The colour of a setting's bars: its last modality's colour (demo+X takes X's)."""
+    return MODALITY_COLOURS.get(setting.split("+")[-1], "tab:gray")
+
+
+def method_style(method: str) -> Tuple[str, str]:
+    """(hatch, edge line style) of a teacher's bars."""
+    if method in METHOD_STYLES:
+        return METHOD_STYLES[method]
+    return EXTRA_HATCHES[sum(map(ord, method)) % len(EXTRA_HATCHES)], "solid"
+
+
+def panel_settings(table: Summary, domain: str, metric: str) -> Tuple[List[str], List[str]]:
+    """The single-modality and mixed settings of a domain that have rows for `metric`; absent known ones warned."""
+    have = {s for (d, s, _, m) in table if d == domain and m == metric}
+    for setting in SINGLE_SETTINGS + MIXED_SETTINGS:
+        if setting not in have:
+            warn(f"{metric} {domain}/{setting}: no rows in summary.csv")
+    single = ordered([s for s in have if "+" not in s], SINGLE_SETTINGS)
+    mixed = ordered([s for s in have if "+" in s], MIXED_SETTINGS)
+    return single, mixed
+
+
+def draw_panel(ax: Any, table: Summary, domain: str, metric: str, settings: List[str],
+               methods: List[str]) -> Tuple[List[int], List[float]]:
+    """Grouped bars (settings on x, one bar per method) with SE error bars; returns seed counts and bar tops."""
+    width = 0.8 / max(1, len(methods))
+    counts: List[int] = []
+    tops: List[float] = []
+    for i, setting in enumerate(settings):
+        for j, method in enumerate(methods):
+            value = table.get((domain, setting, method, metric))
+            if value is None or math.isnan(value[0]):
+                warn(f"{metric} {domain}/{setting}/{method}: " + ("absent" if value is None else "NaN mean"))
+                continue
+            mean, se, n = value
+            hatch, line = method_style(method)
+            solid = method == "hscot"
+            x = i + (j - (len(methods) - 1) / 2) * width
+            ax.bar(x, mean, width * 0.92, color=setting_colour(setting), alpha=1.0 if solid else 0.45,
+                   edgecolor="black", linewidth=1.0, linestyle=line, hatch=hatch, zorder=2)
+            top = mean
+            if not math.isnan(se) and se > 0:
+                ax.errorbar(x, mean, yerr=se, color="black", capsize=3, linewidth=1.0, zorder=3)
+                top = mean + se
+            ax.annotate(f"{mean:.3g}", (x, top), xytext=(0, 2), textcoords="offset points", ha="center",
+                        va="bottom", fontsize=7, rotation=90 if len(methods) > 2 else 0)
+            counts.append(n)
+            tops.append(top)
+    ax.set_xticks(range(len(settings)))
+    ax.set_xticklabels([setting_label(s) for s in settings])
+    ax.set_xlim(-0.6, len(settings) - 0.4)
+    ax.grid(axis="y", linestyle=":", alpha=0.6, zorder=0)
+    return counts, tops
+
+
+def method_handles(methods: List[str]) -> List[Any]:
+    """Legend patches showing each method's bar style (in grey: colour encodes the setting)."""
+    handles = []
+    for method in methods:
+        hatch, line = method_style(method)
+        handles.append(Patch(facecolor="0.45" if method == "hscot" else "0.85", edgecolor="black",
+                             linestyle=line, hatch=hatch, label=METHOD_LABELS.get(method, method)))
+    return handles
+
+
+def bar_figure(table: Summary, domain: str, metric: str, out_dir: str) -> List[str]:
+    """Fig. 5 or Fig. 6 of one domain (single and mixed panels); returns the written files."""
+    stem, title, ylabel = METRICS[metric]
+    single, mixed = panel_settings(table, domain, metric)
+    panels = [(name, s) for name, s in (("Single modality", single), ("Demonstration + another modality", mixed)) if s]
+    if not panels:
+        warn(f"{stem}_{domain}: no {metric} rows")
+        return []
+    all_methods = {k[2] for k in table}
+    in_domain = {k[2] for k in table if k[0] == domain and k[3] == metric}
+    for method in ordered(list(all_methods - in_domain), METHOD_ORDER):
+        warn(f"{metric} {domain}: method {method} absent")
+    methods = ordered(list(in_domain), METHOD_ORDER)
+    widths = [max(3, len(s)) for _, s in panels]
+    fig, axes = plt.subplots(1, len(panels), figsize=(1.6 + 1.35 * sum(widths), 4.0), squeeze=False,
+                             gridspec_kw={"width_ratios": widths})
+    counts: List[int] = []
+    for ax, (name, settings) in zip(axes[0], panels):
+        drawn, tops = draw_panel(ax, table, domain, metric, settings, methods)
+        counts += drawn
+        ax.set_title(name, fontsize=11)
+        ax.set_ylabel(ylabel)
+        ax.set_xlabel("feedback setting")
+        top = max(tops, default=0.0)
+        ax.set_ylim(0.0, max(1.0, top) * 1.15 if metric == "exact_coverage" else max(top, 1e-3) * 1.18)
+    seeds = sorted(set(counts))
+    seed_text = (f"{seeds[0]}" if len(seeds) == 1 else f"{seeds[0]}–{seeds[-1]}") if seeds else "0"
+    plural = "" if seed_text == "1" else "s"
+    fig.suptitle(f"{title}: {DOMAIN_LABELS.get(domain, domain)} (mean ± SE over {seed_text} seed{plural})",
+                 fontsize=12)
+    fig.legend(handles=method_handles(methods), loc="lower center", ncol=min(5, len(methods)), frameon=False,
+               bbox_to_anchor=(0.5, -0.01))
+    fig.tight_layout(rect=(0, 0.08, 1, 0.95))
+    return save(fig, out_dir, f"{stem}_{safe(domain)}")
+
+
+def safe(name: str) -> str:
+    """A file-name-safe version of a domain or cell name."""
+    return re.sub(r"[^A-Za-z0-9._+-]", "_", name)
+
+
+def save(fig: Any, out_dir: str, stem: str) -> List[str]:
+    """Write the figure as PNG and deterministic SVG; returns both paths."""
+    paths = [os.path.join(out_dir, stem + ".png"), os.path.join(out_dir, stem + ".svg")]
+    fig.savefig(paths[0], dpi=150, bbox_inches="tight", metadata={"Software": None})
+    fig.savefig(paths[1], bbox_inches="tight", metadata={"Date": None, "Creator": None})
+    plt.close(fig)
+    return paths
+
+
+def seed_files(cell_dir: str) -> Dict[int, str]:
+    """{seed: path} of the seed_<S>.json files in a cell folder (timings files excluded)."""
+    found = {}
+    for name in os.listdir(cell_dir):
+        match = re.fullmatch(r"seed_(\d+)\.json", name)
+        if match:
+            found[int(match.group(1))] = os.path.join(cell_dir, name)
+    return found
+
+
+def is_coloured(layout: str) -> bool:
+    """Whether a layout uses colour digits (GridWorld), so that 'A'-'J' (even 'G') are coloured terminals."""
+    return any(ch.isdigit() for ch in layout)
+
+
+def layout_image(layout: str) -> Tuple[Any, List[Tuple[int, int, str]]]:
+    """An RGB array of an ASCII layout and the (x, y, marker) list of goals, terminals and starts to overdraw."""
+    rows = [r.rstrip(" ") for r in layout.rstrip("\n ").split("\n")]
+    width = max((len(r) for r in rows), default=0)
+    image = np.ones((len(rows), width, 3))
+    marks: List[Tuple[int, int, str]] = []
+    coloured = is_coloured(layout)
+    for y, row in enumerate(rows):
+        for x, ch in enumerate(row.ljust(width, ".")):
+            if coloured and "A" <= ch <= "J":
+                colour: Any = matplotlib.colors.to_rgb(COLOUR_PALETTE[ord(ch) - ord("A")])
+                marks.append((x, y, "*"))
+            elif ch in CELL_COLOURS:
+                colour = CELL_COLOURS[ch]
+            elif ch.isdigit():
+                colour = matplotlib.colors.to_rgb(COLOUR_PALETTE[int(ch)])
+            elif "A" <= ch <= "J":
+                colour = matplotlib.colors.to_rgb(COLOUR_PALETTE[ord(ch) - ord("A")])
+                marks.append((x, y, "*"))
+            elif ch in START_MARKERS:
+                colour = CELL_COLOURS["."]
+                marks.append((x, y, START_MARKERS[ch]))
+            else:
+                colour = (0.8, 0.0, 0.8)  # unknown character: magenta, so that it shows
+            image[y, x] = colour
+    return image, marks
+
+
+def regret_by_environment(run: Dict[str, Any]) -> Dict[int, float]:
+    """{family index: HSCOT regret} from a run's train and held-out parts."""
+    out: Dict[int, float] = {}
+    for part in ("train", "heldout"):
+        block = run.get(part) or {}
+        for env, regret in zip(block.get("environments") or [], block.get("regret") or []):
+            out[int(env)] = to_float(regret)
+    return out
+
+
+def draw_map_panel(ax: Any, index: int, layout: str, regret: float, selected: bool, heldout: bool,
+                   high: bool) -> None:
+    """One environment of a teaching map: the layout, its border and its title."""
+    image, marks = layout_image(layout)
+    ax.imshow(image, interpolation="nearest")
+    for x, y, marker in marks:
+        ax.plot(x, y, marker=marker, color="black", markersize=4, linestyle="none")
+    h, w = image.shape[:2]
+    ax.set_xticks(np.arange(-0.5, w, 1), minor=True)
+    ax.set_yticks(np.arange(-0.5, h, 1), minor=True)
+    ax.grid(which="minor", color="0.7", linewidth=0.3)
+    ax.tick_params(which="both", length=0, labelbottom=False, labelleft=False)
+    colour, style = ("0.5", "solid")
+    if selected:
+        colour = SELECTED_COLOUR
+    elif heldout:
+        colour, style = HELDOUT_COLOUR, "dashed"
+    elif high:
+        colour = HIGH_COLOUR
+    for spine in ax.spines.values():
+        spine.set_edgecolor(colour)
+        spine.set_linestyle(style)
+        spine.set_linewidth(3.0 if colour != "0.5" else 0.8)
+    text = "n/a" if math.isnan(regret) else f"{regret:.3f}"
+    ax.set_title(f"{index}{' H' if heldout else ''}  r={text}", fontsize=7, pad=4,
+                 color="black" if not heldout else "#0b7c8a")
+
+
+def map_legend(layouts: List[str], high_regret: float) -> List[Any]:
+    """Legend entries: the three border kinds, then the cell kinds that occur in the layouts."""
+    chars = set("".join(layouts))
+    plain = set("".join(layout for layout in layouts if not is_coloured(layout)))
+    terminals = {ch for layout in layouts if is_coloured(layout) for ch in layout if "A" <= ch <= "J"}
+    handles = [Patch(facecolor="white", edgecolor=SELECTED_COLOUR, linewidth=2.5, label="selected by HSCOT"),
+               Patch(facecolor="white", edgecolor=HELDOUT_COLOUR, linewidth=2.5, linestyle="dashed",
+                     label="held out (H)"),
+               Patch(facecolor="white", edgecolor=HIGH_COLOUR, linewidth=2.5,
+                     label=f"training, regret > {high_regret:g}")]
+    for ch, label in (("L", "lava"), ("G", "goal"), ("#", "wall")):
+        if ch in (plain if ch == "G" else chars):
+            handles.append(Patch(facecolor=CELL_COLOURS[ch], edgecolor="0.6", label=label))
+    for k in range(10):
+        if str(k) in chars or chr(ord("A") + k) in terminals:
+            handles.append(Patch(facecolor=COLOUR_PALETTE[k], edgecolor="0.6", label=f"colour {k}"))
+    if terminals:
+        handles.append(Line2D([], [], marker="*", color="black", linestyle="none", label="terminal"))
+    if chars & set(START_MARKERS):
+        handles.append(Line2D([], [], marker=">", color="black", linestyle="none", label="start"))
+    return handles
+
+
+def map_figure(data: Dict[str, Any], seed: int, out_dir: str, high_regret: float) -> List[str]:
+    """The teaching map of one cell and seed; returns the written files."""
+    cell = str(data.get("cell", "?"))
+    layouts = data.get("layouts") or []
+    if not layouts or not any(layouts):
+        warn(f"maps {cell} seed {seed}: no grid layouts")
+        return []
+    run = ((data.get("methods") or {}).get("hscot") or {}).get("result")
+    if not isinstance(run, dict):
+        warn(f"maps {cell} seed {seed}: no hscot result")
+        return []
+    regrets = regret_by_environment(run)
+    used = {int(e) for e in run.get("environments_used") or []}
+    heldout = {int(e) for e in data.get("heldout_environments") or []}
+    count = len(layouts)
+    ncols = min(10, count)
+    nrows = math.ceil(count / ncols)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(1.45 * ncols, 1.6 * nrows + 0.9), squeeze=False)
+    for k, ax in enumerate(axes.flat):
+        if k >= count or not layouts[k]:
+            ax.axis("off")
+            continue
+        r = regrets.get(k, math.nan)
+        high = k not in heldout and not math.isnan(r) and r > high_regret
+        draw_map_panel(ax, k, layouts[k], r, k in used, k in heldout, high)
+    values = [v for v in regrets.values() if not math.isnan(v)]
+    mean = f"{sum(values) / len(values):.3f}" if values else "n/a"
+    family = (data.get("config") or {}).get("family", "")
+    fig.suptitle(f"HSCOT teaching map: {cell} ({family}), seed {seed}: {len(used)} environments used, "
+                 f"mean regret over all environments = {mean}", fontsize=11)
+    handles = map_legend(layouts, high_regret)
+    fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 9), frameon=False, fontsize=9)
+    fig.tight_layout(rect=(0, 0.05, 1, 0.96))
+    return save(fig, out_dir, f"maps_{safe(cell)}_seed{seed}")
+
+
+def load_json(path: str) -> Optional[Dict[str, Any]]:
+    """A result file as a dict, or None (with a line) when it cannot be read."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            data = json.load(f)
+        return data if isinstance(data, dict) else None
+    except (OSError, ValueError) as error:
+        warn(f"{path}: {error}")
+        return None
+
+
+def teaching_maps(results: str, out_dir: str, seed: Optional[int], high_regret: float) -> List[str]:
+    """Teaching maps of every cell folder of RESULTS_DIR that has grid layouts."""
+    written: List[str] = []
+    for name in sorted(os.listdir(results)):
+        cell_dir = os.path.join(results, name)
+        if not os.path.isdir(cell_dir) or os.path.abspath(cell_dir) == os.path.abspath(out_dir):
+            continue
+        files = seed_files(cell_dir)
+        if not files:
+            continue
+        chosen = min(files) if seed is None else seed
+        if chosen not in files:
+            warn(f"maps {name}: no seed_{chosen}.json")
+            continue
+        data = load_json(files[chosen])
+        if data is not None:
+            written += map_figure(data, chosen, out_dir, high_regret)
+    return written
+
+
+def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
+    """The command line."""
+    parser = argparse.ArgumentParser(prog="python3 -m hscot.plots.report", description=__doc__.split("\n")[0])
+    parser.add_argument("results", help="the results folder (summary.csv and <cell>/seed_<S>.json)")
+    parser.add_argument("--out", help="where the figures go (default RESULTS_DIR/figures)")
+    parser.add_argument("--seed", type=int, help="the seed of the teaching maps (default: the smallest present)")
+    parser.add_argument("--high-regret", type=float, default=0.1,
+                        help="training environments above this HSCOT regret get a yellow border (default 0.1)")
+    return parser.parse_args(argv)
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    """Draw every figure; 0 on success, 2 for a missing results folder, 3 without matplotlib."""
+    args = parse_args(argv)
+    if MPL_ERROR is not None:
+        print(f"figures skipped: matplotlib is not available ({MPL_ERROR})", file=sys.stderr)
+        return 3
+    if not os.path.isdir(args.results):
+        print(f"report: {args.results} is not a directory", file=sys.stderr)
+        return 2
+    out_dir = args.out or os.path.join(args.results, "figures")
+    os.makedirs(out_dir, exist_ok=True)
+    plt.rcParams.update({"svg.hashsalt": "hscot-report", "font.size": 10})
+    table = read_summary(os.path.join(args.results, "summary.csv"))
+    written: List[str] = []
+    for domain in sorted({k[0] for k in table}):
+        for metric in METRICS:
+            written += bar_figure(table, domain, metric, out_dir)
+    written += teaching_maps(args.results, out_dir, args.seed, args.high_regret)
+    for path in written:
+        print(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
