@@ -19,7 +19,7 @@ hscot_set_warnings(hscot_tests)
 gtest_discover_tests(hscot_tests DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the CLI binary.
-foreach(cli_case help env-list env-show export-import solve demo-determinism feedback bad-input)
+foreach(cli_case help env-list env-show export-import solve demo-determinism feedback bad-input analyze)
   add_test(NAME cli.${cli_case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:hscot_cli> ${cli_case})
 endforeach()
 

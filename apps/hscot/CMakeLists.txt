@@ -2,6 +2,7 @@
 add_executable(hscot_cli
   DemoCommand.cpp
   EnvCommands.cpp
+  AnalyzeCommand.cpp
   FeedbackCommand.cpp
   MdpSource.cpp
   SolveCommand.cpp

@@ -10,5 +10,6 @@ void addEnvCommands(CLI::App& app);
 void addSolveCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addFeedbackCommand(CLI::App& app);
+void addAnalyzeCommand(CLI::App& app);
 
 }  // namespace hscot::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   hscot::cli::addSolveCommand(app);
   hscot::cli::addDemoCommand(app);
   hscot::cli::addFeedbackCommand(app);
+  hscot::cli::addAnalyzeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

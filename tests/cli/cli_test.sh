@@ -102,6 +102,17 @@ JSON
     expect_error "plainfile" env export two-mdp --out "$work/plainfile/out.json"
     [ ! -e "$work/plainfile/out.json" ] || fail "a failed export left a file"
     ;;
+  analyze)
+    out=$("$hscot" analyze two-mdp --out "$work/an" --no-plots) || fail "analyze two-mdp"
+    grep -q 'area: grid 400x400 0.0424 (authors 0.0424)' <<<"$out" || fail "two-mdp MDP 1 area: $out"
+    grep -q 'area: grid 400x400 0.2463 (authors 0.2463)' <<<"$out" || fail "two-mdp MDP 2 area: $out"
+    grep -q 'is a strict subset of' <<<"$out" || fail "gBEC_1 should be a strict subset of gBEC_2"
+    [ -s "$work/an/two-mdp.json" ] && [ -s "$work/an/two-mdp.csv" ] || fail "analyze wrote no JSON/CSV"
+    grep -q '"gbec1_inside_gbec2": true' "$work/an/two-mdp.json" || fail "inclusion not recorded"
+    expect_error "unknown analysis 'nope'" analyze nope --out "$work/bad"
+    [ ! -e "$work/bad" ] || fail "a failed analyze left output behind"
+    expect_error "--repetitions 0 must be at least 1" analyze budget-sweep --repetitions 0 --out "$work/bad"
+    ;;
   *)
     fail "unknown case"
     ;;

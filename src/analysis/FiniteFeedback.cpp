@@ -1,0 +1,207 @@
+#include "hscot/analysis/FiniteFeedback.hpp"
+
+#include "hscot/constraints/Redundancy.hpp"
+#include "hscot/core/Error.hpp"
+#include "hscot/core/Parallel.hpp"
+#include "hscot/core/Tolerances.hpp"
+#include "hscot/feedback/Comparison.hpp"
+#include "hscot/feedback/Correction.hpp"
+#include "hscot/feedback/Demonstration.hpp"
+#include "hscot/feedback/EStop.hpp"
+#include "hscot/feedback/Rollout.hpp"
+#include "hscot/feedback/TrajectoryPool.hpp"
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <utility>
+
+namespace hscot {
+namespace {
+
+Matrix stackUnit(const std::vector<Vector>& rows, Eigen::Index d) {
+  std::vector<Vector> kept;
+  for (const Vector& v : rows)
+    if (v.norm() >= tolerance::kZeroRow) kept.push_back(v / v.norm());
+  Matrix out(static_cast<Eigen::Index>(kept.size()), d);
+  for (std::size_t i = 0; i < kept.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = kept[i].transpose();
+  return out;
+}
+
+Matrix paperRows(const Mdp& mdp, const SolvedEnvironment& solved, const Vector& w, Modality modality, int budget,
+                 const FiniteFeedbackOptions& options, Rng& rng) {
+  constexpr double kRational = std::numeric_limits<double>::infinity();
+  FeedbackSettings settings;
+  settings.modalities = {modality};
+  std::vector<Atom> atoms;
+  if (modality == Modality::Demonstration) {
+    settings.demoCandidates = DemonstrationCandidates::Trajectories;
+    settings.demoCount = budget;
+    settings.demoLength = options.demoLength;
+    Rng stream = rng.child("demonstration");
+    atoms = generateDemonstrationAtoms(mdp, solved, w, 0, settings, stream);
+  } else {
+    const TrajectoryPool pool =
+        TrajectoryPool::build(mdp, w, {options.poolTrajsPerState, options.horizon}, rng.child("pool"));
+    Rng stream = rng.child(toString(modality));
+    if (modality == Modality::Comparison) atoms = generateComparisonAtoms(pool, w, 0, budget, kRational, stream);
+    else if (modality == Modality::EStop) atoms = generateEStopAtoms(mdp, pool, w, 0, budget, settings, stream);
+    else atoms = generateCorrectionAtoms(mdp, pool, w, 0, budget, settings, stream);
+  }
+  std::vector<Vector> rows;
+  for (const Atom& atom : atoms) rows.insert(rows.end(), atom.rows.begin(), atom.rows.end());
+  return stackUnit(rows, w.size());
+}
+
+// --- the reference protocol: undiscounted sums of entered-state features ---
+
+Vector undiscountedSum(const Mdp& mdp, const Trajectory& t) {
+  Vector f = Vector::Zero(mdp.featureDim());
+  for (std::size_t k = 1; k < t.states().size(); ++k) f += mdp.features().row(t.states()[k]).transpose();
+  return f;
+}
+
+StateId uniformStart(const std::vector<StateId>& starts, Rng& rng) {
+  return starts[static_cast<std::size_t>(rng.below(starts.size()))];
+}
+
+Matrix referenceRows(const Mdp& mdp, const SolvedEnvironment& solved, const Vector& w, Modality modality, int budget,
+                     const FiniteFeedbackOptions& options, Rng& rng, LpSolver& solver) {
+  std::vector<StateId> starts;
+  for (StateId s = 0; s < mdp.numStates(); ++s)
+    if (!mdp.isTerminal(s)) starts.push_back(s);
+  if (starts.empty()) return Matrix(0, w.size());
+  const int horizon = options.horizon;
+  std::vector<Vector> rows;
+  switch (modality) {
+    case Modality::Demonstration:
+      for (int b = 0; b < budget; ++b) {
+        const StateId s = uniformStart(starts, rng);
+        std::vector<Vector> optimal, random;
+        for (int k = 0; k < 10; ++k) optimal.push_back(undiscountedSum(mdp, optimalRollout(mdp, solved.optimal, s, 100, rng)));
+        for (int k = 0; k < 100; ++k) random.push_back(undiscountedSum(mdp, randomRollout(mdp, s, horizon, rng)));
+        for (const Vector& fo : optimal)
+          for (const Vector& fr : random)
+            if (w.dot(fo - fr) > 0.0) rows.push_back(fo - fr);
+      }
+      break;
+    case Modality::Comparison: {
+      const int n = std::max(2 * budget + 2, 6);
+      std::vector<Vector> f;
+      std::vector<double> r;
+      for (int k = 0; k < n; ++k) {
+        f.push_back(undiscountedSum(mdp, randomRollout(mdp, uniformStart(starts, rng), horizon, rng)));
+        r.push_back(w.dot(f.back()));
+      }
+      std::set<std::pair<std::size_t, std::size_t>> used;
+      int found = 0;
+      for (int attempt = 0; attempt < 20 * budget && found < budget; ++attempt) {
+        const auto pick = rng.sampleWithoutReplacement(static_cast<std::size_t>(n), 2);
+        const auto key = std::minmax(pick[0], pick[1]);
+        if (!used.insert(key).second) continue;
+        if (r[pick[0]] == r[pick[1]]) continue;
+        const auto [better, worse] = r[pick[0]] > r[pick[1]] ? std::pair(pick[0], pick[1]) : std::pair(pick[1], pick[0]);
+        rows.push_back(f[better] - f[worse]);
+        ++found;
+      }
+      break;
+    }
+    case Modality::Correction:
+      for (int b = 0; b < budget; ++b) {
+        const StateId s = uniformStart(starts, rng);
+        const Vector original = undiscountedSum(mdp, randomRollout(mdp, s, horizon, rng));
+        Vector best;
+        double bestReturn = -std::numeric_limits<double>::infinity();
+        for (int k = 0; k < 10; ++k) {
+          const Vector alt = undiscountedSum(mdp, randomRollout(mdp, s, horizon, rng));
+          if (w.dot(alt) > bestReturn) {
+            bestReturn = w.dot(alt);
+            best = alt;
+          }
+        }
+        rows.push_back(bestReturn > w.dot(original) ? Vector(best - original) : Vector(original - best));
+      }
+      break;
+    case Modality::EStop:
+      for (int b = 0; b < budget; ++b) {
+        const Trajectory t = randomRollout(mdp, uniformStart(starts, rng), horizon, rng);
+        if (t.length() < 1) continue;
+        std::vector<double> stepRewards;
+        for (std::size_t k = 1; k < t.states().size(); ++k)
+          stepRewards.push_back(mdp.features().row(t.states()[k]).dot(w));
+        const int halt = referenceHaltTime(stepRewards, 100.0);
+        Vector v = Vector::Zero(w.size());
+        for (std::size_t k = static_cast<std::size_t>(halt) + 1; k < t.states().size(); ++k)
+          v -= mdp.features().row(t.states()[k]).transpose();
+        rows.push_back(v);
+      }
+      break;
+  }
+  // Deduplicate by 6-decimal rounding of the unit rows, then remove redundant rows.
+  Matrix unit = stackUnit(rows, w.size());
+  std::set<std::vector<long long>> seen;
+  std::vector<Vector> distinct;
+  for (Eigen::Index i = 0; i < unit.rows(); ++i) {
+    std::vector<long long> key;
+    for (Eigen::Index j = 0; j < unit.cols(); ++j) key.push_back(std::llround(unit(i, j) * 1e6));
+    if (seen.insert(key).second) distinct.push_back(unit.row(i).transpose());
+  }
+  Matrix candidates = stackUnit(distinct, w.size());
+  if (candidates.rows() == 0) return candidates;
+  const RedundancyResult reduced = removeRedundantRows(candidates, solver);
+  Matrix out(static_cast<Eigen::Index>(reduced.kept.size()), w.size());
+  for (std::size_t k = 0; k < reduced.kept.size(); ++k)
+    out.row(static_cast<Eigen::Index>(k)) = candidates.row(static_cast<Eigen::Index>(reduced.kept[k]));
+  return out;
+}
+
+}  // namespace
+
+std::string_view toString(FeedbackProtocol protocol) {
+  return protocol == FeedbackProtocol::Paper ? "paper" : "reference";
+}
+
+void FiniteFeedbackOptions::validate() const {
+  if (horizon < 1) throwInvalid("FiniteFeedbackOptions: horizon {} must be at least 1", horizon);
+  if (poolTrajsPerState < 1) throwInvalid("FiniteFeedbackOptions: poolTrajsPerState {} must be at least 1", poolTrajsPerState);
+  if (demoLength < 1) throwInvalid("FiniteFeedbackOptions: demoLength {} must be at least 1", demoLength);
+}
+
+Matrix drawFeedbackRows(const Mdp& mdp, const SolvedEnvironment& solved, const Vector& trueReward, Modality modality,
+                        int budget, const FiniteFeedbackOptions& options, Rng& rng, LpSolver& solver) {
+  options.validate();
+  requireRewardWeights(mdp, trueReward, "drawFeedbackRows");
+  if (budget < 1) throwInvalid("drawFeedbackRows: budget {} must be at least 1", budget);
+  if (options.protocol == FeedbackProtocol::Paper)
+    return paperRows(mdp, solved, trueReward, modality, budget, options, rng);
+  return referenceRows(mdp, solved, trueReward, modality, budget, options, rng, solver);
+}
+
+FeedbackDraws drawFeedbackSets(const Mdp& mdp, const SolvedEnvironment& solved, const Vector& trueReward,
+                               const std::vector<Modality>& modalities, const std::vector<int>& budgets,
+                               int repetitions, const FiniteFeedbackOptions& options, const Rng& rng,
+                               unsigned threads) {
+  options.validate();
+  if (repetitions < 1) throwInvalid("drawFeedbackSets: repetitions {} must be at least 1", repetitions);
+  for (const int b : budgets)
+    if (b < 1) throwInvalid("drawFeedbackSets: budget {} must be at least 1", b);
+  FeedbackDraws draws;
+  draws.modalities = modalities;
+  draws.budgets = budgets;
+  draws.repetitions = repetitions;
+  draws.sets.assign(modalities.size(),
+                    std::vector<std::vector<Matrix>>(budgets.size(), std::vector<Matrix>(static_cast<std::size_t>(repetitions))));
+  const std::size_t perModality = budgets.size() * static_cast<std::size_t>(repetitions);
+  parallelFor(modalities.size() * perModality, threads, [&](std::size_t task) {
+    const std::size_t m = task / perModality;
+    const std::size_t b = (task % perModality) / static_cast<std::size_t>(repetitions);
+    const std::size_t r = task % static_cast<std::size_t>(repetitions);
+    Rng stream = rng.child("feedback-set", {static_cast<std::uint64_t>(modalities[m]),
+                                            static_cast<std::uint64_t>(budgets[b]), r});
+    const auto solver = makeClpSolver();
+    draws.sets[m][b][r] = drawFeedbackRows(mdp, solved, trueReward, modalities[m], budgets[b], options, stream, *solver);
+  });
+  return draws;
+}
+
+}  // namespace hscot
