@@ -12,5 +12,6 @@ void addDemoCommand(CLI::App& app);
 void addFeedbackCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
+void addAnalyzeCommand(CLI::App& app);
 
 }  // namespace hscot::cli
