@@ -112,7 +112,9 @@ const std::map<std::string, std::string>& publishedValues() {
 std::string published(const std::string& domain, const std::string& setting, const std::string& method,
                       const std::string& metric) {
   const auto& values = publishedValues();
-  const auto it = values.find(domain + "/" + setting + "/" + method + "/" + metric);
+  // The authors' LavaMiniGrid is our walled "lavaworld" in paper semantics and "lavaworld-open" as they ran it.
+  const std::string paperDomain = domain == "lavaworld-open" ? std::string("lavaworld") : domain;
+  const auto it = values.find(paperDomain + "/" + setting + "/" + method + "/" + metric);
   return it == values.end() ? std::string("") : it->second;
 }
 

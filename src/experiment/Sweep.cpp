@@ -87,8 +87,8 @@ SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
   const std::vector<CellConfig> cells = selectCells(sweep, options);
   if (cells.empty()) throwInvalid("run: no cell of the sweep matches the selection (--only '{}', --seeds)", options.only);
 
-  // The manifest of expected cells (every cell of the sweep, selected or not, plus those already listed), so that
-  // `hscot report` can say which are missing.
+  // The manifest of expected cells (the selected cells, plus those already listed), so that `hscot report` can say
+  // which are missing.
   std::filesystem::create_directories(options.out);
   std::set<std::pair<std::string, std::uint64_t>> manifest;
   const std::filesystem::path manifestFile = options.out / kSweepManifest;
@@ -98,7 +98,7 @@ SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
     std::uint64_t seed = 0;
     while (in >> name >> seed) manifest.emplace(name, seed);
   }
-  for (const CellConfig& cell : sweep.cells) manifest.emplace(cellName(cell), cell.base.seed);
+  for (const CellConfig& cell : cells) manifest.emplace(cellName(cell), cell.base.seed);
   std::string manifestText;
   for (const auto& [name, seed] : manifest) manifestText += fmt::format("{} {}\n", name, seed);
   writeFileAtomically(manifestFile, manifestText);

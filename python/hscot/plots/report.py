@@ -18,6 +18,7 @@ Written files are listed on stdout, one per line; every skipped item gets one li
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import csv
 import json
 import math
@@ -33,7 +34,8 @@ try:
     import matplotlib.pyplot as plt
     import numpy as np
     from matplotlib.lines import Line2D
-    from matplotlib.patches import Patch
+    from matplotlib.collections import LineCollection
+    from matplotlib.patches import Patch, Rectangle
 
     MPL_ERROR: Optional[str] = None
 except Exception as error:  # pragma: no cover - depends on the machine
@@ -278,17 +280,18 @@ def regret_by_environment(run: Dict[str, Any]) -> Dict[int, float]:
 
 
 def draw_map_panel(ax: Any, index: int, layout: str, regret: float, selected: bool, heldout: bool,
-                   high: bool) -> None:
-    """One environment of a teaching map: the layout, its border and its title."""
+                   high: bool, origin: Tuple[float, float]) -> None:
+    """One environment of a teaching map, drawn at `origin` (x, y of its top-left cell) on the shared axes: the
+    layout, its cell grid, its border and its title."""
     image, marks = layout_image(layout)
-    ax.imshow(image, interpolation="nearest")
-    for x, y, marker in marks:
-        ax.plot(x, y, marker=marker, color="black", markersize=4, linestyle="none")
     h, w = image.shape[:2]
-    ax.set_xticks(np.arange(-0.5, w, 1), minor=True)
-    ax.set_yticks(np.arange(-0.5, h, 1), minor=True)
-    ax.grid(which="minor", color="0.7", linewidth=0.3)
-    ax.tick_params(which="both", length=0, labelbottom=False, labelleft=False)
+    x0, y0 = origin
+    ax.imshow(image, interpolation="nearest", extent=(x0 - 0.5, x0 + w - 0.5, y0 + h - 0.5, y0 - 0.5))
+    for x, y, marker in marks:
+        ax.plot(x0 + x, y0 + y, marker=marker, color="black", markersize=4, linestyle="none")
+    grid = [[(x0 - 0.5 + i, y0 - 0.5), (x0 - 0.5 + i, y0 + h - 0.5)] for i in range(1, w)]
+    grid += [[(x0 - 0.5, y0 - 0.5 + j), (x0 + w - 0.5, y0 - 0.5 + j)] for j in range(1, h)]
+    ax.add_collection(LineCollection(grid, colors="0.7", linewidths=0.3))
     colour, style = ("0.5", "solid")
     if selected:
         colour = SELECTED_COLOUR
@@ -296,13 +299,11 @@ def draw_map_panel(ax: Any, index: int, layout: str, regret: float, selected: bo
         colour, style = HELDOUT_COLOUR, "dashed"
     elif high:
         colour = HIGH_COLOUR
-    for spine in ax.spines.values():
-        spine.set_edgecolor(colour)
-        spine.set_linestyle(style)
-        spine.set_linewidth(3.0 if colour != "0.5" else 0.8)
+    ax.add_patch(Rectangle((x0 - 0.5, y0 - 0.5), w, h, fill=False, edgecolor=colour, linestyle=style,
+                           linewidth=3.0 if colour != "0.5" else 0.8))
     text = "n/a" if math.isnan(regret) else f"{regret:.3f}"
-    ax.set_title(f"{index}{' H' if heldout else ''}  r={text}", fontsize=7, pad=4,
-                 color="black" if not heldout else "#0b7c8a")
+    ax.text(x0 + (w - 1) / 2, y0 - 0.9, f"{index}{' H' if heldout else ''}  r={text}", fontsize=7, ha="center",
+            va="bottom", color="black" if not heldout else "#0b7c8a")
 
 
 def map_legend(layouts: List[str], high_regret: float) -> List[Any]:
@@ -342,17 +343,25 @@ def map_figure(data: Dict[str, Any], seed: int, out_dir: str, high_regret: float
     regrets = regret_by_environment(run)
     used = {int(e) for e in run.get("environments_used") or []}
     heldout = {int(e) for e in data.get("heldout_environments") or []}
+    # All panels on one axes (one image per layout at its own offset): 50 separate axes cost ten times more to draw.
     count = len(layouts)
     ncols = min(10, count)
     nrows = math.ceil(count / ncols)
-    fig, axes = plt.subplots(nrows, ncols, figsize=(1.45 * ncols, 1.6 * nrows + 0.9), squeeze=False)
-    for k, ax in enumerate(axes.flat):
-        if k >= count or not layouts[k]:
-            ax.axis("off")
+    shapes = [layout_image(layout)[0].shape[:2] if layout else (0, 0) for layout in layouts]
+    cell_h = max(hh for hh, _ in shapes) + 2.2  # room for the title
+    cell_w = max(ww for _, ww in shapes) + 1.0
+    fig, ax = plt.subplots(figsize=(1.45 * ncols, 1.6 * nrows + 0.9))
+    for k in range(count):
+        if not layouts[k]:
             continue
         r = regrets.get(k, math.nan)
         high = k not in heldout and not math.isnan(r) and r > high_regret
-        draw_map_panel(ax, k, layouts[k], r, k in used, k in heldout, high)
+        draw_map_panel(ax, k, layouts[k], r, k in used, k in heldout, high,
+                       ((k % ncols) * cell_w, (k // ncols) * cell_h + 1.5))
+    ax.set_xlim(-1.0, ncols * cell_w - 0.5)
+    ax.set_ylim(nrows * cell_h + 0.5, -0.5)
+    ax.set_aspect("equal")
+    ax.axis("off")
     values = [v for v in regrets.values() if not math.isnan(v)]
     mean = f"{sum(values) / len(values):.3f}" if values else "n/a"
     family = (data.get("config") or {}).get("family", "")
@@ -360,7 +369,7 @@ def map_figure(data: Dict[str, Any], seed: int, out_dir: str, high_regret: float
                  f"mean regret over all environments = {mean}", fontsize=11)
     handles = map_legend(layouts, high_regret)
     fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 9), frameon=False, fontsize=9)
-    fig.tight_layout(rect=(0, 0.05, 1, 0.96))
+    fig.subplots_adjust(left=0.01, right=0.99, bottom=0.07, top=0.93)
     return save(fig, out_dir, f"maps_{safe(cell)}_seed{seed}")
 
 
@@ -375,8 +384,9 @@ def load_json(path: str) -> Optional[Dict[str, Any]]:
         return None
 
 
-def teaching_maps(results: str, out_dir: str, seed: Optional[int], high_regret: float) -> List[str]:
-    """Teaching maps of every cell folder of RESULTS_DIR that has grid layouts."""
+def teaching_maps(results: str, out_dir: str, seed: Optional[int], high_regret: float,
+                  families: str) -> List[str]:
+    """Teaching maps of every cell folder of RESULTS_DIR whose family matches the glob `families`."""
     written: List[str] = []
     for name in sorted(os.listdir(results)):
         cell_dir = os.path.join(results, name)
@@ -390,7 +400,7 @@ def teaching_maps(results: str, out_dir: str, seed: Optional[int], high_regret: 
             warn(f"maps {name}: no seed_{chosen}.json")
             continue
         data = load_json(files[chosen])
-        if data is not None:
+        if data is not None and fnmatch.fnmatch(str((data.get("config") or {}).get("family", "")), families):
             written += map_figure(data, chosen, out_dir, high_regret)
     return written
 
@@ -400,6 +410,8 @@ def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
     parser = argparse.ArgumentParser(prog="python3 -m hscot.plots.report", description=__doc__.split("\n")[0])
     parser.add_argument("results", help="the results folder (summary.csv and <cell>/seed_<S>.json)")
     parser.add_argument("--out", help="where the figures go (default RESULTS_DIR/figures)")
+    parser.add_argument("--maps", default="lava*",
+                        help="teaching maps for the families matching this glob (default lava*, the paper's; * = all)")
     parser.add_argument("--seed", type=int, help="the seed of the teaching maps (default: the smallest present)")
     parser.add_argument("--high-regret", type=float, default=0.1,
                         help="training environments above this HSCOT regret get a yellow border (default 0.1)")
@@ -423,7 +435,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     for domain in sorted({k[0] for k in table}):
         for metric in METRICS:
             written += bar_figure(table, domain, metric, out_dir)
-    written += teaching_maps(args.results, out_dir, args.seed, args.high_regret)
+    written += teaching_maps(args.results, out_dir, args.seed, args.high_regret, args.maps)
     for path in written:
         print(path)
     return 0
