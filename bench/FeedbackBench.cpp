@@ -18,17 +18,23 @@
 
 namespace {
 
+/// The paper's feedback settings: all four modalities, 500 rollouts per state, budget 10,000 each.
+hscot::FeedbackSettings paperSettings(int maxHorizon) {
+  hscot::FeedbackSettings settings;
+  settings.modalities = {hscot::Modality::Demonstration, hscot::Modality::Comparison, hscot::Modality::EStop,
+                         hscot::Modality::Correction};
+  settings.trajsPerState = 500;
+  settings.maxHorizon = maxHorizon;
+  settings.totalBudget = 10'000;
+  return settings;
+}
+
 void BM_CandidateGenerationPaperGridWorld(benchmark::State& state) {
   const hscot::EnvironmentFamily family = hscot::makeEnvironmentFamily("gridworld", 1337);
   const std::vector<hscot::SolvedEnvironment> solved = hscot::solveFamily(family, 1);
   std::vector<int> training(40);
   std::iota(training.begin(), training.end(), 0);
-  hscot::FeedbackSettings settings;
-  settings.modalities = {hscot::Modality::Demonstration, hscot::Modality::Comparison, hscot::Modality::EStop,
-                         hscot::Modality::Correction};
-  settings.trajsPerState = 500;
-  settings.maxHorizon = 150;
-  settings.totalBudget = 10'000;
+  const hscot::FeedbackSettings settings = paperSettings(150);
   hscot::CandidateAtoms atoms;
   for (auto _ : state) {
     atoms = hscot::generateCandidateAtoms(family, solved, training, settings, 1337, /*threads=*/1);
@@ -55,12 +61,7 @@ void feedbackStage(benchmark::State& state, const char* familyName, int maxHoriz
   const std::vector<hscot::SolvedEnvironment> solved = hscot::solveFamily(family, 1);
   std::vector<int> training(40);
   std::iota(training.begin(), training.end(), 0);
-  hscot::FeedbackSettings settings;
-  settings.modalities = {hscot::Modality::Demonstration, hscot::Modality::Comparison, hscot::Modality::EStop,
-                         hscot::Modality::Correction};
-  settings.trajsPerState = 500;
-  settings.maxHorizon = maxHorizon;
-  settings.totalBudget = 10'000;
+  const hscot::FeedbackSettings settings = paperSettings(maxHorizon);
   const auto solver = hscot::makeClpSolver();
   std::size_t rows = 0;
   std::size_t elements = 0;

@@ -76,16 +76,15 @@ void runSweepCommand(const SweepConfig& sweep, const RunOptions& options) {
   const ReportResult report = writeReport(options.out, /*drawFigures=*/true);
   fmt::print("\n{:<10} {:<25} {:>17} {:>17} {:>11} {:>11}\n", "domain", "setting", "HSCOT held-out", "uniform held-out",
              "HSCOT envs", "unif. envs");
-  std::map<std::string, const AggregateRow*> rows;
-  for (const AggregateRow& row : report.rows) rows[row.domain + "/" + row.setting + "/" + row.method + "/" + row.metric] = &row;
+  const AggregateIndex index(report.rows);
   std::vector<std::pair<std::string, std::string>> groups;
   for (const AggregateRow& row : report.rows)
     if (std::find(groups.begin(), groups.end(), std::make_pair(row.domain, row.setting)) == groups.end())
       groups.emplace_back(row.domain, row.setting);
   const auto cell = [&](const std::string& d, const std::string& s, const char* m, const char* metric, int decimals) {
-    const auto it = rows.find(d + "/" + s + "/" + m + "/" + metric);
-    if (it == rows.end() || it->second->n == 0) return std::string("-");
-    return fmt::format("{:.{}f} ± {:.{}f}", it->second->mean, decimals, it->second->se, decimals);
+    const AggregateRow* row = index.find(d, s, m, metric);
+    if (row == nullptr || row->n == 0) return std::string("-");
+    return fmt::format("{:.{}f} ± {:.{}f}", row->mean, decimals, row->se, decimals);
   };
   for (const auto& [d, s] : groups)
     fmt::print("{:<10} {:<25} {:>17} {:>17} {:>11} {:>11}\n", d, s, cell(d, s, "hscot", "heldout_regret", 4),

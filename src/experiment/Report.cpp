@@ -20,10 +20,6 @@ namespace {
 
 using Json = nlohmann::json;
 
-constexpr const char* kSummaryKeys[] = {"mean_heldout_regret",   "mean_heldout_worst_tie_regret",
-                                        "mean_train_regret",     "mean_exact_coverage",
-                                        "mean_implied_coverage", "mean_environments",
-                                        "mean_atoms"};
 constexpr std::size_t kMetrics = std::size(kReportMetrics);
 
 constexpr const char* kSettingOrder[] = {"demonstration",
@@ -120,22 +116,6 @@ std::string published(const std::string& domain, const std::string& setting, con
 
 std::string csvNumber(double value) { return std::isnan(value) ? std::string("nan") : fmt::format("{:.17g}", value); }
 
-/// The aggregate row for a key, if any.
-class RowIndex {
- public:
-  explicit RowIndex(const std::vector<AggregateRow>& rows) {
-    for (const AggregateRow& r : rows) index_[r.domain + "/" + r.setting + "/" + r.method + "/" + r.metric] = &r;
-  }
-  [[nodiscard]] const AggregateRow* find(const std::string& d, const std::string& s, const std::string& m,
-                                         const std::string& metric) const {
-    const auto it = index_.find(d + "/" + s + "/" + m + "/" + metric);
-    return it == index_.end() ? nullptr : it->second;
-  }
-
- private:
-  std::map<std::string, const AggregateRow*> index_;
-};
-
 std::string meanPlusMinus(const AggregateRow* row, bool standardError, int decimals) {
   if (row == nullptr || row->n == 0) return "–";
   return fmt::format("{:.{}f} ± {:.{}f}", row->mean, decimals, standardError ? row->se : row->std, decimals);
@@ -165,7 +145,7 @@ std::vector<std::string> methodsOf(const std::vector<AggregateRow>& rows) {
 }
 
 /// A per-domain table: rows = settings, columns = methods (value, and the paper's beside hscot and uniform).
-void metricTable(std::ostringstream& md, const std::vector<AggregateRow>& rows, const RowIndex& index,
+void metricTable(std::ostringstream& md, const std::vector<AggregateRow>& rows, const AggregateIndex& index,
                  const std::string& metric, bool standardError, int decimals) {
   const std::vector<std::string> methods = methodsOf(rows);
   for (const std::string& domain : domainsOf(rows)) {
@@ -225,7 +205,8 @@ std::vector<ResultRecord> readResults(const std::filesystem::path& folder) {
         record.seed = json.at("seed").get<std::uint64_t>();
         record.method = method;
         const Json& summary = entry.at("summary");
-        for (const char* key : kSummaryKeys) record.values.push_back(numberOrNan(summary.at(key)));
+        for (const char* metric : kReportMetrics)  // the cell file's summary key is "mean_<metric>"
+          record.values.push_back(numberOrNan(summary.at(std::string("mean_") + metric)));
         records.push_back(std::move(record));
       }
     } catch (const std::exception& e) {
@@ -233,6 +214,16 @@ std::vector<ResultRecord> readResults(const std::filesystem::path& folder) {
     }
   }
   return records;
+}
+
+AggregateIndex::AggregateIndex(const std::vector<AggregateRow>& rows) {
+  for (const AggregateRow& r : rows) index_[r.domain + "/" + r.setting + "/" + r.method + "/" + r.metric] = &r;
+}
+
+const AggregateRow* AggregateIndex::find(const std::string& domain, const std::string& setting,
+                                         const std::string& method, const std::string& metric) const {
+  const auto it = index_.find(domain + "/" + setting + "/" + method + "/" + metric);
+  return it == index_.end() ? nullptr : it->second;
 }
 
 std::vector<AggregateRow> aggregateResults(const std::vector<ResultRecord>& records) {
@@ -294,7 +285,7 @@ ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) 
         << csvNumber(r.std) << ',' << csvNumber(r.se) << ',' << r.n << '\n';
   writeFileAtomically(folder / "summary.csv", csv.str());
 
-  const RowIndex index(result.rows);
+  const AggregateIndex index(result.rows);
   std::set<std::uint64_t> seeds;
   for (const ResultRecord& r : result.records) seeds.insert(r.seed);
   std::ostringstream md;

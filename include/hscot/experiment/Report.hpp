@@ -12,6 +12,7 @@
 // left out of its group.
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,18 @@ struct AggregateRow {
   std::string domain, setting, method, metric;
   double mean = 0.0, std = 0.0, se = 0.0;
   std::size_t n = 0;  ///< seeds with a value
+};
+
+/// Look-up of aggregate rows by (domain, setting, method, metric); the rows must outlive the index.
+class AggregateIndex {
+ public:
+  explicit AggregateIndex(const std::vector<AggregateRow>& rows);
+  /// The row, or nullptr when the group does not exist.
+  [[nodiscard]] const AggregateRow* find(const std::string& domain, const std::string& setting,
+                                         const std::string& method, const std::string& metric) const;
+
+ private:
+  std::map<std::string, const AggregateRow*> index_;
 };
 
 struct ReportResult {
