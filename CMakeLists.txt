@@ -11,6 +11,13 @@ option(HSCOT_BUILD_TESTS "Build the unit and CLI tests" ON)
 option(HSCOT_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 option(HSCOT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(HSCOT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The Python module needs pybind11 (pybind11-dev) and Debian's Python (python3-dev); it is built by default when they
+# are present, except in sanitizer builds (an instrumented extension cannot be loaded into a plain interpreter).
+set(HSCOT_PYTHON_DEFAULT ON)
+if(HSCOT_SANITIZE)
+  set(HSCOT_PYTHON_DEFAULT OFF)
+endif()
+option(HSCOT_BUILD_PYTHON "Build the Python module hscot (pybind11)" ${HSCOT_PYTHON_DEFAULT})
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -33,6 +40,21 @@ pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)  # COIN-OR CLP (EPL): the LP
 
 add_subdirectory(src)
 add_subdirectory(apps/hscot)
+
+if(HSCOT_BUILD_PYTHON)
+  # Debian's interpreter, which sees Debian's numpy (the first python3 on PATH may be another one).
+  if(NOT Python_EXECUTABLE)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG QUIET)
+  if(pybind11_FOUND)
+    add_subdirectory(bindings)
+  else()
+    message(STATUS "pybind11 not found: the Python module is not built")
+    set(HSCOT_BUILD_PYTHON OFF)
+  endif()
+endif()
 
 if(HSCOT_BUILD_BENCH)
   find_package(benchmark QUIET)

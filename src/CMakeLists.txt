@@ -2,6 +2,7 @@
 file(GLOB HSCOT_LIBRARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 add_library(hscot STATIC ${HSCOT_LIBRARY_SOURCES})
 add_library(hscot::hscot ALIAS hscot)
+set_target_properties(hscot PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also linked into the Python module
 target_include_directories(hscot PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(hscot PUBLIC HSCOT_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(hscot PRIVATE HSCOT_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python")

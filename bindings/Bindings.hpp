@@ -1,0 +1,52 @@
+#pragma once
+// Shared pieces of the Python module (hscot._hscot): one bind function per stage, and the conversions they share.
+// Conventions, for every binding:
+//   - vectors and matrices are numpy arrays (copies; a matrix is row i = one state, constraint or trajectory);
+//   - enums are their config names as strings ("demonstration", "max-margin", ...), never integers;
+//   - bad input raises hscot.HscotError (a ValueError) with the library's message;
+//   - calls that can take long (solving, feedback generation, LPs, whole cells) release the GIL.
+
+#include "hscot/core/Types.hpp"
+#include "hscot/feedback/Modality.hpp"
+
+#include <nlohmann/json.hpp>
+#include <pybind11/pybind11.h>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hscot::python {
+
+namespace py = pybind11;
+
+/// Releases the GIL for the duration of a bound call (arguments are converted before, results after).
+using ReleaseGil = py::call_guard<py::gil_scoped_release>;
+
+/// A JSON value as json.loads would give it from the file nlohmann::json writes (dict, list, str, int, float, bool,
+/// None; a NaN or infinite number is None, as the file writes null).
+[[nodiscard]] py::object toPython(const nlohmann::json& value);
+[[nodiscard]] py::object toPython(const nlohmann::ordered_json& value);
+
+/// The elements of a member vector of `self` as a Python list of views that keep `self` alive (no copies).
+template <typename Owner, typename Element>
+[[nodiscard]] py::list referenceList(py::object self, const std::vector<Element> Owner::*member) {
+  const Owner& owner = self.cast<const Owner&>();
+  py::list list;
+  for (const Element& element : owner.*member)
+    list.append(py::cast(&element, py::return_value_policy::reference_internal, self));
+  return list;
+}
+
+/// The modality called `name`; throws std::invalid_argument listing the names.
+[[nodiscard]] Modality modalityNamed(std::string_view name);
+
+void bindMdp(py::module_& module);
+void bindEnvironments(py::module_& module);
+void bindFeedback(py::module_& module);
+void bindConstraints(py::module_& module);
+void bindTeaching(py::module_& module);
+void bindLearning(py::module_& module);
+void bindExperiment(py::module_& module);
+
+}  // namespace hscot::python

@@ -1,0 +1,168 @@
+// Python bindings of whole experiments: one cell from a TOML config (the same result dict as the file `hscot run`
+// writes), sweeps, and results folders read back (records, aggregates, the report).
+#include "Bindings.hpp"
+
+#include "hscot/experiment/CellConfig.hpp"
+#include "hscot/experiment/CellRun.hpp"
+#include "hscot/experiment/Report.hpp"
+#include "hscot/experiment/Sweep.hpp"
+#include "hscot/experiment/SweepConfig.hpp"
+
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <optional>
+
+namespace hscot::python {
+namespace {
+
+/// Runs a cell without the GIL and returns its result file's JSON (and, when asked, the timings).
+py::object runCellToPython(CellConfig config, std::optional<std::uint64_t> seed, std::optional<unsigned> threads,
+                           bool withTimings) {
+  if (seed) config.base.seed = *seed;
+  if (threads) config.base.threads = *threads;
+  nlohmann::ordered_json result, timings;
+  {
+    const py::gil_scoped_release release;
+    const CellResult cell = runCell(config);
+    result = toJson(cell);
+    if (withTimings) timings = timingsJson(cell);
+  }
+  if (withTimings) return py::make_tuple(toPython(result), toPython(timings));
+  return toPython(result);
+}
+
+py::dict recordDict(const ResultRecord& record) {
+  py::dict dict;
+  dict["cell"] = record.cell;
+  dict["domain"] = record.domain;
+  dict["setting"] = record.setting;
+  dict["seed"] = record.seed;
+  dict["method"] = record.method;
+  std::size_t i = 0;
+  for (const char* metric : kReportMetrics) dict[metric] = record.values.at(i++);
+  return dict;
+}
+
+py::dict rowDict(const AggregateRow& row) {
+  py::dict dict;
+  dict["domain"] = row.domain;
+  dict["setting"] = row.setting;
+  dict["method"] = row.method;
+  dict["metric"] = row.metric;
+  dict["mean"] = row.mean;
+  dict["std"] = row.std;
+  dict["se"] = row.se;
+  dict["n"] = row.n;
+  return dict;
+}
+
+}  // namespace
+
+void bindExperiment(py::module_& m) {
+  m.def(
+      "run_toml",
+      [](const std::string& text, const std::string& source, std::optional<std::uint64_t> seed,
+         std::optional<unsigned> threads, bool withTimings) {
+        return runCellToPython(parseCellConfig(text, source), seed, threads, withTimings);
+      },
+      py::arg("text"), py::arg("source") = "<string>", py::arg("seed") = std::nullopt,
+      py::arg("threads") = std::nullopt, py::arg("timings") = false,
+      R"(Runs one experiment cell from TOML text and returns its result as a dict.
+
+The dict equals the JSON file `hscot run` writes for the same config and seed (docs/run.md). seed and threads
+override the config's; the result does not depend on threads. timings=True returns (result, timings).)");
+  m.def(
+      "run_file",
+      [](const std::filesystem::path& path, std::optional<std::uint64_t> seed, std::optional<unsigned> threads,
+         bool withTimings) { return runCellToPython(readCellConfig(path), seed, threads, withTimings); },
+      py::arg("path"), py::arg("seed") = std::nullopt, py::arg("threads") = std::nullopt,
+      py::arg("timings") = false, "run_toml for a config file (one cell; a sweep is run with run_sweep).");
+
+  m.def(
+      "read_sweep",
+      [](const std::filesystem::path& path) {
+        const SweepConfig sweep = readSweepConfig(path);
+        py::list cells;
+        for (const CellConfig& cell : sweep.cells) {
+          py::dict dict;
+          dict["cell"] = cellName(cell);
+          dict["seed"] = cell.base.seed;
+          dict["config_hash"] = cellConfigHash(cell);
+          dict["config"] = toPython(cellConfigJson(cell));
+          cells.append(dict);
+        }
+        return cells;
+      },
+      py::arg("path"), "The cells of a sweep (or single-cell) config: [{cell, seed, config_hash, config}, ...].");
+  m.def(
+      "run_sweep",
+      [](const std::filesystem::path& path, const std::filesystem::path& out, unsigned threads,
+         const std::string& only, const std::vector<std::uint64_t>& seeds) {
+        const SweepConfig sweep = readSweepConfig(path);
+        SweepOptions options;
+        options.out = out;
+        options.threads = threads;
+        options.only = only;
+        options.seeds = seeds;
+        SweepResult result;
+        {
+          const py::gil_scoped_release release;
+          result = runSweep(sweep, options);
+        }
+        py::list cells;
+        for (const SweepCellOutcome& outcome : result.cells) {
+          py::dict dict;
+          dict["cell"] = outcome.cell;
+          dict["seed"] = outcome.seed;
+          dict["file"] = outcome.file.string();
+          dict["skipped"] = outcome.skipped;
+          cells.append(dict);
+        }
+        py::dict summary;
+        summary["cells"] = cells;
+        summary["computed"] = result.computed;
+        summary["skipped"] = result.skipped;
+        summary["seconds"] = result.seconds;
+        return summary;
+      },
+      py::arg("path"), py::arg("out") = "results", py::arg("threads") = 0, py::arg("only") = "",
+      py::arg("seeds") = std::vector<std::uint64_t>{},
+      "Runs (or resumes) a sweep into out/<cell>/seed_<S>.json, as `hscot run CONFIG`; returns what it did.");
+
+  m.def(
+      "read_results",
+      [](const std::filesystem::path& folder) {
+        py::list records;
+        for (const ResultRecord& record : readResults(folder)) records.append(recordDict(record));
+        return records;
+      },
+      py::arg("folder"),
+      "Per cell, seed and method the headline numbers of every result file under folder (NaN when absent).");
+  m.def(
+      "aggregate_results",
+      [](const std::filesystem::path& folder) {
+        py::list rows;
+        for (const AggregateRow& row : aggregateResults(readResults(folder))) rows.append(rowDict(row));
+        return rows;
+      },
+      py::arg("folder"), "Mean, population std, standard error and n over seeds, per domain, setting, method, metric.");
+  m.def(
+      "write_report",
+      [](const std::filesystem::path& folder, bool figures) {
+        ReportResult report;
+        {
+          const py::gil_scoped_release release;
+          report = writeReport(folder, figures);
+        }
+        py::dict dict;
+        dict["files"] = report.files;
+        dict["missing"] = report.missing;
+        dict["figures"] = report.figures;
+        return dict;
+      },
+      py::arg("folder"), py::arg("figures") = false,
+      "Writes folder/summary.csv and folder/report.md (and the figures when asked), as `hscot report`.");
+}
+
+}  // namespace hscot::python

@@ -1,0 +1,112 @@
+// Python bindings of the learner (max-margin LP and the authors' objectives) and of regret evaluation.
+#include "Bindings.hpp"
+
+#include "hscot/core/Error.hpp"
+#include "hscot/env/EnvironmentFamily.hpp"
+#include "hscot/env/SolvedFamily.hpp"
+#include "hscot/evaluation/Regret.hpp"
+#include "hscot/learning/MaxMarginLearner.hpp"
+#include "hscot/lp/LpSolver.hpp"
+
+#include <fmt/format.h>
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+namespace hscot::python {
+namespace {
+
+LearnerObjective objectiveNamed(const std::string& name) {
+  for (const LearnerObjective o :
+       {LearnerObjective::MaxMargin, LearnerObjective::ReferenceMeanMargin, LearnerObjective::ReferenceMaximin})
+    if (toString(o) == name) return o;
+  throwInvalid("unknown learner objective '{}' (expected max-margin, reference-mean-margin or reference-maximin)",
+               name);
+}
+
+RegretOptions regretOptions(const std::string& start, bool worstCaseTies) {
+  RegretOptions options;
+  if (start == "non-terminal") options.start = RegretStart::UniformNonTerminal;
+  else if (start == "all-states") options.start = RegretStart::AllStates;
+  else if (start == "mdp-start") options.start = RegretStart::MdpStart;
+  else throwInvalid("unknown regret start '{}' (expected non-terminal, all-states or mdp-start)", start);
+  options.worstCaseTies = worstCaseTies;
+  return options;
+}
+
+}  // namespace
+
+void bindLearning(py::module_& m) {
+  py::class_<LearnerResult>(m, "LearnerResult", "The learned reward and how it was found.")
+      .def_property_readonly("status", [](const LearnerResult& r) { return std::string(toString(r.status)); },
+                             "separated, zero-margin-only, soft-margin, reference-zero, failed or empty-input.")
+      .def_readonly("weights", &LearnerResult::weights, "w-hat, |w-hat|_1 = 1 (0 when nothing was learned).")
+      .def_readonly("margin", &LearnerResult::margin, "min_i v_i . w-hat over the unit rows.")
+      .def_readonly("primary_objective", &LearnerResult::primaryObjective)
+      .def_readonly("primary_fell_back", &LearnerResult::primaryFellBack)
+      .def_readonly("used_rows", &LearnerResult::usedRows)
+      .def_readonly("zero_rows", &LearnerResult::zeroRows)
+      .def_readonly("violated_rows", &LearnerResult::violatedRows)
+      .def_readonly("equality_rows", &LearnerResult::equalityRows)
+      .def_readonly("lps_solved", &LearnerResult::lpsSolved)
+      .def_property_readonly("consistent", &LearnerResult::consistent, "w-hat satisfies every row.")
+      .def("__repr__", [](const LearnerResult& r) {
+        return fmt::format("<hscot.LearnerResult {} margin={:.6g}>", toString(r.status), r.margin);
+      });
+  m.def(
+      "learn_reward",
+      [](const Matrix& rows, const std::string& objective, double epsilon, bool zeroOnFailure) {
+        LearnerOptions options;
+        options.objective = objectiveNamed(objective);
+        options.referenceEpsilon = epsilon;
+        options.referenceZeroOnFailure = zeroOnFailure;
+        const auto solver = makeClpSolver();
+        return learnReward(rows, *solver, options);
+      },
+      py::arg("rows"), py::arg("objective") = "max-margin", py::arg("epsilon") = kReferenceEpsilon,
+      py::arg("zero_on_failure") = false, ReleaseGil(),
+      R"(Learns w-hat from an (n, d) array of rows (w . v >= 0 each) by a linear program.
+
+objective "max-margin" (the paper's): maximise t s.t. v_i . w >= t, |w|_1 <= 1; rows that only admit w on the
+boundary or contradict each other fall back to the relative interior, then a soft margin (see status).)");
+
+  py::class_<RegretResult>(m, "RegretResult", "Regret of a learned reward in one environment.")
+      .def_readonly("regret", &RegretResult::regret, "First-index tie-breaking among w-hat's tied actions.")
+      .def_readonly("worst_tie_regret", &RegretResult::worstTieRegret, "The worst w-hat-greedy policy.")
+      .def_readonly("learned_has_ties", &RegretResult::learnedHasTies)
+      .def_readonly("tied_states", &RegretResult::tiedStates)
+      .def_readonly("state_regret", &RegretResult::stateRegret)
+      .def_readonly("worst_state_regret", &RegretResult::worstStateRegret)
+      .def_readonly("policy", &RegretResult::policy)
+      .def_readonly("worst_policy", &RegretResult::worstPolicy);
+  m.def(
+      "evaluate_regret",
+      [](const Mdp& mdp, const SolvedEnvironment& solved, const Vector& trueReward, const Vector& learned,
+         const std::string& start, bool worstCaseTies) {
+        return evaluateRegret(mdp, solved, trueReward, learned, regretOptions(start, worstCaseTies));
+      },
+      py::arg("mdp"), py::arg("solved"), py::arg("true_reward"), py::arg("learned"), py::arg("start") = "non-terminal",
+      py::arg("worst_case_ties") = true, ReleaseGil(),
+      "sum_s mu(s) (V*(s) - V^pi(s)) for pi greedy in the learned weights; start: non-terminal, all-states or "
+      "mdp-start.");
+
+  py::class_<RegretSummary>(m, "RegretSummary", "Regrets over a list of environments; the mean is the paper's Loss.")
+      .def_readonly("environments", &RegretSummary::environments)
+      .def_readonly("results", &RegretSummary::results)
+      .def_readonly("regrets", &RegretSummary::regrets)
+      .def_readonly("worst_tie_regrets", &RegretSummary::worstTieRegrets)
+      .def_readonly("mean_regret", &RegretSummary::meanRegret)
+      .def_readonly("mean_worst_tie_regret", &RegretSummary::meanWorstTieRegret)
+      .def_readonly("environments_with_ties", &RegretSummary::environmentsWithTies);
+  m.def(
+      "evaluate_regrets",
+      [](const EnvironmentFamily& family, const std::vector<SolvedEnvironment>& solved,
+         const std::vector<int>& environments, const Vector& learned, const std::string& start, bool worstCaseTies,
+         unsigned threads) {
+        return evaluateRegrets(family, solved, environments, learned, regretOptions(start, worstCaseTies), threads);
+      },
+      py::arg("family"), py::arg("solved"), py::arg("environments"), py::arg("learned"),
+      py::arg("start") = "non-terminal", py::arg("worst_case_ties") = true, py::arg("threads") = 0, ReleaseGil(),
+      "evaluate_regret for each listed family index, with the family's true reward.");
+}
+
+}  // namespace hscot::python

@@ -1,0 +1,110 @@
+// Python bindings of the teachers (HSCOT, HSCOT with implication coverage, uniform, single-environment SCOT) and of
+// coverage. An atom is named by (environment, atom): its training environment and its index in that environment's
+// candidate list.
+#include "Bindings.hpp"
+
+#include "hscot/core/Rng.hpp"
+#include "hscot/lp/LpSolver.hpp"
+#include "hscot/teaching/Coverage.hpp"
+#include "hscot/teaching/Hscot.hpp"
+#include "hscot/teaching/ImplicationHscot.hpp"
+#include "hscot/teaching/Scot.hpp"
+#include "hscot/teaching/TeachingSet.hpp"
+#include "hscot/teaching/UniformTeacher.hpp"
+
+#include <fmt/format.h>
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+namespace hscot::python {
+namespace {
+
+int rowDimension(const CandidateAtoms& candidates) {
+  for (const EnvironmentCandidates& environment : candidates.environments)
+    for (const Atom& atom : environment.atoms)
+      if (!atom.rows.empty()) return static_cast<int>(atom.rows.front().size());
+  return 0;
+}
+
+}  // namespace
+
+void bindTeaching(py::module_& m) {
+  py::class_<TeachingSet>(m, "TeachingSet", "What a teacher chose: candidate atoms in the order chosen.")
+      .def_property_readonly("atoms",
+                             [](const TeachingSet& set) {
+                               std::vector<std::pair<int, int>> atoms;
+                               for (const ChosenAtom& a : set.atoms) atoms.emplace_back(a.environment, a.atom);
+                               return atoms;
+                             },
+                             "[(environment, atom), ...] in pick order.")
+      .def_readonly("selected_environments", &TeachingSet::selectedEnvironments,
+                    "HSCOT's stage-1 environments in selection order (otherwise the environments used).")
+      .def_readonly("uncovered_elements", &TeachingSet::uncoveredElements)
+      .def_readonly("complete", &TeachingSet::complete, "The teacher covered its whole target.")
+      .def_property_readonly("environments_used", &environmentsUsed, "Distinct environments of the chosen atoms.")
+      .def("__len__", &TeachingSet::size)
+      .def("__repr__", [](const TeachingSet& set) {
+        return fmt::format("<hscot.TeachingSet |D|={} environments={}>", set.size(), environmentsUsed(set).size());
+      });
+
+  m.def(
+      "teach_hscot",
+      [](const CandidateAtoms& candidates, const ConstraintUniverse& universe) {
+        return teachHscot(candidates, universe).teaching;
+      },
+      py::arg("candidates"), py::arg("universe"), ReleaseGil(),
+      "HSCOT: greedy environment cover of U by the U_k, then greedy atom cover within the chosen environments.");
+  m.def(
+      "teach_hscot_implication",
+      [](const CandidateAtoms& candidates, const ConstraintUniverse& universe, bool prune) {
+        const auto solver = makeClpSolver();
+        ImplicationHscotOptions options;
+        options.prune = prune;
+        return teachHscotByImplication(candidates, universe, *solver, options).teaching;
+      },
+      py::arg("candidates"), py::arg("universe"), py::arg("prune") = true, ReleaseGil(),
+      "HSCOT with implication coverage (an element counts as covered when the chosen rows imply it), then reverse "
+      "deletion.");
+  m.def(
+      "teach_uniform",
+      [](const CandidateAtoms& candidates, std::size_t count, std::uint64_t seed, std::uint64_t trial) {
+        Rng rng = Rng(seed).child("uniform", {trial});
+        return teachUniform(candidates, count, rng);
+      },
+      py::arg("candidates"), py::arg("count"), py::arg("seed"), py::arg("trial") = 0,
+      "The uniform baseline: count atoms drawn without replacement, from the stream a cell's trial uses.");
+  m.def(
+      "teach_scot",
+      [](const CandidateAtoms& candidates, int environment) {
+        const auto solver = makeClpSolver();
+        return teachScotInEnvironment(candidates, environment, *solver).teaching;
+      },
+      py::arg("candidates"), py::arg("environment"), ReleaseGil(),
+      "Single-environment SCOT: greedy cover of the environment's own BEC by its own atoms.");
+  m.def("largest_universe_environment", &largestUniverseEnvironment, py::arg("universe"),
+        "The training environment with the largest U_k (ties to the lowest index).");
+
+  m.def(
+      "teaching_rows",
+      [](const TeachingSet& set, const CandidateAtoms& candidates) {
+        return teachingRows(set, candidates, rowDimension(candidates));
+      },
+      py::arg("teaching"), py::arg("candidates"), "(n, d) array: the unit rows of the chosen atoms, in order.");
+
+  py::class_<CoverageResult>(m, "CoverageResult", "How much of U a teaching set covers.")
+      .def_readonly("exact", &CoverageResult::exact, "Elements with a row of their own direction in D.")
+      .def_readonly("implied", &CoverageResult::implied, "Elements implied by the cone of D's rows (LPs).")
+      .def_readonly("implied_unknown", &CoverageResult::impliedUnknown)
+      .def_readonly("exact_fraction", &CoverageResult::exactFraction)
+      .def_readonly("implied_fraction", &CoverageResult::impliedFraction);
+  m.def(
+      "measure_coverage",
+      [](const TeachingSet& set, const CandidateAtoms& candidates, const ConstraintUniverse& universe) {
+        const auto solver = makeClpSolver();
+        return measureCoverage(set, teachingRows(set, candidates, rowDimension(candidates)), universe, *solver);
+      },
+      py::arg("teaching"), py::arg("candidates"), py::arg("universe"), ReleaseGil(),
+      "Exact and implied coverage of U by the teaching set.");
+}
+
+}  // namespace hscot::python

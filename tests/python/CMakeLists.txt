@@ -1,0 +1,16 @@
+# Python tests (pytest, Debian's python3-pytest) of the module hscot, one ctest test per file. They import the build
+# tree's copy of the package and cross-check against the CLI binary of the same build.
+file(GLOB HSCOT_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+foreach(test_file ${HSCOT_PYTHON_TESTS})
+  get_filename_component(test_name ${test_file} NAME_WE)
+  add_test(NAME python.${test_name}
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
+  set_tests_properties(python.${test_name} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${HSCOT_PYTHON_BUILD_DIR};HSCOT_CLI=$<TARGET_FILE:hscot_cli>;PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT 600)
+endforeach()
+
+# The one-command install into a virtual environment, then an import from outside the source tree.
+add_test(NAME python.install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                 ${Python_EXECUTABLE})

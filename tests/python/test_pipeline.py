@@ -1,0 +1,84 @@
+"""The teaching pipeline step by step from Python: feedback, universe, teachers, learner, regret."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import hscot
+
+
+@pytest.fixture(scope="module")
+def pipeline(gridworld, gridworld_solved):
+    split = hscot.split_environments(len(gridworld), 0.25, 1337)
+    settings = hscot.feedback_settings({"modalities": ["demonstration", "comparison"], "trajs_per_state": 8,
+                                        "max_horizon": 40, "total_budget": 100})
+    candidates = hscot.generate_candidates(gridworld, gridworld_solved, split.training, settings, 1337)
+    universe = hscot.build_universe(candidates)
+    return split, settings, candidates, universe
+
+
+def test_settings_from_dict(pipeline):
+    _, settings, _, _ = pipeline
+    assert settings.modalities == ["demonstration", "comparison"]
+    assert settings.to_dict()["total_budget"] == 100
+    assert hscot.FeedbackSettings().to_dict()["trajs_per_state"] == 500  # the paper's default
+
+
+def test_candidates_and_universe_agree(pipeline, gridworld):
+    split, _, candidates, universe = pipeline
+    assert [e.family_index for e in candidates.environments] == split.training
+    assert sum(len(e.atoms) for e in candidates.environments) == candidates.total_atoms()
+    assert candidates.atom_counts["estop"] == 0
+    d = gridworld[0].feature_dim
+    for environment in candidates.environments:
+        for atom in environment.atoms:
+            assert atom.rows.shape[1] == d
+            # the rational teacher's rows hold for w*
+            assert (atom.rows @ gridworld.true_reward >= -1e-9 * np.linalg.norm(atom.rows, axis=1)).all()
+    assert universe.element_rows.shape == (len(universe), d)
+    assert set().union(*map(set, universe.environment_elements)) == set(range(len(universe)))
+    assert universe.counts["total"]["universe_elements"] == len(universe)
+
+
+def test_teachers_cover_and_learn(pipeline, gridworld, gridworld_solved):
+    split, _, candidates, universe = pipeline
+    for teaching in (hscot.teach_hscot(candidates, universe), hscot.teach_hscot_implication(candidates, universe)):
+        assert teaching.complete
+        coverage = hscot.measure_coverage(teaching, candidates, universe)
+        assert coverage.exact_fraction == 1.0 and coverage.implied_fraction == 1.0
+        rows = hscot.teaching_rows(teaching, candidates)
+        learned = hscot.learn_reward(rows)
+        assert learned.consistent, learned.status
+        assert (rows @ learned.weights >= -1e-9).all()
+        assert np.abs(learned.weights).sum() == pytest.approx(1.0)
+        summary = hscot.evaluate_regrets(gridworld, gridworld_solved, split.training, learned.weights)
+        assert all(r >= 0 for r in summary.regrets)
+        assert summary.mean_regret == pytest.approx(np.mean(summary.regrets))
+
+
+def test_baselines(pipeline):
+    _, _, candidates, universe = pipeline
+    hscot_set = hscot.teach_hscot(candidates, universe)
+    uniform = hscot.teach_uniform(candidates, len(hscot_set), seed=1337, trial=0)
+    assert len(uniform) == len(hscot_set)
+    assert uniform.atoms == hscot.teach_uniform(candidates, len(hscot_set), seed=1337, trial=0).atoms
+    k = hscot.largest_universe_environment(universe)
+    scot = hscot.teach_scot(candidates, k)
+    assert scot.selected_environments == [k]
+    assert {e for e, _ in scot.atoms} == {k}
+
+
+def test_true_reward_regret_is_zero(gridworld, gridworld_solved):
+    for k in range(3):
+        result = hscot.evaluate_regret(gridworld[k], gridworld_solved[k], gridworld.true_reward,
+                                       gridworld.true_reward)
+        assert result.regret == pytest.approx(0.0, abs=1e-6)
+        assert result.worst_tie_regret >= result.regret
+
+
+def test_learner_statuses():
+    assert hscot.learn_reward(np.zeros((0, 3))).status == "empty-input"
+    assert hscot.learn_reward(np.array([[1.0, 0.0], [-1.0, 0.0]])).status == "zero-margin-only"
+    separated = hscot.learn_reward(np.array([[1.0, 0.2], [0.3, 1.0]]))
+    assert separated.status == "separated" and separated.margin > 0

@@ -1,0 +1,70 @@
+"""Whole cells and sweeps from Python, cross-checked against the CLI's files."""
+
+from __future__ import annotations
+
+import json
+import pathlib
+import subprocess
+
+import pytest
+
+import hscot
+
+
+def cli_run(cli: pathlib.Path, config: pathlib.Path, out: pathlib.Path, *args: str) -> None:
+    subprocess.run([str(cli), "run", str(config), "--out", str(out), "--quiet", *args], check=True,
+                   stdout=subprocess.DEVNULL)
+
+
+def test_cell_from_python_equals_the_cli_json(cli, small_cell, tmp_path):
+    config = tmp_path / "cell.toml"
+    config.write_text(hscot.to_toml(small_cell))
+    cli_run(cli, config, tmp_path / "cli", "--seed", "1341", "--threads", "1")
+    from_cli = json.loads((tmp_path / "cli" / "small" / "seed_1341.json").read_text())
+    from_dict = hscot.run(small_cell, seed=1341, threads=2)
+    assert from_dict == from_cli
+    assert from_dict["config_hash"] == from_cli["config_hash"]
+    from_file = hscot.run(config, seed=1341)
+    assert from_file == from_cli
+
+
+def test_result_dict_has_the_documented_fields(small_cell):
+    result, timings = hscot.run(small_cell, timings=True)
+    assert result["seed"] == 1340
+    assert list(result["methods"]) == ["hscot", "uniform", "scot-largest"]
+    assert "total" in json.dumps(timings)
+    assert result["methods"]["hscot"]["summary"]["mean_exact_coverage"] == 1.0
+    assert result["methods"]["uniform"]["summary"]["runs"] == 3
+
+
+def test_sweep_from_python_equals_the_cli_sweep(cli, small_cell, tmp_path):
+    sweep = dict(small_cell)
+    sweep.pop("cell")
+    sweep["sweep"] = {"modalities": [["demonstration"], ["comparison"]], "seeds": [1337, 1338]}
+    config = tmp_path / "sweep.toml"
+    config.write_text(hscot.to_toml(sweep))
+    cells = hscot.read_sweep(config)
+    assert [(c["cell"], c["seed"]) for c in cells] == [
+        ("gridworld-demonstration", 1337), ("gridworld-demonstration", 1338),
+        ("gridworld-comparison", 1337), ("gridworld-comparison", 1338)]
+
+    done = hscot.run_sweep(config, tmp_path / "py", threads=2)
+    assert done["computed"] == 4 and done["skipped"] == 0
+    again = hscot.run_sweep(config, tmp_path / "py", threads=1)
+    assert again["computed"] == 0 and again["skipped"] == 4
+    cli_run(cli, config, tmp_path / "cli")
+    for cell in cells:
+        name = f"{cell['cell']}/seed_{cell['seed']}.json"
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+
+    records = hscot.read_results(tmp_path / "py")
+    assert {(r["cell"], r["seed"], r["method"]) for r in records} == {
+        (c["cell"], c["seed"], m) for c in cells for m in ("hscot", "uniform", "scot-largest")}
+    rows = hscot.aggregate_results(tmp_path / "py")
+    mean = next(r for r in rows if r["setting"] == "comparison" and r["method"] == "hscot"
+                and r["metric"] == "heldout_regret")
+    values = [r["heldout_regret"] for r in records if r["setting"] == "comparison" and r["method"] == "hscot"]
+    assert mean["n"] == 2 and mean["mean"] == pytest.approx(sum(values) / 2)
+    report = hscot.write_report(tmp_path / "py")
+    assert report["files"] == 4 and report["missing"] == []
+    assert (tmp_path / "py" / "summary.csv").exists()
