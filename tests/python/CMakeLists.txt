@@ -14,3 +14,11 @@ endforeach()
 add_test(NAME python.install
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                  ${Python_EXECUTABLE})
+
+# The notebook-style example of docs/examples runs end to end (it draws with matplotlib).
+add_test(NAME python.example
+         COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/examples/teaching_tour.py
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/example)
+set_tests_properties(python.example PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${HSCOT_PYTHON_BUILD_DIR};PYTHONDONTWRITEBYTECODE=1"
+  PASS_REGULAR_EXPRESSION "wrote .*teaching_tour.png")
