@@ -12,6 +12,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libfmt-dev libcli11-dev libtomlplusplus-dev coinor-libclp-dev
   libgtest-dev libbenchmark-dev libglpk-dev libcdd-dev
   python3-matplotlib python3-numpy python3-dev pybind11-dev python3-pytest
+  slurm-wlm munge
 )
 
 missing=()

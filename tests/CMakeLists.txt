@@ -19,11 +19,25 @@ hscot_set_warnings(hscot_tests)
 gtest_discover_tests(hscot_tests DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the CLI binary.
-foreach(cli_case help env-list env-show export-import solve demo-determinism feedback run sweep-kill bad-input analyze)
+foreach(cli_case help env-list env-show export-import solve demo-determinism feedback run sweep-kill shard slurm bad-input
+                 analyze)
   add_test(NAME cli.${cli_case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:hscot_cli> ${cli_case})
 endforeach()
+
+# A sweep as a job array on a real one-node Slurm cluster started on localhost (skipped, exit 77, when it cannot run:
+# not root, Slurm or munge missing). Not under the sanitizers: the array tasks would run the instrumented binary.
+if(NOT HSCOT_SANITIZE)
+  add_test(NAME cluster.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:hscot_cli>
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/cluster/sweep.toml)
+  set_tests_properties(cluster.slurm PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 420)
+endif()
 
 # The benchmark binary runs (timings are measured with it directly, not here; see docs/performance.md).
 if(TARGET hscot_bench)
   add_test(NAME bench.smoke COMMAND hscot_bench --benchmark_filter=LavaWorldFamily --benchmark_min_time=0.01)
+endif()
+
+# The Python module's tests (when it is built).
+if(HSCOT_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -7,6 +7,7 @@ add_executable(hscot_cli
   MdpSource.cpp
   ReportCommand.cpp
   RunCommand.cpp
+  SlurmCommand.cpp
   SolveCommand.cpp
   main.cpp
 )

@@ -13,5 +13,6 @@ void addFeedbackCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
 void addAnalyzeCommand(CLI::App& app);
+void addSlurmCommand(CLI::App& app);
 
 }  // namespace hscot::cli

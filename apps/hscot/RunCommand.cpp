@@ -1,6 +1,7 @@
 // hscot run [CONFIG]: one experiment cell end to end (experiment/CellRun.hpp), or a sweep of cells
-// (experiment/Sweep.hpp). Without CONFIG, the built-in default (the paper's GridWorld demonstration cell, HSCOT vs
-// uniform; configs/run/default.toml spells it out).
+// (experiment/Sweep.hpp), or one shard of a sweep (--shard I/N; experiment/SweepShard.hpp). Without CONFIG, the
+// built-in default (the paper's GridWorld demonstration cell, HSCOT vs uniform; configs/run/default.toml spells it
+// out).
 #include "Commands.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
@@ -9,6 +10,7 @@
 #include "hscot/experiment/CellRun.hpp"
 #include "hscot/experiment/Report.hpp"
 #include "hscot/experiment/Sweep.hpp"
+#include "hscot/experiment/SweepShard.hpp"
 
 #include <fmt/format.h>
 
@@ -33,6 +35,7 @@ struct RunOptions {
   std::optional<unsigned> threads;
   std::string only;
   std::string seeds;
+  std::string shard;
   bool quiet = false;
 };
 
@@ -46,16 +49,31 @@ std::string clock(double seconds) {
 }
 
 /// Many cells: run (or resume) them in parallel, with a progress line on a terminal, then print the aggregate table.
-void runSweepCommand(const SweepConfig& sweep, const RunOptions& options) {
+/// A shard (--shard) runs its part only and leaves the aggregation to `hscot report` once every shard is done.
+void runSweepCommand(const SweepConfig& sweep, const RunOptions& options, const std::optional<Shard>& shard) {
   SweepOptions sweepOptions;
   sweepOptions.out = options.out;
   sweepOptions.only = options.only;
   if (!options.seeds.empty()) sweepOptions.seeds = parseSeedList(options.seeds);
+  if (shard) sweepOptions.shard = *shard;
   const unsigned threads = options.threads ? *options.threads : sweep.cells.front().base.threads;
   sweepOptions.threads = threads;
-  const std::size_t selected = selectCells(sweep, sweepOptions).size();
-  fmt::print("hscot run: {} of {} cells, {} thread{}, results in {}\n", selected, sweep.cells.size(),
-             threads == 0 ? defaultThreadCount() : threads, threads == 1 ? "" : "s", options.out);
+  const std::vector<CellConfig> selectedCells = selectCells(sweep, sweepOptions);
+  const std::size_t selected = selectedCells.size();
+  const std::size_t shown = threads == 0 ? defaultThreadCount() : threads;
+  if (!shard) {
+    fmt::print("hscot run: {} of {} cells, {} thread{}, results in {}\n", selected, sweep.cells.size(), shown,
+               shown == 1 ? "" : "s", options.out);
+  } else {
+    const std::size_t mine = shardCells(selectedCells, *shard).size();
+    if (mine == 0 && selected > 0)
+      fmt::print("hscot run: shard {}/{} has no cells ({} cells selected of {}, {} shards); nothing to run\n",
+                 shard->index, shard->count, selected, sweep.cells.size(), shard->count);
+    else
+      fmt::print("hscot run: shard {}/{}: {} of {} selected cells ({} in the sweep), {} thread{}, results in {}\n",
+                 shard->index, shard->count, mine, selected, sweep.cells.size(), shown, shown == 1 ? "" : "s",
+                 options.out);
+  }
   std::fflush(stdout);
   const bool showProgress = !options.quiet && isatty(fileno(stderr)) != 0;
   const auto start = std::chrono::steady_clock::now();
@@ -73,6 +91,15 @@ void runSweepCommand(const SweepConfig& sweep, const RunOptions& options) {
   if (showProgress) fmt::print(stderr, "\n");
   fmt::print("{} cells computed, {} already finished (skipped), {:.1f} s\n", result.computed, result.skipped,
              result.seconds);
+  if (shard) {
+    if (result.present < result.selected)
+      fmt::print("{} of the {} selected cells are in {}; when every shard is done: hscot report {}\n", result.present,
+                 result.selected, options.out, options.out);
+    else
+      fmt::print("all {} selected cells are in {}; aggregate them with: hscot report {}\n", result.selected,
+                 options.out, options.out);
+    return;
+  }
   const ReportResult report = writeReport(options.out, /*drawFigures=*/true);
   fmt::print("\n{:<10} {:<25} {:>17} {:>17} {:>11} {:>11}\n", "domain", "setting", "HSCOT held-out", "uniform held-out",
              "HSCOT envs", "unif. envs");
@@ -96,13 +123,16 @@ void runSweepCommand(const SweepConfig& sweep, const RunOptions& options) {
 }
 
 void runRunCommand(const RunOptions& options) {
+  std::optional<Shard> shard;
+  if (!options.shard.empty()) shard = parseShard(options.shard);
+  if (shard && options.config.empty()) throwInvalid("run: --shard needs a sweep CONFIG");
   if (!options.config.empty()) {
     SweepConfig sweep = readSweepConfig(options.config);
     if (options.seed)
       for (CellConfig& cell : sweep.cells) cell.base.seed = *options.seed;
-    if (sweep.cells.size() > 1 || !options.only.empty() || !options.seeds.empty()) {
+    if (sweep.cells.size() > 1 || !options.only.empty() || !options.seeds.empty() || shard) {
       if (options.seed) throwInvalid("run: --seed sets the seed of one cell; select seeds of a sweep with --seeds");
-      runSweepCommand(sweep, options);
+      runSweepCommand(sweep, options, shard);
       return;
     }
   }
@@ -165,6 +195,8 @@ void addRunCommand(CLI::App& app) {
   run->add_option("--threads", options->threads, "threads (0 = every core); overrides run.threads");
   run->add_option("--only", options->only, "sweep: run only the cells whose name matches this glob ('*', '?')");
   run->add_option("--seeds", options->seeds, "sweep: run only these seeds, e.g. 1337,1340 or 1337-1339");
+  run->add_option("--shard", options->shard,
+                  "sweep: run only shard I of N (I/N, 0 <= I < N) of the selected cells, balanced by expected cost");
   run->add_flag("--quiet", options->quiet, "no progress line");
   run->callback([options] { runRunCommand(*options); });
 }

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   hscot::cli::addFeedbackCommand(app);
   hscot::cli::addRunCommand(app);
   hscot::cli::addReportCommand(app);
+  hscot::cli::addSlurmCommand(app);
   hscot::cli::addAnalyzeCommand(app);
   try {
     app.parse(argc, argv);

@@ -3,12 +3,25 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
 
 namespace hscot {
+namespace {
+
+/// ".tmp-<host>-<pid>-<n>": unique per write even when many processes on many nodes of a shared file system (the
+/// shards of a sweep) or many threads of one process write into the same folder at once.
+std::string temporarySuffix() {
+  static std::atomic<unsigned long> writes{0};
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+  return fmt::format(".tmp-{}-{}-{}", host[0] != '\0' ? host : "host", ::getpid(), writes.fetch_add(1));
+}
+
+}  // namespace
 
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
   namespace fs = std::filesystem;
@@ -18,7 +31,7 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
     fs::create_directories(parent, error);
     if (error) throw std::runtime_error(fmt::format("{}: cannot create folder: {}", parent.string(), error.message()));
   }
-  const fs::path temporary = path.string() + fmt::format(".tmp{}", ::getpid());
+  const fs::path temporary = path.string() + temporarySuffix();
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", temporary.string()));

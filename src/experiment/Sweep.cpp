@@ -27,9 +27,21 @@ std::filesystem::path resultFile(const std::filesystem::path& out, const CellCon
   return out / cellName(cell) / fmt::format("seed_{}.json", cell.base.seed);
 }
 
-/// Expected cost of a cell, for ordering only: rollouts in the pools (if any modality needs them) plus a fixed cost
-/// per teacher run (its regret evaluations).
-double expectedCost(const CellConfig& cell) {
+/// Writes the manifest unless it already holds `text`. Shards of one sweep start at the same time and all write the
+/// same text: when the write fails because another shard replaced the file meanwhile, that file is as good.
+void writeManifest(const std::filesystem::path& file, const std::string& text) {
+  std::error_code error;
+  if (std::filesystem::is_regular_file(file, error) && readTextFile(file) == text) return;
+  try {
+    writeFileAtomically(file, text);
+  } catch (const std::runtime_error&) {
+    if (!std::filesystem::is_regular_file(file, error) || readTextFile(file) != text) throw;
+  }
+}
+
+}  // namespace
+
+double expectedCellCost(const CellConfig& cell) {
   bool pools = false;
   for (const Modality m : cell.base.feedback.modalities) pools = pools || m != Modality::Demonstration;
   double runs = 0.0;
@@ -37,8 +49,6 @@ double expectedCost(const CellConfig& cell) {
   const double rollouts = pools ? static_cast<double>(cell.base.feedback.trajsPerState) * cell.base.feedback.maxHorizon : 0.0;
   return rollouts + 2'000.0 * runs;
 }
-
-}  // namespace
 
 bool globMatch(std::string_view pattern, std::string_view text) {
   // Iterative matching with backtracking to the last '*'.
@@ -84,11 +94,13 @@ bool isFinished(const std::filesystem::path& file, const CellConfig& cell) {
 
 SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
   const auto start = Clock::now();
-  const std::vector<CellConfig> cells = selectCells(sweep, options);
-  if (cells.empty()) throwInvalid("run: no cell of the sweep matches the selection (--only '{}', --seeds)", options.only);
+  const std::vector<CellConfig> selected = selectCells(sweep, options);
+  if (selected.empty())
+    throwInvalid("run: no cell of the sweep matches the selection (--only '{}', --seeds)", options.only);
+  const std::vector<CellConfig> cells = shardCells(selected, options.shard);
 
-  // The manifest of expected cells (the selected cells, plus those already listed), so that `hscot report` can say
-  // which are missing.
+  // The manifest of expected cells (every selected cell of every shard, plus those already listed), so that
+  // `hscot report` can say which are missing.
   std::filesystem::create_directories(options.out);
   std::set<std::pair<std::string, std::uint64_t>> manifest;
   const std::filesystem::path manifestFile = options.out / kSweepManifest;
@@ -98,12 +110,13 @@ SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
     std::uint64_t seed = 0;
     while (in >> name >> seed) manifest.emplace(name, seed);
   }
-  for (const CellConfig& cell : cells) manifest.emplace(cellName(cell), cell.base.seed);
+  for (const CellConfig& cell : selected) manifest.emplace(cellName(cell), cell.base.seed);
   std::string manifestText;
   for (const auto& [name, seed] : manifest) manifestText += fmt::format("{} {}\n", name, seed);
-  writeFileAtomically(manifestFile, manifestText);
+  writeManifest(manifestFile, manifestText);
 
   SweepResult result;
+  result.selected = selected.size();
   result.cells.resize(cells.size());
   std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < cells.size(); ++i) {
@@ -115,8 +128,9 @@ SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
     if (!outcome.skipped) pending.push_back(i);
   }
   result.skipped = cells.size() - pending.size();
-  std::stable_sort(pending.begin(), pending.end(),
-                   [&](std::size_t a, std::size_t b) { return expectedCost(cells[a]) > expectedCost(cells[b]); });
+  std::stable_sort(pending.begin(), pending.end(), [&](std::size_t a, std::size_t b) {
+    return expectedCellCost(cells[a]) > expectedCellCost(cells[b]);
+  });
 
   std::atomic<std::size_t> done{result.skipped};
   std::mutex failureMutex;
@@ -152,6 +166,10 @@ SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
   });
   if (!failure.empty()) throwInvalid("{}", failure);
   result.computed = pending.size();
+  for (const CellConfig& cell : selected) {
+    std::error_code error;
+    result.present += std::filesystem::is_regular_file(resultFile(options.out, cell), error) ? 1 : 0;
+  }
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
 }

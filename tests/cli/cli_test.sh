@@ -156,6 +156,150 @@ TOML
     expect_error "holds no result file" report "$work/empty"
     expect_error "no such folder" report "$work/missing"
     ;;
+  shard)
+    # A sweep run as 3 shards into one folder (concurrently) gives the same result files and manifest as an unsharded
+    # run; a partial set of shards is reported with its missing cells.
+    cat >"$work/sweep.toml" <<'TOML'
+[environment]
+family = "gridworld"
+count = 8
+heldout_fraction = 0.25
+[feedback]
+trajs_per_state = 6
+max_horizon = 30
+total_budget = 60
+[teaching]
+methods = ["hscot", "uniform"]
+uniform_trials = 2
+[sweep]
+modalities = [["demonstration"], ["comparison"], ["estop"]]
+seeds = [1, 2]
+TOML
+    results() { (cd "$1" && find . -name 'seed_*.json' ! -name '*.timings.json' | sort); }
+    "$hscot" run "$work/sweep.toml" --threads 2 --quiet --out "$work/whole" >/dev/null || fail "unsharded sweep"
+    pids=()
+    for i in 0 1 2; do
+      "$hscot" run "$work/sweep.toml" --shard "$i/3" --threads 1 --quiet --out "$work/sharded" >"$work/shard$i.out" &
+      pids+=($!)
+    done
+    for pid in "${pids[@]}"; do wait "$pid" || fail "a shard failed: $(cat "$work"/shard*.out)"; done
+    grep -q '^hscot run: shard 1/3: 2 of 6 selected cells' "$work/shard1.out" ||
+      fail "shard header: $(cat "$work/shard1.out")"
+    ! grep -q 'held-out' "$work/shard0.out" || fail "a shard printed the aggregate table"
+    [ "$(results "$work/whole")" = "$(results "$work/sharded")" ] || fail "shards wrote other cells than the sweep"
+    [ "$(results "$work/whole" | wc -l)" -eq 6 ] || fail "the sweep should have 6 cells"
+    for f in $(results "$work/whole"); do
+      cmp -s "$work/whole/$f" "$work/sharded/$f" || fail "$f differs between the sharded and the unsharded run"
+    done
+    cmp -s "$work/whole/sweep-cells.txt" "$work/sharded/sweep-cells.txt" || fail "the shards' manifest differs"
+    # Each cell in exactly one shard: the three shards computed 6 cells in all; a rerun skips them.
+    computed=$(cat "$work"/shard*.out | awk '/cells computed/ {n += $1} END {print n}')
+    [ "$computed" -eq 6 ] || fail "the shards computed $computed cells, expected 6"
+    out=$("$hscot" run "$work/sweep.toml" --shard 2/3 --quiet --out "$work/sharded") || fail "shard rerun"
+    grep -q '^0 cells computed, 2 already finished' <<<"$out" || fail "a rerun shard recomputed cells: $out"
+    grep -q 'all 6 selected cells are in' <<<"$out" || fail "rerun shard should see every cell: $out"
+    out=$("$hscot" report "$work/sharded") || fail "report of the shards"
+    ! grep -q 'missing' <<<"$out" || fail "report of every shard names missing cells: $out"
+    # Only shard 0 of 3: the report aggregates it and names the cells of shards 1 and 2.
+    out=$("$hscot" run "$work/sweep.toml" --shard 0/3 --quiet --out "$work/partial") || fail "shard 0 alone"
+    grep -q '^2 of the 6 selected cells are in' <<<"$out" || fail "shard 0 summary: $out"
+    out=$("$hscot" report "$work/partial") || fail "report of a partial set of shards"
+    grep -q '^hscot report: 2 result files' <<<"$out" || fail "partial report counts: $out"
+    grep -q '^4 expected cells are missing:' <<<"$out" || fail "partial report does not count the missing cells: $out"
+    for f in $(comm -23 <(results "$work/whole") <(results "$work/partial")); do
+      cell=$(basename "$(dirname "$f")"); seed=$(basename "$f" .json); seed=${seed#seed_}
+      grep -qF " $cell seed $seed;" <<<"$out" || fail "report does not name missing $cell seed $seed: $out"
+      grep -qF "$cell seed $seed" "$work/partial/report.md" || fail "report.md does not name missing $cell seed $seed"
+    done
+    # More shards than cells: an empty shard succeeds and says so.
+    out=$("$hscot" run "$work/sweep.toml" --shard 7/8 --quiet --out "$work/empty") || fail "empty shard failed"
+    grep -q 'shard 7/8 has no cells' <<<"$out" || fail "empty shard does not say so: $out"
+    cmp -s "$work/whole/sweep-cells.txt" "$work/empty/sweep-cells.txt" || fail "empty shard's manifest differs"
+    expect_error "--shard: expected I/N with 0 <= I < N, got '3/3'" run "$work/sweep.toml" --shard 3/3 \
+      --out "$work/none"
+    expect_error "--shard: expected I/N with 0 <= I < N, got 'x'" run "$work/sweep.toml" --shard x --out "$work/none"
+    expect_error "got '1/0'" run "$work/sweep.toml" --shard 1/0 --out "$work/none"
+    expect_error "got '-1/2'" run "$work/sweep.toml" --shard=-1/2 --out "$work/none"
+    expect_error "got '1/2/3'" run "$work/sweep.toml" --shard 1/2/3 --out "$work/none"
+    [ ! -e "$work/none" ] || fail "a bad --shard left output"
+    expect_error "select seeds of a sweep with --seeds" run "$work/sweep.toml" --shard 0/2 --seed 3 --out "$work/none"
+    expect_error "--shard needs a sweep CONFIG" run --shard 0/2 --out "$work/none"
+    expect_error "no cell of the sweep matches" run "$work/sweep.toml" --shard 0/2 --only 'lava*' --out "$work/none"
+    ;;
+  slurm)
+    # hscot slurm writes an sbatch job array; the script, run by hand as Slurm would run each task, fills the folder.
+    cat >"$work/sweep.toml" <<'TOML'
+[environment]
+family = "gridworld"
+count = 8
+heldout_fraction = 0.25
+[feedback]
+trajs_per_state = 6
+max_horizon = 30
+total_budget = 60
+[teaching]
+methods = ["hscot"]
+[sweep]
+modalities = [["demonstration"], ["comparison"], ["estop"]]
+seeds = [1, 2]
+TOML
+    out=$(cd "$work" && "$hscot" slurm sweep.toml --out res --seeds 1 --array 3 --cpus 2 --time 0:30:00 \
+      --partition debug) || fail "slurm"
+    script="$work/res/slurm/sweep.sbatch"
+    [ -s "$script" ] || fail "slurm wrote no script: $out"
+    grep -qF "submit with: sbatch $script" <<<"$out" || fail "slurm does not print the sbatch command: $out"
+    for line in '#SBATCH --array=0-2' '#SBATCH --cpus-per-task=2' '#SBATCH --time=0:30:00' '#SBATCH --partition=debug' \
+      "#SBATCH --output=$work/res/slurm/shard-%a-%A.out" '#SBATCH --job-name=hscot-sweep'; do
+      grep -qxF -- "$line" "$script" || fail "script lacks '$line': $(cat "$script")"
+    done
+    grep -qF "exec '$hscot' run '$work/sweep.toml'" "$script" ||
+      fail "script does not run this binary on the absolute config"
+    grep -qF -- "--out '$work/res'" "$script" || fail "script lacks the absolute results folder"
+    grep -qF -- "--threads 2 --quiet --seeds '1'" "$script" || fail "script lacks --threads/--seeds"
+    bash -n "$script" || fail "the script is not valid bash"
+    (cd / && env -u SLURM_ARRAY_TASK_ID bash "$script" >/dev/null 2>"$work/noid.err") &&
+      fail "script ran without a task id"
+    grep -q 'submit this script with sbatch' "$work/noid.err" || fail "no task id: $(cat "$work/noid.err")"
+    for i in 0 1 2; do
+      (cd / && SLURM_ARRAY_TASK_ID=$i bash "$script" >"$work/task$i.out") ||
+        fail "task $i failed: $(cat "$work/task$i.out")"
+    done
+    [ "$(find "$work/res" -name 'seed_1.json' | wc -l)" -eq 3 ] || fail "the array tasks did not write 3 cells"
+    out=$("$hscot" report "$work/res") || fail "report of the array tasks"
+    ! grep -q 'missing' <<<"$out" || fail "cells missing after every task ran: $out"
+    # Defaults: one shard per cell up to 32, 1 CPU, 1:00:00, no partition.
+    "$hscot" slurm "$work/sweep.toml" --out "$work/defaults" >/dev/null || fail "slurm with defaults"
+    for line in '#SBATCH --array=0-5' '#SBATCH --cpus-per-task=1' '#SBATCH --time=1:00:00'; do
+      grep -qxF -- "$line" "$work/defaults/slurm/sweep.sbatch" || fail "default script lacks '$line'"
+    done
+    ! grep -q -- '--partition' "$work/defaults/slurm/sweep.sbatch" || fail "default script names a partition"
+    # --submit: sbatch missing, sbatch failing, sbatch succeeding (stand-ins on PATH).
+    mkdir -p "$work/nobin" "$work/failbin" "$work/okbin"
+    printf '#!/bin/sh\nPATH=%s exec %s "$@"\n' "$work/nobin" "$hscot" >"$work/hscot-nobin"
+    chmod +x "$work/hscot-nobin"
+    hscot="$work/hscot-nobin" expect_error "sbatch not found on PATH" \
+      slurm "$work/sweep.toml" --out "$work/sub" --submit
+    printf '#!/bin/sh\necho "sbatch: error: invalid partition specified: nope" >&2\nexit 1\n' >"$work/failbin/sbatch"
+    printf '#!/bin/sh\n[ "$1" = --parsable ] && [ -s "$2" ] || exit 3\necho "4242;cluster"\n' >"$work/okbin/sbatch"
+    chmod +x "$work/failbin/sbatch" "$work/okbin/sbatch"
+    PATH="$work/failbin:$PATH" expect_error "failed (sbatch: error: invalid partition specified: nope)" \
+      slurm "$work/sweep.toml" --out "$work/sub" --submit
+    out=$(PATH="$work/okbin:$PATH" "$hscot" slurm "$work/sweep.toml" --out "$work/sub" --submit) || fail "submit"
+    grep -q '^submitted job array 4242 (6 tasks)' <<<"$out" || fail "submit does not print the job id: $out"
+    # Bad options: one line each, no script.
+    expect_error "--array 0 must be at least 1" slurm "$work/sweep.toml" --out "$work/bad" --array 0
+    expect_error "--array -2 must be at least 1" slurm "$work/sweep.toml" --out "$work/bad" --array=-2
+    expect_error "--cpus 0 must be at least 1" slurm "$work/sweep.toml" --out "$work/bad" --cpus 0
+    expect_error "--time: expected a positive limit" slurm "$work/sweep.toml" --out "$work/bad" --time 1h
+    expect_error "--time: expected a positive limit" slurm "$work/sweep.toml" --out "$work/bad" --time 0
+    expect_error "--partition: 'a b' is not a partition name" \
+      slurm "$work/sweep.toml" --out "$work/bad" --partition 'a b'
+    expect_error "which an #SBATCH line cannot hold" slurm "$work/sweep.toml" --out "$work/bad dir"
+    expect_error "no cell of the sweep matches" slurm "$work/sweep.toml" --out "$work/bad" --only 'lava*'
+    expect_error "no such file" slurm "$work/missing.toml" --out "$work/bad"
+    expect_error "see hscot --help" slurm "$work/sweep.toml"
+    [ ! -e "$work/bad" ] && [ ! -e "$work/bad dir" ] || fail "a failed slurm command left output"
+    ;;
   bad-input)
     expect_error "unknown environment 'nowhere'" env show nowhere
     expect_error "no such file" env import "$work/missing.json"
