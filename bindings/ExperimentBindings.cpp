@@ -7,6 +7,7 @@
 #include "hscot/experiment/Report.hpp"
 #include "hscot/experiment/Sweep.hpp"
 #include "hscot/experiment/SweepConfig.hpp"
+#include "hscot/experiment/SweepShard.hpp"
 
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
@@ -98,9 +99,10 @@ override the config's; the result does not depend on threads. timings=True retur
   m.def(
       "run_sweep",
       [](const std::filesystem::path& path, const std::filesystem::path& out, unsigned threads,
-         const std::string& only, const std::vector<std::uint64_t>& seeds) {
+         const std::string& only, const std::vector<std::uint64_t>& seeds, const std::string& shard) {
         const SweepConfig sweep = readSweepConfig(path);
         SweepOptions options;
+        options.shard = parseShard(shard);
         options.out = out;
         options.threads = threads;
         options.only = only;
@@ -127,8 +129,10 @@ override the config's; the result does not depend on threads. timings=True retur
         return summary;
       },
       py::arg("path"), py::arg("out") = "results", py::arg("threads") = 0, py::arg("only") = "",
-      py::arg("seeds") = std::vector<std::uint64_t>{},
-      "Runs (or resumes) a sweep into out/<cell>/seed_<S>.json, as `hscot run CONFIG`; returns what it did.");
+      py::arg("seeds") = std::vector<std::uint64_t>{}, py::arg("shard") = "0/1",
+      R"(Runs (or resumes) a sweep into out/<cell>/seed_<S>.json, as `hscot run CONFIG`; returns what it did.
+
+shard "I/N" runs only shard I of N of the selected cells (as `hscot run --shard I/N`, docs/cluster.md).)");
 
   m.def(
       "read_results",

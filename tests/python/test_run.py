@@ -57,6 +57,14 @@ def test_sweep_from_python_equals_the_cli_sweep(cli, small_cell, tmp_path):
         name = f"{cell['cell']}/seed_{cell['seed']}.json"
         assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
 
+    for index in range(3):  # the same files again, from three shards into one folder
+        hscot.run_sweep(config, tmp_path / "shards", threads=1, shard=f"{index}/3")
+    for cell in cells:
+        name = f"{cell['cell']}/seed_{cell['seed']}.json"
+        assert (tmp_path / "shards" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+    with pytest.raises(hscot.HscotError, match="--shard"):
+        hscot.run_sweep(config, tmp_path / "bad", shard="3/3")
+
     records = hscot.read_results(tmp_path / "py")
     assert {(r["cell"], r["seed"], r["method"]) for r in records} == {
         (c["cell"], c["seed"], m) for c in cells for m in ("hscot", "uniform", "scot-largest")}
