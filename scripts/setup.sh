@@ -11,7 +11,7 @@ packages=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev nlohmann-json3-dev libfmt-dev libcli11-dev libtomlplusplus-dev coinor-libclp-dev
   libgtest-dev libbenchmark-dev libglpk-dev libcdd-dev
-  python3-matplotlib python3-numpy python3-dev pybind11-dev python3-pytest
+  python3-matplotlib python3-numpy python3-dev python3-venv pybind11-dev python3-pytest
   slurm-wlm munge
 )
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# scripts/test.sh — set up, build and run every test: the debug build (warnings as errors), then the same tests
-# built with AddressSanitizer + UndefinedBehaviorSanitizer. Exits non-zero if anything fails.
+# scripts/test.sh — set up, build and run every test: the debug build (warnings as errors; the C++ unit tests, the
+# CLI tests, the Python module's pytest suite and the one-node Slurm test), then the C++ and CLI tests built with
+# AddressSanitizer + UndefinedBehaviorSanitizer. Exits non-zero if anything fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
