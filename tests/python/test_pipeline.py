@@ -82,3 +82,18 @@ def test_learner_statuses():
     assert hscot.learn_reward(np.array([[1.0, 0.0], [-1.0, 0.0]])).status == "zero-margin-only"
     separated = hscot.learn_reward(np.array([[1.0, 0.2], [0.3, 1.0]]))
     assert separated.status == "separated" and separated.margin > 0
+
+
+def test_boltzmann_teacher(gridworld, gridworld_solved):
+    """A finite beta is a noisy teacher: every atom records it, and some contradict w*."""
+    settings = hscot.feedback_settings({"modalities": ["comparison"], "beta": {"comparison": 2.0},
+                                        "trajs_per_state": 8, "max_horizon": 40, "total_budget": 300})
+    assert settings.to_dict()["beta"] == {"demonstration": None, "comparison": 2.0, "estop": None,
+                                          "correction": None}
+    candidates = hscot.generate_candidates(gridworld, gridworld_solved, [0, 1, 2, 3], settings, 1337)
+    atoms = [a for e in candidates.environments for a in e.atoms]
+    assert atoms and all(a.beta == 2.0 and a.modality == "comparison" for a in atoms)
+    wrong = [a for a in atoms if not a.consistent_with_truth]
+    assert len(wrong) == candidates.inconsistent_atoms["comparison"] > 0
+    for atom in wrong:
+        assert (atom.rows @ gridworld.true_reward < 0).any()
