@@ -16,7 +16,23 @@ target_compile_definitions(hscot_tests PRIVATE HSCOT_TEST_DATA_DIR="${CMAKE_CURR
                                                HSCOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(hscot_tests PRIVATE hscot::hscot GTest::gtest_main ${GLPK_LIBRARY} PkgConfig::CDD)
 hscot_set_warnings(hscot_tests)
-gtest_discover_tests(hscot_tests DISCOVERY_TIMEOUT 60)
+if(HSCOT_SANITIZE)
+  # The test code itself at -O0 (the library under test keeps the preset's -O1): about a third less build time.
+  target_compile_options(hscot_tests PRIVATE -O0)
+endif()
+if(HSCOT_SANITIZE)
+  # Sanitized processes are slow to start (about 0.3 s each), so the unit tests run in 12 processes, one per GoogleTest
+  # shard (GTEST_TOTAL_SHARDS / GTEST_SHARD_INDEX), instead of one per test; a failure names its test in the output.
+  set(HSCOT_UNIT_TEST_SHARDS 12)
+  math(EXPR last_shard "${HSCOT_UNIT_TEST_SHARDS} - 1")
+  foreach(shard RANGE ${last_shard})
+    add_test(NAME unit.shard-${shard} COMMAND hscot_tests)
+    set_tests_properties(unit.shard-${shard} PROPERTIES
+      ENVIRONMENT "GTEST_TOTAL_SHARDS=${HSCOT_UNIT_TEST_SHARDS};GTEST_SHARD_INDEX=${shard}" TIMEOUT 1200)
+  endforeach()
+else()
+  gtest_discover_tests(hscot_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # End-to-end tests of the CLI binary.
 foreach(cli_case help env-list env-show export-import solve demo-determinism feedback run sweep-kill shard slurm bad-input
