@@ -9,7 +9,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"hscot: machine teaching of reward functions across many environments and feedback modalities.\n"
-               "Run `hscot demo` for the main job; see docs/cli.md for every command."};
+               "The main job is scripts/run.sh (a reduced paper sweep with `hscot run`); docs/cli.md has every command."};
   app.set_version_flag("--version", std::string("hscot ") + HSCOT_VERSION);
   app.require_subcommand(1);
   hscot::cli::addEnvCommands(app);
