@@ -7,6 +7,7 @@
 //   - calls that can take long (solving, feedback generation, LPs, whole cells) release the GIL.
 
 #include "hscot/core/Types.hpp"
+#include "hscot/feedback/CandidateGenerator.hpp"
 #include "hscot/feedback/Modality.hpp"
 
 #include <nlohmann/json.hpp>
@@ -37,6 +38,9 @@ template <typename Owner, typename Element>
     list.append(py::cast(&element, py::return_value_policy::reference_internal, self));
   return list;
 }
+
+/// d of the candidates' rows (that of the first atom row), or 0 when they hold no atom.
+[[nodiscard]] int candidateRowDimension(const CandidateAtoms& candidates);
 
 /// The modality called `name`; throws std::invalid_argument listing the names.
 [[nodiscard]] Modality modalityNamed(std::string_view name);

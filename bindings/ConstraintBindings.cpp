@@ -9,6 +9,7 @@
 #include "hscot/constraints/Universe.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Rng.hpp"
+#include "hscot/experiment/ResultJson.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/lp/LpSolver.hpp"
 
@@ -19,24 +20,6 @@
 
 namespace hscot::python {
 namespace {
-
-py::dict countsDict(const UniverseCounts& c) {
-  py::dict dict;
-  dict["raw_rows"] = c.rawRows;
-  dict["zero_rows"] = c.zeroRows;
-  dict["distinct_rows"] = c.distinctRows;
-  dict["non_redundant_rows"] = c.nonRedundantRows;
-  dict["universe_elements"] = c.universeElements;
-  return dict;
-}
-
-/// The dimension of the candidates' rows (that of the first row); throws when there is none.
-int candidateDimension(const CandidateAtoms& candidates) {
-  for (const EnvironmentCandidates& environment : candidates.environments)
-    for (const Atom& atom : environment.atoms)
-      if (!atom.rows.empty()) return static_cast<int>(atom.rows.front().size());
-  throwInvalid("build_universe: the candidates hold no atom, so there is nothing to build U from");
-}
 
 VolumeEstimate coneVolumeBy(const Matrix& rows, const std::string& method, std::uint64_t seed) {
   const auto solver = makeClpSolver();
@@ -109,8 +92,8 @@ U = the non-redundant rows of every candidate atom's rows; U_k = the elements en
                                py::dict dict;
                                for (const Modality modality : kAllModalities)
                                  dict[py::str(std::string(toString(modality)))] =
-                                     countsDict(u.perModality[static_cast<std::size_t>(modality)]);
-                               dict["total"] = countsDict(u.total);
+                                     toPython(countsJson(u.perModality[static_cast<std::size_t>(modality)]));
+                               dict["total"] = toPython(countsJson(u.total));
                                return dict;
                              },
                              "raw -> zero -> distinct -> non-redundant -> element counts, per modality and total.")
@@ -124,7 +107,10 @@ U = the non-redundant rows of every candidate atom's rows; U_k = the elements en
       "build_universe",
       [](const CandidateAtoms& candidates) {
         const auto solver = makeClpSolver();
-        return buildConstraintUniverse(candidates, candidateDimension(candidates), *solver);
+        const int dimension = candidateRowDimension(candidates);
+        if (dimension == 0)
+          throwInvalid("build_universe: the candidates hold no atom, so there is nothing to build U from");
+        return buildConstraintUniverse(candidates, dimension, *solver);
       },
       py::arg("candidates"), ReleaseGil(), "The constraint universe of the candidates (CLP for the LPs).");
 

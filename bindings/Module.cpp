@@ -39,6 +39,13 @@ py::object toPython(const nlohmann::ordered_json& value) {
 
 py::object toPython(const nlohmann::json& value) { return toPython(nlohmann::ordered_json(value)); }
 
+int candidateRowDimension(const CandidateAtoms& candidates) {
+  for (const EnvironmentCandidates& environment : candidates.environments)
+    for (const Atom& atom : environment.atoms)
+      if (!atom.rows.empty()) return static_cast<int>(atom.rows.front().size());
+  return 0;
+}
+
 Modality modalityNamed(std::string_view name) {
   if (const auto modality = modalityFromString(name)) return *modality;
   throw std::invalid_argument(fmt::format(

@@ -17,17 +17,6 @@
 #include <pybind11/stl.h>
 
 namespace hscot::python {
-namespace {
-
-int rowDimension(const CandidateAtoms& candidates) {
-  for (const EnvironmentCandidates& environment : candidates.environments)
-    for (const Atom& atom : environment.atoms)
-      if (!atom.rows.empty()) return static_cast<int>(atom.rows.front().size());
-  return 0;
-}
-
-}  // namespace
-
 void bindTeaching(py::module_& m) {
   py::class_<TeachingSet>(m, "TeachingSet", "What a teacher chose: candidate atoms in the order chosen.")
       .def_property_readonly("atoms",
@@ -87,7 +76,7 @@ void bindTeaching(py::module_& m) {
   m.def(
       "teaching_rows",
       [](const TeachingSet& set, const CandidateAtoms& candidates) {
-        return teachingRows(set, candidates, rowDimension(candidates));
+        return teachingRows(set, candidates, candidateRowDimension(candidates));
       },
       py::arg("teaching"), py::arg("candidates"), "(n, d) array: the unit rows of the chosen atoms, in order.");
 
@@ -101,7 +90,7 @@ void bindTeaching(py::module_& m) {
       "measure_coverage",
       [](const TeachingSet& set, const CandidateAtoms& candidates, const ConstraintUniverse& universe) {
         const auto solver = makeClpSolver();
-        return measureCoverage(set, teachingRows(set, candidates, rowDimension(candidates)), universe, *solver);
+        return measureCoverage(set, teachingRows(set, candidates, candidateRowDimension(candidates)), universe, *solver);
       },
       py::arg("teaching"), py::arg("candidates"), py::arg("universe"), ReleaseGil(),
       "Exact and implied coverage of U by the teaching set.");

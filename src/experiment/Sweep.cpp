@@ -27,16 +27,12 @@ std::filesystem::path resultFile(const std::filesystem::path& out, const CellCon
   return out / cellName(cell) / fmt::format("seed_{}.json", cell.base.seed);
 }
 
-/// Writes the manifest unless it already holds `text`. Shards of one sweep start at the same time and all write the
-/// same text: when the write fails because another shard replaced the file meanwhile, that file is as good.
+/// Writes the manifest unless it already holds `text` (the shards of one sweep all write the same text; each write is
+/// atomic under its own temporary name, so concurrent shards leave one whole copy).
 void writeManifest(const std::filesystem::path& file, const std::string& text) {
   std::error_code error;
   if (std::filesystem::is_regular_file(file, error) && readTextFile(file) == text) return;
-  try {
-    writeFileAtomically(file, text);
-  } catch (const std::runtime_error&) {
-    if (!std::filesystem::is_regular_file(file, error) || readTextFile(file) != text) throw;
-  }
+  writeFileAtomically(file, text);
 }
 
 }  // namespace

@@ -18,6 +18,26 @@ expect_error() {
   grep -qF -- "$expected" "$work/err" || fail "hscot $*: stderr '$(cat "$work/err")' lacks '$expected'"
 }
 
+# write_small_sweep FILE TEACHING: a 6-cell sweep (3 modalities × seeds 1, 2) of 8 small GridWorld layouts, with the
+# lines TEACHING as its [teaching] table.
+write_small_sweep() {
+  cat >"$1" <<TOML
+[environment]
+family = "gridworld"
+count = 8
+heldout_fraction = 0.25
+[feedback]
+trajs_per_state = 6
+max_horizon = 30
+total_budget = 60
+[teaching]
+$2
+[sweep]
+modalities = [["demonstration"], ["comparison"], ["estop"]]
+seeds = [1, 2]
+TOML
+}
+
 case $case_name in
   help)
     "$hscot" --help | grep -q "demo" || fail "--help does not list demo"
@@ -159,22 +179,8 @@ TOML
   shard)
     # A sweep run as 3 shards into one folder (concurrently) gives the same result files and manifest as an unsharded
     # run; a partial set of shards is reported with its missing cells.
-    cat >"$work/sweep.toml" <<'TOML'
-[environment]
-family = "gridworld"
-count = 8
-heldout_fraction = 0.25
-[feedback]
-trajs_per_state = 6
-max_horizon = 30
-total_budget = 60
-[teaching]
-methods = ["hscot", "uniform"]
-uniform_trials = 2
-[sweep]
-modalities = [["demonstration"], ["comparison"], ["estop"]]
-seeds = [1, 2]
-TOML
+    write_small_sweep "$work/sweep.toml" 'methods = ["hscot", "uniform"]
+uniform_trials = 2'
     results() { (cd "$1" && find . -name 'seed_*.json' ! -name '*.timings.json' | sort); }
     "$hscot" run "$work/sweep.toml" --threads 2 --quiet --out "$work/whole" >/dev/null || fail "unsharded sweep"
     pids=()
@@ -228,21 +234,7 @@ TOML
     ;;
   slurm)
     # hscot slurm writes an sbatch job array; the script, run by hand as Slurm would run each task, fills the folder.
-    cat >"$work/sweep.toml" <<'TOML'
-[environment]
-family = "gridworld"
-count = 8
-heldout_fraction = 0.25
-[feedback]
-trajs_per_state = 6
-max_horizon = 30
-total_budget = 60
-[teaching]
-methods = ["hscot"]
-[sweep]
-modalities = [["demonstration"], ["comparison"], ["estop"]]
-seeds = [1, 2]
-TOML
+    write_small_sweep "$work/sweep.toml" 'methods = ["hscot"]'
     out=$(cd "$work" && "$hscot" slurm sweep.toml --out res --seeds 1 --array 3 --cpus 2 --time 0:30:00 \
       --partition debug) || fail "slurm"
     script="$work/res/slurm/sweep.sbatch"

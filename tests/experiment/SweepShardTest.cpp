@@ -8,6 +8,7 @@
 #include "hscot/core/Rng.hpp"
 #include "hscot/experiment/Report.hpp"
 #include "hscot/experiment/Sweep.hpp"
+#include "experiment/SmallSweep.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,31 +21,11 @@
 namespace hscot {
 namespace {
 
+using testing::freshFolder;
+using testing::kSmallSweep;
+
 using testing::seedTrace;
 using testing::testSeeds;
-
-constexpr const char* kSmallSweep = R"(
-[environment]
-family = "gridworld"
-count = 8
-heldout_fraction = 0.25
-[feedback]
-trajs_per_state = 6
-max_horizon = 30
-total_budget = 60
-[teaching]
-methods = ["hscot", "uniform"]
-uniform_trials = 2
-[sweep]
-modalities = [["demonstration"], ["comparison"], ["demonstration", "estop"]]
-seeds = [5, 6]
-)";
-
-std::filesystem::path freshFolder(const std::string& name) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("hscot-shard-test-" + name);
-  std::filesystem::remove_all(folder);
-  return folder;
-}
 
 std::vector<double> loads(const std::vector<ShardItem>& items, const std::vector<std::size_t>& shard, std::size_t n) {
   std::vector<double> load(n, 0.0);
@@ -148,8 +129,8 @@ TEST(SweepShard, PaperSweepShardsPartitionItsCells) {
 
 TEST(SweepShard, ShardsMergeIntoTheUnshardedFilesWhateverIsFinished) {
   const SweepConfig sweep = parseSweepConfig(kSmallSweep, "s.toml", ".");
-  const std::filesystem::path whole = freshFolder("whole");
-  const std::filesystem::path sharded = freshFolder("sharded");
+  const std::filesystem::path whole = freshFolder("shard-test-whole");
+  const std::filesystem::path sharded = freshFolder("shard-test-sharded");
   SweepOptions options;
   options.threads = 2;
   options.out = whole;
@@ -187,7 +168,7 @@ TEST(SweepShard, ShardsMergeIntoTheUnshardedFilesWhateverIsFinished) {
   EXPECT_EQ(readTextFile(sharded / kSweepManifest), readTextFile(whole / kSweepManifest));
 
   // A shard without cells succeeds and writes the manifest only.
-  const std::filesystem::path empty = freshFolder("empty");
+  const std::filesystem::path empty = freshFolder("shard-test-empty");
   options.out = empty;
   options.shard = {7, 8};
   const SweepResult none = runSweep(sweep, options);

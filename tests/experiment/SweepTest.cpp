@@ -1,6 +1,7 @@
 // Sweeps: the config product and includes, selection by glob and seeds, resuming (finished cells with the same config
 // hash are skipped, changed ones recomputed), and results identical to single-cell runs.
 #include "hscot/experiment/Sweep.hpp"
+#include "experiment/SmallSweep.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/experiment/CellRun.hpp"
@@ -14,28 +15,8 @@
 namespace hscot {
 namespace {
 
-constexpr const char* kSmallSweep = R"(
-[environment]
-family = "gridworld"
-count = 8
-heldout_fraction = 0.25
-[feedback]
-trajs_per_state = 6
-max_horizon = 30
-total_budget = 60
-[teaching]
-methods = ["hscot", "uniform"]
-uniform_trials = 2
-[sweep]
-modalities = [["demonstration"], ["comparison"], ["demonstration", "estop"]]
-seeds = [5, 6]
-)";
-
-std::filesystem::path freshFolder(const std::string& name) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("hscot-sweep-test-" + name);
-  std::filesystem::remove_all(folder);
-  return folder;
-}
+using testing::freshFolder;
+using testing::kSmallSweep;
 
 TEST(Sweep, ConfigIsTheProductOfModalitiesAndSeeds) {
   const SweepConfig sweep = parseSweepConfig(kSmallSweep, "s.toml", ".");
@@ -50,7 +31,7 @@ TEST(Sweep, ConfigIsTheProductOfModalitiesAndSeeds) {
 }
 
 TEST(Sweep, IncludesConcatenateAndDuplicatesAreErrors) {
-  const std::filesystem::path folder = freshFolder("include");
+  const std::filesystem::path folder = freshFolder("sweep-test-include");
   std::filesystem::create_directories(folder);
   writeFileAtomically(folder / "a.toml", kSmallSweep);
   writeFileAtomically(folder / "b.toml", "[environment]\nfamily = \"lavaworld\"\n[sweep]\nseeds = [1, 2]\n");
@@ -100,7 +81,7 @@ TEST(Sweep, SelectionBySeedsAndGlob) {
 }
 
 TEST(Sweep, ResumeSkipsFinishedCellsAndResultsEqualSingleCellRuns) {
-  const std::filesystem::path folder = freshFolder("resume");
+  const std::filesystem::path folder = freshFolder("sweep-test-resume");
   SweepConfig sweep = parseSweepConfig(kSmallSweep, "s.toml", ".");
   SweepOptions options;
   options.out = folder;

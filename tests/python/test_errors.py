@@ -77,3 +77,11 @@ def test_index_errors(gridworld):
         gridworld[100]
     with pytest.raises(hscot.HscotError):
         gridworld[0].successors(-1, 0)
+
+
+def test_universe_of_no_atoms(gridworld, gridworld_solved):
+    settings = hscot.feedback_settings({"modalities": ["comparison"], "total_budget": 0})
+    candidates = hscot.generate_candidates(gridworld, gridworld_solved, [0, 1], settings, 1337)
+    assert candidates.total_atoms() == 0
+    with pytest.raises(hscot.HscotError, match="no atom"):
+        hscot.build_universe(candidates)
