@@ -2,6 +2,7 @@
 // writes), sweeps, and results folders read back (records, aggregates, the report).
 #include "Bindings.hpp"
 
+#include "hscot/core/AtomicFile.hpp"
 #include "hscot/experiment/CellConfig.hpp"
 #include "hscot/experiment/CellRun.hpp"
 #include "hscot/experiment/Report.hpp"
@@ -9,17 +10,20 @@
 #include "hscot/experiment/SweepConfig.hpp"
 #include "hscot/experiment/SweepShard.hpp"
 
+#include <fmt/format.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <memory>
 #include <optional>
 
 namespace hscot::python {
 namespace {
 
 /// Runs a cell without the GIL and returns its result file's JSON (and, when asked, the timings).
+/// With `out`, the result file is also written as `hscot run --out` writes it: out/<cell>/seed_<S>.json.
 py::object runCellToPython(CellConfig config, std::optional<std::uint64_t> seed, std::optional<unsigned> threads,
-                           bool withTimings) {
+                           bool withTimings, const std::optional<std::filesystem::path>& out = std::nullopt) {
   if (seed) config.base.seed = *seed;
   if (threads) config.base.threads = *threads;
   nlohmann::ordered_json result, timings;
@@ -28,6 +32,8 @@ py::object runCellToPython(CellConfig config, std::optional<std::uint64_t> seed,
     const CellResult cell = runCell(config);
     result = toJson(cell);
     if (withTimings) timings = timingsJson(cell);
+    if (out)
+      writeFileAtomically(*out / cellName(config) / fmt::format("seed_{}.json", config.base.seed), result.dump() + "\n");
   }
   if (withTimings) return py::make_tuple(toPython(result), toPython(timings));
   return toPython(result);
@@ -64,21 +70,35 @@ void bindExperiment(py::module_& m) {
   m.def(
       "run_toml",
       [](const std::string& text, const std::string& source, std::optional<std::uint64_t> seed,
-         std::optional<unsigned> threads, bool withTimings) {
-        return runCellToPython(parseCellConfig(text, source), seed, threads, withTimings);
+         std::optional<unsigned> threads, bool withTimings, std::optional<std::filesystem::path> out) {
+        return runCellToPython(parseCellConfig(text, source), seed, threads, withTimings, out);
       },
       py::arg("text"), py::arg("source") = "<string>", py::arg("seed") = std::nullopt,
-      py::arg("threads") = std::nullopt, py::arg("timings") = false,
+      py::arg("threads") = std::nullopt, py::arg("timings") = false, py::arg("out") = std::nullopt,
       R"(Runs one experiment cell from TOML text and returns its result as a dict.
 
 The dict equals the JSON file `hscot run` writes for the same config and seed (docs/run.md). seed and threads
 override the config's; the result does not depend on threads. timings=True returns (result, timings).)");
   m.def(
+      "run_toml_family",
+      [](const std::string& text, const std::string& source, std::shared_ptr<EnvironmentFamily> family,
+         std::optional<std::uint64_t> seed, std::optional<unsigned> threads, bool withTimings,
+         std::optional<std::filesystem::path> out) {
+        CellConfig config = parseCellConfig(text, source);
+        config.base.given = std::move(family);
+        return runCellToPython(std::move(config), seed, threads, withTimings, out);
+      },
+      py::arg("text"), py::arg("source"), py::arg("family"), py::arg("seed") = std::nullopt,
+      py::arg("threads") = std::nullopt, py::arg("timings") = false, py::arg("out") = std::nullopt,
+      "run_toml on a family object: the config's [environment] may only set seed, count and heldout_fraction.");
+  m.def(
       "run_file",
       [](const std::filesystem::path& path, std::optional<std::uint64_t> seed, std::optional<unsigned> threads,
-         bool withTimings) { return runCellToPython(readCellConfig(path), seed, threads, withTimings); },
+         bool withTimings, std::optional<std::filesystem::path> out) {
+        return runCellToPython(readCellConfig(path), seed, threads, withTimings, out);
+      },
       py::arg("path"), py::arg("seed") = std::nullopt, py::arg("threads") = std::nullopt,
-      py::arg("timings") = false, "run_toml for a config file (one cell; a sweep is run with run_sweep).");
+      py::arg("timings") = false, py::arg("out") = std::nullopt, "run_toml for a config file (one cell; a sweep is run with run_sweep).");
 
   m.def(
       "read_sweep",

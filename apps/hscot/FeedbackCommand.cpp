@@ -23,7 +23,7 @@ void runFeedbackCommand(const FeedbackOptions& options) {
   FeedbackConfig config = readFeedbackConfig(options.config);
   if (options.threads) config.threads = *options.threads;
   const unsigned threads = config.threads == 0 ? defaultThreadCount() : config.threads;
-  fmt::print("hscot feedback: {} (family {}, seed {}, {} thread{})\n", options.config, config.family, config.seed,
+  fmt::print("hscot feedback: {} (family {}, seed {}, {} thread{})\n", options.config, familyName(config), config.seed,
              threads, threads == 1 ? "" : "s");
   const FeedbackRunResult result = runFeedback(config);
   const CandidateAtoms& candidates = result.candidates;

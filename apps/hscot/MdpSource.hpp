@@ -1,6 +1,9 @@
 #pragma once
-// Resolving a command-line MDP argument: a registry name (with --seed and --index) or a JSON MDP file.
+// Resolving a command-line environment argument: a named configuration or family kind (with --seed, --index and
+// --set KEY=VALUE for its parameters), an MDP JSON file, a family file, a layout text (--format, --rules, --colors,
+// --gamma, --slip say how to read it), or a folder or glob pattern of such files (a family read from files).
 
+#include "hscot/env/EnvironmentFamily.hpp"
 #include "hscot/env/MdpJson.hpp"
 #include "hscot/env/Registry.hpp"
 
@@ -8,24 +11,37 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace hscot::cli {
 
-/// The positional NAME with --seed and --index, as every MDP-taking subcommand spells them.
+/// The positional NAME and the options every environment-taking subcommand spells the same way.
 struct MdpArgument {
   std::string name;
   std::uint64_t seed = kDefaultSeed;
   int index = 0;
+  std::vector<std::string> set;        ///< KEY=VALUE parameters of a named family's kind
+  std::string format = "auto";         ///< auto | json | ascii | minigrid
+  std::string rules = "auto";          ///< layout texts: auto | gridworld | lavaworld | minigrid-lava
+  int colors = 4;                      ///< layout texts under gridworld rules: d
+  double gamma = 0.99;                 ///< layout texts: γ
+  double slip = 0.0;                   ///< layout texts: perpendicular-move probability
+  std::string trueReward;              ///< "w1,w2,...": replaces w*
 };
 
-/// Registers NAME, --seed and --index on `command`, writing into `argument`.
+/// Registers NAME and the options on `command`, writing into `argument`.
 void addMdpArgument(CLI::App& command, MdpArgument& argument, const char* what);
 
-/// True when `argument` names a JSON file rather than a registry entry (it ends in ".json" or contains a '/').
+/// True when `argument` names files (an existing path, a name with a '/', a .json/.txt/.layout name or a glob)
+/// rather than a named configuration.
 [[nodiscard]] bool looksLikeFile(const std::string& argument);
 
-/// The MDP named by `argument`: member `index` of the registry family generated from `seed`, or the JSON file.
-/// Throws std::invalid_argument for an unknown name, a missing or invalid file, or an index out of range.
+/// The family the argument names (a single MDP JSON file or layout text is a family of one). Throws
+/// std::invalid_argument for an unknown name, a bad parameter, or a missing or invalid file.
+[[nodiscard]] EnvironmentFamily loadFamily(const MdpArgument& argument);
+
+/// Member --index of loadFamily(argument), with w*, provenance and layout. Throws std::invalid_argument for an index
+/// out of range.
 [[nodiscard]] MdpDocument loadMdp(const MdpArgument& argument);
 
 }  // namespace hscot::cli

@@ -142,7 +142,7 @@ void runRunCommand(const RunOptions& options) {
   if (options.threads) config.base.threads = *options.threads;
   const unsigned threads = config.base.threads == 0 ? defaultThreadCount() : config.base.threads;
   const std::string name = cellName(config);
-  fmt::print("hscot run: cell {} (family {}, seed {}, {} thread{})\n", name, config.base.family, config.base.seed,
+  fmt::print("hscot run: cell {} (family {}, seed {}, {} thread{})\n", name, familyName(config.base), config.base.seed,
              threads, threads == 1 ? "" : "s");
 
   const CellResult result = runCell(config);

@@ -16,8 +16,8 @@ from typing import Any, Mapping, Optional, Union
 
 try:
     from ._hscot import *  # noqa: F401,F403  (the compiled library)
-    from ._hscot import __version__, feedback_settings_from_toml, run_file, run_toml
-    from ._hscot import FeedbackSettings
+    from ._hscot import __version__, feedback_settings_from_toml, run_file, run_toml, run_toml_family
+    from ._hscot import EnvironmentFamily, FeedbackSettings, HscotError
 except ImportError as _error:  # e.g. the source tree's python/ folder, used by `hscot report` for figures
     _IMPORT_ERROR: Optional[ImportError] = _error
 else:
@@ -40,18 +40,38 @@ def __getattr__(name: str) -> Any:
 
 
 def run(config: ConfigLike, *, seed: Optional[int] = None, threads: Optional[int] = None,
-        timings: bool = False) -> Any:
+        timings: bool = False, out: Optional[Union[str, "os.PathLike[str]"]] = None) -> Any:
     """Runs one experiment cell and returns its result dict (the JSON file `hscot run` writes).
 
     ``config`` is a dict of a config's tables (``{"environment": {"family": "gridworld"}, "feedback": {...}}``,
     keys as in docs/configs.md; missing keys take the paper's values), or the path of a TOML config file.
-    ``seed`` and ``threads`` override the config's; the result does not depend on ``threads``. With
-    ``timings=True`` it returns ``(result, timings)``.
+    The environment may be a family object (``{"environment": family}`` or ``{"environment": {"family": family,
+    "seed": 3}}``, from ``EnvironmentFamily.from_mdps``, ``from_files``, ``make_family``...): it is used as it is,
+    and beside it only ``seed``, ``count`` and ``heldout_fraction`` may be set. Relative ``environment.paths`` are
+    resolved against the working directory. ``seed`` and ``threads`` override the config's; the result does not
+    depend on ``threads``. With ``timings=True`` it returns ``(result, timings)``. With ``out`` it also writes
+    the result file as ``hscot run --out OUT`` does (``OUT/<cell>/seed_<S>.json``, the same bytes).
     """
+    out_path = None if out is None else os.fspath(out)
     if isinstance(config, Mapping):
-        return run_toml(to_toml(config), "<dict>", seed, threads, timings)
+        tables = dict(config)
+        environment = tables.get("environment")
+        family = None
+        if isinstance(environment, EnvironmentFamily):
+            family, rest = environment, {}
+        elif isinstance(environment, Mapping) and isinstance(environment.get("family"), EnvironmentFamily):
+            family = environment["family"]
+            rest = {key: value for key, value in environment.items() if key != "family"}
+        if family is not None:
+            extra = sorted(set(rest) - {"seed", "count", "heldout_fraction"})
+            if extra:
+                raise HscotError(f"environment.{extra[0]}: the family object fixes the environments; beside it only "
+                                 "seed, count and heldout_fraction may be set")
+            tables["environment"] = rest
+            return run_toml_family(to_toml(tables), "<dict>", family, seed, threads, timings, out_path)
+        return run_toml(to_toml(config), "<dict>", seed, threads, timings, out_path)
     if isinstance(config, (str, os.PathLike)):
-        return run_file(os.fspath(config), seed, threads, timings)
+        return run_file(os.fspath(config), seed, threads, timings, out_path)
     raise TypeError(f"run: config must be a dict or a path, got {type(config).__name__}")
 
 

@@ -5,14 +5,18 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 namespace hscot {
 
 void GridWorldParams::validate() const {
   if (size < 1) throwInvalid("GridWorld: size must be at least 1, got {}", size);
-  if (numColors < 1) throwInvalid("GridWorld: numColors must be at least 1, got {}", numColors);
-  if (!(shareMin > 0.0 && shareMin <= shareMax))
-    throwInvalid("GridWorld: colour shares need 0 < shareMin ≤ shareMax, got [{}, {}]", shareMin, shareMax);
-  if (numLayouts < 1) throwInvalid("GridWorld: numLayouts must be at least 1, got {}", numLayouts);
+  if (numColors < 1) throwInvalid("GridWorld: colors (numColors) must be at least 1, got {}", numColors);
+  if (!(shareMin > 0.0 && shareMin <= shareMax) || !std::isfinite(shareMax))
+    throwInvalid("GridWorld: colour shares need 0 < share_min ≤ share_max (finite), got [{}, {}]", shareMin, shareMax);
+  if (!(slip >= 0.0 && slip < 0.5)) throwInvalid("GridWorld: slip must be in [0, 0.5), got {}", slip);
+  if (!(gamma >= 0.0 && gamma < 1.0)) throwInvalid("GridWorld: gamma must be in [0, 1), got {}", gamma);
+  if (numLayouts < 1) throwInvalid("GridWorld: layouts (numLayouts) must be at least 1, got {}", numLayouts);
 }
 
 GridLayout sampleGridWorldLayout(const GridWorldParams& params, Rng& rng) {
@@ -62,20 +66,66 @@ Vector sampleUnitGaussianReward(int dimension, Rng& rng) {
   return w / w.norm();
 }
 
-EnvironmentFamily makeGridWorldFamily(const GridWorldParams& params, std::uint64_t seed) {
+EnvironmentFamily makeGridWorldFamily(const GridWorldParams& params, std::uint64_t seed, const std::string& name) {
   params.validate();
   const Rng root(seed);
   EnvironmentFamily family;
-  family.name = "gridworld";
+  family.name = name;
   family.seed = seed;
   Rng rewardRng = root.child("true-reward");
   family.trueReward = sampleUnitGaussianReward(params.numColors, rewardRng);
   for (int i = 0; i < params.numLayouts; ++i) {
     Rng layoutRng = root.child("layout", {static_cast<std::uint64_t>(i)});
     family.layouts.push_back(sampleGridWorldLayout(params, layoutRng));
-    family.mdps.push_back(buildGridWorldMdp(family.layouts.back(), params, fmt::format("gridworld[{}]", i)));
+    family.mdps.push_back(buildGridWorldMdp(family.layouts.back(), params, fmt::format("{}[{}]", name, i)));
   }
   return family;
+}
+
+namespace {
+
+GridWorldParams gridWorldParams(const FamilyParameters& p) {
+  GridWorldParams params;
+  params.size = p.integer("size");
+  params.numColors = p.integer("colors");
+  params.numLayouts = p.integer("layouts");
+  params.shareMin = p.number("share_min");
+  params.shareMax = p.number("share_max");
+  params.slip = p.number("slip");
+  params.gamma = p.number("gamma");
+  return params;
+}
+
+}  // namespace
+
+FamilyKind gridWorldFamilyKind() {
+  const GridWorldParams defaults;
+  FamilyKind kind;
+  kind.name = "gridworld";
+  kind.description = "N×N grids of one-hot colour cells, one absorbing terminal, four moves; w* ~ N(0, I) normalised";
+  kind.parameters = {
+      {"size", std::int64_t{defaults.size}, "grid side N (S = N²)", 1, 100, {}},
+      {"colors", std::int64_t{defaults.numColors}, "number of colours: the feature dimension d", 1, 64, {}},
+      layoutsParameter(defaults.numLayouts),
+      {"share_min", defaults.shareMin, "colour shares are drawn from U(share_min, share_max), then normalised", 0, 1e6,
+       {}},
+      {"share_max", defaults.shareMax, "upper end of the colour-share range", 0, 1e6, {}},
+      slipParameter(),
+      gammaParameter(),
+  };
+  kind.resolve = [](FamilySpec& spec, const std::filesystem::path&) {
+    const GridWorldParams params = gridWorldParams(spec.parameters);
+    params.validate();
+    const double states = static_cast<double>(params.size) * params.size * params.numLayouts;
+    if (states > kMaxFamilyStates)
+      throwInvalid("layouts: {} layouts of {}×{} cells is {} states in all, more than the {} hscot builds", params.numLayouts,
+                   params.size, params.size, states, kMaxFamilyStates);
+    spec.dimension = params.numColors;
+  };
+  kind.make = [](const FamilySpec& spec, std::uint64_t seed) {
+    return makeGridWorldFamily(gridWorldParams(spec.parameters), seed, spec.name);
+  };
+  return kind;
 }
 
 }  // namespace hscot

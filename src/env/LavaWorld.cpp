@@ -10,9 +10,13 @@ namespace hscot {
 
 void LavaWorldParams::validate() const {
   if (size < 4) throwInvalid("LavaWorld: size must be at least 4, got {}", size);
-  if (numLayouts < 1) throwInvalid("LavaWorld: numLayouts must be at least 1, got {}", numLayouts);
+  if (numLayouts < 1) throwInvalid("LavaWorld: layouts (numLayouts) must be at least 1, got {}", numLayouts);
   if (!(lavaWallShare >= 0.0 && lavaWallShare <= 1.0))
-    throwInvalid("LavaWorld: lavaWallShare must be in [0, 1], got {}", lavaWallShare);
+    throwInvalid("LavaWorld: lava_wall_share must be in [0, 1], got {}", lavaWallShare);
+  if (!(lavaShare >= 0.0 && lavaShare <= 0.9))
+    throwInvalid("LavaWorld: lava_share must be in [0, 0.9], got {}", lavaShare);
+  if (!(slip >= 0.0 && slip < 0.5)) throwInvalid("LavaWorld: slip must be in [0, 0.5), got {}", slip);
+  if (!(gamma >= 0.0 && gamma < 1.0)) throwInvalid("LavaWorld: gamma must be in [0, 1), got {}", gamma);
 }
 
 GridLayout sampleLavaWorldLayout(const LavaWorldParams& params, LavaLayoutKind kind, Rng& rng) {
@@ -44,7 +48,8 @@ GridLayout sampleLavaWorldLayout(const LavaWorldParams& params, LavaLayoutKind k
     for (int y = 1; y <= n - 2; ++y)
       for (int x = 1; x <= n - 2; ++x)
         if (!(x == 1 && y == 1)) candidates.emplace_back(x, y);
-    const std::size_t lavaCount = candidates.size() / 3;
+    // ⌊n·share⌋; the 1e-9 keeps the default share 1/3 at exactly ⌊n/3⌋ despite rounding of 1/3.
+    const auto lavaCount = static_cast<std::size_t>(std::floor(static_cast<double>(candidates.size()) * params.lavaShare + 1e-9));
     const auto order = rng.sampleWithoutReplacement(candidates.size(), lavaCount);
     std::vector<bool> isLava(candidates.size(), false);
     for (const std::size_t i : order) {
@@ -69,11 +74,11 @@ Mdp buildLavaWorldMdp(const GridLayout& layout, const LavaWorldParams& params, s
   return buildFourMoveGridMdp(layout, lavaCellFeatures(layout), options);
 }
 
-EnvironmentFamily makeLavaWorldFamily(const LavaWorldParams& params, std::uint64_t seed) {
+EnvironmentFamily makeLavaWorldFamily(const LavaWorldParams& params, std::uint64_t seed, const std::string& name) {
   params.validate();
   const Rng root(seed);
   EnvironmentFamily family;
-  family.name = params.walls ? "lavaworld" : "lavaworld-open";
+  family.name = !name.empty() ? name : params.walls ? "lavaworld" : "lavaworld-open";
   family.seed = seed;
   family.trueReward = lavaTrueReward();
   const auto wallLayouts = static_cast<int>(std::floor(params.numLayouts * params.lavaWallShare));
@@ -84,6 +89,53 @@ EnvironmentFamily makeLavaWorldFamily(const LavaWorldParams& params, std::uint64
     family.mdps.push_back(buildLavaWorldMdp(family.layouts.back(), params, fmt::format("{}[{}]", family.name, i)));
   }
   return family;
+}
+
+namespace {
+
+LavaWorldParams lavaWorldParams(const FamilyParameters& p) {
+  LavaWorldParams params;
+  params.size = p.integer("size");
+  params.walls = p.boolean("walls");
+  params.numLayouts = p.integer("layouts");
+  params.lavaWallShare = p.number("lava_wall_share");
+  params.lavaShare = p.number("lava_share");
+  params.slip = p.number("slip");
+  params.gamma = p.number("gamma");
+  return params;
+}
+
+}  // namespace
+
+FamilyKind lavaWorldFamilyKind() {
+  const LavaWorldParams defaults;
+  FamilyKind kind;
+  kind.name = "lavaworld";
+  kind.description = "N×N boards with passable, costly lava and one goal, four moves, the four lava features";
+  kind.parameters = {
+      {"size", std::int64_t{defaults.size}, "board side N, outer ring included", 4, 100, {}},
+      {"walls", defaults.walls, "the outer ring is wall (S = (N−2)²); false: floor (S = N², the authors' as-run board)",
+       -1, 1, {}},
+      layoutsParameter(defaults.numLayouts),
+      {"lava_wall_share", defaults.lavaWallShare, "fraction of the layouts (the first ones) with a lava wall", 0, 1, {}},
+      {"lava_share", defaults.lavaShare, "random-lava layouts: fraction of the interior cells that are lava", 0, 0.9,
+       {}},
+      slipParameter(),
+      gammaParameter(),
+  };
+  kind.resolve = [](FamilySpec& spec, const std::filesystem::path&) {
+    const LavaWorldParams params = lavaWorldParams(spec.parameters);
+    params.validate();
+    const double states = static_cast<double>(params.size) * params.size * params.numLayouts;
+    if (states > kMaxFamilyStates)
+      throwInvalid("layouts: {} layouts of {}×{} cells is {} states in all, more than the {} hscot builds",
+                   params.numLayouts, params.size, params.size, states, kMaxFamilyStates);
+    spec.dimension = kLavaFeatureDim;
+  };
+  kind.make = [](const FamilySpec& spec, std::uint64_t seed) {
+    return makeLavaWorldFamily(lavaWorldParams(spec.parameters), seed, spec.name);
+  };
+  return kind;
 }
 
 }  // namespace hscot

@@ -76,6 +76,10 @@ GridLayout parseAsciiLayout(std::string_view text) {
   return layout;
 }
 
+bool hasAsciiForm(const GridLayout& layout) {
+  return layout.width > 0 && std::all_of(layout.colors.begin(), layout.colors.end(), [](int c) { return c <= 9; });
+}
+
 std::string toAsciiLayout(const GridLayout& layout) {
   layout.validate();
   std::string out;

@@ -2,6 +2,7 @@
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/env/LayoutConsistency.hpp"
 #include "hscot/env/LayoutText.hpp"
 
 namespace hscot {
@@ -105,7 +106,7 @@ nlohmann::ordered_json toJson(const MdpDocument& document) {
     for (const StateLabel& label : spec.labels) labels.push_back(Json::array({label.x, label.y, label.direction}));
     out["labels"] = std::move(labels);
   }
-  if (document.layout) {
+  if (document.layout && hasAsciiForm(*document.layout)) {  // colours above 9 have no ASCII character
     Json rows = Json::array();
     const std::string ascii = toAsciiLayout(*document.layout);
     std::size_t start = 0;
@@ -219,11 +220,20 @@ MdpDocument mdpDocumentFromJson(const nlohmann::json& json) {
     }
   }
 
+  std::optional<Mdp> mdp;
   try {
-    return MdpDocument{Mdp(std::move(spec)), std::move(trueReward), seed, std::move(family), index, std::move(layout)};
+    mdp.emplace(std::move(spec));
   } catch (const std::invalid_argument& error) {
     throwInvalid("invalid MDP: {}", error.what());
   }
+  if (layout) {
+    try {
+      checkLayoutMatchesMdp(*layout, *mdp);
+    } catch (const std::invalid_argument& error) {
+      throwInvalid("layout: does not match the transitions: {}", error.what());
+    }
+  }
+  return MdpDocument{std::move(*mdp), std::move(trueReward), seed, std::move(family), index, std::move(layout)};
 }
 
 void writeMdpDocument(const MdpDocument& document, const std::filesystem::path& path) {

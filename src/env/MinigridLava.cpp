@@ -30,7 +30,14 @@ void MinigridLavaParams::validate() const {
     if (numCrossings < 0 || numCrossings > candidates)
       throwInvalid("LavaCrossing: numCrossings must be in [0, {}] for size {}, got {}", candidates, size, numCrossings);
   }
-  if (numLayouts < 1) throwInvalid("Minigrid lava: numLayouts must be at least 1, got {}", numLayouts);
+  if (numLayouts < 1) throwInvalid("Minigrid lava: layouts (numLayouts) must be at least 1, got {}", numLayouts);
+  if (!(gamma >= 0.0 && gamma < 1.0)) throwInvalid("Minigrid lava: gamma must be in [0, 1), got {}", gamma);
+}
+
+Vector minigridTaskTrueReward() {
+  Vector w(kLavaFeatureDim);
+  w << -0.02, -100.0, -0.05, -0.1;
+  return w / w.norm();
 }
 
 GridLayout sampleLavaGapLayout(int size, Rng& rng) {
@@ -178,13 +185,65 @@ EnvironmentFamily makeMinigridLavaFamily(const MinigridLavaParams& params, std::
   EnvironmentFamily family;
   family.name = std::move(name);
   family.seed = seed;
-  family.trueReward = lavaTrueReward();
+  family.trueReward = params.reward == MinigridReward::Task ? minigridTaskTrueReward() : lavaTrueReward();
   for (int i = 0; i < params.numLayouts; ++i) {
     Rng layoutRng = root.child("layout", {static_cast<std::uint64_t>(i)});
     family.layouts.push_back(sampleMinigridLavaLayout(params, layoutRng));
     family.mdps.push_back(buildMinigridLavaMdp(family.layouts.back(), params, fmt::format("{}[{}]", family.name, i)));
   }
   return family;
+}
+
+namespace {
+
+MinigridLavaParams minigridLavaParams(const FamilyParameters& p) {
+  MinigridLavaParams params;
+  params.kind = p.text("kind") == "lavagap" ? MinigridLavaKind::LavaGap : MinigridLavaKind::LavaCrossing;
+  params.size = p.integer("size");
+  params.numCrossings = p.integer("crossings");
+  params.numLayouts = p.integer("layouts");
+  params.reward = p.text("reward") == "minigrid-task" ? MinigridReward::Task : MinigridReward::LavaWorld;
+  params.lavaIsTerminal = p.boolean("lava_terminal");
+  params.includeNoOps = p.boolean("no_ops");
+  params.gamma = p.number("gamma");
+  return params;
+}
+
+}  // namespace
+
+FamilyKind minigridLavaFamilyKind() {
+  const MinigridLavaParams defaults;
+  FamilyKind kind;
+  kind.name = "minigrid-lava";
+  kind.description = "Minigrid's LavaGap and LavaCrossing rooms as (x, y, direction) MDPs, three actions";
+  kind.parameters = {
+      {"kind", std::string("lavagap"), "\"lavagap\" (one lava column with a gap) or \"lavacrossing\" (lava rivers)", 0,
+       0, {"lavagap", "lavacrossing"}},
+      {"size", std::int64_t{defaults.size}, "room side, walls included (lavacrossing: odd)", 5, 51, {}},
+      {"crossings", std::int64_t{defaults.numCrossings}, "lavacrossing: the number of lava rivers N", 0, 48, {}},
+      layoutsParameter(defaults.numLayouts),
+      {"reward", std::string("minigrid-task"),
+       "w*: \"minigrid-task\" (reach the goal, never enter lava) or \"lavaworld\" (the paper's LavaWorld w*)", 0, 0,
+       {"minigrid-task", "lavaworld"}},
+      {"lava_terminal", defaults.lavaIsTerminal, "lava ends the episode, as in Minigrid (false: passable and costly)", 0,
+       0, {}},
+      {"no_ops", defaults.includeNoOps, "add Minigrid's unused actions pickup, drop, toggle, done as self-loops", 0, 0,
+       {}},
+      gammaParameter(),
+  };
+  kind.resolve = [](FamilySpec& spec, const std::filesystem::path&) {
+    const MinigridLavaParams params = minigridLavaParams(spec.parameters);
+    params.validate();
+    const double states = 4.0 * (params.size - 2) * (params.size - 2) * params.numLayouts;
+    if (states > kMaxFamilyStates)
+      throwInvalid("layouts: {} layouts of size {} is {} states in all, more than the {} hscot builds",
+                   params.numLayouts, params.size, states, kMaxFamilyStates);
+    spec.dimension = kLavaFeatureDim;
+  };
+  kind.make = [](const FamilySpec& spec, std::uint64_t seed) {
+    return makeMinigridLavaFamily(minigridLavaParams(spec.parameters), seed, spec.name);
+  };
+  return kind;
 }
 
 }  // namespace hscot

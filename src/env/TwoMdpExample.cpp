@@ -35,4 +35,14 @@ EnvironmentFamily makeTwoMdpExample(std::uint64_t seed) {
   return family;
 }
 
+FamilyKind twoMdpFamilyKind() {
+  FamilyKind kind;
+  kind.name = "two-mdp";
+  kind.seeded = false;
+  kind.description = "the paper's Fig. 4 example: two 2×3 GridWorlds with red and blue cells (no parameters)";
+  kind.resolve = [](FamilySpec& spec, const std::filesystem::path&) { spec.dimension = 2; };
+  kind.make = [](const FamilySpec&, std::uint64_t seed) { return makeTwoMdpExample(seed); };
+  return kind;
+}
+
 }  // namespace hscot

@@ -38,13 +38,14 @@ std::optional<TeachingMethod> teachingMethodFromString(std::string_view name) {
 
 std::string cellName(const CellConfig& config) {
   if (!config.name.empty()) return config.name;
-  std::string name = config.base.family + "-";
+  std::string name = familyName(config.base) + "-";
   for (std::size_t i = 0; i < config.base.feedback.modalities.size(); ++i)
     name += (i ? "+" : "") + std::string(toString(config.base.feedback.modalities[i]));
   return name;
 }
 
-CellConfig parseCellConfigTable(const toml::table& root, const std::string& src, bool allowSweep) {
+CellConfig parseCellConfigTable(const toml::table& root, const std::string& src, bool allowSweep,
+                                const std::filesystem::path& folder) {
   CellConfig config;
   std::set<std::string> topKeys{"cell", "environment", "feedback", "teaching", "learner", "evaluation", "run"};
   if (allowSweep) topKeys.insert("sweep");
@@ -55,7 +56,7 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
   if (config.name.find_first_of("/\\") != std::string::npos || config.name == "." || config.name == "..")
     cell.fail("name", fmt::format("\"{}\" is not a valid folder name", config.name));
 
-  readFeedbackSections(top, config.base);
+  readFeedbackSections(top, config.base, folder);
 
   const Section teaching(top.table("teaching"), "teaching", src, {"methods", "uniform_trials"});
   if (const toml::node* node = teaching.find("methods")) {
@@ -111,12 +112,12 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
   return config;
 }
 
-CellConfig parseCellConfig(std::string_view text, std::string_view source) {
-  return parseCellConfigTable(config::parseToml(text, source), std::string(source), false);
+CellConfig parseCellConfig(std::string_view text, std::string_view source, const std::filesystem::path& folder) {
+  return parseCellConfigTable(config::parseToml(text, source), std::string(source), false, folder);
 }
 
 CellConfig readCellConfig(const std::filesystem::path& path) {
-  return parseCellConfig(readTextFile(path), path.string());
+  return parseCellConfig(readTextFile(path), path.string(), path.parent_path());
 }
 
 }  // namespace hscot

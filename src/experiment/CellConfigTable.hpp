@@ -5,12 +5,15 @@
 
 #include <toml++/toml.h>
 
+#include <filesystem>
 #include <string>
 
 namespace hscot {
 
 /// The cell config in `root` (see CellConfig.hpp). With allowSweep, a top-level [sweep] table is accepted (and
-/// ignored here: SweepConfig reads it). Throws std::invalid_argument naming `source` and the key.
-[[nodiscard]] CellConfig parseCellConfigTable(const toml::table& root, const std::string& source, bool allowSweep);
+/// ignored here: SweepConfig reads it). `folder` resolves relative environment.paths. Throws std::invalid_argument
+/// naming `source` and the key.
+[[nodiscard]] CellConfig parseCellConfigTable(const toml::table& root, const std::string& source, bool allowSweep,
+                                              const std::filesystem::path& folder);
 
 }  // namespace hscot

@@ -316,7 +316,8 @@ Json summaryJson(const MethodSummary& s) {
 
 Json cellConfigJson(const CellConfig& config) {
   Json echo;
-  echo["family"] = config.base.family;
+  echo["family"] = familyName(config.base);
+  echo["environment"] = familyRecordJson(config.base);
   echo["settings"] = feedbackSettingsJson(config.base);
   Json methods = Json::array();
   for (const TeachingMethod m : config.methods) methods.push_back(std::string(toString(m)));
@@ -361,7 +362,8 @@ Json toJson(const CellResult& result) {
 
   out["true_reward"] = vectorJson(result.family.trueReward);
   Json layouts = Json::array();  // ASCII (docs/layout-format.md), for the teaching maps of the report
-  for (const GridLayout& layout : result.family.layouts) layouts.push_back(toAsciiLayout(layout));
+  for (const GridLayout& layout : result.family.layouts)
+    layouts.push_back(hasAsciiForm(layout) ? toAsciiLayout(layout) : std::string());
   out["layouts"] = layouts;
   out["training_environments"] = result.split.training;
   out["heldout_environments"] = result.split.heldOut;

@@ -4,28 +4,106 @@
 #include "hscot/core/Error.hpp"
 #include "hscot/env/Registry.hpp"
 #include "FeedbackSections.hpp"
+#include "hscot/env/FamilyKind.hpp"
 
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace hscot {
 
 using config::Section;
 
-void readFeedbackSections(const Section& top, FeedbackConfig& config) {
-  const std::string& src = top.source();
-  const Section environment(top.table("environment"), "environment", src,
-                            {"family", "seed", "count", "heldout_fraction"});
-  environment.read("family", config.family);
-  bool known = false;
-  for (const RegistryEntry& entry : environmentRegistry()) known = known || entry.name == config.family;
-  if (!known) {
-    std::string list;
-    for (const RegistryEntry& entry : environmentRegistry()) list += (list.empty() ? "" : ", ") + entry.name;
-    environment.fail("family", fmt::format("unknown environment '{}' (known: {})", config.family, list));
+namespace {
+
+const std::set<std::string> kCommonEnvironmentKeys{"family", "name", "seed", "count", "heldout_fraction", "true_reward"};
+
+/// A TOML value as a family parameter value, or nullopt for a type no parameter has.
+std::optional<ParameterValue> parameterValue(const toml::node& node) {
+  if (const auto v = node.value_exact<std::int64_t>()) return ParameterValue(*v);
+  if (const auto v = node.value_exact<double>()) return ParameterValue(*v);
+  if (const auto v = node.value_exact<bool>()) return ParameterValue(*v);
+  if (const auto v = node.value_exact<std::string>()) return ParameterValue(*v);
+  if (const toml::array* list = node.as_array()) {
+    std::vector<std::string> texts;
+    for (const toml::node& item : *list) {
+      const auto text = item.value_exact<std::string>();
+      if (!text) return std::nullopt;
+      texts.push_back(*text);
+    }
+    return ParameterValue(std::move(texts));
   }
+  return std::nullopt;
+}
+
+/// The message of a FamilyParameters error without its leading "<key>: ".
+std::string withoutKey(const std::string& message, const std::string& key) {
+  return message.rfind(key + ": ", 0) == 0 ? message.substr(key.size() + 2) : message;
+}
+
+void readEnvironment(const Section& top, FeedbackConfig& config, const std::filesystem::path& folder) {
+  const std::string& src = top.source();
+  const toml::table* table = top.table("environment");
+  // The family first: its kind says which other keys exist.
+  const Section familyOnly(nullptr, "environment", src, {});
+  FamilySpec spec = config.environment;
+  if (table != nullptr && table->get("family") != nullptr) {
+    const auto name = table->get("family")->value_exact<std::string>();
+    if (!name) familyOnly.fail("family", "expected a string");
+    try {
+      spec = namedFamilySpec(*name);
+    } catch (const std::invalid_argument& error) {
+      familyOnly.fail("family", error.what());
+    }
+  }
+  std::set<std::string> known = kCommonEnvironmentKeys;
+  for (const ParameterSpec& parameter : spec.parameters.specs()) known.insert(parameter.key);
+  const Section environment(table, "environment", src, known);
+
+  if (table != nullptr) {
+    for (const auto& [key, node] : *table) {
+      const std::string k(key.str());
+      if (kCommonEnvironmentKeys.count(k)) continue;
+      const std::optional<ParameterValue> value = parameterValue(node);
+      if (!value)
+        environment.fail(k, fmt::format("expected {}", parameterTypeName(spec.parameters.spec(k).defaultValue)));
+      try {
+        spec.parameters.set(k, *value);
+      } catch (const std::invalid_argument& error) {
+        environment.fail(k, withoutKey(error.what(), k));
+      }
+    }
+  }
+  environment.read("name", spec.name);
+  if (spec.name.empty() || spec.name.find_first_of("/\\") != std::string::npos || spec.name == "." || spec.name == "..")
+    environment.fail("name", fmt::format("\"{}\" is not a valid family name (it names results folders)", spec.name));
+  if (const toml::node* node = environment.find("true_reward")) {
+    const toml::array* list = node->as_array();
+    if (list == nullptr || list->empty()) environment.fail("true_reward", "expected a non-empty array of numbers");
+    Vector w(static_cast<Eigen::Index>(list->size()));
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const auto v = (*list)[i].value<double>();
+      if (!v || (*list)[i].is_boolean() || !std::isfinite(*v))
+        environment.fail("true_reward", fmt::format("entry {} is not a finite number", i));
+      w(static_cast<Eigen::Index>(i)) = *v;
+    }
+    if (w.cwiseAbs().maxCoeff() == 0.0) environment.fail("true_reward", "is all zeros: no reward direction");
+    spec.trueReward = w;
+  }
+  try {
+    resolveFamilySpec(spec, folder);
+  } catch (const std::invalid_argument& error) {
+    // "environment.<key>: ..." when the message starts with a key of the table, else "environment: ...".
+    const std::string message = error.what();
+    const std::size_t end = message.find_first_of(":[ ");
+    const std::string head = message.substr(0, end);
+    const bool keyed = end != std::string::npos && (head == "true_reward" || spec.parameters.has(head));
+    throwInvalid("{}: environment{}{}", src, keyed ? "." : ": ", message);
+  }
+  config.environment = std::move(spec);
+
   std::int64_t seed = static_cast<std::int64_t>(config.seed);
   environment.read("seed", seed, 0, std::numeric_limits<std::int64_t>::max());
   config.seed = static_cast<std::uint64_t>(seed);
@@ -33,6 +111,28 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config) {
   environment.read("heldout_fraction", config.heldoutFraction);
   if (!(config.heldoutFraction >= 0.0 && config.heldoutFraction < 1.0))
     environment.fail("heldout_fraction", fmt::format("{} is not in [0, 1)", config.heldoutFraction));
+}
+
+}  // namespace
+
+FamilySpec defaultEnvironmentSpec() {
+  FamilySpec spec = namedFamilySpec("gridworld");
+  resolveFamilySpec(spec);
+  return spec;
+}
+
+const std::string& familyName(const FeedbackConfig& config) {
+  return config.given ? config.given->spec.name : config.environment.name;
+}
+
+nlohmann::ordered_json familyRecordJson(const FeedbackConfig& config) {
+  if (config.given) return familyRecordJson(config.given->spec, config.given->seed, config.given.get());
+  return familyRecordJson(config.environment, config.seed);
+}
+
+void readFeedbackSections(const Section& top, FeedbackConfig& config, const std::filesystem::path& folder) {
+  const std::string& src = top.source();
+  readEnvironment(top, config, folder);
 
   FeedbackSettings& fb = config.feedback;
   const Section feedback(top.table("feedback"), "feedback", src,
@@ -104,23 +204,23 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config) {
   }
 }
 
-FeedbackConfig parseFeedbackConfig(std::string_view text, std::string_view source) {
+FeedbackConfig parseFeedbackConfig(std::string_view text, std::string_view source, const std::filesystem::path& folder) {
   const toml::table root = config::parseToml(text, source);
   FeedbackConfig config;
-  readFeedbackSections(Section(&root, "", std::string(source), {"environment", "feedback", "run"}), config);
+  readFeedbackSections(Section(&root, "", std::string(source), {"environment", "feedback", "run"}), config, folder);
   return config;
 }
 
 FeedbackConfig readFeedbackConfig(const std::filesystem::path& path) {
-  return parseFeedbackConfig(readTextFile(path), path.string());
+  return parseFeedbackConfig(readTextFile(path), path.string(), path.parent_path());
 }
 
 EnvironmentFamily makeConfiguredFamily(const FeedbackConfig& config) {
-  EnvironmentFamily family = makeEnvironmentFamily(config.family, config.seed);
+  EnvironmentFamily family = config.given ? *config.given : makeFamily(config.environment, config.seed);
   if (config.environments > 0) {
     const auto count = static_cast<std::size_t>(config.environments);
     if (count > family.size())
-      throwInvalid("environment.count = {}: family '{}' has only {} members", count, config.family, family.size());
+      throwInvalid("environment.count = {}: family '{}' has only {} members", count, familyName(config), family.size());
     family.mdps.erase(family.mdps.begin() + static_cast<std::ptrdiff_t>(count), family.mdps.end());
     if (family.layouts.size() > count)
       family.layouts.erase(family.layouts.begin() + static_cast<std::ptrdiff_t>(count), family.layouts.end());

@@ -79,7 +79,8 @@ Json toJson(const FeedbackRunResult& result) {
   Json out;
   out["job"] = "feedback";
   out["seed"] = config.seed;
-  out["family"] = config.family;
+  out["family"] = familyName(config);
+  out["environment"] = familyRecordJson(config);
   out["true_reward"] = vectorJson(result.family.trueReward);
 
   out["settings"] = feedbackSettingsJson(config);

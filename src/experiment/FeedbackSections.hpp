@@ -8,7 +8,8 @@
 namespace hscot {
 
 /// Reads the three tables below `top` into `config` (keys absent keep their values) and validates the feedback
-/// settings. Throws std::invalid_argument naming the source and the key.
-void readFeedbackSections(const config::Section& top, FeedbackConfig& config);
+/// settings; relative environment.paths are resolved against `folder`. Throws std::invalid_argument naming the
+/// source and the key.
+void readFeedbackSections(const config::Section& top, FeedbackConfig& config, const std::filesystem::path& folder);
 
 }  // namespace hscot

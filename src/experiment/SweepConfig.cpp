@@ -23,7 +23,7 @@ SweepConfig parseSweep(std::string_view text, const std::string& source, const s
   SweepConfig sweep;
   const toml::node* sweepNode = root.get("sweep");
   if (sweepNode == nullptr) {  // one cell
-    sweep.cells.push_back(parseCellConfigTable(root, source, false));
+    sweep.cells.push_back(parseCellConfigTable(root, source, false, folder));
     return sweep;
   }
   if (!sweepNode->is_table()) throwInvalid("{}: sweep: expected a table", source);
@@ -42,7 +42,7 @@ SweepConfig parseSweep(std::string_view text, const std::string& source, const s
       for (CellConfig& cell : part.cells) sweep.cells.push_back(std::move(cell));
     }
   } else {
-    const CellConfig base = parseCellConfigTable(root, source, true);
+    const CellConfig base = parseCellConfigTable(root, source, true, folder);
     std::vector<std::vector<Modality>> settings;
     if (const toml::node* node = table.find("modalities")) {
       const toml::array* list = node->as_array();

@@ -312,6 +312,162 @@ JSON
     expect_error "plainfile" env export two-mdp --out "$work/plainfile/out.json"
     [ ! -e "$work/plainfile/out.json" ] || fail "a failed export left a file"
     ;;
+  own-families)
+    # Cells on the user's own environments; checks of the result files use Debian's python3.
+    small_feedback='[feedback]
+modalities = ["demonstration", "comparison"]
+trajs_per_state = 2
+max_horizon = 25
+total_budget = 80
+[teaching]
+uniform_trials = 2'
+    # (a) A parameterised GridWorld: 10x10, 8 colours, 100 layouts (comparisons and HSCOT only, to stay fast).
+    a_body='[feedback]
+modalities = ["comparison"]
+trajs_per_state = 2
+max_horizon = 25
+total_budget = 80
+[teaching]
+methods = ["hscot"]'
+    printf '[environment]\nfamily = "gridworld"\nsize = 10\ncolors = 8\nlayouts = 100\n%s\n' "$a_body" >"$work/a.toml"
+    "$hscot" run "$work/a.toml" --out "$work/ra" --quiet >/dev/null || fail "run (a)"
+    /usr/bin/python3 - "$work/ra/gridworld-comparison/seed_1337.json" <<'PY' || fail "result (a)"
+import json, sys
+r = json.load(open(sys.argv[1]))
+e = r["config"]["environment"]
+assert e["kind"] == "gridworld" and e["parameters"]["size"] == 10 and e["parameters"]["colors"] == 8, e
+assert e["parameters"]["layouts"] == 100 and len(r["layouts"]) == 100 and len(r["true_reward"]) == 8
+assert len(r["layouts"][0].splitlines()) == 10 and len(r["methods"]["hscot"]["result"]["learner"]["weights"]) == 8
+assert r["methods"]["hscot"]["summary"]["mean_exact_coverage"] == 1.0
+PY
+    # The parameters are in the config hash: another size is another cell result.
+    printf '[environment]\nfamily = "gridworld"\nsize = 9\ncolors = 8\nlayouts = 100\n%s\n' "$a_body" >"$work/a9.toml"
+    out=$("$hscot" run "$work/a9.toml" --out "$work/ra") || fail "run (a, size 9)"
+    grep -q '"size":9' "$work/ra/gridworld-comparison/seed_1337.json" || fail "a changed parameter was skipped as done: $out"
+
+    # (b) 12 exported, then edited, MDP JSON files in a folder.
+    "$hscot" env export gridworld --set layouts=12 --seed 5 --all --out "$work/envs/mine" >/dev/null || fail "export --all"
+    [ "$(ls "$work/envs/mine" | wc -l)" -eq 12 ] || fail "export --all wrote $(ls "$work/envs/mine" | wc -l) files"
+    /usr/bin/python3 - "$work/envs/mine" <<'PY' || fail "edit"
+import json, pathlib, sys
+for path in sorted(pathlib.Path(sys.argv[1]).glob("*.json")):
+    doc = json.loads(path.read_text())
+    doc["name"] = "edited-" + path.stem
+    doc["features"][0] = [0.5, 0.5, 0.0, 0.0]   # a mixed cell in the corner of every layout
+    path.write_text(json.dumps(doc))
+PY
+    printf '[environment]\nfamily = "files"\nname = "mine"\npaths = ["envs/mine"]\nheldout_fraction = 0.25\n%s\n' \
+      "$small_feedback" >"$work/b.toml"
+    "$hscot" run "$work/b.toml" --out "$work/rb" --quiet >/dev/null || fail "run (b)"
+    /usr/bin/python3 - "$work/rb/mine-demonstration+comparison/seed_1337.json" <<'PY' || fail "result (b)"
+import json, sys
+r = json.load(open(sys.argv[1]))
+e = r["config"]["environment"]
+assert r["config"]["family"] == "mine" and e["kind"] == "files", e
+assert [f["source"] for f in e["files"]] == [f"envs/mine/gridworld-{i:02}.json" for i in range(12)], e["files"]
+assert all(len(f["digest"]) == 16 for f in e["files"]) and len(r["layouts"]) == 12
+assert len(r["training_environments"]) == 9 and len(r["heldout_environments"]) == 3
+assert r["methods"]["hscot"]["summary"]["mean_exact_coverage"] == 1.0
+PY
+    printf '[environment]\nfamily = "files"\npaths = ["envs/mine"]\n[feedback]\ntrajs_per_state = 2\nmax_horizon = 25\n' \
+      >"$work/b-feedback.toml"
+    "$hscot" feedback "$work/b-feedback.toml" --out "$work/fb.json" >/dev/null || fail "feedback on files"
+    grep -q '"kind":"files"' "$work/fb.json" || grep -q '"kind": "files"' "$work/fb.json" || fail "feedback record"
+    "$hscot" report "$work/rb" >/dev/null || fail "report on files"
+    ls "$work/rb/figures/" | grep -q '^maps_mine-demonstration+comparison_seed1337.png$' || fail "no teaching map: $(ls "$work/rb/figures")"
+    # A family file of the same folder gives the same members.
+    "$hscot" env pack "$work/envs/mine" --out "$work/mine.json" >/dev/null || fail "pack"
+    "$hscot" env import "$work/mine.json" | grep -q '^valid$' || fail "import pack"
+
+    # (c) Minigrid pprint_grid texts in a folder.
+    mkdir -p "$work/rooms"
+    for seed in 1 2 3 4 5 6; do
+      "$hscot" env export lavagap-s6 --seed "$seed" --index 0 --out "$work/room.json" >/dev/null || fail "export room"
+      /usr/bin/python3 - "$work/room.json" "$work/rooms/room-$seed.txt" <<'PY' || fail "to pprint_grid"
+import json, sys
+rows = json.load(open(sys.argv[1]))["layout"]
+cells = {"#": "WG", "L": "VR", "G": "GG", ".": "  ", ">": ">>"}
+open(sys.argv[2], "w").write("\n".join("".join(cells[c] for c in row) for row in rows))
+PY
+    done
+    "$hscot" env import "$work/rooms/room-1.txt" | grep -q 'S = 64 states' || fail "import a pprint_grid text"
+    "$hscot" solve "$work/rooms/room-2.txt" --format minigrid --rules minigrid-lava | grep -q 'converged' || fail "solve a layout text"
+    printf '[environment]\nfamily = "files"\nname = "rooms"\npaths = ["rooms/*.txt"]\nheldout_fraction = 0.34\n%s\n' \
+      "$small_feedback" >"$work/c.toml"
+    "$hscot" run "$work/c.toml" --out "$work/rc" --quiet >/dev/null || fail "run (c)"
+    /usr/bin/python3 - "$work/rc/rooms-demonstration+comparison/seed_1337.json" <<'PY' || fail "result (c)"
+import json, sys
+r = json.load(open(sys.argv[1]))
+e = r["config"]["environment"]
+assert [f["source"] for f in e["files"]] == [f"rooms/room-{s}.txt" for s in range(1, 7)], e
+assert r["layouts"][0].startswith("######") and len(r["true_reward"]) == 4
+PY
+    ;;
+  own-families-errors)
+    "$hscot" env export gridworld --set layouts=3 --all --out "$work/grid" >/dev/null || fail "export"
+    "$hscot" env export gridworld --set colors=3 --index 0 --out "$work/mixed/a.json" >/dev/null || fail "export"
+    "$hscot" env export lavaworld --index 0 --out "$work/mixed/b.json" >/dev/null || fail "export"
+    run_expect_error() {  # TEXT TOML-BODY: the cell fails with one line naming TEXT and writes no result
+      printf '%s\n[feedback]\ntrajs_per_state = 2\nmax_horizon = 10\n' "$2" >"$work/bad.toml"
+      expect_error "$1" run "$work/bad.toml" --out "$work/bad-out" --quiet
+      [ ! -e "$work/bad-out" ] || fail "a failed run left $(find "$work/bad-out")"
+    }
+    run_expect_error 'bad.toml: environment.paths: mixed/b.json: d = 4 features, expected 3 like mixed/a.json' \
+      '[environment]
+family = "files"
+paths = ["mixed"]'
+    mkdir -p "$work/gammas"
+    /usr/bin/python3 -c "
+import json; d = json.load(open('$work/grid/gridworld-01.json')); d['gamma'] = 0.9
+json.dump(d, open('$work/gammas/x.json', 'w'))" || fail "edit gamma"
+    cp "$work/grid/gridworld-00.json" "$work/gammas/a.json"
+    run_expect_error 'environment.paths: gammas/x.json: gamma = 0.9, expected 0.99 like gammas/a.json' \
+      '[environment]
+family = "files"
+paths = ["gammas"]'
+    mkdir -p "$work/empty"
+    run_expect_error 'environment.paths[0] "empty": the folder holds no .json, .txt or .layout file' \
+      '[environment]
+family = "files"
+paths = ["empty"]'
+    run_expect_error 'environment.paths[0] "grid/*.txt": matches no file' \
+      '[environment]
+family = "files"
+paths = ["grid/*.txt"]'
+    mkdir -p "$work/nogoal"
+    printf '#####\n#>..#\n#...#\n#####\n' >"$work/nogoal/room.txt"
+    run_expect_error 'environment.paths: nogoal/room.txt: the layout has no goal cell' \
+      '[environment]
+family = "files"
+paths = ["nogoal"]'
+    run_expect_error 'environment.true_reward: 3 entries, expected d = 4' \
+      '[environment]
+family = "files"
+paths = ["grid"]
+true_reward = [1, 2, 3]'
+    run_expect_error 'environment.true_reward: 3 entries, expected d = 4' \
+      '[environment]
+family = "lavaworld"
+true_reward = [1, 2, 3]'
+    mkdir -p "$work/nan"
+    sed 's/"gamma": 0.99/"gamma": NaN/' "$work/grid/gridworld-00.json" >"$work/nan/a.json"
+    run_expect_error 'environment.paths: nan/a.json: invalid JSON' \
+      '[environment]
+family = "files"
+paths = ["nan"]'
+    run_expect_error "bad.toml: environment.size: 0 is out of range [1, 100]" \
+      '[environment]
+size = 0'
+    run_expect_error "bad.toml: unknown key 'environment.walls' (known: colors, count, family," \
+      '[environment]
+family = "gridworld"
+walls = false'
+    run_expect_error "bad.toml: environment.colors: expected an integer, got a string" \
+      '[environment]
+colors = "eight"'
+    expect_error "--set sizes: unknown parameter (known: size, colors" env show gridworld --set sizes=4
+    expect_error "room.txt: the layout has no goal cell" env import "$work/nogoal/room.txt"
+    ;;
   analyze)
     out=$("$hscot" analyze two-mdp --out "$work/an" --no-plots) || fail "analyze two-mdp"
     grep -q 'area: grid 400x400 0.0424 (authors 0.0424)' <<<"$out" || fail "two-mdp MDP 1 area: $out"

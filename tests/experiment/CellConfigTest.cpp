@@ -23,7 +23,7 @@ const std::filesystem::path kConfigs = std::filesystem::path(HSCOT_SOURCE_DIR) /
 TEST(CellConfig, DefaultIsThePapersGridWorldDemonstrationCell) {
   const CellConfig config = parseCellConfig("", "empty.toml");
   EXPECT_EQ(cellName(config), "gridworld-demonstration");
-  EXPECT_EQ(config.base.family, "gridworld");
+  EXPECT_EQ(config.base.environment.name, "gridworld");
   EXPECT_EQ(config.base.seed, 1337U);
   EXPECT_EQ(config.base.environments, 0);
   EXPECT_EQ(config.base.feedback.modalities, std::vector<Modality>{Modality::Demonstration});

@@ -21,7 +21,7 @@ std::string errorOf(const std::string& text) {
 
 TEST(FeedbackConfig, EmptyConfigGivesThePapersDefaults) {
   const FeedbackConfig config = parseFeedbackConfig("", "empty.toml");
-  EXPECT_EQ(config.family, "gridworld");
+  EXPECT_EQ(config.environment.name, "gridworld");
   EXPECT_EQ(config.seed, 1337U);
   EXPECT_EQ(config.heldoutFraction, 0.2);
   EXPECT_EQ(config.feedback.trajsPerState, 500);
@@ -63,7 +63,7 @@ comparison = 1.5
 threads = 2
 )",
                                                     "full.toml");
-  EXPECT_EQ(config.family, "lavaworld");
+  EXPECT_EQ(config.environment.name, "lavaworld");
   EXPECT_EQ(config.seed, 1340U);
   EXPECT_EQ(config.heldoutFraction, 0.3);
   EXPECT_EQ(config.feedback.modalities, (std::vector<Modality>{Modality::Comparison, Modality::EStop}));

@@ -10,6 +10,7 @@
 
 #include "hscot/core/Rng.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
+#include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/GridLayout.hpp"
 #include "hscot/mdp/Mdp.hpp"
 
@@ -33,7 +34,11 @@ struct GridWorldParams {
 [[nodiscard]] Mdp buildGridWorldMdp(const GridLayout& layout, const GridWorldParams& params, std::string name = {});
 /// w* = n / ‖n‖₂ with n ~ N(0, I_d).
 [[nodiscard]] Vector sampleUnitGaussianReward(int dimension, Rng& rng);
-/// K layouts from streams ("layout", i) of `seed`, w* from stream "true-reward".
-[[nodiscard]] EnvironmentFamily makeGridWorldFamily(const GridWorldParams& params, std::uint64_t seed);
+/// K layouts from streams ("layout", i) of `seed`, w* from stream "true-reward"; members "<name>[i]".
+[[nodiscard]] EnvironmentFamily makeGridWorldFamily(const GridWorldParams& params, std::uint64_t seed,
+                                                    const std::string& name = "gridworld");
+
+/// The family kind "gridworld": parameters size, colors, layouts, share_min, share_max, slip, gamma.
+[[nodiscard]] FamilyKind gridWorldFamilyKind();
 
 }  // namespace hscot

@@ -19,6 +19,8 @@ namespace hscot {
 [[nodiscard]] GridLayout parseAsciiLayout(std::string_view text);
 /// Writes the ASCII form (rows joined by '\n', with a final '\n'). Throws if a colour is above 9.
 [[nodiscard]] std::string toAsciiLayout(const GridLayout& layout);
+/// Whether the layout is a real grid (width > 0) whose colours the ASCII form can write (0..9).
+[[nodiscard]] bool hasAsciiForm(const GridLayout& layout);
 
 /// Parses Minigrid's pprint_grid text. Throws std::invalid_argument naming the row and column of a bad cell.
 [[nodiscard]] GridLayout parseMinigridLayout(std::string_view text);

@@ -14,12 +14,17 @@
 //   0 left (dir − 1), 1 right (dir + 1), 2 forward (move unless the cell ahead is a wall), and optionally Minigrid's
 //   unused 3 pickup, 4 drop, 5 toggle, 6 done as self-loops that still cost a step. Goal states, and by default lava
 //   states, are absorbing terminals (Minigrid ends the episode there); lavaIsTerminal = false makes lava passable. The start distribution is Minigrid's start: (1, 1) facing right.
-// Reward: hscot's feature reward w·φ(s') with the lava features of the cell entered (env/LavaFeatures.hpp), so the
-//   LavaWorld w* applies; Minigrid's own time-dependent reward 1 − 0.9·t/max_steps is not Markov in (x, y, dir)
-//   and is not modelled.
+// Reward: hscot's feature reward w·φ(s') with the lava features of the cell entered (env/LavaFeatures.hpp).
+//   Minigrid's own time-dependent reward 1 − 0.9·t/max_steps is not Markov in (x, y, dir) and is not modelled; the
+//   default w* (minigridTaskTrueReward) poses Minigrid's task instead: reach the goal, never enter lava. With lava
+//   terminal, entering lava costs its cell's reward once; a lava-free route of any length costs less than
+//   c_max/(1 − γ), c_max = 0.02·D + 0.05·4 + 0.1 the dearest step (D the largest distance to the goal). So lava
+//   (weight 100) never pays while 100 > c_max/(1 − γ): for γ = 0.99, in every room up to 20×20. The LavaWorld w*
+//   (reward = LavaWorld) shares the paper's reward, under which stepping into lava usually beats the long way round.
 
 #include "hscot/core/Rng.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
+#include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/GridLayout.hpp"
 
 #include <string>
@@ -27,6 +32,15 @@
 namespace hscot {
 
 enum class MinigridLavaKind { LavaGap, LavaCrossing };
+
+/// Which w* the family carries.
+enum class MinigridReward {
+  Task,       ///< minigridTaskTrueReward(): the Minigrid task is optimal (the default)
+  LavaWorld,  ///< lavaTrueReward(), the paper's LavaWorld w*, for mixing these layouts with LavaWorld's
+};
+
+/// w* = [−0.02, −100, −0.05, −0.1] / ‖·‖₂ over the lava features (distance, on lava, adjacent lava, step).
+[[nodiscard]] Vector minigridTaskTrueReward();
 
 struct MinigridLavaParams {
   MinigridLavaKind kind = MinigridLavaKind::LavaGap;
@@ -36,6 +50,7 @@ struct MinigridLavaParams {
   /// Minigrid ends the episode on lava (true, the default). false makes lava a passable, penalised cell as in
   /// LavaWorld. With every reward negative and lava terminal, stepping into lava can beat a long detour.
   bool lavaIsTerminal = true;
+  MinigridReward reward = MinigridReward::Task;
   double gamma = 0.99;
   int numLayouts = 50;
 
@@ -54,8 +69,11 @@ struct MinigridLavaParams {
 /// The state index of (x, y, dir) in an MDP built by buildMinigridLavaMdp, or -1 for a wall cell.
 [[nodiscard]] StateId minigridStateOf(const Mdp& mdp, int x, int y, int direction);
 
-/// K layouts from streams ("layout", i) of `seed`; w* = lavaTrueReward().
+/// K layouts from streams ("layout", i) of `seed`; w* as params.reward says.
 [[nodiscard]] EnvironmentFamily makeMinigridLavaFamily(const MinigridLavaParams& params, std::uint64_t seed,
                                                        std::string name);
+
+/// The family kind "minigrid-lava": parameters kind, size, crossings, layouts, reward, lava_terminal, no_ops, gamma.
+[[nodiscard]] FamilyKind minigridLavaFamilyKind();
 
 }  // namespace hscot

@@ -5,7 +5,7 @@
 // naming the file and the key.
 //
 //   [cell]        name = "" (derived: "<family>-<modality>+<modality>...")
-//   [environment] family, seed, count, heldout_fraction          (FeedbackConfig)
+//   [environment] family, seed, count, heldout_fraction, name, true_reward, the family's parameters (FeedbackConfig)
 //   [feedback]    ...                                            (FeedbackConfig)
 //   [teaching]    methods = ["hscot", "uniform"], uniform_trials = 10
 //   [learner]     objective = "max-margin", epsilon = 1e-6, uniform_epsilon (unset), zero_on_failure = false
@@ -50,8 +50,10 @@ struct CellConfig {
 /// The configured name, or "<family>-<modalities joined by '+'>" (e.g. "gridworld-demonstration").
 [[nodiscard]] std::string cellName(const CellConfig& config);
 
-/// Parses TOML text; `source` names it in error messages. Throws std::invalid_argument.
-[[nodiscard]] CellConfig parseCellConfig(std::string_view text, std::string_view source);
+/// Parses TOML text; `source` names it in error messages, `folder` resolves relative environment.paths (empty: the
+/// working directory). Throws std::invalid_argument.
+[[nodiscard]] CellConfig parseCellConfig(std::string_view text, std::string_view source,
+                                         const std::filesystem::path& folder = {});
 /// Reads and parses a file. Throws std::invalid_argument naming the file.
 [[nodiscard]] CellConfig readCellConfig(const std::filesystem::path& path);
 

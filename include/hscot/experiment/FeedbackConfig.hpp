@@ -3,7 +3,9 @@
 // setting. Read from TOML (docs/configs.md); every key has the paper's default; an unknown key, a wrong type or a bad
 // value is an error naming the file, the key and the problem.
 //
-//   [environment]  family = "gridworld", seed = 1337, count = 0 (all members), heldout_fraction = 0.2
+//   [environment]  family = "gridworld" (a named configuration or a family kind), seed = 1337, count = 0 (all
+//                  members), heldout_fraction = 0.2, name (the family's; default: family), true_reward = [...], and
+//                  any parameter of the family's kind (env/FamilyKind.hpp; `hscot env list`)
 //   [feedback]     modalities = [...], trajs_per_state, max_horizon, total_budget, correction_trials
 //   [feedback.demonstration]  candidates = "every-state" | "sampled-states" | "trajectories", count, length, tie_rows
 //   [feedback.estop]          halt = "stay" | "truncate", rule = "best-halted-return" | "reference"
@@ -11,17 +13,25 @@
 //   [run]          threads = 0 (every core)
 
 #include "hscot/env/EnvironmentFamily.hpp"
+#include "hscot/env/FamilySpec.hpp"
 #include "hscot/feedback/FeedbackSettings.hpp"
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 
 namespace hscot {
 
+/// The paper's GridWorld, resolved: the family a config names when it names none.
+[[nodiscard]] FamilySpec defaultEnvironmentSpec();
+
 struct FeedbackConfig {
-  std::string family = "gridworld";  ///< registry name
+  FamilySpec environment = defaultEnvironmentSpec();  ///< how to make the family
+  /// A family built by the caller (Python's EnvironmentFamily objects), used as it is instead of making one from
+  /// `environment`; its own spec describes it.
+  std::shared_ptr<const EnvironmentFamily> given;
   std::uint64_t seed = 1337;
   int environments = 0;  ///< use the family's first `environments` members (0 = all of them)
   double heldoutFraction = 0.2;
@@ -29,13 +39,20 @@ struct FeedbackConfig {
   unsigned threads = 0;  ///< 0 = every core
 };
 
-/// Parses TOML text; `source` names it in error messages. Throws std::invalid_argument.
-[[nodiscard]] FeedbackConfig parseFeedbackConfig(std::string_view text, std::string_view source);
+/// The family's name: the given family's, or the spec's.
+[[nodiscard]] const std::string& familyName(const FeedbackConfig& config);
+/// The family's record for result files (env/FamilyKind.hpp familyRecordJson).
+[[nodiscard]] nlohmann::ordered_json familyRecordJson(const FeedbackConfig& config);
+
+/// Parses TOML text; `source` names it in error messages and `folder` resolves relative environment.paths (empty:
+/// the working directory). Throws std::invalid_argument.
+[[nodiscard]] FeedbackConfig parseFeedbackConfig(std::string_view text, std::string_view source,
+                                                 const std::filesystem::path& folder = {});
 /// Reads and parses a file. Throws std::invalid_argument naming the file.
 [[nodiscard]] FeedbackConfig readFeedbackConfig(const std::filesystem::path& path);
 
-/// The configured family: the registry family at the seed, cut to its first `environments` members when that is
-/// set. Throws std::invalid_argument when the family has fewer members.
+/// The configured family: the given one, or the spec's family made at the seed; cut to its first `environments`
+/// members when that is set. Throws std::invalid_argument when the family has fewer members.
 [[nodiscard]] EnvironmentFamily makeConfiguredFamily(const FeedbackConfig& config);
 
 }  // namespace hscot

@@ -7,7 +7,8 @@ From RESULTS_DIR/summary.csv (columns domain,setting,method,metric,mean,std,se,n
   fig6_coverage_<domain>.png/.svg        exact coverage of the constraint universe U (paper Fig. 6);
 each with a single-modality panel and a mixed panel (demonstration + another modality); HSCOT solid bars,
 uniform dashed and hatched, other teachers further hatches. From RESULTS_DIR/<cell>/seed_<S>.json (the smallest
-seed present, or --seed) it draws the teaching map of every cell with grid layouts (paper appendix):
+seed present, or --seed) it draws the teaching map of every cell with grid layouts whose family matches --maps
+(default lava*, as the paper's appendix) or is the user's own (read from files or built in Python):
   maps_<cell>_seed<S>.png/.svg           every family member, HSCOT's environments outlined in orange, held-out
                                          ones in dashed cyan with an 'H', high-regret training ones in yellow,
                                          the per-environment HSCOT regret in each panel title.
@@ -386,7 +387,8 @@ def load_json(path: str) -> Optional[Dict[str, Any]]:
 
 def teaching_maps(results: str, out_dir: str, seed: Optional[int], high_regret: float,
                   families: str) -> List[str]:
-    """Teaching maps of every cell folder of RESULTS_DIR whose family matches the glob `families`."""
+    """Teaching maps of every cell folder of RESULTS_DIR whose family matches the glob `families`, and of every
+    cell on the user's own environments (families read from files or built in Python)."""
     written: List[str] = []
     for name in sorted(os.listdir(results)):
         cell_dir = os.path.join(results, name)
@@ -400,7 +402,11 @@ def teaching_maps(results: str, out_dir: str, seed: Optional[int], high_regret: 
             warn(f"maps {name}: no seed_{chosen}.json")
             continue
         data = load_json(files[chosen])
-        if data is not None and fnmatch.fnmatch(str((data.get("config") or {}).get("family", "")), families):
+        if data is None:
+            continue
+        config = data.get("config") or {}
+        own = (config.get("environment") or {}).get("kind") in ("files", "mdps")  # the user's own environments
+        if own or fnmatch.fnmatch(str(config.get("family", "")), families):
             written += map_figure(data, chosen, out_dir, high_regret)
     return written
 

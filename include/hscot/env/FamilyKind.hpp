@@ -1,0 +1,69 @@
+#pragma once
+// Family kinds: the open set of ways to make an environment family (docs/environments/your-own.md). A kind declares
+// its parameters and how to build a family from them; the registry's named configurations (env/Registry.hpp) are
+// presets of a kind's parameters. Adding a kind is its own files plus one entry in familyKinds() (FamilyKind.cpp).
+//
+//   gridworld       the paper's GridWorld (env/GridWorld.hpp)
+//   lavaworld       the paper's LavaMiniGrid (env/LavaWorld.hpp)
+//   minigrid-lava   Minigrid's LavaGap and LavaCrossing (env/MinigridLava.hpp)
+//   two-mdp         the paper's Fig. 4 example (env/TwoMdpExample.hpp)
+//   files           MDP JSON files, family files and layout texts (env/FamilyFiles.hpp)
+
+#include "hscot/env/EnvironmentFamily.hpp"
+#include "hscot/env/FamilyParameters.hpp"
+#include "hscot/env/FamilySpec.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hscot {
+
+/// The most states, summed over the members, that a generated family may have (a bound on what a config can ask
+/// to allocate).
+inline constexpr double kMaxFamilyStates = 2e7;
+
+struct FamilyKind {
+  std::string name;
+  std::string description;  ///< one line
+  std::vector<ParameterSpec> parameters;
+  bool seeded = true;       ///< the family depends on its seed (false: the seed is not recorded with it)
+  /// Checks the parameters together (each is already in its range) and fills what the spec can know before the
+  /// family is made: spec.dimension, and for files spec.files (paths resolved against `folder`). Throws
+  /// std::invalid_argument naming the parameter.
+  std::function<void(FamilySpec& spec, const std::filesystem::path& folder)> resolve;
+  /// The family: members named "<spec.name>[i]", w* the kind's own (makeFamily applies the override).
+  std::function<EnvironmentFamily(const FamilySpec& spec, std::uint64_t seed)> make;
+};
+
+/// Every kind, in the order `hscot env list` prints them.
+[[nodiscard]] const std::vector<FamilyKind>& familyKinds();
+/// The kind called `name`. Throws std::invalid_argument listing the known kinds.
+[[nodiscard]] const FamilyKind& familyKind(std::string_view name);
+
+/// A spec of `kind` with every parameter at its default, named `name` (not yet resolved).
+[[nodiscard]] FamilySpec defaultFamilySpec(const FamilyKind& kind, std::string name);
+/// Runs the kind's resolve step (relative paths against `folder`). Call after the last parameter is set.
+void resolveFamilySpec(FamilySpec& spec, const std::filesystem::path& folder = {});
+
+/// The family of a resolved spec, generated from `seed`: the kind's family with spec.trueReward applied (it must
+/// have d finite entries, not all zero) and family.spec = spec. Throws std::invalid_argument.
+[[nodiscard]] EnvironmentFamily makeFamily(const FamilySpec& spec, std::uint64_t seed);
+
+/// The record of a family in a result file: {"name", "kind", "seed" (seeded kinds only), "parameters", "true_reward" (the override or
+/// null), and "files" [{source, digest}] for files, "members" [MDP JSON] for a family built in memory}: enough to
+/// make the same family again, or to check it is the same.
+[[nodiscard]] nlohmann::ordered_json familyRecordJson(const FamilySpec& spec, std::uint64_t seed,
+                                                      const EnvironmentFamily* inMemory = nullptr);
+
+/// The ParameterSpecs every grid kind shares, for the kinds' tables.
+[[nodiscard]] ParameterSpec layoutsParameter(std::int64_t defaultCount = 50);
+[[nodiscard]] ParameterSpec gammaParameter();
+[[nodiscard]] ParameterSpec slipParameter();
+
+}  // namespace hscot

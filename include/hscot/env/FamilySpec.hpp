@@ -1,0 +1,41 @@
+#pragma once
+// FamilySpec: how to make an environment family, fully resolved (docs/environments/your-own.md). A family kind
+// (env/FamilyKind.hpp) with a value for each of its parameters, a name, an optional true-reward override and, for
+// families read from files, the files matched, with a digest of each file's bytes. Configs, the registry's named
+// configurations and the Python module all produce one; the result file records it (familyRecordJson), and the
+// config hash covers it, so a changed parameter or an edited member file is a different cell.
+
+#include "hscot/core/Types.hpp"
+#include "hscot/env/FamilyParameters.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hscot {
+
+/// One file of a family read from files.
+struct FamilyFile {
+  std::string source;          ///< the path as reported: relative to the folder the paths were given in
+  std::filesystem::path path;  ///< where it is read from
+  std::string digest;          ///< FNV-1a 64 of the file's bytes, 16 hex digits
+  bool operator==(const FamilyFile&) const = default;
+};
+
+struct FamilySpec {
+  std::string name;                  ///< names the family, its members ("<name>[i]"), cells and report domains
+  std::string kind;                  ///< a family kind (familyKinds()), or "mdps" for a family built in memory
+  FamilyParameters parameters;       ///< every parameter of the kind, defaults filled in
+  std::optional<Vector> trueReward;  ///< replaces the kind's w* (used as given, not normalised)
+  std::vector<FamilyFile> files;     ///< kind "files": the matched files, in member order
+  int dimension = 0;                 ///< d when known before the family is made (0: not known yet)
+};
+
+/// FNV-1a (64 bit) of `bytes` as 16 hex digits: the digest of member files and in-memory members.
+[[nodiscard]] std::string contentDigest(std::string_view bytes);
+
+}  // namespace hscot

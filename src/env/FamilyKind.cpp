@@ -1,0 +1,114 @@
+#include "hscot/env/FamilyKind.hpp"
+
+#include "hscot/core/Error.hpp"
+#include "hscot/env/FamilyFiles.hpp"
+#include "hscot/env/GridWorld.hpp"
+#include "hscot/env/LavaWorld.hpp"
+#include "hscot/env/MdpJson.hpp"
+#include "hscot/env/MinigridLava.hpp"
+#include "hscot/env/TwoMdpExample.hpp"
+
+#include <cmath>
+
+namespace hscot {
+
+const std::vector<FamilyKind>& familyKinds() {
+  static const std::vector<FamilyKind> kinds{gridWorldFamilyKind(), lavaWorldFamilyKind(), minigridLavaFamilyKind(),
+                                             twoMdpFamilyKind(), filesFamilyKind()};
+  return kinds;
+}
+
+const FamilyKind& familyKind(std::string_view name) {
+  for (const FamilyKind& kind : familyKinds())
+    if (kind.name == name) return kind;
+  std::string known;
+  for (const FamilyKind& kind : familyKinds()) known += (known.empty() ? "" : ", ") + kind.name;
+  throwInvalid("unknown family kind '{}' (known: {})", name, known);
+}
+
+FamilySpec defaultFamilySpec(const FamilyKind& kind, std::string name) {
+  FamilySpec spec;
+  spec.name = std::move(name);
+  spec.kind = kind.name;
+  spec.parameters = FamilyParameters(kind.parameters);
+  return spec;
+}
+
+void resolveFamilySpec(FamilySpec& spec, const std::filesystem::path& folder) {
+  const FamilyKind& kind = familyKind(spec.kind);
+  spec.files.clear();
+  spec.dimension = 0;
+  if (kind.resolve) kind.resolve(spec, folder);
+  if (spec.trueReward && spec.dimension > 0 && spec.trueReward->size() != spec.dimension)
+    throwInvalid("true_reward: {} entries, expected d = {} (the family's feature dimension)", spec.trueReward->size(),
+                 spec.dimension);
+}
+
+EnvironmentFamily makeFamily(const FamilySpec& spec, std::uint64_t seed) {
+  if (spec.kind == "mdps") throwInvalid("family '{}' was built in memory and cannot be made again from its spec", spec.name);
+  EnvironmentFamily family = familyKind(spec.kind).make(spec, seed);
+  family.name = spec.name;
+  family.seed = seed;
+  family.spec = spec;
+  if (spec.trueReward) {
+    const Vector& w = *spec.trueReward;
+    if (family.size() > 0 && w.size() != family.mdps.front().featureDim())
+      throwInvalid("true_reward: {} entries, expected d = {} (the family's feature dimension)", w.size(),
+                   family.mdps.front().featureDim());
+    if (!w.allFinite() || w.cwiseAbs().maxCoeff() == 0.0)
+      throwInvalid("true_reward: expected finite entries, not all zero");
+    family.trueReward = w;
+  }
+  return family;
+}
+
+nlohmann::ordered_json familyRecordJson(const FamilySpec& spec, std::uint64_t seed, const EnvironmentFamily* inMemory) {
+  nlohmann::ordered_json out;
+  out["name"] = spec.name;
+  out["kind"] = spec.kind;
+  if (spec.kind != "mdps" && familyKind(spec.kind).seeded) out["seed"] = seed;
+  out["parameters"] = spec.parameters.toJson();
+  if (spec.trueReward) {
+    nlohmann::ordered_json w = nlohmann::ordered_json::array();
+    for (Eigen::Index i = 0; i < spec.trueReward->size(); ++i) w.push_back((*spec.trueReward)(i));
+    out["true_reward"] = std::move(w);
+  } else {
+    out["true_reward"] = nullptr;
+  }
+  if (spec.kind == "files") {
+    nlohmann::ordered_json files = nlohmann::ordered_json::array();
+    for (const FamilyFile& file : spec.files) files.push_back({{"source", file.source}, {"digest", file.digest}});
+    out["files"] = std::move(files);
+  }
+  if (spec.kind == "mdps" && inMemory != nullptr) {
+    nlohmann::ordered_json members = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < inMemory->size(); ++i) {
+      MdpDocument document{inMemory->mdps[i], std::nullopt, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
+      if (i < inMemory->layouts.size() && inMemory->layouts[i].width > 0) document.layout = inMemory->layouts[i];
+      members.push_back(toJson(document));
+    }
+    out["members"] = std::move(members);
+  }
+  return out;
+}
+
+std::string contentDigest(std::string_view bytes) {
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (const char c : bytes) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ULL;
+  }
+  return fmt::format("{:016x}", hash);
+}
+
+ParameterSpec layoutsParameter(std::int64_t defaultCount) {
+  return {"layouts", defaultCount, "number of layouts K (the family's members)", 1, 100'000, {}};
+}
+
+ParameterSpec gammaParameter() { return {"gamma", 0.99, "discount γ, in [0, 1)", 0, 1, {}}; }
+
+ParameterSpec slipParameter() {
+  return {"slip", 0.0, "probability of each perpendicular move, in [0, 0.5) (0: deterministic)", 0, 0.5, {}};
+}
+
+}  // namespace hscot
