@@ -61,6 +61,10 @@ Vector parseWeights(const std::string& text) {
 }  // namespace
 
 bool looksLikeFile(const std::string& argument) {
+  // A named configuration or kind wins over a file or folder of the same name in the working directory.
+  if (findRegistryEntry(argument) != nullptr) return false;
+  for (const FamilyKind& kind : familyKinds())
+    if (kind.name == argument) return false;
   std::error_code error;
   return std::filesystem::exists(argument, error) || argument.find('/') != std::string::npos ||
          argument.ends_with(".json") || argument.ends_with(".txt") || argument.ends_with(".layout") ||

@@ -33,7 +33,7 @@ struct MdpArgument {
 void addMdpArgument(CLI::App& command, MdpArgument& argument, const char* what);
 
 /// True when `argument` names files (an existing path, a name with a '/', a .json/.txt/.layout name or a glob)
-/// rather than a named configuration.
+/// rather than a named configuration or family kind (which win when both exist).
 [[nodiscard]] bool looksLikeFile(const std::string& argument);
 
 /// The family the argument names (a single MDP JSON file or layout text is a family of one). Throws

@@ -101,6 +101,13 @@ std::string contentDigest(std::string_view bytes) {
   return fmt::format("{:016x}", hash);
 }
 
+void requireFamilyStates(int layouts, double statesPerLayout) {
+  const double states = statesPerLayout * layouts;
+  if (states > kMaxFamilyStates)
+    throwInvalid("layouts: {} layouts of {} states is {} states in all, more than the {} hscot builds", layouts,
+                 statesPerLayout, states, kMaxFamilyStates);
+}
+
 ParameterSpec layoutsParameter(std::int64_t defaultCount) {
   return {"layouts", defaultCount, "number of layouts K (the family's members)", 1, 100'000, {}};
 }

@@ -116,10 +116,7 @@ FamilyKind gridWorldFamilyKind() {
   kind.resolve = [](FamilySpec& spec, const std::filesystem::path&) {
     const GridWorldParams params = gridWorldParams(spec.parameters);
     params.validate();
-    const double states = static_cast<double>(params.size) * params.size * params.numLayouts;
-    if (states > kMaxFamilyStates)
-      throwInvalid("layouts: {} layouts of {}×{} cells is {} states in all, more than the {} hscot builds", params.numLayouts,
-                   params.size, params.size, states, kMaxFamilyStates);
+    requireFamilyStates(params.numLayouts, static_cast<double>(params.size) * params.size);
     spec.dimension = params.numColors;
   };
   kind.make = [](const FamilySpec& spec, std::uint64_t seed) {

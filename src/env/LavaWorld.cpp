@@ -126,10 +126,7 @@ FamilyKind lavaWorldFamilyKind() {
   kind.resolve = [](FamilySpec& spec, const std::filesystem::path&) {
     const LavaWorldParams params = lavaWorldParams(spec.parameters);
     params.validate();
-    const double states = static_cast<double>(params.size) * params.size * params.numLayouts;
-    if (states > kMaxFamilyStates)
-      throwInvalid("layouts: {} layouts of {}×{} cells is {} states in all, more than the {} hscot builds",
-                   params.numLayouts, params.size, params.size, states, kMaxFamilyStates);
+    requireFamilyStates(params.numLayouts, static_cast<double>(params.size) * params.size);
     spec.dimension = kLavaFeatureDim;
   };
   kind.make = [](const FamilySpec& spec, std::uint64_t seed) {

@@ -234,10 +234,7 @@ FamilyKind minigridLavaFamilyKind() {
   kind.resolve = [](FamilySpec& spec, const std::filesystem::path&) {
     const MinigridLavaParams params = minigridLavaParams(spec.parameters);
     params.validate();
-    const double states = 4.0 * (params.size - 2) * (params.size - 2) * params.numLayouts;
-    if (states > kMaxFamilyStates)
-      throwInvalid("layouts: {} layouts of size {} is {} states in all, more than the {} hscot builds",
-                   params.numLayouts, params.size, states, kMaxFamilyStates);
+    requireFamilyStates(params.numLayouts, 4.0 * (params.size - 2) * (params.size - 2));
     spec.dimension = kLavaFeatureDim;
   };
   kind.make = [](const FamilySpec& spec, std::uint64_t seed) {

@@ -34,6 +34,15 @@ std::string greedyPathsReachGoal(const Mdp& mdp, const ValueIterationResult& sol
   return "";
 }
 
+/// greedyPathsReachGoal from the MDP's start state under w.
+std::string greedyPathsFromStart(const Mdp& mdp, const Vector& w, const GridLayout& layout) {
+  const ValueIterationResult solution = solveValueIteration(mdp, w);
+  StateId start = 0;
+  while (mdp.startDistribution()(start) == 0.0) ++start;
+  std::vector<Mark> marks(static_cast<std::size_t>(mdp.numStates()), Mark::New);
+  return greedyPathsReachGoal(mdp, solution, layout, start, marks);
+}
+
 TEST(MinigridTask, DefaultRewardIsTheTaskReward) {
   for (const RegistryEntry& entry : environmentRegistry()) {
     if (entry.kind != "minigrid-lava") continue;
@@ -53,12 +62,7 @@ TEST(MinigridTask, EveryGreedyPathFromTheStartReachesTheGoalAvoidingLava) {
     ASSERT_EQ(family.size(), static_cast<std::size_t>(kLayoutsPerConfiguration));
     int failures = 0;
     for (std::size_t k = 0; k < family.size(); ++k) {
-      const Mdp& mdp = family.mdps[k];
-      const ValueIterationResult solution = solveValueIteration(mdp, family.trueReward);
-      StateId start = 0;
-      while (mdp.startDistribution()(start) == 0.0) ++start;
-      std::vector<Mark> marks(static_cast<std::size_t>(mdp.numStates()), Mark::New);
-      const std::string problem = greedyPathsReachGoal(mdp, solution, family.layouts[k], start, marks);
+      const std::string problem = greedyPathsFromStart(family.mdps[k], family.trueReward, family.layouts[k]);
       if (!problem.empty() && ++failures <= 3) ADD_FAILURE() << entry.name << " layout " << k << ": a greedy path " << problem;
     }
     EXPECT_EQ(failures, 0) << entry.name;
@@ -73,12 +77,8 @@ TEST(MinigridTask, TheLavaWorldRewardStaysAvailableAndOftenPaysForLava) {
   const EnvironmentFamily family = makeFamily(spec, 1337);
   int intoLava = 0;
   for (std::size_t k = 0; k < family.size(); ++k) {
-    const Mdp& mdp = family.mdps[k];
-    const ValueIterationResult solution = solveValueIteration(mdp, family.trueReward);
-    StateId start = 0;
-    while (mdp.startDistribution()(start) == 0.0) ++start;
-    std::vector<Mark> marks(static_cast<std::size_t>(mdp.numStates()), Mark::New);
-    if (greedyPathsReachGoal(mdp, solution, family.layouts[k], start, marks).find("lava") != std::string::npos) ++intoLava;
+    if (greedyPathsFromStart(family.mdps[k], family.trueReward, family.layouts[k]).find("lava") != std::string::npos)
+      ++intoLava;
   }
   EXPECT_GT(intoLava, 25) << "the LavaWorld w* makes lava pay in most of these layouts (documented)";
 }

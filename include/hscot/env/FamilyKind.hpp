@@ -61,6 +61,10 @@ void resolveFamilySpec(FamilySpec& spec, const std::filesystem::path& folder = {
 [[nodiscard]] nlohmann::ordered_json familyRecordJson(const FamilySpec& spec, std::uint64_t seed,
                                                       const EnvironmentFamily* inMemory = nullptr);
 
+/// Throws std::invalid_argument ("layouts: ... states in all ...") when `layouts` members of `statesPerLayout` states
+/// exceed kMaxFamilyStates.
+void requireFamilyStates(int layouts, double statesPerLayout);
+
 /// The ParameterSpecs every grid kind shares, for the kinds' tables.
 [[nodiscard]] ParameterSpec layoutsParameter(std::int64_t defaultCount = 50);
 [[nodiscard]] ParameterSpec gammaParameter();
