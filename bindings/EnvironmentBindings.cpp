@@ -158,9 +158,11 @@ hscot.run records the members in the result file, so the result can be checked w
             FamilySpec spec = namedFamilySpec("files");
             spec.name = name;
             std::vector<std::string> list;
-            if (py::isinstance<py::str>(paths)) list.push_back(paths.cast<std::string>());
+            const py::object fspath = py::module_::import("os").attr("fspath");
+            if (py::isinstance<py::str>(paths) || py::hasattr(paths, "__fspath__"))
+              list.push_back(fspath(paths).cast<std::string>());
             else
-              for (const py::handle path : paths) list.push_back(py::str(path).cast<std::string>());
+              for (const py::handle path : paths) list.push_back(fspath(path).cast<std::string>());
             spec.parameters.set("paths", list);
             spec.parameters.set("layout_format", layoutFormat);
             spec.parameters.set("layout_rules", layoutRules);

@@ -167,7 +167,7 @@ def test_a_cell_on_files_from_python_is_the_clis_file(cli, tmp_path, monkeypatch
     hscot.run(cell, out=tmp_path / "dict")
     assert (tmp_path / "dict" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
     family.save(tmp_path / "mine.json")
-    packed = hscot.EnvironmentFamily.from_files("mine.json")
+    packed = hscot.EnvironmentFamily.from_files(pathlib.Path("mine.json"))
     assert list(packed.mdps) == list(family.mdps) and packed.layouts == family.layouts
 
 
