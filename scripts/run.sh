@@ -5,7 +5,8 @@
 # Output: the summary table on stdout; results/paper-quick/ (result files, summary.csv, report.md, figures/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh release >&2  # set-up and build progress on stderr; the job's output on stdout
+# Only the binary: the main job needs nothing else (its figures are drawn by python/hscot/plots from the source tree).
+scripts/setup.sh release hscot_cli >&2  # set-up and build progress on stderr; the job's output on stdout
 if [ $# -eq 0 ]; then
   set -- configs/paper/all.toml --seeds 1337-1339 --out results/paper-quick
 fi

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# scripts/setup.sh PRESET — make this machine ready to build hscot, then configure and build the CMake preset
-# (release, debug or asan). As root on Debian it installs the missing packages with apt-get; as another user it
+# scripts/setup.sh PRESET [TARGET...] — make this machine ready to build hscot, then configure and build the CMake
+# preset (release, debug or asan): every target, or only the TARGETs named (e.g. hscot_cli, the binary). As root on Debian it installs the missing packages with apt-get; as another user it
 # prints the exact apt-get line and stops. Rebuilds are incremental.
 set -euo pipefail
 preset=${1:-release}
+shift || true
+targets=("$@")
 cd "$(dirname "$0")/.."
 
 # Debian (bookworm) packages hscot builds and tests with.
@@ -36,4 +38,8 @@ fi
 if [ ! -f "build/$preset/CMakeCache.txt" ]; then
   cmake --preset "$preset"
 fi
-cmake --build --preset "$preset" -j "$(nproc)"
+if [ ${#targets[@]} -gt 0 ]; then
+  cmake --build --preset "$preset" -j "$(nproc)" --target "${targets[@]}"
+else
+  cmake --build --preset "$preset" -j "$(nproc)"
+fi
