@@ -8,6 +8,8 @@
 #include "hscot/env/MinigridLava.hpp"
 #include "hscot/env/TwoMdpExample.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 
 namespace hscot {

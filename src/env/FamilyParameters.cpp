@@ -2,6 +2,8 @@
 
 #include "hscot/core/Error.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 

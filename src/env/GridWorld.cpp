@@ -1,6 +1,7 @@
 #include "hscot/env/GridWorld.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/FourMoveGrid.hpp"
 
 #include <fmt/format.h>

@@ -1,6 +1,7 @@
 #include "hscot/env/LavaWorld.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/FourMoveGrid.hpp"
 #include "hscot/env/LavaFeatures.hpp"
 

@@ -1,6 +1,7 @@
 #include "hscot/env/MinigridLava.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/LavaFeatures.hpp"
 
 #include <algorithm>

@@ -1,5 +1,6 @@
 #include "hscot/env/TwoMdpExample.hpp"
 
+#include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/FourMoveGrid.hpp"
 #include "hscot/env/LayoutText.hpp"
 

@@ -6,6 +6,8 @@
 #include "FeedbackSections.hpp"
 #include "hscot/env/FamilyKind.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <limits>
 #include <map>

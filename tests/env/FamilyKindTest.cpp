@@ -6,6 +6,7 @@
 #include "hscot/env/Registry.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace hscot {
 namespace {

@@ -13,7 +13,7 @@
 #include "hscot/env/FamilyParameters.hpp"
 #include "hscot/env/FamilySpec.hpp"
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <cstdint>
 #include <filesystem>

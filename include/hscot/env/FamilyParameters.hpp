@@ -7,7 +7,7 @@
 // the type and the range, so every stored value is valid on its own (relations between parameters are the kind's
 // check).
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <cstdint>
 #include <limits>

@@ -8,8 +8,6 @@
 #include "hscot/core/Types.hpp"
 #include "hscot/env/FamilyParameters.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <filesystem>
 #include <optional>

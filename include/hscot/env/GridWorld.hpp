@@ -10,11 +10,12 @@
 
 #include "hscot/core/Rng.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
-#include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/GridLayout.hpp"
 #include "hscot/mdp/Mdp.hpp"
 
 namespace hscot {
+
+struct FamilyKind;  // env/FamilyKind.hpp
 
 struct GridWorldParams {
   int size = 6;             ///< N: the grid is N × N, S = N²

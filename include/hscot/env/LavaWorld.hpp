@@ -13,10 +13,11 @@
 
 #include "hscot/core/Rng.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
-#include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/GridLayout.hpp"
 
 namespace hscot {
+
+struct FamilyKind;  // env/FamilyKind.hpp
 
 enum class LavaLayoutKind { LavaWall, RandomLava };
 

@@ -24,12 +24,13 @@
 
 #include "hscot/core/Rng.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
-#include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/GridLayout.hpp"
 
 #include <string>
 
 namespace hscot {
+
+struct FamilyKind;  // env/FamilyKind.hpp
 
 enum class MinigridLavaKind { LavaGap, LavaCrossing };
 

@@ -7,9 +7,10 @@
 // States are numbered row-major (s = 3·y + x).
 
 #include "hscot/env/EnvironmentFamily.hpp"
-#include "hscot/env/FamilyKind.hpp"
 
 namespace hscot {
+
+struct FamilyKind;  // env/FamilyKind.hpp
 
 /// The two MDPs (in order MDP 1, MDP 2) and w*. The family has no randomness; `seed` is only recorded.
 [[nodiscard]] EnvironmentFamily makeTwoMdpExample(std::uint64_t seed = 0);

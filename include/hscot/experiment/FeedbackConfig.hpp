@@ -16,6 +16,8 @@
 #include "hscot/env/FamilySpec.hpp"
 #include "hscot/feedback/FeedbackSettings.hpp"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <cstdint>
 #include <filesystem>
 #include <memory>
