@@ -19,6 +19,11 @@ namespace fs = std::filesystem;
 
 constexpr double kRewardAgreement = 1e-9;
 
+/// Two carried true rewards are the same one: equal length, entries within kRewardAgreement.
+bool sameReward(const Vector& a, const Vector& b) {
+  return a.size() == b.size() && (a - b).cwiseAbs().maxCoeff() <= kRewardAgreement;
+}
+
 bool isPattern(const std::string& path) { return path.find_first_of("*?[") != std::string::npos; }
 
 bool isMemberFileName(const fs::path& path) {
@@ -88,9 +93,7 @@ std::vector<MemberDocument> readMembers(const FamilyFile& file, const LayoutMdpO
         FamilyPack pack = familyPackFromJson(json);
         for (std::size_t i = 0; i < pack.members.size(); ++i) {
           MdpDocument& member = pack.members[i];
-          if (pack.trueReward && member.trueReward &&
-              (member.trueReward->size() != pack.trueReward->size() ||
-               (*member.trueReward - *pack.trueReward).cwiseAbs().maxCoeff() > kRewardAgreement))
+          if (pack.trueReward && member.trueReward && !sameReward(*member.trueReward, *pack.trueReward))
             throwInvalid("members[{}]: true_reward differs from the family file's", i);
           if (!member.trueReward) member.trueReward = pack.trueReward;
           members.push_back({std::move(member), fmt::format("{} members[{}]", file.source, i)});
@@ -140,7 +143,6 @@ EnvironmentFamily assembleFamily(const FamilySpec& spec, bool checkDigests, bool
                    first.source);
     anyLayout = anyLayout || member.document.layout.has_value();
   }
-  const auto carries = [](const MemberDocument& member) { return member.document.trueReward.has_value(); };
   if (spec.trueReward) {
     if (spec.trueReward->size() != first.document.mdp.featureDim())
       throwInvalid("true_reward: {} entries, expected d = {} like {}", spec.trueReward->size(),
@@ -149,8 +151,8 @@ EnvironmentFamily assembleFamily(const FamilySpec& spec, bool checkDigests, bool
   } else if (!requireTrueReward) {
     // Looked at, not taught: the members' common w* when they carry one, else none.
     const bool agree = std::all_of(members.begin(), members.end(), [&](const MemberDocument& member) {
-      return carries(member) && member.document.trueReward->size() == first.document.trueReward->size() &&
-             (*member.document.trueReward - *first.document.trueReward).cwiseAbs().maxCoeff() <= kRewardAgreement;
+      return member.document.trueReward && first.document.trueReward &&
+             sameReward(*member.document.trueReward, *first.document.trueReward);
     });
     if (agree) family.trueReward = *first.document.trueReward;
   } else {
@@ -159,7 +161,7 @@ EnvironmentFamily assembleFamily(const FamilySpec& spec, bool checkDigests, bool
         throwInvalid("{}: carries no true_reward; set environment.true_reward, or add one to every file", member.source);
       const Vector& w = *member.document.trueReward;
       const Vector& w0 = *first.document.trueReward;
-      if ((w - w0).cwiseAbs().maxCoeff() > kRewardAgreement)
+      if (!sameReward(w, w0))
         throwInvalid("{}: true_reward {} differs from {} of {}; set environment.true_reward to choose one",
                      member.source, formatWeights(w), formatWeights(w0), first.source);
     }

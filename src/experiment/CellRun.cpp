@@ -339,14 +339,8 @@ Json cellConfigJson(const CellConfig& config) {
 std::string cellConfigHash(const CellConfig& config) {
   // FNV-1a (64 bit) of the version, the cell, the seed and the config echo: any change of a setting or of hscot
   // changes it.
-  const std::string text = fmt::format("{}\n{}\n{}\n{}", HSCOT_VERSION, cellName(config), config.base.seed,
-                                       cellConfigJson(config).dump());
-  std::uint64_t hash = 14695981039346656037ULL;
-  for (const char c : text) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 1099511628211ULL;
-  }
-  return fmt::format("{:016x}", hash);
+  return contentDigest(fmt::format("{}\n{}\n{}\n{}", HSCOT_VERSION, cellName(config), config.base.seed,
+                                   cellConfigJson(config).dump()));
 }
 
 Json toJson(const CellResult& result) {

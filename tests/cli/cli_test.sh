@@ -372,7 +372,7 @@ PY
     printf '[environment]\nfamily = "files"\npaths = ["envs/mine"]\n[feedback]\ntrajs_per_state = 2\nmax_horizon = 25\n' \
       >"$work/b-feedback.toml"
     "$hscot" feedback "$work/b-feedback.toml" --out "$work/fb.json" >/dev/null || fail "feedback on files"
-    grep -q '"kind":"files"' "$work/fb.json" || grep -q '"kind": "files"' "$work/fb.json" || fail "feedback record"
+    grep -q '"kind":"files"' "$work/fb.json" || fail "feedback record"
     "$hscot" report "$work/rb" >/dev/null || fail "report on files"
     ls "$work/rb/figures/" | grep -q '^maps_mine-demonstration+comparison_seed1337.png$' || fail "no teaching map: $(ls "$work/rb/figures")"
     # A family file of the same folder gives the same members.

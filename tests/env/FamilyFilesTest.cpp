@@ -118,12 +118,11 @@ TEST_F(FamilyFilesTest, EditingAFileChangesTheDigestAndIsNoticed) {
   }
   EXPECT_NE(errorOf(spec).find("two/m-01.json: gamma = 0.98, expected 0.99 like two/m-00.json"), std::string::npos)
       << errorOf(spec);
-  (void)before;
+  EXPECT_NE(resolveFamilyPaths({"two"}, dir_)[1].digest, before);
 }
 
 TEST_F(FamilyFilesTest, BadPathsAndMismatchesNameTheFile) {
   const EnvironmentFamily grid = makeEnvironmentFamily("gridworld", 1);
-  const EnvironmentFamily lava = makeEnvironmentFamily("lavaworld", 1);
   exportMembers(grid, 2, "grid");
   fs::create_directories(dir_ / "empty");
   writeFileAtomically(dir_ / "empty" / "notes.md", "not a member\n");
@@ -153,7 +152,6 @@ TEST_F(FamilyFilesTest, BadPathsAndMismatchesNameTheFile) {
                    dir_ / "grid" / "m-05.json");
   EXPECT_NE(errorOf(filesSpec({"grid"})).find("grid/m-05.json: gamma = 0.9, expected 0.99"), std::string::npos);
   fs::remove(dir_ / "grid" / "m-05.json");
-  (void)lava;
 
   // w*: missing, disagreeing, or overridden.
   MdpDocument noReward{grid.mdps[2], std::nullopt, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
