@@ -4,7 +4,7 @@
 //                           Target: < 1 s (the authors' code: about 11 CPU-hours for the same cell).
 //   BM_PaperGridWorldCellComparison  the same with comparisons (10,000 candidates, pools of 500 × 150 steps).
 //   BM_PaperLavaWorldCellEStop       LavaWorld with E-stops (pools of 500 × 400 steps).
-#include "hscot/experiment/CellRun.hpp"
+#include "hscot/run/CellRun.hpp"
 
 #include <benchmark/benchmark.h>
 

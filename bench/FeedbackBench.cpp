@@ -1,4 +1,4 @@
-// Candidate-feedback benchmark: the paper's GridWorld cell (python-reference §4.1.1).
+// Candidate-feedback benchmark: the paper's GridWorld cell (docs/reference-behaviour.md §4.1).
 //   BM_CandidateGenerationPaperGridWorld  family "gridworld" seed 1337, the first 40 environments as the training
 //     set, trajsPerState 500, maxHorizon 150, all four modalities, totalBudget 10,000 each, ONE thread.
 //     (Target: well under 1.5 s; the constraint universe built from it adds the rest of the 2 s cell budget.)
@@ -10,7 +10,7 @@
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/constraints/Universe.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"
-#include "hscot/lp/LpSolver.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -51,7 +51,7 @@ void BM_CandidateGenerationPaperGridWorld(benchmark::State& state) {
   state.counters["atoms"] = static_cast<double>(atoms.totalAtoms());
   state.counters["pool_s"] = atoms.timings.pool;
   for (const hscot::Modality m : hscot::kAllModalities)
-    state.counters[std::string(hscot::toString(m)) + "_s"] = atoms.timings.modality[static_cast<std::size_t>(m)];
+    state.counters[std::string(hscot::toString(m)) + "_s"] = atoms.timings.modality[m];
 }
 BENCHMARK(BM_CandidateGenerationPaperGridWorld)->Unit(benchmark::kMillisecond);
 
@@ -62,7 +62,7 @@ void feedbackStage(benchmark::State& state, const char* familyName, int maxHoriz
   std::vector<int> training(40);
   std::iota(training.begin(), training.end(), 0);
   const hscot::FeedbackSettings settings = paperSettings(maxHorizon);
-  const auto solver = hscot::makeClpSolver();
+  const auto solver = hscot::makeDefaultLpSolver();
   std::size_t rows = 0;
   std::size_t elements = 0;
   for (auto _ : state) {

@@ -11,7 +11,7 @@
 // Row generation is outside the timed region; counters report the kept rows and the LPs per call.
 #include "hscot/constraints/Redundancy.hpp"
 #include "hscot/core/Rng.hpp"
-#include "hscot/lp/LpSolver.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -39,7 +39,7 @@ hscot::Matrix randomRows(std::uint64_t seed, Eigen::Index n, Eigen::Index d, Spr
 }
 
 void run(benchmark::State& state, const hscot::Matrix& V, const hscot::RedundancyOptions& options = {}) {
-  const auto solver = hscot::makeClpSolver();
+  const auto solver = hscot::makeDefaultLpSolver();
   hscot::RedundancyResult result;
   for (auto _ : state) {
     result = hscot::removeRedundantRows(V, *solver, options);

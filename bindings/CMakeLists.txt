@@ -11,6 +11,7 @@ set_target_properties(hscot_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${HSCOT_PYTHON_BUILD_DIR}/hscot)
 target_link_libraries(hscot_python PRIVATE hscot::hscot)
 hscot_set_warnings(hscot_python)
+hscot_precompile_headers(hscot_python <pybind11/pybind11.h> <pybind11/stl.h> <pybind11/eigen.h> <pybind11/numpy.h>)
 
 # The pure-Python files, copied beside the extension whenever they change.
 file(GLOB_RECURSE HSCOT_PYTHON_SOURCES CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/python

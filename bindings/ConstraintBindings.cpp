@@ -9,9 +9,9 @@
 #include "hscot/constraints/Universe.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Rng.hpp"
-#include "hscot/experiment/ResultJson.hpp"
+#include "hscot/results/ResultJson.hpp"
 #include "hscot/env/SolvedFamily.hpp"
-#include "hscot/lp/LpSolver.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <fmt/format.h>
 #include <pybind11/eigen.h>
@@ -22,7 +22,7 @@ namespace hscot::python {
 namespace {
 
 VolumeEstimate coneVolumeBy(const Matrix& rows, const std::string& method, std::uint64_t seed) {
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   Rng rng(seed);
   if (method == "auto") return coneVolume(rows, *solver, rng);
   if (method == "exact") {
@@ -92,7 +92,7 @@ U = the non-redundant rows of every candidate atom's rows; U_k = the elements en
                                py::dict dict;
                                for (const Modality modality : kAllModalities)
                                  dict[py::str(std::string(toString(modality)))] =
-                                     toPython(countsJson(u.perModality[static_cast<std::size_t>(modality)]));
+                                     toPython(countsJson(u.perModality[modality]));
                                dict["total"] = toPython(countsJson(u.total));
                                return dict;
                              },
@@ -106,7 +106,7 @@ U = the non-redundant rows of every candidate atom's rows; U_k = the elements en
   m.def(
       "build_universe",
       [](const CandidateAtoms& candidates) {
-        const auto solver = makeClpSolver();
+        const auto solver = makeDefaultLpSolver();
         const int dimension = candidateRowDimension(candidates);
         if (dimension == 0)
           throwInvalid("build_universe: the candidates hold no atom, so there is nothing to build U from");
@@ -127,7 +127,7 @@ U = the non-redundant rows of every candidate atom's rows; U_k = the elements en
   m.def(
       "remove_redundant_rows",
       [](const Matrix& rows) {
-        const auto solver = makeClpSolver();
+        const auto solver = makeDefaultLpSolver();
         return removeRedundantRows(rows, *solver);
       },
       py::arg("rows"), ReleaseGil(),
@@ -172,7 +172,7 @@ method: "auto" (exact for d = 2, 3; sampling, then hit-and-run for thin cones), 
   m.def(
       "optimal_demonstration_gbec",
       [](const Mdp& mdp, const SolvedEnvironment& solved, const Vector& trueReward) {
-        const auto solver = makeClpSolver();
+        const auto solver = makeDefaultLpSolver();
         return optimalDemonstrationGbec(mdp, solved, trueReward, *solver);
       },
       py::arg("mdp"), py::arg("solved"), py::arg("true_reward"), ReleaseGil(),

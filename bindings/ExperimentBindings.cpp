@@ -3,12 +3,13 @@
 #include "Bindings.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
-#include "hscot/experiment/CellConfig.hpp"
-#include "hscot/experiment/CellRun.hpp"
-#include "hscot/experiment/Report.hpp"
-#include "hscot/experiment/Sweep.hpp"
-#include "hscot/experiment/SweepConfig.hpp"
-#include "hscot/experiment/SweepShard.hpp"
+#include "hscot/config/CellConfig.hpp"
+#include "hscot/run/CellRun.hpp"
+#include "hscot/results/CellResultJson.hpp"
+#include "hscot/report/Report.hpp"
+#include "hscot/sweep/Sweep.hpp"
+#include "hscot/config/SweepConfig.hpp"
+#include "hscot/sweep/SweepShard.hpp"
 
 #include <fmt/format.h>
 #include <pybind11/stl.h>

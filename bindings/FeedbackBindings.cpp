@@ -3,10 +3,11 @@
 // environments.
 #include "Bindings.hpp"
 
-#include "hscot/experiment/FeedbackConfig.hpp"
-#include "hscot/experiment/FeedbackRun.hpp"
-#include "hscot/experiment/ResultJson.hpp"
-#include "hscot/experiment/TrainTestSplit.hpp"
+#include "hscot/config/FeedbackConfig.hpp"
+#include "hscot/run/FeedbackRun.hpp"
+#include "hscot/results/FeedbackResultJson.hpp"
+#include "hscot/results/ResultJson.hpp"
+#include "hscot/run/TrainTestSplit.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"
 
 #include <fmt/format.h>
@@ -20,7 +21,7 @@ namespace {
 template <typename Counts>
 py::dict modalityDict(const Counts& counts) {
   py::dict dict;
-  for (const Modality m : kAllModalities) dict[py::str(std::string(toString(m)))] = counts[static_cast<std::size_t>(m)];
+  for (const Modality m : kAllModalities) dict[py::str(std::string(toString(m)))] = counts[m];
   return dict;
 }
 
@@ -68,7 +69,7 @@ Build them with feedback_settings({...}) from the keys of a config's [feedback] 
 
 Every row v means w . v >= 0 (what the teacher preferred minus the alternative).)")
       .def_readonly("environment", &Atom::environment, "Index among the training environments.")
-      .def_property_readonly("modality", [](const Atom& a) { return std::string(toString(a.modality)); })
+      .def_property_readonly("modality", [](const Atom& a) { return std::string(toString(a.modality())); })
       .def_property_readonly("rows", &atomRows, "(n, d) array of the atom's rows (not normalised).")
       .def_property_readonly("beta", [](const Atom& a) { return a.beta; }, "Rationality of the teacher (inf: rational).")
       .def_readonly("consistent_with_truth", &Atom::consistentWithTruth)
@@ -80,7 +81,7 @@ Every row v means w . v >= 0 (what the teacher preferred minus the alternative).
           },
           "What was shown, as in the result files (states and actions, pool indices, halt time, ...).")
       .def("__repr__", [](const Atom& a) {
-        return fmt::format("<hscot.Atom {} env={} rows={}>", toString(a.modality), a.environment, a.rows.size());
+        return fmt::format("<hscot.Atom {} env={} rows={}>", toString(a.modality()), a.environment, a.rows.size());
       });
 
   py::class_<EnvironmentCandidates>(m, "EnvironmentCandidates", "The candidate atoms of one training environment.")

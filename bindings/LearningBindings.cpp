@@ -1,12 +1,14 @@
 // Python bindings of the learner (max-margin LP and the authors' objectives) and of regret evaluation.
 #include "Bindings.hpp"
 
+#include "hscot/learning/LearnerRegistry.hpp"
+
 #include "hscot/core/Error.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/evaluation/Regret.hpp"
 #include "hscot/learning/MaxMarginLearner.hpp"
-#include "hscot/lp/LpSolver.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <fmt/format.h>
 #include <pybind11/eigen.h>
@@ -15,20 +17,11 @@
 namespace hscot::python {
 namespace {
 
-LearnerObjective objectiveNamed(const std::string& name) {
-  for (const LearnerObjective o :
-       {LearnerObjective::MaxMargin, LearnerObjective::ReferenceMeanMargin, LearnerObjective::ReferenceMaximin})
-    if (toString(o) == name) return o;
-  throwInvalid("unknown learner objective '{}' (expected max-margin, reference-mean-margin or reference-maximin)",
-               name);
-}
-
 RegretOptions regretOptions(const std::string& start, bool worstCaseTies) {
   RegretOptions options;
-  if (start == "non-terminal") options.start = RegretStart::UniformNonTerminal;
-  else if (start == "all-states") options.start = RegretStart::AllStates;
-  else if (start == "mdp-start") options.start = RegretStart::MdpStart;
-  else throwInvalid("unknown regret start '{}' (expected non-terminal, all-states or mdp-start)", start);
+  const auto chosen = valueNamed(kRegretStartNames, start);
+  if (!chosen) throwInvalid("unknown regret start '{}' (expected one of {})", start, namesOf(kRegretStartNames));
+  options.start = *chosen;
   options.worstCaseTies = worstCaseTies;
   return options;
 }
@@ -55,12 +48,14 @@ void bindLearning(py::module_& m) {
   m.def(
       "learn_reward",
       [](const Matrix& rows, const std::string& objective, double epsilon, bool zeroOnFailure) {
+        const LearnerEntry* learner = findLearner(objective);
+        if (learner == nullptr)
+          throwInvalid("learn_reward: objective \"{}\" is not a learner (known: {})", objective, learnerNames());
         LearnerOptions options;
-        options.objective = objectiveNamed(objective);
         options.referenceEpsilon = epsilon;
         options.referenceZeroOnFailure = zeroOnFailure;
-        const auto solver = makeClpSolver();
-        return learnReward(rows, *solver, options);
+        const auto solver = makeDefaultLpSolver();
+        return learner->learn(rows, *solver, options);
       },
       py::arg("rows"), py::arg("objective") = "max-margin", py::arg("epsilon") = kReferenceEpsilon,
       py::arg("zero_on_failure") = false, ReleaseGil(),
@@ -97,6 +92,23 @@ boundary or contradict each other fall back to the relative interior, then a sof
       .def_readonly("mean_regret", &RegretSummary::meanRegret)
       .def_readonly("mean_worst_tie_regret", &RegretSummary::meanWorstTieRegret)
       .def_readonly("environments_with_ties", &RegretSummary::environmentsWithTies);
+  m.def(
+      "learners",
+      [] {
+        py::list out;
+        for (const LearnerEntry& learner : learnerRegistry()) {
+          py::dict entry;
+          entry["name"] = learner.name;
+          entry["description"] = learner.description;
+          entry["irredundant_rows"] = learner.irredundantRows;
+          py::list keys;
+          for (const std::string_view key : learner.keys) keys.append(std::string(key));
+          entry["keys"] = keys;
+          out.append(entry);
+        }
+        return out;
+      },
+      "The learners of the registry (learner.objective in configs, objective= of learn_reward), the default first.");
   m.def(
       "evaluate_regrets",
       [](const EnvironmentFamily& family, const std::vector<SolvedEnvironment>& solved,

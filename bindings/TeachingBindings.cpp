@@ -3,8 +3,11 @@
 // candidate list.
 #include "Bindings.hpp"
 
+#include "hscot/core/Error.hpp"
+#include "hscot/teaching/TeacherRegistry.hpp"
+
 #include "hscot/core/Rng.hpp"
-#include "hscot/lp/LpSolver.hpp"
+#include "hscot/lp/LpBackends.hpp"
 #include "hscot/teaching/Coverage.hpp"
 #include "hscot/teaching/Hscot.hpp"
 #include "hscot/teaching/ImplicationHscot.hpp"
@@ -37,6 +40,37 @@ void bindTeaching(py::module_& m) {
       });
 
   m.def(
+      "teachers",
+      [] {
+        py::list out;
+        for (const TeacherEntry& teacher : teacherRegistry()) {
+          py::dict entry;
+          entry["name"] = teacher.name;
+          entry["label"] = teacher.label;
+          entry["description"] = teacher.description;
+          entry["repeated"] = teacher.repeated;
+          entry["sized_by"] = teacher.sizedBy.empty() ? py::object(py::none()) : py::object(py::str(teacher.sizedBy));
+          out.append(entry);
+        }
+        return out;
+      },
+      "The teachers of the registry (teaching.methods in configs), in the order of reports.");
+  m.def(
+      "teach",
+      [](const std::string& name, const CandidateAtoms& candidates, const ConstraintUniverse& universe,
+         std::uint64_t seed, std::size_t trial, std::size_t atomCount) {
+        const TeacherEntry& teacher = teacherNamed(name);
+        if (!teacher.sizedBy.empty() && atomCount == 0)
+          throwInvalid("teach: \"{}\" draws as many atoms as \"{}\" chose: pass atom_count", name, teacher.sizedBy);
+        const auto solver = makeDefaultLpSolver();
+        TeacherOutput out = teacher.teach(TeacherInput{candidates, universe, *solver, seed, trial, atomCount});
+        return py::make_tuple(out.teaching, toPython(out.facts));
+      },
+      py::arg("name"), py::arg("candidates"), py::arg("universe"), py::arg("seed") = 1337, py::arg("trial") = 0,
+      py::arg("atom_count") = 0,
+      "Runs the registry's teacher `name` as a cell does (seed: the cell's; trial: of a repeated teacher; atom_count: "
+      "for a teacher sized by another): (TeachingSet, its facts as a dict).");
+  m.def(
       "teach_hscot",
       [](const CandidateAtoms& candidates, const ConstraintUniverse& universe) {
         return teachHscot(candidates, universe).teaching;
@@ -46,7 +80,7 @@ void bindTeaching(py::module_& m) {
   m.def(
       "teach_hscot_implication",
       [](const CandidateAtoms& candidates, const ConstraintUniverse& universe, bool prune) {
-        const auto solver = makeClpSolver();
+        const auto solver = makeDefaultLpSolver();
         ImplicationHscotOptions options;
         options.prune = prune;
         return teachHscotByImplication(candidates, universe, *solver, options).teaching;
@@ -65,7 +99,7 @@ void bindTeaching(py::module_& m) {
   m.def(
       "teach_scot",
       [](const CandidateAtoms& candidates, int environment) {
-        const auto solver = makeClpSolver();
+        const auto solver = makeDefaultLpSolver();
         return teachScotInEnvironment(candidates, environment, *solver).teaching;
       },
       py::arg("candidates"), py::arg("environment"), ReleaseGil(),
@@ -89,7 +123,7 @@ void bindTeaching(py::module_& m) {
   m.def(
       "measure_coverage",
       [](const TeachingSet& set, const CandidateAtoms& candidates, const ConstraintUniverse& universe) {
-        const auto solver = makeClpSolver();
+        const auto solver = makeDefaultLpSolver();
         return measureCoverage(set, teachingRows(set, candidates, candidateRowDimension(candidates)), universe, *solver);
       },
       py::arg("teaching"), py::arg("candidates"), py::arg("universe"), ReleaseGil(),

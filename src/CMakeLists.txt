@@ -1,6 +1,12 @@
 # The hscot library: every stage of the pipeline (one folder per stage). The CLI and the tests link hscot::hscot.
 file(GLOB HSCOT_LIBRARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
-add_library(hscot STATIC ${HSCOT_LIBRARY_SOURCES})
+# The reference numbers (the paper's, the authors'), embedded from their one source, the data file.
+set(HSCOT_REFERENCE_NUMBERS_FILE ${PROJECT_SOURCE_DIR}/data/reference/reference-numbers.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HSCOT_REFERENCE_NUMBERS_FILE})
+file(READ ${HSCOT_REFERENCE_NUMBERS_FILE} HSCOT_REFERENCE_NUMBERS_JSON)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/core/ReferenceNumbersData.cpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/ReferenceNumbersData.cpp @ONLY)
+add_library(hscot STATIC ${HSCOT_LIBRARY_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/ReferenceNumbersData.cpp)
 add_library(hscot::hscot ALIAS hscot)
 set_target_properties(hscot PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also linked into the Python module
 target_include_directories(hscot PUBLIC ${PROJECT_SOURCE_DIR}/include)
@@ -9,3 +15,9 @@ target_compile_definitions(hscot PRIVATE HSCOT_PYTHON_DIR="${PROJECT_SOURCE_DIR}
 target_link_libraries(hscot PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
                             PRIVATE PkgConfig::CLP tomlplusplus::tomlplusplus)
 hscot_set_warnings(hscot)
+hscot_precompile_headers(hscot)
+# The LP backend makeDefaultLpSolver() uses unless $HSCOT_LP_BACKEND names another (lp/LpBackends.hpp).
+set(HSCOT_LP_BACKEND "clp" CACHE STRING "Default LP backend (lp/LpBackends.hpp): clp")
+set_property(CACHE HSCOT_LP_BACKEND PROPERTY STRINGS clp)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lp/LpBackends.cpp PROPERTIES
+  COMPILE_DEFINITIONS HSCOT_DEFAULT_LP_BACKEND="${HSCOT_LP_BACKEND}")

@@ -16,6 +16,7 @@ target_compile_definitions(hscot_tests PRIVATE HSCOT_TEST_DATA_DIR="${CMAKE_CURR
                                                HSCOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(hscot_tests PRIVATE hscot::hscot GTest::gtest_main ${GLPK_LIBRARY} PkgConfig::CDD)
 hscot_set_warnings(hscot_tests)
+hscot_precompile_headers(hscot_tests <gtest/gtest.h>)
 if(HSCOT_SANITIZE)
   # The test code itself at -O0 (the library under test keeps the preset's -O1): about a third less build time.
   target_compile_options(hscot_tests PRIVATE -O0)
@@ -36,7 +37,7 @@ endif()
 
 # End-to-end tests of the CLI binary.
 foreach(cli_case help env-list env-show export-import solve demo-determinism feedback run sweep-kill shard slurm bad-input
-                 own-families own-families-errors
+                 own-families own-families-errors golden
                  analyze)
   add_test(NAME cli.${cli_case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:hscot_cli> ${cli_case})
 endforeach()

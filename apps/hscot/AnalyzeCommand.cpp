@@ -1,6 +1,8 @@
 // hscot analyze NAME: the reward-ambiguity analyses (analysis/*.hpp). Each prints its key numbers, writes
 // DIR/NAME.json and DIR/NAME.csv atomically and draws DIR/NAME*.png with python/hscot/plots/analysis.py.
 #include "Commands.hpp"
+
+#include "hscot/core/ReferenceNumbers.hpp"
 #include "Format.hpp"
 
 #include "hscot/analysis/BudgetSweep.hpp"
@@ -14,7 +16,7 @@
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/env/Registry.hpp"
-#include "hscot/experiment/PlotScript.hpp"
+#include "hscot/report/PlotScript.hpp"
 
 #include <fmt/format.h>
 
@@ -204,11 +206,14 @@ void runLayouts(const AnalyzeOptions& o) {
   options.seed = o.seed;
   options.threads = o.threads;
   const LayoutSweepResult r = runLayoutSweep(options);
+  const nlohmann::json& authors = referenceEntry("/authors/layout_sweep");
   fmt::print("layout sweep: {} 2x3 layouts ({} distinct); w* feasible in {}/{}; irredundant rows min {} max {} mean {:.2f}"
-             " (authors: 192 distinct, 200/200, 1, 2, 1.94)\n",
-             r.layouts.size(), r.distinct, r.feasible, r.layouts.size(), r.minRows, r.maxRows, r.meanRows);
-  const double authorsMean[5] = {0.2018, 0.1435, 0.1389, 0.1490, 0.2082};
-  const double authorsStd[5] = {0.1406, 0.0563, 0.0488, 0.0489, 0.1323};
+             " (authors: {} distinct, {}/{}, {}, {}, {})\n",
+             r.layouts.size(), r.distinct, r.feasible, r.layouts.size(), r.minRows, r.maxRows, r.meanRows,
+             authors.at("distinct").dump(), authors.at("true_reward_feasible").dump(), authors.at("layouts").dump(),
+             authors.at("rows").at("min").dump(), authors.at("rows").at("max").dump(), authors.at("rows").at("mean").dump());
+  const std::vector<double> authorsMean = referenceNumbers("/authors/layout_sweep/grid_mean");
+  const std::vector<double> authorsStd = referenceNumbers("/authors/layout_sweep/grid_std");
   fmt::print("{:>2} {:>5} {:>18} {:>18} {:>18} {:>24} {:>18}\n", "k", "n", "grid 300 area", "exact area", "G (disk)",
              "all layouts: area / G", "authors' area");
   for (std::size_t i = 0; i < r.groups.size(); ++i) {
@@ -217,7 +222,7 @@ void runLayouts(const AnalyzeOptions& o) {
                fmt::format("{:.4f} ± {:.4f}", g.gridMean, g.gridStd), fmt::format("{:.4f} ± {:.4f}", g.exactMean, g.exactStd),
                fmt::format("{:.4f} ± {:.4f}", g.volumeMean, g.volumeStd),
                fmt::format("({}) {:.4f} / {:.4f}", g.populationCount, g.populationSquareMean, g.populationVolumeMean),
-               fmt::format("{:.4f} ± {:.4f}", authorsMean[i], authorsStd[i]));
+               i < authorsMean.size() ? fmt::format("{:.4f} ± {:.4f}", authorsMean[i], authorsStd[i]) : "–");
   }
   writeOutputs(o, "layout-sweep", toJson(r), toCsv(r));
 }

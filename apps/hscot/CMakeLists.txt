@@ -14,3 +14,4 @@ add_executable(hscot_cli
 set_target_properties(hscot_cli PROPERTIES OUTPUT_NAME hscot)
 target_link_libraries(hscot_cli PRIVATE hscot::hscot CLI11::CLI11)
 hscot_set_warnings(hscot_cli)
+hscot_precompile_headers(hscot_cli <CLI/CLI.hpp>)

@@ -1,10 +1,10 @@
-// hscot demo: the main job until the teaching pipeline exists (experiment/SolverDemo.hpp).
+// hscot demo: the main job until the teaching pipeline exists (run/SolverDemo.hpp).
 #include "Commands.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/env/Registry.hpp"
-#include "hscot/experiment/SolverDemo.hpp"
+#include "hscot/run/SolverDemo.hpp"
 
 #include <fmt/format.h>
 

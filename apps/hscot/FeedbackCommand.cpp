@@ -1,9 +1,10 @@
-// hscot feedback CONFIG: candidate atoms and the constraint universe (experiment/FeedbackRun.hpp).
+// hscot feedback CONFIG: candidate atoms and the constraint universe (run/FeedbackRun.hpp).
 #include "Commands.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Parallel.hpp"
-#include "hscot/experiment/FeedbackRun.hpp"
+#include "hscot/run/FeedbackRun.hpp"
+#include "hscot/results/FeedbackResultJson.hpp"
 
 #include <fmt/format.h>
 
@@ -34,11 +35,10 @@ void runFeedbackCommand(const FeedbackOptions& options) {
   fmt::print("{:<14} {:>8} {:>9} {:>11} {:>9} {:>10} {:>14} {:>7}\n", "modality", "atoms", "rows", "inconsistent",
              "distinct", "non-redund.", "elements of U", "time");
   for (const Modality m : config.feedback.modalities) {
-    const auto i = static_cast<std::size_t>(m);
-    const UniverseCounts& c = universe.perModality[i];
-    fmt::print("{:<14} {:>8} {:>9} {:>11} {:>9} {:>10} {:>14} {:>6.2f}s\n", toString(m), candidates.atoms[i],
-               c.rawRows, candidates.inconsistentAtoms[i], c.distinctRows, c.nonRedundantRows, c.universeElements,
-               candidates.timings.modality[i]);
+    const UniverseCounts& c = universe.perModality[m];
+    fmt::print("{:<14} {:>8} {:>9} {:>11} {:>9} {:>10} {:>14} {:>6.2f}s\n", toString(m), candidates.atoms[m],
+               c.rawRows, candidates.inconsistentAtoms[m], c.distinctRows, c.nonRedundantRows, c.universeElements,
+               candidates.timings.modality[m]);
   }
   const UniverseCounts& all = universe.total;
   fmt::print("{:<14} {:>8} {:>9} {:>11} {:>9} {:>10} {:>14}\n", "all", candidates.totalAtoms(), all.rawRows, "",

@@ -1,7 +1,7 @@
-// hscot report DIR: aggregate a results folder into summary.csv and report.md (experiment/Report.hpp).
+// hscot report DIR: aggregate a results folder into summary.csv and report.md (report/Report.hpp).
 #include "Commands.hpp"
 
-#include "hscot/experiment/Report.hpp"
+#include "hscot/report/Report.hpp"
 
 #include <fmt/format.h>
 

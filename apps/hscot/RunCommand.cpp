@@ -1,5 +1,5 @@
-// hscot run [CONFIG]: one experiment cell end to end (experiment/CellRun.hpp), or a sweep of cells
-// (experiment/Sweep.hpp), or one shard of a sweep (--shard I/N; experiment/SweepShard.hpp). Without CONFIG, the
+// hscot run [CONFIG]: one experiment cell end to end (run/CellRun.hpp), or a sweep of cells
+// (sweep/Sweep.hpp), or one shard of a sweep (--shard I/N; sweep/SweepShard.hpp). Without CONFIG, the
 // built-in default (the paper's GridWorld demonstration cell, HSCOT vs uniform; configs/run/default.toml spells it
 // out).
 #include "Commands.hpp"
@@ -7,10 +7,11 @@
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/core/Error.hpp"
-#include "hscot/experiment/CellRun.hpp"
-#include "hscot/experiment/Report.hpp"
-#include "hscot/experiment/Sweep.hpp"
-#include "hscot/experiment/SweepShard.hpp"
+#include "hscot/run/CellRun.hpp"
+#include "hscot/results/CellResultJson.hpp"
+#include "hscot/report/Report.hpp"
+#include "hscot/sweep/Sweep.hpp"
+#include "hscot/sweep/SweepShard.hpp"
 
 #include <fmt/format.h>
 
@@ -161,7 +162,7 @@ void runRunCommand(const RunOptions& options) {
       for (const MethodRun& run : method.runs) separated += run.learned.status == LearnerStatus::Separated ? 1 : 0;
       learner = fmt::format("{}/{} separated", separated, method.runs.size());
     }
-    fmt::print("{:<18} {:>5} {:>9} {:>9} {:>10} {:>9} {:>9} {:>5} {:>5}  {}\n", toString(method.method), s.runs,
+    fmt::print("{:<18} {:>5} {:>9} {:>9} {:>10} {:>9} {:>9} {:>5} {:>5}  {}\n", method.method, s.runs,
                number(s.heldOutRegret, 4), number(s.heldOutWorstTieRegret, 4), number(s.trainRegret, 4),
                number(s.exactCoverage, 3), number(s.impliedCoverage, 3), number(s.environmentsUsed, 1),
                number(s.atoms, 1), learner);
@@ -172,7 +173,7 @@ void runRunCommand(const RunOptions& options) {
   for (const MethodResult& method : result.methods) {
     double seconds = 0.0;
     for (const MethodRun& run : method.runs) seconds += run.seconds.teach + run.seconds.learn + run.seconds.evaluate;
-    fmt::print(", {} {:.3f}s", toString(method.method), seconds);
+    fmt::print(", {} {:.3f}s", method.method, seconds);
   }
   fmt::print("; total {:.3f}s\n", result.seconds.total);
 

@@ -1,12 +1,12 @@
 // hscot slurm CONFIG --out DIR: a sweep as a Slurm job array. Writes DIR/slurm/sweep.sbatch (one array task per
-// shard, experiment/SweepSlurmScript.hpp) and, with --submit, submits it with `sbatch --parsable`.
+// shard, sweep/SweepSlurmScript.hpp) and, with --submit, submits it with `sbatch --parsable`.
 #include "Commands.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
-#include "hscot/experiment/Sweep.hpp"
-#include "hscot/experiment/SweepShard.hpp"
-#include "hscot/experiment/SweepSlurmScript.hpp"
+#include "hscot/sweep/Sweep.hpp"
+#include "hscot/sweep/SweepShard.hpp"
+#include "hscot/sweep/SweepSlurmScript.hpp"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,7 @@
 #pragma once
 // Private helpers of src/analysis: JSON and CSV pieces shared by the analyses' writers.
 #include "hscot/analysis/ConeVolume.hpp"
+#include "hscot/core/CsvNumber.hpp"
 #include "hscot/core/Types.hpp"
 
 #include <fmt/format.h>
@@ -41,8 +42,7 @@ inline Json toJson(const VolumeEstimate& e) {
   return j;
 }
 
-/// A CSV field: numbers with 17 significant digits, so the CSV round-trips the JSON.
-inline std::string csvNumber(double x) { return std::isfinite(x) ? fmt::format("{:.17g}", x) : std::string(); }
+using hscot::csvNumber;  // core/CsvNumber.hpp
 
 }  // namespace hscot::analysis_detail
 

@@ -1,4 +1,5 @@
 #include "hscot/analysis/BudgetSweep.hpp"
+#include "hscot/core/ReferenceNumbers.hpp"
 
 #include "AnalysisJson.hpp"
 #include "hscot/analysis/ConeVolume.hpp"
@@ -7,6 +8,7 @@
 #include "hscot/env/TwoMdpExample.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 
 namespace hscot {
@@ -34,15 +36,18 @@ bool BudgetSweepResult::orderingHoldsEverywhere() const {
 }
 
 const ReferenceTable& authorsBudgetTable() {
-  static const ReferenceTable table{
-      {{{0.1565, 0.1420, 0.1162, 0.0666, 0.0740, 0.0591, 0.0591, 0.0517},
-        {0.5002, 0.3793, 0.2244, 0.1987, 0.1686, 0.1022, 0.0933, 0.0720},
-        {0.6502, 0.4877, 0.3928, 0.2921, 0.2082, 0.2542, 0.1280, 0.1253},
-        {0.5001, 0.4720, 0.4215, 0.4259, 0.4059, 0.3957, 0.3795, 0.3892}}},
-      {{{0.0968, 0.0934, 0.0557, 0.0298, 0.0341, 0.0223, 0.0223, 0.0000},
-        {0.0007, 0.1085, 0.1838, 0.1373, 0.1139, 0.0673, 0.0613, 0.0610},
-        {0.2290, 0.2004, 0.1126, 0.1381, 0.1177, 0.1349, 0.0431, 0.0170},
-        {0.0002, 0.0434, 0.0444, 0.0378, 0.0254, 0.0400, 0.0410, 0.0436}}}};
+  static const ReferenceTable table = [] {
+    ReferenceTable t{};
+    for (std::size_t k = 0; k < t.mean.size(); ++k) {
+      const std::vector<double> mean = referenceNumbers(fmt::format("/authors/budget_sweep/mean/{}", k));
+      const std::vector<double> sd = referenceNumbers(fmt::format("/authors/budget_sweep/std/{}", k));
+      if (mean.size() != t.mean[k].size() || sd.size() != t.std[k].size())
+        throw std::logic_error("data/reference/reference-numbers.json: /authors/budget_sweep needs 8 budgets a row");
+      std::copy(mean.begin(), mean.end(), t.mean[k].begin());
+      std::copy(sd.begin(), sd.end(), t.std[k].begin());
+    }
+    return t;
+  }();
   return table;
 }
 

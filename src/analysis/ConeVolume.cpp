@@ -1,4 +1,5 @@
 #include "hscot/analysis/ConeVolume.hpp"
+#include "hscot/constraints/ConeGeometry.hpp"
 
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
@@ -16,19 +17,6 @@ constexpr double kZ95 = 1.959963984540054;  // the 97.5% quantile of N(0, 1)
 void requireFinite(const Matrix& V, std::string_view what) {
   if (V.cols() == 0) throwInvalid("{}: the rows have no columns (d = 0)", what);
   if (!V.allFinite()) throwInvalid("{}: the rows have a non-finite entry", what);
-}
-
-/// The non-zero rows of V scaled to unit length.
-Matrix unitRows(const Matrix& V) {
-  std::vector<Eigen::Index> keep;
-  for (Eigen::Index i = 0; i < V.rows(); ++i)
-    if (V.row(i).norm() >= tolerance::kZeroRow) keep.push_back(i);
-  Matrix U(static_cast<Eigen::Index>(keep.size()), V.cols());
-  for (std::size_t k = 0; k < keep.size(); ++k) {
-    const auto i = keep[k];
-    U.row(static_cast<Eigen::Index>(k)) = V.row(i) / V.row(i).norm();
-  }
-  return U;
 }
 
 bool hasEqualityPair(const Matrix& U) {
@@ -101,7 +89,7 @@ std::string_view toString(VolumeMethod method) {
 std::vector<std::pair<double, double>> feasibleArcs2d(const Matrix& V) {
   requireFinite(V, "feasibleArcs2d");
   if (V.cols() != 2) throwInvalid("feasibleArcs2d: rows have {} columns, expected 2", V.cols());
-  const Matrix U = unitRows(V);
+  const Matrix U = unitRows(V).rows;
   if (U.rows() == 0) return {{0.0, kTwoPi}};
   // Row v = (cos θ, sin θ) holds on the half-circle [θ − π/2, θ + π/2]; its two end points are boundaries.
   std::vector<double> cuts;
@@ -148,7 +136,7 @@ VolumeEstimate coneVolume2d(const Matrix& V) {
 VolumeEstimate coneVolume3d(const Matrix& V) {
   requireFinite(V, "coneVolume3d");
   if (V.cols() != 3) throwInvalid("coneVolume3d: rows have {} columns, expected 3", V.cols());
-  const Matrix all = unitRows(V);
+  const Matrix all = unitRows(V).rows;
   if (all.rows() == 0) return exactEstimate(1.0, VolumeMethod::ExactGirard);
   if (hasEqualityPair(all)) return emptyEstimate(VolumeMethod::ExactGirard, "an equality pair (v and -v)");
   // Drop repeated directions (first kept), so that every remaining row has a well-defined great circle.
@@ -223,7 +211,7 @@ VolumeEstimate coneVolume3d(const Matrix& V) {
 
 ChebyshevPoint coneChebyshevPoint(const Matrix& V, LpSolver& solver) {
   requireFinite(V, "coneChebyshevPoint");
-  const Matrix U = unitRows(V);
+  const Matrix U = unitRows(V).rows;
   const Eigen::Index d = V.cols();
   // Variables (w_1..w_d, t): maximise t subject to v̂_i·w − t ≥ 0, −1 ≤ w ≤ 1, 0 ≤ t ≤ 1 (w = 0, t = 0 is feasible).
   LpProblem lp = LpProblem::withVariables(d + 1, -1.0, 1.0);
@@ -261,7 +249,7 @@ VolumeEstimate samplingConeVolume(const Matrix& V, LpSolver& solver, Rng& rng, c
   const ChebyshevPoint centre = coneChebyshevPoint(V, solver);
   if (centre.solved && centre.margin <= tolerance::kConeInterior)
     return emptyEstimate(VolumeMethod::Sampling, "the cone has an empty interior (Chebyshev margin 0)");
-  const Matrix U = unitRows(V);
+  const Matrix U = unitRows(V).rows;
   VolumeEstimate e;
   e.method = VolumeMethod::Sampling;
   std::int64_t hits = 0;
@@ -343,7 +331,7 @@ VolumeEstimate hitAndRunConeVolume(const Matrix& V, LpSolver& solver, Rng& rng, 
   }
   if (centre.margin <= tolerance::kConeInterior)
     return emptyEstimate(VolumeMethod::HitAndRun, "the cone has an empty interior (Chebyshev margin 0)");
-  const Matrix U = unitRows(V);
+  const Matrix U = unitRows(V).rows;
   if (U.rows() == 0) {
     e.value = e.lower = e.upper = 1.0;
     return e;

@@ -1,4 +1,6 @@
 #include "hscot/analysis/FiniteFeedback.hpp"
+#include "hscot/constraints/ConeGeometry.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include "hscot/constraints/Redundancy.hpp"
 #include "hscot/core/Error.hpp"
@@ -8,6 +10,7 @@
 #include "hscot/feedback/Correction.hpp"
 #include "hscot/feedback/Demonstration.hpp"
 #include "hscot/feedback/EStop.hpp"
+#include "hscot/feedback/ModalityTable.hpp"
 #include "hscot/feedback/Rollout.hpp"
 #include "hscot/feedback/TrajectoryPool.hpp"
 
@@ -20,34 +23,27 @@ namespace hscot {
 namespace {
 
 Matrix stackUnit(const std::vector<Vector>& rows, Eigen::Index d) {
-  std::vector<Vector> kept;
-  for (const Vector& v : rows)
-    if (v.norm() >= tolerance::kZeroRow) kept.push_back(v / v.norm());
-  Matrix out(static_cast<Eigen::Index>(kept.size()), d);
-  for (std::size_t i = 0; i < kept.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = kept[i].transpose();
-  return out;
+  Matrix stacked(static_cast<Eigen::Index>(rows.size()), d);
+  for (std::size_t i = 0; i < rows.size(); ++i) stacked.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
+  return unitRows(stacked).rows;
 }
 
 Matrix paperRows(const Mdp& mdp, const SolvedEnvironment& solved, const Vector& w, Modality modality, int budget,
                  const FiniteFeedbackOptions& options, Rng& rng) {
-  constexpr double kRational = std::numeric_limits<double>::infinity();
-  FeedbackSettings settings;
+  FeedbackSettings settings;  // the rational teacher of every modality
   settings.modalities = {modality};
-  std::vector<Atom> atoms;
-  if (modality == Modality::Demonstration) {
+  const ModalityDescriptor& descriptor = modalityDescriptor(modality);
+  if (modality == Modality::Demonstration) {  // budget demonstrations of demoLength steps each
     settings.demoCandidates = DemonstrationCandidates::Trajectories;
     settings.demoCount = budget;
     settings.demoLength = options.demoLength;
-    Rng stream = rng.child("demonstration");
-    atoms = generateDemonstrationAtoms(mdp, solved, w, 0, settings, stream);
-  } else {
-    const TrajectoryPool pool =
-        TrajectoryPool::build(mdp, w, {options.poolTrajsPerState, options.horizon}, rng.child("pool"));
-    Rng stream = rng.child(toString(modality));
-    if (modality == Modality::Comparison) atoms = generateComparisonAtoms(pool, w, 0, budget, kRational, stream);
-    else if (modality == Modality::EStop) atoms = generateEStopAtoms(mdp, pool, w, 0, budget, settings, stream);
-    else atoms = generateCorrectionAtoms(mdp, pool, w, 0, budget, settings, stream);
   }
+  const TrajectoryPool pool = descriptor.usesPool ? TrajectoryPool::build(mdp, w, {options.poolTrajsPerState, options.horizon},
+                                                                          rng.child("pool"))
+                                                  : TrajectoryPool();
+  Rng stream = rng.child(toString(modality));
+  const ModalityInput input{mdp, solved, pool, w, 0, budget, settings};
+  const std::vector<Atom> atoms = descriptor.generate(input, stream);
   std::vector<Vector> rows;
   for (const Atom& atom : atoms) rows.insert(rows.end(), atom.rows.begin(), atom.rows.end());
   return stackUnit(rows, w.size());
@@ -198,7 +194,7 @@ FeedbackDraws drawFeedbackSets(const Mdp& mdp, const SolvedEnvironment& solved, 
     const std::size_t r = task % static_cast<std::size_t>(repetitions);
     Rng stream = rng.child("feedback-set", {static_cast<std::uint64_t>(modalities[m]),
                                             static_cast<std::uint64_t>(budgets[b]), r});
-    const auto solver = makeClpSolver();
+    const auto solver = makeDefaultLpSolver();
     draws.sets[m][b][r] = drawFeedbackRows(mdp, solved, trueReward, modalities[m], budgets[b], options, stream, *solver);
   });
   return draws;

@@ -1,4 +1,5 @@
 #include "hscot/analysis/Gbec.hpp"
+#include "hscot/constraints/ConeGeometry.hpp"
 
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
@@ -23,9 +24,8 @@ Gbec optimalDemonstrationGbec(const Mdp& mdp, const SolvedEnvironment& solved, c
       for (ActionId b = 0; b < mdp.numActions(); ++b) {
         if (std::find(best.begin(), best.end(), b) != best.end()) continue;
         const Vector v = (psi.at(s, a) - psi.at(s, b)).transpose();
-        const double norm = v.norm();
-        if (norm <= tolerance::kZeroRow) continue;
-        rows.push_back(v / norm);
+        if (isZeroRow(v)) continue;
+        rows.push_back(v / v.norm());
         gbec.sources.push_back({s, a, b});
       }
   }

@@ -1,4 +1,5 @@
 #include "hscot/analysis/GridArea.hpp"
+#include "hscot/constraints/ConeGeometry.hpp"
 
 #include "hscot/analysis/ConeVolume.hpp"
 #include "hscot/core/Error.hpp"
@@ -15,7 +16,7 @@ Matrix nonZeroRows(const Matrix& V, std::string_view what) {
   if (!V.allFinite()) throwInvalid("{}: the rows have a non-finite entry", what);
   std::vector<Eigen::Index> keep;
   for (Eigen::Index i = 0; i < V.rows(); ++i)
-    if (V.row(i).norm() > tolerance::kZeroRow) keep.push_back(i);
+    if (!isZeroRow(V.row(i).transpose())) keep.push_back(i);
   Matrix U(static_cast<Eigen::Index>(keep.size()), 2);
   for (std::size_t k = 0; k < keep.size(); ++k) U.row(static_cast<Eigen::Index>(k)) = V.row(keep[k]);
   return U;

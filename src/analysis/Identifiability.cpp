@@ -1,4 +1,6 @@
 #include "hscot/analysis/Identifiability.hpp"
+#include "hscot/constraints/ConeGeometry.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include "AnalysisJson.hpp"
 #include "hscot/analysis/Gbec.hpp"
@@ -41,14 +43,9 @@ SpanGenerators rowSpan(const Matrix& rows) {
   s.generators = rows;
   s.basis.resize(0, rows.cols());
   if (rows.rows() == 0 || rows.cols() == 0) return s;
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(rows), Eigen::ComputeFullV);
-  const Vector sigma = svd.singularValues();
-  if (sigma.size() == 0 || !(sigma(0) > 0.0)) return s;
-  int r = 0;
-  for (Eigen::Index i = 0; i < sigma.size(); ++i)
-    if (sigma(i) > tolerance::kRank * sigma(0)) ++r;
-  s.rank = r;
-  s.basis = svd.matrixV().leftCols(r).transpose();
+  const SpaceSplit split = splitSpace(rows, rows.cols());
+  s.rank = static_cast<int>(split.rank);
+  s.basis = split.rowSpace.transpose();
   return s;
 }
 
@@ -148,7 +145,7 @@ FamilyIdentifiability analyzeFamilyIdentifiability(const EnvironmentFamily& fami
   std::vector<SpanGenerators> traj(family.size()), demo(family.size());
   std::vector<Matrix> gbecRows(family.size());
   parallelFor(family.size(), threads, [&](std::size_t k) {
-    const auto solver = makeClpSolver();
+    const auto solver = makeDefaultLpSolver();
     traj[k] = trajectoryDifferenceSpan(family.mdps[k]);
     gbecRows[k] = optimalDemonstrationGbec(family.mdps[k], solved[k], family.trueReward, *solver).rows;
     demo[k] = rowSpan(gbecRows[k]);

@@ -1,4 +1,6 @@
 #include "hscot/analysis/LayoutSweep.hpp"
+#include "hscot/core/ReferenceNumbers.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include "AnalysisJson.hpp"
 #include "hscot/analysis/ConeVolume.hpp"
@@ -141,7 +143,7 @@ LayoutSweepResult runLayoutSweep(const LayoutSweepOptions& options) {
   result.options = options;
   result.layouts.resize(sample.size());
   parallelFor(sample.size(), options.threads, [&](std::size_t i) {
-    const auto solver = makeClpSolver();
+    const auto solver = makeDefaultLpSolver();
     result.layouts[i] = analyzeLayout(sample[i], options.gridResolution, *solver);
   });
   std::set<std::pair<int, unsigned>> distinct;
@@ -177,7 +179,7 @@ LayoutSweepResult runLayoutSweep(const LayoutSweepOptions& options) {
       const std::vector<TwoColourLayout> all = enumerateTwoColourLayouts(k);
       std::vector<LayoutRecord> records(all.size());
       parallelFor(all.size(), options.threads, [&](std::size_t i) {
-        const auto solver = makeClpSolver();
+        const auto solver = makeDefaultLpSolver();
         records[i] = analyzeLayout(all[i], 2, *solver);
       });
       for (const LayoutRecord& r : records) {
@@ -219,12 +221,15 @@ nlohmann::ordered_json toJson(const LayoutSweepResult& result) {
                       {"population_square_mean", g.populationSquareMean},
                       {"population_G_mean", g.populationVolumeMean}});
   j["groups"] = groups;
-  // The authors' run (python-reference §13.5): area mean ± std by k.
-  j["authors"] = {{"grid_mean", {0.2018, 0.1435, 0.1389, 0.1490, 0.2082}},
-                  {"grid_std", {0.1406, 0.0563, 0.0488, 0.0489, 0.1323}},
-                  {"distinct", 192},
-                  {"true_reward_feasible", 200},
-                  {"rows", {{"min", 1}, {"max", 2}, {"mean", 1.94}}}};
+  // The authors' run (data/reference/reference-numbers.json): area mean ± std by k, and its counts.
+  const nlohmann::json& authors = referenceEntry("/authors/layout_sweep");
+  j["authors"] = {{"grid_mean", authors.at("grid_mean")},
+                  {"grid_std", authors.at("grid_std")},
+                  {"distinct", authors.at("distinct")},
+                  {"true_reward_feasible", authors.at("true_reward_feasible")},
+                  {"rows", {{"min", authors.at("rows").at("min")},
+                            {"max", authors.at("rows").at("max")},
+                            {"mean", authors.at("rows").at("mean")}}}};
   Json layouts = Json::array();
   for (const LayoutRecord& r : result.layouts) {
     Json l;

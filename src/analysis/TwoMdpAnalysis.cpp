@@ -1,4 +1,6 @@
 #include "hscot/analysis/TwoMdpAnalysis.hpp"
+#include "hscot/core/ReferenceNumbers.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include "AnalysisJson.hpp"
 #include "hscot/analysis/GridArea.hpp"
@@ -39,13 +41,13 @@ TwoMdpResult analyzeTwoMdp(const TwoMdpOptions& options) {
   if (options.gridResolution < 2) throwInvalid("analyzeTwoMdp: gridResolution {} must be at least 2", options.gridResolution);
   const EnvironmentFamily family = makeTwoMdpExample();
   const std::vector<SolvedEnvironment> solved = solveFamily(family, 1);
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   TwoMdpResult result;
   result.trueReward = family.trueReward;
   result.gridResolution = options.gridResolution;
   const Matrix reference[2] = {Matrix{{0.0, -1.0}, {-0.321, 0.947079}}, Matrix{{0.0, -1.0}, {-0.999559, 0.029688}}};
   const std::vector<double> referenceMargins[2] = {{0.242536, 0.081716}, {0.242536, 0.962515}};
-  const double referenceArea[2] = {0.0424, 0.2463};
+  const std::vector<double> referenceArea = referenceNumbers("/authors/two_mdp/grid_area");  // the authors' grid
   for (std::size_t k = 0; k < family.size(); ++k) {
     TwoMdpMember member{fmt::format("MDP {}", k + 1), family.layouts[k], family.mdps[k], solved[k], {}, 0, 0, {}, {}, {}, 0};
     member.gbec = optimalDemonstrationGbec(member.mdp, member.solved, family.trueReward, *solver);
@@ -54,7 +56,7 @@ TwoMdpResult analyzeTwoMdp(const TwoMdpOptions& options) {
     member.volume = coneVolume2d(member.gbec.keptRows);
     member.referenceRows = reference[k];
     member.referenceMargins = referenceMargins[k];
-    member.referenceArea = referenceArea[k];
+    member.referenceArea = referenceArea.at(static_cast<std::size_t>(k));
     result.rowDeviation.push_back(rowDeviation(member.gbec.keptRows, member.referenceRows));
     result.members.push_back(std::move(member));
   }

@@ -1,4 +1,6 @@
 #include "hscot/analysis/UnlimitedData.hpp"
+#include "hscot/constraints/ConeGeometry.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include "AnalysisJson.hpp"
 #include "hscot/analysis/LayoutSweep.hpp"
@@ -27,9 +29,8 @@ Matrix irredundant(const std::vector<Vector>& rows, Eigen::Index d, LpSolver& so
   std::set<std::vector<long long>> seen;
   std::vector<Vector> unit;
   for (const Vector& v : rows) {
-    const double n = v.norm();
-    if (n < tolerance::kZeroRow) continue;
-    const Vector u = v / n;
+    if (isZeroRow(v)) continue;
+    const Vector u = v / v.norm();
     std::vector<long long> k;
     for (Eigen::Index j = 0; j < d; ++j) k.push_back(std::llround(u(j) * 1e10));
     if (seen.insert(k).second) unit.push_back(u);
@@ -238,7 +239,7 @@ UnlimitedSuiteResult runUnlimitedSuite(const UnlimitedSuiteOptions& options) {
   result.options = options;
   result.mdps.resize(cases.size());
   parallelFor(cases.size(), options.threads, [&](std::size_t i) {
-    const auto solver = makeClpSolver();
+    const auto solver = makeDefaultLpSolver();
     SolvedEnvironment solved;
     solved.optimal = solveValueIteration(cases[i].mdp, cases[i].w);
     solved.successorFeatures = computeOptimalSuccessorFeatures(cases[i].mdp, solved.optimal);

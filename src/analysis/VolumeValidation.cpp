@@ -1,4 +1,5 @@
 #include "hscot/analysis/VolumeValidation.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include "AnalysisJson.hpp"
 #include "hscot/analysis/Gbec.hpp"
@@ -58,7 +59,7 @@ VolumeValidationResult runVolumeValidation(const VolumeValidationOptions& option
   VolumeValidationResult result;
   result.options = options;
   const Rng root(options.seed);
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   std::uint64_t index = 0;
   const auto run = [&](std::string name, const Matrix& V, double reference, std::string kind) {
     VolumeCase c;

@@ -3,7 +3,7 @@
 // ── What is computed, and why it equals the input cone ────────────────────────────────────────────────────────────
 // Farkas: a row h is implied by a set S of rows (C(S) ⊆ {w : h·w ≥ 0}) iff h ∈ cone(S), the non-negative
 // combinations of S. Removing rows one at a time, each implied by the rows that remain, never changes the cone; the
-// danger (python-reference.md §12.9) is testing several rows against sets that contain each other and removing them
+// danger (docs/reference-behaviour.md §12.9) is testing several rows against sets that contain each other and removing them
 // all. Everything below either tests a row against rows that are kept for good, or removes one row at a time.
 //
 // Structure of C. Let E = { i : v_i·w = 0 for every w ∈ C } (implicit equalities) and I = the other rows.
@@ -94,10 +94,11 @@
 #include "hscot/constraints/Redundancy.hpp"
 
 #include "hscot/constraints/CanonicalKey.hpp"
+#include "hscot/constraints/ConeGeometry.hpp"
 #include "hscot/constraints/ConeImplication.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/lp/CountingLpSolver.hpp"
 
-#include <Eigen/SVD>
 
 #include <algorithm>
 #include <bit>
@@ -112,44 +113,6 @@ namespace hscot {
 namespace {
 
 using Index = Eigen::Index;
-
-/// Forwards every LP to the caller's solver and counts them.
-class CountingSolver final : public LpSolver {
- public:
-  explicit CountingSolver(LpSolver& inner) : inner_(inner) {}
-  LpResult solve(const LpProblem& problem) override {
-    ++count;
-    return inner_.solve(problem);
-  }
-  void reset() override { inner_.reset(); }
-  std::size_t count = 0;
-
- private:
-  LpSolver& inner_;
-};
-
-/// Orthonormal bases (columns) of the row space and the null space of A (k × m), split at σ_i > kRank·σ_max.
-struct SpaceSplit {
-  Matrix rowSpace;   ///< m × rank
-  Matrix nullSpace;  ///< m × (m − rank)
-};
-
-SpaceSplit splitSpace(const Matrix& A, Index m) {
-  SpaceSplit split;
-  if (A.rows() == 0 || m == 0) {
-    split.rowSpace.resize(m, 0);
-    split.nullSpace = Matrix::Identity(m, m);
-    return split;
-  }
-  const Eigen::MatrixXd dense = A;
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(dense, Eigen::ComputeFullV);
-  const Vector& sigma = svd.singularValues();
-  Index rank = 0;
-  while (rank < sigma.size() && sigma(rank) > tolerance::kRank * sigma(0)) ++rank;
-  split.rowSpace = svd.matrixV().leftCols(rank);
-  split.nullSpace = svd.matrixV().rightCols(m - rank);
-  return split;
-}
 
 /// The rank of a growing set of unit vectors, tracked by Gram–Schmidt (a vector adds a dimension when its residual
 /// after projection onto the span so far is longer than kRank).
@@ -251,30 +214,6 @@ Margin maxMargin(const Matrix& R, LpSolver& solver, double cutTolerance) {
   }
 }
 
-struct Gordan {
-  LpStatus status = LpStatus::Failed;
-  std::vector<Index> support;  ///< rows with y_i > kEqualitySupport
-};
-
-/// (A2) y ≥ 0, Σ y = 1, R^T y = 0.
-Gordan gordan(const Matrix& R, LpSolver& solver) {
-  const Index n = R.rows(), m = R.cols();
-  LpProblem lp = LpProblem::withVariables(n, 0.0, kLpInfinity);
-  lp.rows.resize(m + 1, n);
-  lp.rows.topRows(m) = R.transpose();
-  lp.rows.row(m).setOnes();
-  lp.rowLower = Vector::Zero(m + 1);
-  lp.rowLower(m) = 1.0;
-  lp.rowUpper = lp.rowLower;
-  const LpResult solved = solver.solve(lp);
-  Gordan result;
-  result.status = solved.status;
-  if (solved.status == LpStatus::Optimal)
-    for (Index i = 0; i < n; ++i)
-      if (solved.x(i) > tolerance::kEqualitySupport) result.support.push_back(i);
-  return result;
-}
-
 struct Face {
   bool ok = false;
   std::vector<Index> equality;    ///< rows of E (indices into the unit rows), ascending
@@ -326,7 +265,8 @@ Face findFace(const Matrix& U, LpSolver& solver, const RedundancyOptions& option
       inHull = margin.u;
       break;
     }
-    const Gordan certificate = gordan(reduced, solver);
+    const GordanCertificate certificate =
+        gordanCertificate(reduced, std::vector<char>(static_cast<std::size_t>(reduced.rows()), 1), solver);
     if (certificate.status == LpStatus::Infeasible && margin.t > 0.0) {  // thin but full-dimensional
       inHull = margin.u;
       break;
@@ -877,7 +817,7 @@ RedundancyResult removeRedundantRows(const Matrix& V, LpSolver& solver, const Re
     return finish({}, {}, 0);
   }
 
-  CountingSolver counting(solver);
+  CountingLpSolver counting(solver);
   const Face face = findFace(unit, counting, options);
   std::vector<std::size_t> kept, failed;
   if (!face.ok) {  // no relative-interior point: the plain sequential method on all rows
@@ -886,7 +826,7 @@ RedundancyResult removeRedundantRows(const Matrix& V, LpSolver& solver, const Re
     const SequentialPart part = sequentialReduce(unit, all, -1, counting, options.implicationTolerance);
     for (const Index e : part.kept) kept.push_back(original[static_cast<std::size_t>(e)]);
     for (const Index e : part.failed) failed.push_back(original[static_cast<std::size_t>(e)]);
-    return finish(std::move(kept), std::move(failed), counting.count);
+    return finish(std::move(kept), std::move(failed), counting.count());
   }
 
   result.equalityRows = face.equality.size();
@@ -915,7 +855,7 @@ RedundancyResult removeRedundantRows(const Matrix& V, LpSolver& solver, const Re
     for (const Index e : part.kept) kept.push_back(original[static_cast<std::size_t>(e)]);
     for (const Index e : part.failed) failed.push_back(original[static_cast<std::size_t>(e)]);
   }
-  return finish(std::move(kept), std::move(failed), counting.count);
+  return finish(std::move(kept), std::move(failed), counting.count());
 }
 
 }  // namespace hscot

@@ -9,7 +9,6 @@
 namespace hscot {
 namespace {
 
-std::size_t modalityIndex(Modality m) { return static_cast<std::size_t>(m); }
 
 // The rows of `set` with the given indices, as a matrix.
 Matrix rowsAt(const ConstraintSet& set, const std::vector<std::size_t>& indices) {
@@ -35,10 +34,10 @@ ConstraintUniverse buildConstraintUniverse(const CandidateAtoms& candidates, int
     const EnvironmentCandidates& environment = candidates.environments[k];
     for (std::size_t i = 0; i < environment.atoms.size(); ++i) {
       const Atom& atom = environment.atoms[i];
-      UniverseCounts& counts = universe.perModality[modalityIndex(atom.modality)];
+      UniverseCounts& counts = universe.perModality[atom.modality()];
       for (std::size_t j = 0; j < atom.rows.size(); ++j) {
         ++counts.rawRows;
-        if (!universe.rows.add(atom.rows[j], {static_cast<int>(k), atom.modality, static_cast<int>(i),
+        if (!universe.rows.add(atom.rows[j], {static_cast<int>(k), atom.modality(), static_cast<int>(i),
                                               static_cast<int>(j)}))
           ++counts.zeroRows;
       }
@@ -67,17 +66,17 @@ ConstraintUniverse buildConstraintUniverse(const CandidateAtoms& candidates, int
   universe.atomElements.resize(candidates.environments.size());
   for (std::size_t k = 0; k < candidates.environments.size(); ++k)
     universe.atomElements[k].assign(candidates.environments[k].atoms.size(), {});
-  std::array<std::vector<std::size_t>, 4> rowsOfModality;
-  std::array<std::unordered_set<int>, 4> elementsOfModality;
+  PerModality<std::vector<std::size_t>> rowsOfModality;
+  PerModality<std::unordered_set<int>> elementsOfModality;
   for (std::size_t r = 0; r < universe.rows.size(); ++r) {
     const RowProvenance& p = universe.rows.provenance()[r];
-    rowsOfModality[modalityIndex(p.modality)].push_back(r);
+    rowsOfModality[p.modality].push_back(r);
     const int element = universe.elementOfRow[r];
     if (element < 0) continue;
     const auto k = static_cast<std::size_t>(p.environment);
     universe.atomElements[k][static_cast<std::size_t>(p.atom)].push_back(element);
     universe.environmentElements[k].push_back(element);
-    elementsOfModality[modalityIndex(p.modality)].insert(element);
+    elementsOfModality[p.modality].insert(element);
   }
   for (auto& environment : universe.atomElements)
     for (auto& atom : environment) sortUnique(atom);
@@ -85,15 +84,15 @@ ConstraintUniverse buildConstraintUniverse(const CandidateAtoms& candidates, int
 
   // Per-modality counts: distinct and non-redundant among that modality's own rows.
   for (const Modality m : kAllModalities) {
-    UniverseCounts& counts = universe.perModality[modalityIndex(m)];
-    const std::vector<std::size_t>& own = rowsOfModality[modalityIndex(m)];
+    UniverseCounts& counts = universe.perModality[m];
+    const std::vector<std::size_t>& own = rowsOfModality[m];
     if (!own.empty()) {
       const ConstraintSet ownSet = universe.rows.subset(own);
       const std::vector<std::size_t> ownDistinct = deduplicate(ownSet);
       counts.distinctRows = ownDistinct.size();
       counts.nonRedundantRows = removeRedundantRows(rowsAt(ownSet, ownDistinct), solver).kept.size();
     }
-    counts.universeElements = elementsOfModality[modalityIndex(m)].size();
+    counts.universeElements = elementsOfModality[m].size();
     universe.total.rawRows += counts.rawRows;
     universe.total.zeroRows += counts.zeroRows;
   }

@@ -3,10 +3,7 @@
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/core/Rng.hpp"
-#include "hscot/feedback/Comparison.hpp"
-#include "hscot/feedback/Correction.hpp"
-#include "hscot/feedback/Demonstration.hpp"
-#include "hscot/feedback/EStop.hpp"
+#include "hscot/feedback/ModalityTable.hpp"
 
 #include <chrono>
 
@@ -20,11 +17,11 @@ double secondsSince(Clock::time_point start) { return std::chrono::duration<doub
 struct EnvironmentWork {
   EnvironmentCandidates candidates;
   double poolSeconds = 0.0;
-  std::array<double, 4> modalitySeconds{};
+  PerModality<double> modalitySeconds{};
 };
 
 EnvironmentWork generateForEnvironment(const EnvironmentFamily& family, const SolvedEnvironment& solved,
-                                       int environment, int familyIndex, const std::array<int, 4>& queries,
+                                       int environment, int familyIndex, const PerModality<int>& queries,
                                        const FeedbackSettings& settings, std::uint64_t seed) {
   const Mdp& mdp = family.mdps[static_cast<std::size_t>(familyIndex)];
   const Vector& w = family.trueReward;
@@ -37,8 +34,8 @@ EnvironmentWork generateForEnvironment(const EnvironmentFamily& family, const So
   out.queries = queries;
 
   bool needPool = false;
-  for (const Modality m : {Modality::Comparison, Modality::EStop, Modality::Correction})
-    needPool = needPool || (settings.requested(m) && queries[static_cast<std::size_t>(m)] > 0);
+  for (const Modality m : kAllModalities)
+    needPool = needPool || (modalityDescriptor(m).usesPool && settings.requested(m) && queries[m] > 0);
   if (needPool) {
     const auto start = Clock::now();
     out.pool = TrajectoryPool::build(mdp, w, TrajectoryPoolOptions{settings.trajsPerState, settings.maxHorizon},
@@ -47,30 +44,15 @@ EnvironmentWork generateForEnvironment(const EnvironmentFamily& family, const So
   }
 
   for (const Modality m : kAllModalities) {  // the order of the atom list
-    const auto mi = static_cast<std::size_t>(m);
     const int begin = static_cast<int>(out.atoms.size());
     if (settings.requested(m)) {
       const auto start = Clock::now();
-      Rng rng = root.child("feedback", {k, static_cast<std::uint64_t>(mi)});
-      std::vector<Atom> atoms;
-      switch (m) {
-        case Modality::Demonstration:
-          atoms = generateDemonstrationAtoms(mdp, solved, w, environment, settings, rng);
-          break;
-        case Modality::Comparison:
-          atoms = generateComparisonAtoms(out.pool, w, environment, queries[mi], settings.betaOf(m), rng);
-          break;
-        case Modality::EStop:
-          atoms = generateEStopAtoms(mdp, out.pool, w, environment, queries[mi], settings, rng);
-          break;
-        case Modality::Correction:
-          atoms = generateCorrectionAtoms(mdp, out.pool, w, environment, queries[mi], settings, rng);
-          break;
-      }
-      for (Atom& atom : atoms) out.atoms.push_back(std::move(atom));
-      work.modalitySeconds[mi] = secondsSince(start);
+      Rng rng = root.child("feedback", {k, static_cast<std::uint64_t>(modalityIndex(m))});
+      const ModalityInput input{mdp, solved, out.pool, w, environment, queries[m], settings};
+      for (Atom& atom : modalityDescriptor(m).generate(input, rng)) out.atoms.push_back(std::move(atom));
+      work.modalitySeconds[m] = secondsSince(start);
     }
-    out.modalityRange[mi] = PoolRange{begin, static_cast<int>(out.atoms.size())};
+    out.modalityRange[m] = PoolRange{begin, static_cast<int>(out.atoms.size())};
   }
   return work;
 }
@@ -114,9 +96,9 @@ CandidateAtoms generateCandidateAtoms(const EnvironmentFamily& family, const std
   const std::vector<int> share = splitBudget(settings.totalBudget, count);
   std::vector<EnvironmentWork> work(trainingEnvironments.size());
   parallelFor(trainingEnvironments.size(), threads, [&](std::size_t i) {
-    std::array<int, 4> queries{};
-    for (const Modality m : {Modality::Comparison, Modality::EStop, Modality::Correction})
-      if (settings.requested(m)) queries[static_cast<std::size_t>(m)] = share[i];
+    PerModality<int> queries{};
+    for (const Modality m : kAllModalities)
+      if (modalityDescriptor(m).budgeted && settings.requested(m)) queries[m] = share[i];
     const int k = trainingEnvironments[i];
     work[i] = generateForEnvironment(family, solved[static_cast<std::size_t>(k)], static_cast<int>(i), k, queries,
                                      settings, seed);
@@ -128,9 +110,9 @@ CandidateAtoms generateCandidateAtoms(const EnvironmentFamily& family, const std
   result.environments.reserve(work.size());
   for (EnvironmentWork& w : work) {
     result.timings.pool += w.poolSeconds;
-    for (std::size_t m = 0; m < 4; ++m) result.timings.modality[m] += w.modalitySeconds[m];
+    for (const Modality m : kAllModalities) result.timings.modality[m] += w.modalitySeconds[m];
     for (const Atom& atom : w.candidates.atoms) {
-      const auto m = static_cast<std::size_t>(atom.modality);
+      const Modality m = atom.modality();
       ++result.atoms[m];
       result.rows[m] += atom.rows.size();
       if (!atom.consistentWithTruth) ++result.inconsistentAtoms[m];

@@ -1,5 +1,7 @@
 #include "hscot/feedback/Comparison.hpp"
 
+#include "PayloadJson.hpp"
+#include "hscot/feedback/ModalityTable.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
 #include "hscot/feedback/Teacher.hpp"
@@ -29,7 +31,6 @@ std::vector<Atom> generateComparisonAtoms(const TrajectoryPool& pool, const Vect
     if (v.norm() < tolerance::kZeroRow) continue;
     Atom atom;
     atom.environment = environment;
-    atom.modality = Modality::Comparison;
     atom.payload = ComparisonAtom{preferred, other};
     atom.rows.push_back(std::move(v));
     atom.beta = beta;
@@ -37,6 +38,40 @@ std::vector<Atom> generateComparisonAtoms(const TrajectoryPool& pool, const Vect
     atoms.push_back(std::move(atom));
   }
   return atoms;
+}
+
+namespace {
+
+std::vector<Atom> generateFromTable(const ModalityInput& in, Rng& rng) {
+  return generateComparisonAtoms(in.pool, in.trueReward, in.environment, in.queries,
+                                 in.settings.betaOf(Modality::Comparison), rng);
+}
+
+nlohmann::ordered_json comparisonToJson(const AtomPayload& payload, std::set<int>& referenced) {
+  const auto& comparison = std::get<ComparisonAtom>(payload);
+  nlohmann::ordered_json out;
+  out["preferred"] = comparison.preferred;
+  out["other"] = comparison.other;
+  referenced.insert({comparison.preferred, comparison.other});
+  return out;
+}
+
+AtomPayload comparisonFromJson(const nlohmann::json& json, const PayloadSource& source) {
+  ComparisonAtom comparison{payload::memberIndex(json, "preferred", -1, source),
+                            payload::memberIndex(json, "other", -1, source)};
+  if (comparison.preferred == comparison.other)
+    throwInvalid("{}: preferred and other are both {}, expected two trajectories", source.where, comparison.other);
+  (void)payload::poolTrajectory(comparison.preferred, "preferred", source);
+  (void)payload::poolTrajectory(comparison.other, "other", source);
+  return comparison;
+}
+
+}  // namespace
+
+const ModalityDescriptor& comparisonModality() {
+  static const ModalityDescriptor descriptor{Modality::Comparison, /*usesPool=*/true, /*budgeted=*/true,
+                                             &generateFromTable, &comparisonToJson, &comparisonFromJson};
+  return descriptor;
 }
 
 }  // namespace hscot

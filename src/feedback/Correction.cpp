@@ -1,5 +1,7 @@
 #include "hscot/feedback/Correction.hpp"
 
+#include "PayloadJson.hpp"
+#include "hscot/feedback/ModalityTable.hpp"
 #include "DistinctDraws.hpp"
 #include "FeatureSum.hpp"
 #include "RolloutKernel.hpp"
@@ -94,7 +96,6 @@ std::vector<Atom> generateCorrectionAtoms(const Mdp& mdp, const TrajectoryPool& 
     if (v.norm() < tolerance::kZeroRow) continue;
     Atom atom;
     atom.environment = environment;
-    atom.modality = Modality::Correction;
     atom.payload = CorrectionAtom{
         i, bestIndex >= 0 ? pool.trajectory(bestIndex) : randomRollout(mdp, start, pool.length(i), *bestFreshStream),
         bestIndex};
@@ -104,6 +105,45 @@ std::vector<Atom> generateCorrectionAtoms(const Mdp& mdp, const TrajectoryPool& 
     atoms.push_back(std::move(atom));
   }
   return atoms;
+}
+
+namespace {
+
+std::vector<Atom> generateFromTable(const ModalityInput& in, Rng& rng) {
+  return generateCorrectionAtoms(in.mdp, in.pool, in.trueReward, in.environment, in.queries, in.settings, rng);
+}
+
+nlohmann::ordered_json correctionToJson(const AtomPayload& payload, std::set<int>& referenced) {
+  const auto& correction = std::get<CorrectionAtom>(payload);
+  nlohmann::ordered_json out;
+  out["rollout"] = correction.rollout;
+  referenced.insert(correction.rollout);
+  if (correction.correctedPoolIndex >= 0) {
+    out["corrected_pool_index"] = correction.correctedPoolIndex;
+    referenced.insert(correction.correctedPoolIndex);
+  } else {
+    out["corrected"] = trajectoryJson(correction.corrected.states(), correction.corrected.actions());
+  }
+  return out;
+}
+
+AtomPayload correctionFromJson(const nlohmann::json& json, const PayloadSource& source) {
+  const int rollout = payload::memberIndex(json, "rollout", -1, source);
+  (void)payload::poolTrajectory(rollout, "rollout", source);
+  if (json.contains("corrected_pool_index")) {
+    const int index = payload::memberIndex(json, "corrected_pool_index", -1, source);
+    return CorrectionAtom{rollout, payload::poolTrajectory(index, "corrected_pool_index", source), index};
+  }
+  return CorrectionAtom{rollout, payload::trajectory(payload::member(json, "corrected", source), "corrected", source),
+                        -1};
+}
+
+}  // namespace
+
+const ModalityDescriptor& correctionModality() {
+  static const ModalityDescriptor descriptor{Modality::Correction, /*usesPool=*/true, /*budgeted=*/true,
+                                             &generateFromTable, &correctionToJson, &correctionFromJson};
+  return descriptor;
 }
 
 }  // namespace hscot

@@ -1,5 +1,7 @@
 #include "hscot/feedback/Demonstration.hpp"
 
+#include "PayloadJson.hpp"
+#include "hscot/feedback/ModalityTable.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
 #include "hscot/feedback/Rollout.hpp"
@@ -40,7 +42,6 @@ void emitAtom(std::vector<Atom>& atoms, const Mdp& mdp, const SolvedEnvironment&
               int environment, const FeedbackSettings& settings, DemonstrationAtom demo) {
   Atom atom;
   atom.environment = environment;
-  atom.modality = Modality::Demonstration;
   atom.beta = settings.betaOf(Modality::Demonstration);
   for (std::size_t k = 0; k < demo.states.size(); ++k) {
     std::vector<Vector> rows = demonstrationRows(mdp, solved, demo.states[k], demo.actions[k], settings.demoTieRows);
@@ -129,6 +130,38 @@ std::vector<Atom> generateDemonstrationAtoms(const Mdp& mdp, const SolvedEnviron
       break;
   }
   return atoms;
+}
+
+namespace {
+
+std::vector<Atom> generateFromTable(const ModalityInput& in, Rng& rng) {
+  return generateDemonstrationAtoms(in.mdp, in.solved, in.trueReward, in.environment, in.settings, rng);
+}
+
+nlohmann::ordered_json demonstrationToJson(const AtomPayload& payload, std::set<int>& /*referenced*/) {
+  const auto& demo = std::get<DemonstrationAtom>(payload);
+  nlohmann::ordered_json out;
+  out["states"] = demo.states;
+  out["actions"] = demo.actions;
+  return out;
+}
+
+AtomPayload demonstrationFromJson(const nlohmann::json& json, const PayloadSource& source) {
+  DemonstrationAtom demo;
+  for (const int s : payload::indices(json, "states", source.mdp.numStates(), source)) demo.states.push_back(s);
+  for (const int a : payload::indices(json, "actions", source.mdp.numActions(), source)) demo.actions.push_back(a);
+  if (demo.states.empty() || demo.states.size() != demo.actions.size())
+    throwInvalid("{}: {} states and {} actions, expected as many of each (at least one)", source.where,
+                 demo.states.size(), demo.actions.size());
+  return demo;
+}
+
+}  // namespace
+
+const ModalityDescriptor& demonstrationModality() {
+  static const ModalityDescriptor descriptor{Modality::Demonstration, /*usesPool=*/false, /*budgeted=*/false,
+                                             &generateFromTable, &demonstrationToJson, &demonstrationFromJson};
+  return descriptor;
 }
 
 }  // namespace hscot

@@ -1,5 +1,7 @@
 #include "hscot/feedback/EStop.hpp"
 
+#include "PayloadJson.hpp"
+#include "hscot/feedback/ModalityTable.hpp"
 #include "DistinctDraws.hpp"
 #include "FeatureSum.hpp"
 #include "hscot/core/Error.hpp"
@@ -139,7 +141,6 @@ std::vector<Atom> generateEStopAtoms(const Mdp& mdp, const TrajectoryPool& pool,
     if (v.norm() < tolerance::kZeroRow) continue;
     Atom atom;
     atom.environment = environment;
-    atom.modality = Modality::EStop;
     atom.payload = EStopAtom{i, haltTime, settings.estopHalt};
     atom.rows.push_back(std::move(v));
     atom.beta = beta;
@@ -147,6 +148,42 @@ std::vector<Atom> generateEStopAtoms(const Mdp& mdp, const TrajectoryPool& pool,
     atoms.push_back(std::move(atom));
   }
   return atoms;
+}
+
+namespace {
+
+std::vector<Atom> generateFromTable(const ModalityInput& in, Rng& rng) {
+  return generateEStopAtoms(in.mdp, in.pool, in.trueReward, in.environment, in.queries, in.settings, rng);
+}
+
+nlohmann::ordered_json estopToJson(const AtomPayload& payload, std::set<int>& referenced) {
+  const auto& estop = std::get<EStopAtom>(payload);
+  nlohmann::ordered_json out;
+  out["rollout"] = estop.rollout;
+  out["halt_time"] = estop.haltTime;
+  out["halt"] = nameOf(kEStopHaltNames, estop.halt);
+  referenced.insert(estop.rollout);
+  return out;
+}
+
+AtomPayload estopFromJson(const nlohmann::json& json, const PayloadSource& source) {
+  EStopAtom estop;
+  estop.rollout = payload::memberIndex(json, "rollout", -1, source);
+  const Trajectory& rollout = payload::poolTrajectory(estop.rollout, "rollout", source);
+  estop.haltTime = payload::memberIndex(json, "halt_time", std::max(rollout.length(), 1), source);
+  const nlohmann::json& halt = payload::member(json, "halt", source);
+  const auto value = halt.is_string() ? valueNamed(kEStopHaltNames, halt.get<std::string>()) : std::nullopt;
+  if (!value) throwInvalid("{}.halt: expected one of {}", source.where, namesOf(kEStopHaltNames));
+  estop.halt = *value;
+  return estop;
+}
+
+}  // namespace
+
+const ModalityDescriptor& estopModality() {
+  static const ModalityDescriptor descriptor{Modality::EStop, /*usesPool=*/true, /*budgeted=*/true,
+                                             &generateFromTable, &estopToJson, &estopFromJson};
+  return descriptor;
 }
 
 }  // namespace hscot

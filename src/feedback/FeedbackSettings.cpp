@@ -15,9 +15,10 @@ bool FeedbackSettings::requested(Modality m) const {
 void FeedbackSettings::validate() const {
   if (modalities.empty()) throwInvalid("FeedbackSettings.modalities: empty, expected at least one modality");
   for (std::size_t i = 0; i < modalities.size(); ++i) {
-    const auto m = static_cast<std::size_t>(modalities[i]);
-    if (m >= kAllModalities.size())
-      throwInvalid("FeedbackSettings.modalities[{}]: value {} is not a modality, expected 0..3", i, m);
+    const std::size_t m = modalityIndex(modalities[i]);
+    if (m >= kModalityCount)
+      throwInvalid("FeedbackSettings.modalities[{}]: value {} is not a modality, expected 0..{}", i, m,
+                   kModalityCount - 1);
     for (std::size_t j = 0; j < i; ++j)
       if (modalities[j] == modalities[i])
         throwInvalid("FeedbackSettings.modalities: \"{}\" is listed twice (entries {} and {})", toString(modalities[i]),

@@ -7,10 +7,13 @@
 // (The authors write Σ_j a_j = 1 with a_j ≥ ±w_j; since a_j may exceed |w_j| that is the same set of w.)
 
 #include "hscot/learning/MaxMarginLearner.hpp"
+#include "hscot/learning/LearnerRegistry.hpp"
 
+#include "hscot/constraints/ConeGeometry.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/lp/CountingLpSolver.hpp"
 
-#include <Eigen/SVD>
+#include <array>
 
 #include <algorithm>
 #include <cmath>
@@ -46,18 +49,8 @@ LpProblem weightProblem(Index d, Index extras) {
   return lp;
 }
 
-/// Counts the solves handed to the caller's solver.
-struct CountingSolve {
-  LpSolver& solver;
-  std::size_t count = 0;
-  LpResult operator()(const LpProblem& lp) {
-    ++count;
-    return solver.solve(lp);
-  }
-};
-
 /// max { t : v̂_i·w ≥ t (inequality[i]), v̂_i·w = 0 (otherwise), ‖w‖₁ ≤ 1 }, t = x[2d].
-LpResult marginLp(const Matrix& unit, const std::vector<char>& inequality, CountingSolve& solve) {
+LpResult marginLp(const Matrix& unit, const std::vector<char>& inequality, LpSolver& solve) {
   const Index d = unit.cols();
   LpProblem lp = weightProblem(d, 1);
   lp.sense = LpSense::Maximise;
@@ -74,28 +67,11 @@ LpResult marginLp(const Matrix& unit, const std::vector<char>& inequality, Count
     }
   }
   addL1Ball(lp, d);
-  return solve(lp);
-}
-
-/// Gordan's system over the inequality rows I with the equality rows E:
-///   y_i ≥ 0 (i ∈ I), z_e free (e ∈ E),  Σ_I y_i v̂_i + Σ_E z_e v̂_e = 0,  Σ_I y_i = 1.
-/// Variables are the rows in index order (y or z by the row's kind).
-LpResult gordanLp(const Matrix& unit, const std::vector<char>& inequality, CountingSolve& solve) {
-  const Index n = unit.rows();
-  const Index d = unit.cols();
-  LpProblem lp = LpProblem::withVariables(n);
-  for (Index i = 0; i < n; ++i)
-    if (inequality[static_cast<std::size_t>(i)] != 0) lp.columnLower(i) = 0.0;
-  for (Index j = 0; j < d; ++j) lp.addRow(unit.col(j), 0.0, 0.0);
-  Vector sum = Vector::Zero(n);
-  for (Index i = 0; i < n; ++i)
-    if (inequality[static_cast<std::size_t>(i)] != 0) sum(i) = 1.0;
-  lp.addRow(sum, 1.0, 1.0);
-  return solve(lp);
+  return solve.solve(lp);
 }
 
 /// Soft margin: maximise t − Σ ξ_i s.t. v̂_i·w − t + ξ_i ≥ 0, ξ ≥ 0, t ≥ τ, ‖w‖₁ ≤ 1.  x = [w | u | t | ξ].
-LpResult softMarginLp(const Matrix& unit, double target, CountingSolve& solve) {
+LpResult softMarginLp(const Matrix& unit, double target, LpSolver& solve) {
   const Index n = unit.rows();
   const Index d = unit.cols();
   LpProblem lp = weightProblem(d, 1 + n);
@@ -113,11 +89,11 @@ LpResult softMarginLp(const Matrix& unit, double target, CountingSolve& solve) {
     lp.addRow(row, 0.0, kLpInfinity);
   }
   addL1Ball(lp, d);
-  return solve(lp);
+  return solve.solve(lp);
 }
 
-/// The authors' GridWorld LP (python-reference §9.1): max (1/n) Σ v̂_i·w s.t. v̂_i·w ≥ ε, ‖w‖₁ ≤ 1.
-LpResult referenceMeanMarginLp(const Matrix& unit, double epsilon, CountingSolve& solve) {
+/// The authors' GridWorld LP (docs/reference-behaviour.md §9.1): max (1/n) Σ v̂_i·w s.t. v̂_i·w ≥ ε, ‖w‖₁ ≤ 1.
+LpResult referenceMeanMarginLp(const Matrix& unit, double epsilon, LpSolver& solve) {
   const Index n = unit.rows();
   const Index d = unit.cols();
   LpProblem lp = weightProblem(d, 0);
@@ -129,11 +105,11 @@ LpResult referenceMeanMarginLp(const Matrix& unit, double epsilon, CountingSolve
     lp.addRow(row, epsilon, kLpInfinity);
   }
   addL1Ball(lp, d);
-  return solve(lp);
+  return solve.solve(lp);
 }
 
-/// The authors' LavaWorld LP (python-reference §9.2): max m s.t. v̂_i·w ≥ m, m ≥ ε, ‖w‖₁ ≤ 1.  x = [w | u | m].
-LpResult referenceMaximinLp(const Matrix& unit, double epsilon, CountingSolve& solve) {
+/// The authors' LavaWorld LP (docs/reference-behaviour.md §9.2): max m s.t. v̂_i·w ≥ m, m ≥ ε, ‖w‖₁ ≤ 1.  x = [w | u | m].
+LpResult referenceMaximinLp(const Matrix& unit, double epsilon, LpSolver& solve) {
   const Index d = unit.cols();
   LpProblem lp = weightProblem(d, 1);
   lp.sense = LpSense::Maximise;
@@ -146,47 +122,26 @@ LpResult referenceMaximinLp(const Matrix& unit, double epsilon, CountingSolve& s
     lp.addRow(row, 0.0, kLpInfinity);
   }
   addL1Ball(lp, d);
-  return solve(lp);
+  return solve.solve(lp);
 }
 
-/// Rank of the rows of `unit` marked as equalities, and (when it is below d) a unit vector of their null space.
+/// Rank of the rows of `unit` marked as equalities, and (when it is below d) the canonical unit vector of their null
+/// space (constraints/ConeGeometry.hpp).
 struct EqualitySpan {
   Index rank = 0;
   Vector nullVector;  ///< empty when rank = d
 };
 
 EqualitySpan equalitySpan(const Matrix& unit, const std::vector<char>& inequality) {
-  const Index d = unit.cols();
   std::vector<Index> rows;
   for (Index i = 0; i < unit.rows(); ++i)
     if (inequality[static_cast<std::size_t>(i)] == 0) rows.push_back(i);
-  Eigen::MatrixXd e(static_cast<Index>(rows.size()), d);
+  Matrix e(static_cast<Index>(rows.size()), unit.cols());
   for (Index k = 0; k < e.rows(); ++k) e.row(k) = unit.row(rows[static_cast<std::size_t>(k)]);
+  const SpaceSplit split = splitSpace(e, unit.cols());
   EqualitySpan span;
-  Eigen::MatrixXd basis;
-  if (e.rows() == 0) {
-    basis = Eigen::MatrixXd::Identity(d, d);
-  } else {
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(e, Eigen::ComputeFullV);
-    const auto& sigma = svd.singularValues();
-    const double cutoff = tolerance::kRank * (sigma.size() > 0 ? sigma(0) : 0.0);
-    for (Index k = 0; k < sigma.size(); ++k)
-      if (sigma(k) > cutoff) ++span.rank;
-    basis = svd.matrixV();
-  }
-  if (span.rank == d) return span;
-  // The right singular vectors past the rank span the null space; take the last one, ‖·‖₁ = 1, and fix its sign so
-  // that the first entry larger than kRank (relative to the largest) is positive.
-  Vector v = basis.col(d - 1);
-  v /= v.lpNorm<1>();
-  const double largest = v.cwiseAbs().maxCoeff();
-  for (Index j = 0; j < d; ++j) {
-    if (std::abs(v(j)) > tolerance::kRank * largest) {
-      if (v(j) < 0.0) v = -v;
-      break;
-    }
-  }
-  span.nullVector = std::move(v);
+  span.rank = split.rank;
+  if (span.rank < unit.cols()) span.nullVector = canonicalNullVector(split.nullSpace);
   return span;
 }
 
@@ -220,7 +175,7 @@ void finish(LearnerResult& result, const Matrix& unit, const LearnerOptions& opt
 }
 
 /// Steps 1–3 of the header comment.
-void maxMarginChain(LearnerResult& result, const Matrix& unit, const LearnerOptions& options, CountingSolve& solve,
+void maxMarginChain(LearnerResult& result, const Matrix& unit, const LearnerOptions& options, LpSolver& solve,
                     bool recordPrimary) {
   const Index n = unit.rows();
   const Index d = unit.cols();
@@ -245,18 +200,13 @@ void maxMarginChain(LearnerResult& result, const Matrix& unit, const LearnerOpti
       result.status = round == 0 ? LearnerStatus::Separated : LearnerStatus::ZeroMarginOnly;
       return;
     }
-    const LpResult gordan = gordanLp(unit, inequality, solve);
+    const GordanCertificate gordan = gordanCertificate(unit, inequality, solve);
     if (gordan.status != LpStatus::Optimal) {  // thin but (numerically) not flat, or a failure: soft margin decides
       lpFailed = true;
       break;
     }
-    std::size_t moved = 0;
-    for (Index i = 0; i < n; ++i) {
-      if (inequality[static_cast<std::size_t>(i)] != 0 && gordan.x(i) > tolerance::kEqualitySupport) {
-        inequality[static_cast<std::size_t>(i)] = 0;
-        ++moved;
-      }
-    }
+    for (const Index i : gordan.support) inequality[static_cast<std::size_t>(i)] = 0;
+    const std::size_t moved = gordan.support.size();
     result.equalityRows += moved;
     if (moved == 0) {
       lpFailed = true;
@@ -299,26 +249,16 @@ LearnerResult learnReward(const Matrix& rows, LpSolver& solver, const LearnerOpt
   result.weights = Vector::Zero(d);
 
   // Unit rows; zero rows constrain nothing.
-  std::vector<Index> kept;
-  for (Index i = 0; i < rows.rows(); ++i) {
-    if (rows.row(i).norm() < tolerance::kZeroRow) {
-      ++result.zeroRows;
-    } else {
-      kept.push_back(i);
-    }
-  }
-  result.usedRows = kept.size();
-  Matrix unit(static_cast<Index>(kept.size()), d);
-  for (Index k = 0; k < unit.rows(); ++k) {
-    const auto source = rows.row(kept[static_cast<std::size_t>(k)]);
-    unit.row(k) = source / source.norm();
-  }
+  const UnitRows units = unitRows(rows);
+  const Matrix& unit = units.rows;
+  result.usedRows = units.kept.size();
+  result.zeroRows = result.inputRows - result.usedRows;
   if (unit.rows() == 0) {
     result.status = LearnerStatus::EmptyInput;
     return result;
   }
 
-  CountingSolve solve{solver};
+  CountingLpSolver solve(solver);
   if (options.objective == LearnerObjective::MaxMargin) {
     maxMarginChain(result, unit, options, solve, true);
   } else {
@@ -331,15 +271,44 @@ LearnerResult learnReward(const Matrix& rows, LpSolver& solver, const LearnerOpt
       result.weights = primary.x.head(d);
       result.status = LearnerStatus::Separated;  // every row ≥ ε > 0 (to the LP's feasibility tolerance)
     } else if (options.referenceZeroOnFailure) {
-      result.status = LearnerStatus::ReferenceZero;  // python-reference §9.1–9.3: w = 0
+      result.status = LearnerStatus::ReferenceZero;  // docs/reference-behaviour.md §9.1–9.3: w = 0
     } else {
       result.primaryFellBack = true;
       maxMarginChain(result, unit, options, solve, false);
     }
   }
-  result.lpsSolved = solve.count;
+  result.lpsSolved = solve.count();
   finish(result, unit, options);
   return result;
+}
+
+namespace {
+
+constexpr std::array<std::string_view, 2> kReferenceKeys{"epsilon", "zero_on_failure"};
+
+template <LearnerObjective Objective>
+LearnerResult learnWith(const Matrix& rows, LpSolver& solver, const LearnerOptions& options) {
+  LearnerOptions chosen = options;
+  chosen.objective = Objective;
+  return learnReward(rows, solver, chosen);
+}
+
+}  // namespace
+
+LearnerEntry maxMarginLearner() {
+  return {toString(LearnerObjective::MaxMargin), "the paper's max-margin LP, with the zero-margin and soft-margin chain",
+          /*irredundantRows=*/false, {}, &learnWith<LearnerObjective::MaxMargin>};
+}
+
+LearnerEntry referenceMeanMarginLearner() {
+  return {toString(LearnerObjective::ReferenceMeanMargin),
+          "the authors' GridWorld LP: mean margin subject to every margin ≥ ε", /*irredundantRows=*/true,
+          kReferenceKeys, &learnWith<LearnerObjective::ReferenceMeanMargin>};
+}
+
+LearnerEntry referenceMaximinLearner() {
+  return {toString(LearnerObjective::ReferenceMaximin), "the authors' LavaWorld LP: max-min margin m with m ≥ ε",
+          /*irredundantRows=*/true, kReferenceKeys, &learnWith<LearnerObjective::ReferenceMaximin>};
 }
 
 }  // namespace hscot

@@ -3,7 +3,7 @@
 // Speed, 1: memory. Every CLP solve allocates and frees its factorization areas (160–320 KB even for a 5-variable
 // LP). With glibc's defaults such blocks are mmap'ed, or trimmed off the top of the heap when freed, so every solve
 // page-faults them back in: in the redundancy tests that tripled the run time, mostly in the kernel
-// (../shared/reference/dependencies.md §1 measured 2.5–5× per LP). The first solver object therefore tunes glibc
+// (measured at 2.5–5× per LP). The first solver object therefore tunes glibc
 // malloc for the process, once: M_MMAP_THRESHOLD 32 MB (the maximum), M_TRIM_THRESHOLD 64 MB, M_TOP_PAD 16 MB — the
 // process keeps up to 64 MB of freed heap instead of returning it at once. (Keeping CLP's work areas between solves,
 // startFinishOptions bit 1, is not an alternative: it corrupts the heap when the next problem has another size.)
@@ -27,7 +27,7 @@
 // fails (numerical trouble, or optimal only with unscaled infeasibilities, secondary status 2–4) is repeated once
 // with CLP's automatic scaling. Only then is the outcome reported, so Failed means CLP failed from scratch twice.
 
-#include "hscot/lp/LpSolver.hpp"
+#include "hscot/lp/ClpSolver.hpp"
 
 #include "hscot/core/Tolerances.hpp"
 

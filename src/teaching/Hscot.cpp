@@ -1,6 +1,7 @@
 #include "hscot/teaching/Hscot.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/teaching/TeacherRegistry.hpp"
 
 #include <numeric>
 
@@ -29,28 +30,53 @@ std::vector<ChosenAtom> atomsOfEnvironments(const CandidateAtoms& candidates, co
   return out;
 }
 
-HscotResult teachHscot(const CandidateAtoms& candidates, const ConstraintUniverse& universe) {
-  checkUniverseMatches(candidates, universe);
-  const int n = static_cast<int>(universe.size());
-  std::vector<int> everything(static_cast<std::size_t>(n));
+namespace {
+
+std::vector<int> allElements(const ConstraintUniverse& universe) {
+  std::vector<int> everything(universe.size());
   std::iota(everything.begin(), everything.end(), 0);
+  return everything;
+}
 
-  HscotResult result;
-  // Stage 1: environments.
-  result.environmentCover = greedySetCover(universe.environmentElements, everything, n);
-  result.teaching.selectedEnvironments = result.environmentCover.chosen;
+}  // namespace
 
-  // Stage 2: atoms of the selected environments, in selection order.
-  const std::vector<ChosenAtom> pool = atomsOfEnvironments(candidates, result.teaching.selectedEnvironments);
+AtomCover coverByAtomsOf(const CandidateAtoms& candidates, const ConstraintUniverse& universe,
+                         const std::vector<int>& environments) {
+  checkUniverseMatches(candidates, universe);
+  const std::vector<ChosenAtom> pool = atomsOfEnvironments(candidates, environments);
   std::vector<std::vector<int>> sets;
   sets.reserve(pool.size());
   for (const ChosenAtom& a : pool)
     sets.push_back(universe.atomElements[static_cast<std::size_t>(a.environment)][static_cast<std::size_t>(a.atom)]);
-  result.atomCover = greedySetCover(sets, everything, n);
-  for (const int i : result.atomCover.chosen) result.teaching.atoms.push_back(pool[static_cast<std::size_t>(i)]);
-  result.teaching.uncoveredElements = result.atomCover.uncovered;
-  result.teaching.complete = result.atomCover.complete();
+  AtomCover out;
+  out.cover = greedySetCover(sets, allElements(universe), static_cast<int>(universe.size()));
+  out.teaching.selectedEnvironments = environments;
+  for (const int i : out.cover.chosen) out.teaching.atoms.push_back(pool[static_cast<std::size_t>(i)]);
+  out.teaching.uncoveredElements = out.cover.uncovered;
+  out.teaching.complete = out.cover.complete();
+  return out;
+}
+
+HscotResult teachHscot(const CandidateAtoms& candidates, const ConstraintUniverse& universe) {
+  checkUniverseMatches(candidates, universe);
+  HscotResult result;
+  // Stage 1: environments.
+  result.environmentCover =
+      greedySetCover(universe.environmentElements, allElements(universe), static_cast<int>(universe.size()));
+  // Stage 2: atoms of the selected environments, in selection order.
+  AtomCover stage2 = coverByAtomsOf(candidates, universe, result.environmentCover.chosen);
+  result.teaching = std::move(stage2.teaching);
+  result.atomCover = std::move(stage2.cover);
   return result;
+}
+
+TeacherEntry hscotTeacher() {
+  return {"hscot", "HSCOT", "HSCOT, exact coverage: greedy environment cover, then atom cover (the paper's)",
+          /*repeated=*/false, /*sizedBy=*/"", [](const TeacherInput& in) {
+            TeacherOutput out;
+            out.teaching = teachHscot(in.candidates, in.universe).teaching;
+            return out;
+          }};
 }
 
 }  // namespace hscot

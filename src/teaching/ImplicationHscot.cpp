@@ -2,6 +2,7 @@
 
 #include "hscot/constraints/ConeImplication.hpp"
 #include "hscot/teaching/Hscot.hpp"
+#include "hscot/teaching/TeacherRegistry.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -191,6 +192,19 @@ ImplicationHscotResult teachHscotByImplication(const CandidateAtoms& candidates,
   }
   result.teaching.complete = result.teaching.uncoveredElements.empty();
   return result;
+}
+
+TeacherEntry implicationHscotTeacher() {
+  return {"hscot-implication", "HSCOT (implication)",
+          "HSCOT with implication coverage and reverse-delete pruning (beyond the paper)", /*repeated=*/false,
+          /*sizedBy=*/"", [](const TeacherInput& in) {
+            const ImplicationHscotResult result = teachHscotByImplication(in.candidates, in.universe, in.solver);
+            TeacherOutput out;
+            out.teaching = result.teaching;
+            if (!result.beforePruning.empty()) out.facts["atoms_before_pruning"] = result.beforePruning.size();
+            out.lpsSolved = result.lpsSolved;
+            return out;
+          }};
 }
 
 }  // namespace hscot

@@ -3,6 +3,7 @@
 #include "hscot/constraints/CanonicalKey.hpp"
 #include "hscot/constraints/Redundancy.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/teaching/TeacherRegistry.hpp"
 
 #include <numeric>
 #include <unordered_map>
@@ -75,6 +76,33 @@ int randomTrainingEnvironment(const CandidateAtoms& candidates, Rng& rng) {
     if (!candidates.environments[k].atoms.empty()) withAtoms.push_back(static_cast<int>(k));
   if (withAtoms.empty()) throwInvalid("SCOT: no training environment has a candidate atom");
   return withAtoms[static_cast<std::size_t>(rng.below(withAtoms.size()))];
+}
+
+namespace {
+
+TeacherOutput scotIn(const TeacherInput& in, int environment) {
+  const ScotResult result = teachScotInEnvironment(in.candidates, environment, in.solver);
+  TeacherOutput out;
+  out.teaching = result.teaching;
+  out.facts["scot_environment"] = in.candidates.environments[static_cast<std::size_t>(environment)].familyIndex;
+  out.facts["scot_universe_size"] = result.ownUniverseSize;
+  return out;
+}
+
+}  // namespace
+
+TeacherEntry scotLargestTeacher() {
+  return {"scot-largest", "SCOT (largest env.)",
+          "single-environment SCOT in the training environment with the largest U_k", /*repeated=*/false,
+          /*sizedBy=*/"", [](const TeacherInput& in) { return scotIn(in, largestUniverseEnvironment(in.universe)); }};
+}
+
+TeacherEntry scotRandomTeacher() {
+  return {"scot-random", "SCOT (random env.)", "single-environment SCOT in a uniformly drawn training environment",
+          /*repeated=*/false, /*sizedBy=*/"", [](const TeacherInput& in) {
+            Rng rng = Rng(in.seed).child("scot-environment");
+            return scotIn(in, randomTrainingEnvironment(in.candidates, rng));
+          }};
 }
 
 }  // namespace hscot

@@ -1,6 +1,7 @@
 #include "hscot/teaching/UniformTeacher.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/teaching/TeacherRegistry.hpp"
 
 #include <algorithm>
 
@@ -21,6 +22,16 @@ TeachingSet teachUniform(const CandidateAtoms& candidates, std::size_t count, Rn
   }
   set.selectedEnvironments = environmentsUsed(set);
   return set;
+}
+
+TeacherEntry uniformTeacher() {
+  return {"uniform", "Uniform", "as many atoms as HSCOT chose, uniformly from every training environment, R trials",
+          /*repeated=*/true, /*sizedBy=*/"hscot", [](const TeacherInput& in) {
+            Rng rng = Rng(in.seed).child("uniform", {static_cast<std::uint64_t>(in.trial)});
+            TeacherOutput out;
+            out.teaching = teachUniform(in.candidates, in.atomCount, rng);
+            return out;
+          }};
 }
 
 }  // namespace hscot

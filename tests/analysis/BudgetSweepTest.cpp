@@ -1,6 +1,7 @@
 // Finite feedback sets and the budget sweep: rational rows hold at w*, draws do not depend on the thread count,
 // the ordering check reads the means.
 #include "hscot/analysis/BudgetSweep.hpp"
+#include "hscot/lp/LpBackends.hpp"
 #include "hscot/analysis/FeasibilityHeatmap.hpp"
 
 #include "hscot/env/TwoMdpExample.hpp"
@@ -32,7 +33,7 @@ TEST(FiniteFeedback, RationalRowsHoldAtTheTruthAndDrawsIgnoreThreads) {
         }
   }
   Rng rng(1);
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   EXPECT_THROW((void)drawFeedbackRows(two.mdps[0], solved[0], two.trueReward, Modality::Comparison, 0, {}, rng, *solver),
                std::invalid_argument);
 }

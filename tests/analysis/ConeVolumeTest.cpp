@@ -1,6 +1,7 @@
 // G(D): exact 2-D and 3-D volumes against closed forms and against the seeded estimators (within their intervals),
 // statuses for thin and empty cones, the authors' grid measures against their exact values.
 #include "hscot/analysis/ConeVolume.hpp"
+#include "hscot/lp/LpBackends.hpp"
 #include "hscot/analysis/GridArea.hpp"
 #include "hscot/analysis/VolumeValidation.hpp"
 
@@ -71,7 +72,7 @@ TEST(ConeVolume, EmptyInteriorsAreReportedAsEmpty) {
   EXPECT_EQ(coneVolume3d(Matrix{{1.0, 0.0, 0.0}, {-1.0, 0.0, 0.0}}).status, VolumeStatus::Empty);
   // x ≥ 0, y ≥ x, −y ≥ x: only the z axis is left.
   EXPECT_EQ(coneVolume3d(Matrix{{1.0, 0.0, 0.0}, {-1.0, 1.0, 0.0}, {-1.0, -1.0, 0.0}}).status, VolumeStatus::Empty);
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   Rng rng(1);
   const Matrix flat{{1.0, 0.0, 0.0, 0.0}, {-1.0, 0.0, 0.0, 0.0}};
   EXPECT_EQ(samplingConeVolume(flat, *solver, rng).status, VolumeStatus::Empty);
@@ -79,7 +80,7 @@ TEST(ConeVolume, EmptyInteriorsAreReportedAsEmpty) {
 }
 
 TEST(ConeVolume, ExactAgreesWithBothEstimatorsOnRandomCones) {
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   for (const std::uint64_t seed : testSeeds(2)) {
     SCOPED_TRACE(seedTrace(seed));
     Rng rng(seed);
@@ -101,7 +102,7 @@ TEST(ConeVolume, ExactAgreesWithBothEstimatorsOnRandomCones) {
 }
 
 TEST(ConeVolume, OrthantsAndHalfSpacesInHigherDimensions) {
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   for (const int d : {4}) {
     Rng rng(static_cast<std::uint64_t>(d));
     const VolumeEstimate orthant = hitAndRunConeVolume(Matrix::Identity(d, d), *solver, rng, fastWalk());
@@ -116,7 +117,7 @@ TEST(ConeVolume, OrthantsAndHalfSpacesInHigherDimensions) {
 }
 
 TEST(ConeVolume, ThinConesStickSamplingButNotHitAndRun) {
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   const int d = 4;
   const double theta = 0.1;
   const Matrix V = cubeConeRows(d, theta);
@@ -163,7 +164,7 @@ TEST(GridArea, GridMeasuresApproachTheExactAreas) {
 }
 
 TEST(ConeVolume, BadInputThrows) {
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   Rng rng(1);
   EXPECT_THROW((void)coneVolume2d(Matrix{{std::nan(""), 1.0}}), std::invalid_argument);
   EXPECT_THROW((void)coneVolume2d(Matrix(1, 3)), std::invalid_argument);

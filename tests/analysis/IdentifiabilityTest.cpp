@@ -1,6 +1,7 @@
 // Theorem 1: the span V_k of trajectory feature differences (its closed form against enumeration), and the witness
 // w̃ = w* + εu lies in W(M_1) but not in W(M_2).
 #include "hscot/analysis/Identifiability.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include "hscot/analysis/Gbec.hpp"
 #include "hscot/analysis/UnlimitedData.hpp"
@@ -42,7 +43,7 @@ TEST(Identifiability, TheoremWitnessSatisfiesBothConditions) {
   EXPECT_EQ(f.trajectoryPairs, 1);  // V_1 ⊊ span(V_1 ∪ V_2), not the other way round
   EXPECT_EQ(f.trajectoryEnvsToFull, 2);
   const std::vector<SolvedEnvironment> solved = solveFamily(family, 1);
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   const Gbec g1 = optimalDemonstrationGbec(family.mdps[0], solved[0], family.trueReward, *solver);
   const Gbec g2 = optimalDemonstrationGbec(family.mdps[1], solved[1], family.trueReward, *solver);
   for (const TheoremWitness* w : {&f.trajectoryWitness, &f.demonstrationWitness}) {

@@ -1,4 +1,4 @@
-// The two-MDP example: the authors' irredundant gBEC rows, margins and grid areas (python-reference §13.2), and
+// The two-MDP example: the authors' irredundant gBEC rows, margins and grid areas (docs/reference-behaviour.md §13.2), and
 // gBEC_1 ⊊ gBEC_2 (the paper's Fig. 4).
 #include "hscot/analysis/TwoMdpAnalysis.hpp"
 

@@ -2,6 +2,7 @@
 // (by LP implication), their strictness exactly where Assumption 1 holds; Proposition 3's inclusion can fail because
 // a halted trajectory (staying at s_t) is not itself a trajectory of a grid world, and then the LP's witness is real.
 #include "hscot/analysis/UnlimitedData.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include "hscot/analysis/LayoutSweep.hpp"
 #include "hscot/constraints/ConeImplication.hpp"
@@ -36,7 +37,7 @@ TEST(UnlimitedData, EnumeratesEveryEpisode) {
 }
 
 TEST(UnlimitedData, PropositionInclusionsHoldOnEnumeratedMdps) {
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   UnlimitedDataOptions options;
   options.enumeration.horizon = 5;
   const EnvironmentFamily two = makeTwoMdpExample();
@@ -76,7 +77,7 @@ TEST(UnlimitedData, EStopInclusionFailureHasAGenuineWitness) {
   layout.terminal = 0;
   const Mdp mdp = buildTwoColourMdp(layout);
   const Vector w = twoColourTrueReward();
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   UnlimitedDataOptions options;
   options.enumeration.horizon = 5;
   const UnlimitedDataResult r = analyzeUnlimitedData("red terminal", mdp, solve(mdp, w), w, options, *solver);

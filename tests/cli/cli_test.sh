@@ -468,6 +468,29 @@ colors = "eight"'
     expect_error "--set sizes: unknown parameter (known: size, colors" env show gridworld --set sizes=4
     expect_error "room.txt: the layout has no goal cell" env import "$work/nogoal/room.txt"
     ;;
+  golden)
+    # The reduced paper sweeps (tests/data/golden/) give the result files kept beside them, byte for byte (timings
+    # aside): a refactoring that moves any number fails here. After an intended change, run regenerate.sh there.
+    golden=$(cd "$(dirname "$0")/../data/golden" && pwd)
+    for sweep in paper:sweep.toml ref:reference-sweep.toml; do
+      name=${sweep%%:*}
+      "$hscot" run "$golden/${sweep#*:}" --out "$work/$name" --threads 2 --quiet >"$work/$name.log" 2>&1 ||
+        fail "the $name sweep failed: $(tail -3 "$work/$name.log")"
+      cmp -s "$golden/expected/$name/summary.csv" "$work/$name/summary.csv" ||
+        fail "$name summary.csv differs: $(diff "$golden/expected/$name/summary.csv" "$work/$name/summary.csv" | head -5)"
+      count=0
+      for expected in "$golden/expected/$name"/*/seed_*.json; do
+        cell=$(basename "$(dirname "$expected")")
+        got="$work/$name/$cell/$(basename "$expected")"
+        [ -f "$got" ] || fail "$name: $cell/$(basename "$expected") was not written"
+        cmp -s "$expected" "$got" || fail "$name: $cell/$(basename "$expected") differs from tests/data/golden/expected"
+        count=$((count + 1))
+      done
+      [ "$count" -eq 10 ] || fail "$name: $count expected result files, want 10"
+      written=$(find "$work/$name" -name 'seed_*.json' ! -name '*.timings.json' | wc -l)
+      [ "$written" -eq "$count" ] || fail "$name: the sweep wrote $written result files, expected $count"
+    done
+    ;;
   analyze)
     out=$("$hscot" analyze two-mdp --out "$work/an" --no-plots) || fail "analyze two-mdp"
     grep -q 'area: grid 400x400 0.0424 (authors 0.0424)' <<<"$out" || fail "two-mdp MDP 1 area: $out"

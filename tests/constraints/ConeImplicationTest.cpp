@@ -1,5 +1,6 @@
 // coneImplies: Farkas-consistent answers with witnesses, trivial cases, solver failure visible, bad input rejected.
 #include "hscot/constraints/ConeImplication.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include "TestSeed.hpp"
 #include "hscot/core/Rng.hpp"
@@ -32,7 +33,7 @@ Matrix rowsOf(std::initializer_list<std::initializer_list<double>> rows) {
 }
 
 TEST(ConeImplication, QuadrantImpliesItsPositiveCombinationsOnly) {
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   const Matrix quadrant = rowsOf({{1.0, 0.0}, {0.0, 1.0}});
   const ConeImplicationResult sum = coneImplies(quadrant, Vector{{1.0, 1.0}}, *solver);
   EXPECT_EQ(sum.status, ImplicationStatus::Implied);
@@ -49,7 +50,7 @@ TEST(ConeImplication, QuadrantImpliesItsPositiveCombinationsOnly) {
 }
 
 TEST(ConeImplication, EqualitiesEmptySetsAndZero) {
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   // x ≥ 0 and −x ≥ 0 pin w to the y-axis and y ≥ 0 halves it: C = {(0, y) : y ≥ 0}.
   const Matrix pinned = rowsOf({{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}});
   EXPECT_TRUE(coneImplies(pinned, Vector{{-3.0, 0.5}}, *solver).implied());
@@ -64,7 +65,7 @@ TEST(ConeImplication, EqualitiesEmptySetsAndZero) {
 }
 
 TEST(ConeImplication, MatchesFarkasOnRandomCones) {
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   const auto glpk = testing::makeGlpkSolver();
   for (const std::uint64_t seed : testSeeds()) {
     SCOPED_TRACE(seedTrace(seed));
@@ -127,7 +128,7 @@ class ArtefactThenTruth final : public LpSolver {
 
  private:
   bool persistent_;
-  std::unique_ptr<LpSolver> clp_ = makeClpSolver();
+  std::unique_ptr<LpSolver> clp_ = makeDefaultLpSolver();
 };
 
 TEST(ConeImplication, InconsistentAnswersAreCheckedFromScratch) {
@@ -149,7 +150,7 @@ TEST(ConeImplication, InconsistentAnswersAreCheckedFromScratch) {
 }
 
 TEST(ConeImplication, DecideImplicationLpChecksTheShape) {
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   LpProblem lp = LpProblem::withVariables(2, -1.0, 1.0);
   lp.objective = Vector{{1.0, -1.0}};
   lp.addRow(Vector{{1.0, 0.0}}, 0.0, kLpInfinity);
@@ -169,7 +170,7 @@ TEST(ConeImplication, DecideImplicationLpChecksTheShape) {
 }
 
 TEST(ConeImplication, RejectsBadInput) {
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   EXPECT_THROW((void)coneImplies(rowsOf({{1.0, 0.0}}), Vector::Ones(3), *solver), std::invalid_argument);
   EXPECT_THROW((void)coneImplies(rowsOf({{1.0, std::nan("")}}), Vector::Ones(2), *solver), std::invalid_argument);
   EXPECT_THROW((void)coneImplies(rowsOf({{1.0, 0.0}}), Vector{{1.0, INFINITY}}, *solver), std::invalid_argument);

@@ -2,6 +2,7 @@
 // on thousands of random cones of every kind; agreement between backends, with and without the extreme-ray
 // prefilter, and with cddlib's exact GMP canonical form; the §12.9 counterexample; known answers; solver failures.
 #include "hscot/constraints/Redundancy.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include "TestSeed.hpp"
 #include "constraints/CddOracle.hpp"
@@ -211,7 +212,7 @@ void expectSameIrredundantCone(const Matrix& V, const RedundancyResult& result, 
 }
 
 TEST(Redundancy, RandomConesKeepTheSameConeIrredundantly) {
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   const auto glpk = testing::makeGlpkSolver();
   std::map<std::string, int> seen;
   for (const std::uint64_t seed : testSeeds()) {
@@ -251,7 +252,7 @@ TEST(Redundancy, RandomConesKeepTheSameConeIrredundantly) {
 }
 
 TEST(Redundancy, ClpAndGlpkBackendsKeepTheSameRows) {
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   const auto glpk = testing::makeGlpkSolver();
   for (const std::uint64_t seed : testSeeds()) {
     SCOPED_TRACE(seedTrace(seed));
@@ -271,7 +272,7 @@ TEST(Redundancy, ClpAndGlpkBackendsKeepTheSameRows) {
 }
 
 TEST(Redundancy, ExtremeRayPrefilterOnlyChangesTheWork) {
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   RedundancyOptions lpOnly;
   lpOnly.useExtremeRays = false;
   std::size_t rayDecisions = 0, lpsWith = 0, lpsWithout = 0;
@@ -310,7 +311,7 @@ bool positivelyParallel(const std::vector<long>& a, const std::vector<long>& b) 
 }
 
 TEST(Redundancy, AgreesWithCddlibExactCanonicalForm) {
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   int withEqualities = 0, fullDimensional = 0;
   for (const std::uint64_t seed : testSeeds()) {
     SCOPED_TRACE(seedTrace(seed));
@@ -377,9 +378,9 @@ TEST(Redundancy, AgreesWithCddlibExactCanonicalForm) {
 }
 
 TEST(Redundancy, Section129CounterexampleKeepsOneOfTheTwoRows) {
-  // python-reference.md §12.9: ±e₂, ±e₃ pin w to the x-axis; x+y ≥ 0 and x−y ≥ 0 then both reduce to x ≥ 0.
+  // docs/reference-behaviour.md §12.9: ±e₂, ±e₃ pin w to the x-axis; x+y ≥ 0 and x−y ≥ 0 then both reduce to x ≥ 0.
   const Matrix V = rowsOf({{0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {1, 1, 0}, {1, -1, 0}});
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   // The trap: each of rows 4 and 5 is implied by all the other rows, so testing each against "all the others"
   // (the reference's second pass) drops both.
   for (const Eigen::Index r : {4, 5}) {
@@ -408,7 +409,7 @@ TEST(Redundancy, Section129CounterexampleKeepsOneOfTheTwoRows) {
 }
 
 TEST(Redundancy, HalfPlaneRowsInTwoDimensionsKeepTheTwoExtremeDirections) {
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   for (const std::uint64_t seed : testSeeds()) {
     SCOPED_TRACE(seedTrace(seed));
     Rng rng = Rng(seed).child("redundancy-halfplane");
@@ -439,7 +440,7 @@ TEST(Redundancy, HalfPlaneRowsInTwoDimensionsKeepTheTwoExtremeDirections) {
 TEST(Redundancy, EqualityPairsAreBothKept) {
   // C = {x = 0, y ≥ 0, y + z ≥ 0}; (0, 2, 1) and (1, 1, 0) are implied; −e₁ and e₁ both stay.
   const Matrix V = rowsOf({{1, 0, 0}, {0, 2, 1}, {-1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 1, 1}});
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   const RedundancyResult result = removeRedundantRows(V, *clp);
   EXPECT_EQ(result.kept, (std::vector<std::size_t>{0, 2, 3, 5}));
   EXPECT_EQ(result.equalities, (std::vector<std::size_t>{0, 2}));
@@ -451,7 +452,7 @@ TEST(Redundancy, EqualityPairsAreBothKept) {
 TEST(Redundancy, EmptyInteriorWhereOnlyZeroIsFeasible) {
   // Rows all around R^3: C = {0}. Every row is an equality; the kept rows positively span R^3 irredundantly.
   const Matrix V = rowsOf({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {1, 1, 1}, {-1, -1, -1}});
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   const RedundancyResult result = removeRedundantRows(V, *clp);
   EXPECT_EQ(result.coneDimension, 0);
   EXPECT_EQ(result.equalityRows, 8U);
@@ -465,7 +466,7 @@ TEST(Redundancy, EmptyInteriorWhereOnlyZeroIsFeasible) {
 }
 
 TEST(Redundancy, OneDimensionAndThinCones) {
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   const auto glpk = testing::makeGlpkSolver();
   // d = 1: 2w ≥ 0, −3w ≥ 0 pin w = 0; 5w ≥ 0 has the direction of the first row.
   const RedundancyResult line = removeRedundantRows(rowsOf({{2}, {-3}, {5}}), *clp);
@@ -492,7 +493,7 @@ TEST(Redundancy, OneDimensionAndThinCones) {
 }
 
 TEST(Redundancy, DuplicatesParallelRowsAndZeroRows) {
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   const Matrix V = rowsOf({{1, 0}, {2, 0}, {0, 0}, {0, 1}, {1.0 + 1e-14, 0}, {0, 3}, {1, 1}});
   const RedundancyResult result = removeRedundantRows(V, *clp);
   EXPECT_EQ(result.kept, (std::vector<std::size_t>{0, 3}));
@@ -514,7 +515,7 @@ TEST(Redundancy, DuplicatesParallelRowsAndZeroRows) {
 }
 
 TEST(Redundancy, RejectsBadInput) {
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   EXPECT_THROW((void)removeRedundantRows(rowsOf({{1, std::nan("")}}), *clp), std::invalid_argument);
   EXPECT_THROW((void)removeRedundantRows(rowsOf({{1, INFINITY}}), *clp), std::invalid_argument);
   EXPECT_THROW((void)removeRedundantRows(Matrix(3, 0), *clp), std::invalid_argument);
@@ -523,10 +524,10 @@ TEST(Redundancy, RejectsBadInput) {
 TEST(Redundancy, DeterministicAcrossRunsAndSolverObjects) {
   Rng rng = Rng(testSeeds().front()).child("redundancy-determinism");
   const RandomCone cone = randomCone(rng, 4, Kind::Pinned);
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   const RedundancyResult a = removeRedundantRows(cone.V, *clp);
   const RedundancyResult b = removeRedundantRows(cone.V, *clp);
-  const auto fresh = makeClpSolver();
+  const auto fresh = makeDefaultLpSolver();
   const RedundancyResult c = removeRedundantRows(cone.V, *fresh);
   EXPECT_EQ(a.kept, b.kept);
   EXPECT_EQ(a.kept, c.kept);
@@ -561,7 +562,7 @@ class Flaky final : public LpSolver {
 
  private:
   std::size_t period_;
-  std::unique_ptr<LpSolver> inner_ = makeClpSolver();
+  std::unique_ptr<LpSolver> inner_ = makeDefaultLpSolver();
 };
 
 TEST(Redundancy, FailingSolverKeepsEveryRowAndReportsIt) {
@@ -620,7 +621,7 @@ TEST(Redundancy, ManyRedundantRowsAreDecidedWithoutLps) {
   const Vector axis = randomUnit(rng, d);
   Matrix V(n, d);
   for (Eigen::Index i = 0; i < n; ++i) V.row(i) = inHemisphere(rng, axis).transpose();
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   const RedundancyResult result = removeRedundantRows(V, *clp);
   EXPECT_GT(result.rayDecisions, 2200U);
   EXPECT_LT(result.lpsSolved, 300U);

@@ -1,6 +1,7 @@
 // The constraint universe: U describes the cone of all candidate rows, its elements are distinct, non-redundant and
 // produced by atoms; U_k and the atoms' elements are consistent; v and −v stay apart.
 #include "hscot/constraints/CanonicalKey.hpp"
+#include "hscot/lp/LpBackends.hpp"
 #include "hscot/constraints/ConeImplication.hpp"
 #include "hscot/constraints/Universe.hpp"
 #include "hscot/env/Registry.hpp"
@@ -28,7 +29,12 @@ CandidateAtoms smallCandidates(const std::string& family, std::uint64_t seed, En
 Atom atomWithRows(int environment, Modality modality, std::vector<Vector> rows) {
   Atom atom;
   atom.environment = environment;
-  atom.modality = modality;
+  switch (modality) {  // a payload of the modality (its contents do not matter here)
+    case Modality::Demonstration: atom.payload = DemonstrationAtom{}; break;
+    case Modality::Comparison: atom.payload = ComparisonAtom{}; break;
+    case Modality::EStop: atom.payload = EStopAtom{}; break;
+    case Modality::Correction: atom.payload = CorrectionAtom{0, Trajectory({0}, {}, false), -1}; break;
+  }
   atom.rows = std::move(rows);
   return atom;
 }
@@ -38,7 +44,7 @@ TEST(Universe, DescribesTheConeOfAllRowsWithDistinctProducedElements) {
     SCOPED_TRACE(name);
     EnvironmentFamily family;
     const CandidateAtoms candidates = smallCandidates(name, 1337, family);
-    const auto solver = makeClpSolver();
+    const auto solver = makeDefaultLpSolver();
     const ConstraintUniverse universe = buildConstraintUniverse(candidates, 4, *solver);
     ASSERT_GT(universe.size(), 0U);
     EXPECT_TRUE(universe.keptBecauseLpFailed.empty());
@@ -93,7 +99,7 @@ TEST(Universe, KeepsOppositeRowsApartAndMapsDuplicatesToOneElement) {
   candidates.environments[0].atoms.push_back(atomWithRows(0, Modality::Comparison, {Vector{{2.0, 0.0}}}));
   candidates.environments[1].atoms.push_back(atomWithRows(1, Modality::EStop, {Vector{{-1.0, 0.0}}, Vector{{0.0, 1.0}}}));
   candidates.environments[1].atoms.push_back(atomWithRows(1, Modality::EStop, {Vector{{1.0, 1.0}}, Vector::Zero(2)}));
-  const auto solver = makeClpSolver();
+  const auto solver = makeDefaultLpSolver();
   const ConstraintUniverse universe = buildConstraintUniverse(candidates, 2, *solver);
   // Cone: x ≥ 0, x ≤ 0 (so x = 0), y ≥ 0; x + y ≥ 0 is implied. U = {[1,0], [−1,0], [0,1]}.
   EXPECT_EQ(universe.size(), 3U);
@@ -105,8 +111,8 @@ TEST(Universe, KeepsOppositeRowsApartAndMapsDuplicatesToOneElement) {
   EXPECT_EQ(universe.environmentElements[0].size(), 1U);
   EXPECT_EQ(universe.environmentElements[1].size(), 2U);
   EXPECT_TRUE(universe.atomElements[1][1].empty());
-  EXPECT_EQ(universe.perModality[static_cast<std::size_t>(Modality::Comparison)].distinctRows, 1U);
-  EXPECT_EQ(universe.perModality[static_cast<std::size_t>(Modality::EStop)].rawRows, 4U);
+  EXPECT_EQ(universe.perModality[Modality::Comparison].distinctRows, 1U);
+  EXPECT_EQ(universe.perModality[Modality::EStop].rawRows, 4U);
 }
 
 }  // namespace

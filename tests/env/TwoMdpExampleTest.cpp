@@ -1,5 +1,5 @@
 // The paper's two-MDP example: optimal actions, Q values and successor features against the authors' stored
-// outputs (python-reference §13.2).
+// outputs (docs/reference-behaviour.md §13.2).
 #include "hscot/env/FourMoveGrid.hpp"
 #include "hscot/env/TwoMdpExample.hpp"
 #include "hscot/mdp/SuccessorFeatures.hpp"

@@ -35,8 +35,8 @@ void expectRationalRowsSatisfiedByTruth(const testing::SolvedFixture& fixture, s
   const Vector& w = fixture.family.trueReward;
   ASSERT_EQ(candidates.environments.size(), fixture.family.size());
   for (const Modality m : kAllModalities) {
-    EXPECT_GT(candidates.atoms[static_cast<std::size_t>(m)], 100U) << toString(m);
-    EXPECT_EQ(candidates.inconsistentAtoms[static_cast<std::size_t>(m)], 0U) << toString(m);
+    EXPECT_GT(candidates.atoms[m], 100U) << toString(m);
+    EXPECT_EQ(candidates.inconsistentAtoms[m], 0U) << toString(m);
   }
   for (const EnvironmentCandidates& env : candidates.environments) {
     for (const Atom& atom : env.atoms) {
@@ -45,11 +45,11 @@ void expectRationalRowsSatisfiedByTruth(const testing::SolvedFixture& fixture, s
       EXPECT_TRUE(std::isinf(atom.beta));
       for (const Vector& v : atom.rows) {
         const double margin = w.dot(v);
-        if (atom.modality == Modality::Demonstration)
+        if (atom.modality() == Modality::Demonstration)
           EXPECT_GT(margin, 0.0) << "demonstration row in environment " << env.familyIndex;
         else
           EXPECT_GE(margin, -kTruthConsistencySlack * w.norm() * v.norm())
-              << toString(atom.modality) << " row in environment " << env.familyIndex;
+              << toString(atom.modality()) << " row in environment " << env.familyIndex;
       }
     }
   }
@@ -81,9 +81,9 @@ TEST(CandidateGenerator, BudgetsSplitOverTheTrainingEnvironmentsInOrder) {
     const EnvironmentCandidates& env = candidates.environments[i];
     EXPECT_EQ(env.environment, static_cast<int>(i));
     EXPECT_EQ(env.familyIndex, training[i]);
-    EXPECT_EQ(env.queries[static_cast<std::size_t>(Modality::Demonstration)], 0);
+    EXPECT_EQ(env.queries[Modality::Demonstration], 0);
     for (const Modality m : {Modality::Comparison, Modality::EStop, Modality::Correction}) {
-      EXPECT_EQ(env.queries[static_cast<std::size_t>(m)], expected[i]);
+      EXPECT_EQ(env.queries[m], expected[i]);
       EXPECT_LE(env.atomsOf(m).size(), static_cast<std::size_t>(expected[i]));
     }
     EXPECT_TRUE(env.atomsOf(Modality::Demonstration).empty());  // not requested: none
@@ -99,14 +99,14 @@ TEST(CandidateGenerator, AtomsComeInModalityOrderAndOnlyRequestedOnes) {
   for (const EnvironmentCandidates& env : candidates.environments) {
     EXPECT_FALSE(env.pool.empty());
     EXPECT_TRUE(std::is_sorted(env.atoms.begin(), env.atoms.end(),
-                               [](const Atom& a, const Atom& b) { return a.modality < b.modality; }));
+                               [](const Atom& a, const Atom& b) { return a.modality() < b.modality(); }));
     for (const Modality m : kAllModalities)
-      for (const Atom& atom : env.atomsOf(m)) EXPECT_EQ(atom.modality, m);
+      for (const Atom& atom : env.atomsOf(m)) EXPECT_EQ(atom.modality(), m);
     EXPECT_TRUE(env.atomsOf(Modality::Comparison).empty());
     EXPECT_TRUE(env.atomsOf(Modality::EStop).empty());
     EXPECT_FALSE(env.atomsOf(Modality::Demonstration).empty());
   }
-  EXPECT_EQ(candidates.atoms[static_cast<std::size_t>(Modality::Comparison)], 0U);
+  EXPECT_EQ(candidates.atoms[Modality::Comparison], 0U);
   EXPECT_EQ(candidates.totalAtoms(), candidates.environments[0].atoms.size() + candidates.environments[1].atoms.size());
   // Demonstrations alone need no pool.
   settings.modalities = {Modality::Demonstration};

@@ -101,7 +101,7 @@ TEST(Correction, BoltzmannAcceptsAtTheBradleyTerryRate) {
   const double beta = 1.0;
   FeedbackSettings settings;
   settings.correctionTrials = 0;
-  settings.beta[static_cast<std::size_t>(Modality::Correction)] = beta;
+  settings.beta[Modality::Correction] = beta;
   for (const std::uint64_t seed : testSeeds(3)) {
     SCOPED_TRACE(seedTrace(seed));
     testing::CountBound wrongBound;

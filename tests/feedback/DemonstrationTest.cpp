@@ -91,7 +91,7 @@ TEST(Demonstration, TieRowsAreSatisfiedWithEquality) {
   }
   // With exact ψ most tied actions have identical ψ (their walks enter cells of the same features), so their rows
   // are zero and dropped: 1 GridWorld and 12 LavaWorld tie rows remain at seed 1337. (The authors' iterative ψ
-  // leaves ~1e-10 differences, so their code keeps many more, python-reference §12.7.)
+  // leaves ~1e-10 differences, so their code keeps many more, docs/reference-behaviour.md §12.7.)
   EXPECT_GE(tieRows, 5U);
 }
 
@@ -109,7 +109,7 @@ TEST(Demonstration, CandidateModes) {
     StateId previous = -1;
     for (const Atom& atom : every) {
       EXPECT_EQ(atom.environment, 2);
-      EXPECT_EQ(atom.modality, Modality::Demonstration);
+      EXPECT_EQ(atom.modality(), Modality::Demonstration);
       const StateId s = std::get<DemonstrationAtom>(atom.payload).states[0];
       EXPECT_GT(s, previous);
       previous = s;
@@ -156,7 +156,7 @@ TEST(Demonstration, CandidateModes) {
 TEST(Demonstration, NoisyDemonstratorClaimsItsActionIsOptimal) {
   const auto& fixture = testing::registryFixture("gridworld");
   FeedbackSettings settings;
-  settings.beta[static_cast<std::size_t>(Modality::Demonstration)] = 1.0;
+  settings.beta[Modality::Demonstration] = 1.0;
   std::size_t wrong = 0;
   std::size_t total = 0;
   for (std::size_t k = 0; k < 10; ++k) {

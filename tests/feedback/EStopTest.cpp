@@ -194,7 +194,7 @@ TEST(EStop, BoltzmannHaltsAtTheHaltVersusContinueRate) {
   const Vector& w = fixture.family.trueReward;
   const double beta = 1.0;
   FeedbackSettings settings;
-  settings.beta[static_cast<std::size_t>(Modality::EStop)] = beta;
+  settings.beta[Modality::EStop] = beta;
   for (const std::uint64_t seed : testSeeds(3)) {
     SCOPED_TRACE(seedTrace(seed));
     testing::CountBound wrongBound;

@@ -1,4 +1,6 @@
 #include "hscot/learning/MaxMarginLearner.hpp"
+#include "hscot/learning/LearnerRegistry.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include "TestSeed.hpp"
 #include "feedback/FeedbackFixtures.hpp"
@@ -69,7 +71,7 @@ void expectConsistentFit(const LearnerResult& result, const Matrix& rows) {
 
 TEST(MaxMarginLearner, RandomConesAreSeparatedWithTheMaxMarginAndAgreeWithGlpk) {
   auto glpk = testing::makeGlpkSolver();
-  auto clp = makeClpSolver();
+  auto clp = makeDefaultLpSolver();
   for (const auto seed : testing::testSeeds()) {
     SCOPED_TRACE(testing::seedTrace(seed));
     Rng rng = Rng(seed).child("learner-cones");
@@ -98,7 +100,7 @@ TEST(MaxMarginLearner, RandomConesAreSeparatedWithTheMaxMarginAndAgreeWithGlpk) 
 
 TEST(MaxMarginLearner, RowsFromRationalFeedbackOnGridWorldAreFitWithoutViolations) {
   const auto& fixture = testing::registryFixture("gridworld");
-  auto clp = makeClpSolver();
+  auto clp = makeDefaultLpSolver();
   auto glpk = testing::makeGlpkSolver();
   const FeedbackSettings settings = testing::smallSettings(24);
   for (const auto seed : testing::testSeeds(3)) {
@@ -130,7 +132,7 @@ TEST(MaxMarginLearner, HandComputedExampleForAllThreeObjectives) {
   //   max-margin / maximin:  min(a, 0.6a + 0.8(1 − a)) = min(a, 0.8 − 0.2a), maximal at a = 2/3, m = 2/3;
   //   mean margin:           ½ (1.6, 0.8)·w, maximal at the vertex (1, 0) with value 0.8 (and v2·w = 0.6 ≥ ε).
   const Matrix rows = rowsOf({{2.0, 0.0}, {0.6, 0.8}});
-  auto clp = makeClpSolver();
+  auto clp = makeDefaultLpSolver();
 
   const LearnerResult maxMargin = learnReward(rows, *clp);
   ASSERT_EQ(maxMargin.status, LearnerStatus::Separated);
@@ -155,10 +157,35 @@ TEST(MaxMarginLearner, HandComputedExampleForAllThreeObjectives) {
   EXPECT_NEAR(gridworld.margin, 0.6, 1e-9);
 }
 
+TEST(LearnerRegistry, EachEntryRunsItsObjectiveWhateverTheOptionsSay) {
+  // The hand-computed example above, through the registry: an entry sets its own objective.
+  const Matrix rows = rowsOf({{2.0, 0.0}, {0.6, 0.8}});
+  auto clp = makeDefaultLpSolver();
+  LearnerOptions misleading;
+  misleading.objective = LearnerObjective::ReferenceMeanMargin;  // ignored: the entry decides
+  ASSERT_EQ(learnerRegistry().front().name, "max-margin");
+  EXPECT_NEAR(learnerNamed("max-margin").learn(rows, *clp, misleading).weights(0), 2.0 / 3.0, 1e-9);
+  EXPECT_NEAR(learnerNamed("reference-maximin").learn(rows, *clp, misleading).weights(0), 2.0 / 3.0, 1e-9);
+  EXPECT_NEAR(learnerNamed("reference-mean-margin").learn(rows, *clp, {}).weights(0), 1.0, 1e-9);
+  EXPECT_TRUE(learnerNamed("reference-mean-margin").irredundantRows);
+  EXPECT_TRUE(learnerNamed("reference-maximin").irredundantRows);
+  EXPECT_FALSE(learnerNamed("max-margin").irredundantRows);
+  EXPECT_TRUE(learnerNamed("max-margin").keys.empty());
+  EXPECT_EQ(findLearner("bayesian"), nullptr);
+  try {
+    (void)learnerNamed("bayesian");
+    ADD_FAILURE() << "an unknown learner was found";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("known: max-margin, reference-mean-margin, reference-maximin"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(MaxMarginLearner, ReferenceEpsilonAboveTheMarginGivesTheAuthorsZeroOnlyWhenAsked) {
   // v1 = (1, 0), v2 ∝ (−1, 1e-5): the cone 0 ≤ w1 ≤ 1e-5 w2 is thin, its max margin (~5e-6) is below ε = 1e-3.
   const Matrix rows = rowsOf({{1.0, 0.0}, {-1.0, 1e-5}});
-  auto clp = makeClpSolver();
+  auto clp = makeDefaultLpSolver();
   for (const auto objective : {LearnerObjective::ReferenceMeanMargin, LearnerObjective::ReferenceMaximin}) {
     SCOPED_TRACE(std::string(toString(objective)));
     LearnerOptions options;
@@ -180,7 +207,7 @@ TEST(MaxMarginLearner, ReferenceEpsilonAboveTheMarginGivesTheAuthorsZeroOnlyWhen
 }
 
 TEST(MaxMarginLearner, EqualityRowsGiveARelativeInteriorFit) {
-  auto clp = makeClpSolver();
+  auto clp = makeDefaultLpSolver();
   // ±e1 force w1 = 0; e2 then has margin 1 at ŵ = e2.
   const LearnerResult pinned = learnReward(rowsOf({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}}), *clp);
   ASSERT_EQ(pinned.status, LearnerStatus::ZeroMarginOnly);
@@ -219,7 +246,7 @@ TEST(MaxMarginLearner, EqualityRowsGiveARelativeInteriorFit) {
 }
 
 TEST(MaxMarginLearner, ContradictoryRowsGiveANonZeroSoftMarginFit) {
-  auto clp = makeClpSolver();
+  auto clp = makeDefaultLpSolver();
   // w1 ≥ 0, w2 ≥ 0, w1 + w2 ≤ 0: only w = 0 satisfies all three.
   const Matrix triangle = rowsOf({{1, 0}, {0, 1}, {-1, -1}});
   const LearnerResult result = learnReward(triangle, *clp);
@@ -255,7 +282,7 @@ TEST(MaxMarginLearner, ContradictoryRowsGiveANonZeroSoftMarginFit) {
 }
 
 TEST(MaxMarginLearner, EmptyAndZeroRowsGiveEmptyInput) {
-  auto clp = makeClpSolver();
+  auto clp = makeDefaultLpSolver();
   const LearnerResult empty = learnReward(Matrix(0, 3), *clp);
   EXPECT_EQ(empty.status, LearnerStatus::EmptyInput);
   ASSERT_EQ(empty.weights.size(), 3);
@@ -276,7 +303,7 @@ TEST(MaxMarginLearner, EmptyAndZeroRowsGiveEmptyInput) {
 }
 
 TEST(MaxMarginLearner, BadInputThrowsNamingThePlace) {
-  auto clp = makeClpSolver();
+  auto clp = makeDefaultLpSolver();
   Matrix rows = rowsOf({{1, 0}, {0, 1}});
   rows(1, 0) = std::numeric_limits<double>::quiet_NaN();
   try {
@@ -301,8 +328,8 @@ TEST(MaxMarginLearner, DeterministicAcrossSolverObjects) {
   Rng rng = Rng(testing::testSeeds(1).front()).child("learner-determinism");
   const Vector wStar = randomUnit(rng, 4);
   const Matrix rows = randomConeRows(rng, wStar, 25);
-  auto first = makeClpSolver();
-  auto second = makeClpSolver();
+  auto first = makeDefaultLpSolver();
+  auto second = makeDefaultLpSolver();
   (void)learnReward(randomConeRows(rng, wStar, 7), *second);  // a solver that has seen another problem
   const LearnerResult a = learnReward(rows, *first);
   const LearnerResult b = learnReward(rows, *second);

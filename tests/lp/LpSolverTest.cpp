@@ -1,6 +1,8 @@
 // The LP facade on both backends: known LPs (Chvátal's, infeasible, unbounded, free variables, equality rows), bad
 // input, and CLP vs GLPK agreement on random bounded LPs — both as independent problems and as the sequences of
 // related problems that exercise CLP's in-place updates and warm starts.
+#include "hscot/lp/ClpSolver.hpp"
+#include "hscot/lp/LpBackends.hpp"
 #include "hscot/lp/LpSolver.hpp"
 
 #include "TestSeed.hpp"
@@ -10,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -298,6 +301,35 @@ TEST(LpSolver, WarmStartedSequencesAgreeWithFreshSolves) {
         }
       }
     }
+  }
+}
+
+TEST(LpBackends, NamesTheDefaultAndRejectsUnknownNames) {
+  ASSERT_FALSE(lpBackends().empty());
+  EXPECT_EQ(lpBackends().front().name, "clp");
+  const auto clp = makeLpSolver("clp");
+  EXPECT_EQ(clp->solve(chvatal()).status, LpStatus::Optimal);
+  try {
+    (void)makeLpSolver("simplex-by-hand");
+    FAIL() << "an unknown backend was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("simplex-by-hand"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("known: clp"), std::string::npos) << e.what();
+  }
+}
+
+TEST(LpBackends, TheEnvironmentVariableChoosesTheDefault) {
+  const char* before = std::getenv("HSCOT_LP_BACKEND");
+  const std::string saved = before != nullptr ? before : "";
+  ::setenv("HSCOT_LP_BACKEND", "no-such-backend", 1);
+  EXPECT_EQ(defaultLpBackendName(), "no-such-backend");
+  EXPECT_THROW((void)makeDefaultLpSolver(), std::invalid_argument);
+  ::setenv("HSCOT_LP_BACKEND", "clp", 1);
+  EXPECT_EQ(makeDefaultLpSolver()->solve(chvatal()).status, LpStatus::Optimal);
+  if (before != nullptr) {
+    ::setenv("HSCOT_LP_BACKEND", saved.c_str(), 1);
+  } else {
+    ::unsetenv("HSCOT_LP_BACKEND");
   }
 }
 

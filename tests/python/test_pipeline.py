@@ -69,6 +69,28 @@ def test_baselines(pipeline):
     assert {e for e, _ in scot.atoms} == {k}
 
 
+def test_registries(pipeline):
+    _, _, candidates, universe = pipeline
+    names = [t["name"] for t in hscot.teachers()]
+    assert names[:5] == ["hscot", "hscot-implication", "uniform", "scot-largest", "scot-random"]
+    assert "largest-first" in names
+    assert {t["name"]: t["sized_by"] for t in hscot.teachers()}["uniform"] == "hscot"
+    assert [l["name"] for l in hscot.learners()][0] == "max-margin"
+    # The registry's teachers are the functions' teachers.
+    hscot_set, facts = hscot.teach("hscot", candidates, universe)
+    assert hscot_set.atoms == hscot.teach_hscot(candidates, universe).atoms and facts == {}
+    uniform, _ = hscot.teach("uniform", candidates, universe, seed=1337, trial=0, atom_count=len(hscot_set))
+    assert uniform.atoms == hscot.teach_uniform(candidates, len(hscot_set), seed=1337, trial=0).atoms
+    scot, facts = hscot.teach("scot-largest", candidates, universe)
+    assert set(facts) == {"scot_environment", "scot_universe_size"}
+    largest_first, facts = hscot.teach("largest-first", candidates, universe)
+    assert largest_first.complete and facts["largest_first_environments"] >= 1
+    with pytest.raises(hscot.HscotError, match="pass atom_count"):
+        hscot.teach("uniform", candidates, universe)
+    with pytest.raises(hscot.HscotError, match="unknown teacher \"hscott\""):
+        hscot.teach("hscott", candidates, universe)
+
+
 def test_true_reward_regret_is_zero(gridworld, gridworld_solved):
     for k in range(3):
         result = hscot.evaluate_regret(gridworld[k], gridworld_solved[k], gridworld.true_reward,

@@ -2,10 +2,13 @@
 // greedy's order; implication HSCOT implies all of U with a minimal set; uniform draws exactly |D| distinct atoms;
 // single-environment SCOT covers its own universe from one environment; coverage is measured the same way for all.
 #include "hscot/constraints/ConeImplication.hpp"
+#include "hscot/lp/LpBackends.hpp"
 #include "hscot/teaching/Coverage.hpp"
 #include "hscot/teaching/Hscot.hpp"
 #include "hscot/teaching/ImplicationHscot.hpp"
+#include "hscot/teaching/LargestFirstTeacher.hpp"
 #include "hscot/teaching/Scot.hpp"
+#include "hscot/teaching/TeacherRegistry.hpp"
 #include "hscot/teaching/UniformTeacher.hpp"
 
 #include "feedback/FeedbackFixtures.hpp"
@@ -13,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
 #include <set>
 
@@ -34,7 +38,7 @@ const Cell& smallCell(const std::string& name) {
     const std::vector<int> training{1, 4, 6, 9, 12, 17, 23, 30, 38, 44};
     cell.candidates = generateCandidateAtoms(fixture.family, fixture.solved, training, testing::smallSettings(400),
                                              1337, 2);
-    const auto solver = makeClpSolver();
+    const auto solver = makeDefaultLpSolver();
     cell.universe = buildConstraintUniverse(cell.candidates, 4, *solver);
     it = cache.emplace(name, std::move(cell)).first;
   }
@@ -82,7 +86,7 @@ TEST_P(Teachers, HscotCoversAllOfUWithAtomsOfItsSelectedEnvironmentsInGreedyOrde
 
 TEST_P(Teachers, ImplicationHscotImpliesAllOfUWithAMinimalSet) {
   const Cell& cell = smallCell(GetParam());
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   const ImplicationHscotResult result = teachHscotByImplication(cell.candidates, cell.universe, *clp);
   EXPECT_TRUE(result.teaching.complete);
   EXPECT_EQ(result.implied.size(), cell.universe.size());
@@ -130,7 +134,7 @@ TEST_P(Teachers, UniformDrawsExactlyTheRequestedDistinctAtomsReproducibly) {
 
 TEST_P(Teachers, ScotCoversItsOwnEnvironmentsUniverseOnly) {
   const Cell& cell = smallCell(GetParam());
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   const int k = largestUniverseEnvironment(cell.universe);
   for (std::size_t j = 0; j < cell.universe.environmentElements.size(); ++j)
     EXPECT_LE(cell.universe.environmentElements[j].size(),
@@ -153,7 +157,7 @@ TEST_P(Teachers, ScotCoversItsOwnEnvironmentsUniverseOnly) {
 
 TEST_P(Teachers, CoverageIsOneDefinitionForEveryMethod) {
   const Cell& cell = smallCell(GetParam());
-  const auto clp = makeClpSolver();
+  const auto clp = makeDefaultLpSolver();
   const TeachingSet empty;
   const CoverageResult none = measureCoverage(empty, Matrix(0, 4), cell.universe, *clp);
   EXPECT_EQ(none.exactFraction, 0.0);
@@ -166,6 +170,61 @@ TEST_P(Teachers, CoverageIsOneDefinitionForEveryMethod) {
                               coverage.exact.end()));
     EXPECT_LE(coverage.exactFraction, coverage.impliedFraction);
     EXPECT_TRUE(coverage.impliedUnknown.empty());
+  }
+}
+
+TEST_P(Teachers, LargestFirstTakesEnvironmentsByDecreasingUkUntilUIsCovered) {
+  const Cell& cell = smallCell(GetParam());
+  const std::vector<int> kept = largestFirstEnvironments(cell.universe);
+  ASSERT_FALSE(kept.empty());
+  std::set<int> covered;
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    const auto& own = cell.universe.environmentElements[static_cast<std::size_t>(kept[i])];
+    if (i > 0) {  // never a larger U_k later than a smaller one
+      EXPECT_LE(own.size(), cell.universe.environmentElements[static_cast<std::size_t>(kept[i - 1])].size());
+    }
+    const std::size_t before = covered.size();
+    covered.insert(own.begin(), own.end());
+    EXPECT_GT(covered.size(), before) << "environment " << kept[i] << " adds nothing";
+  }
+  EXPECT_EQ(covered.size(), cell.universe.size());
+  const TeachingSet set = teachLargestFirst(cell.candidates, cell.universe);
+  EXPECT_TRUE(set.complete);
+  EXPECT_EQ(exactlyCoveredElements(set, cell.universe).size(), cell.universe.size());
+  for (const int k : environmentsUsed(set)) EXPECT_TRUE(std::count(kept.begin(), kept.end(), k)) << k;
+}
+
+TEST_P(Teachers, EveryRegisteredTeacherTeachesThroughTheRegistry) {
+  const Cell& cell = smallCell(GetParam());
+  const auto solver = makeDefaultLpSolver();
+  const std::size_t hscotSize = teachHscot(cell.candidates, cell.universe).teaching.size();
+  std::set<std::string> names;
+  for (const TeacherEntry& teacher : teacherRegistry()) {
+    SCOPED_TRACE(std::string(teacher.name));
+    EXPECT_TRUE(names.insert(std::string(teacher.name)).second) << "listed twice";
+    EXPECT_FALSE(teacher.label.empty());
+    EXPECT_EQ(findTeacher(teacher.name), &teacher);
+    if (!teacher.sizedBy.empty()) {
+      EXPECT_NE(findTeacher(teacher.sizedBy), nullptr);
+    }
+    const TeacherOutput out = teacher.teach(TeacherInput{cell.candidates, cell.universe, *solver, 1337, 0, hscotSize});
+    EXPECT_FALSE(out.teaching.atoms.empty());
+    for (const ChosenAtom& chosen : out.teaching.atoms) EXPECT_NO_THROW((void)atomOf(cell.candidates, chosen));
+    if (!teacher.sizedBy.empty()) {
+      EXPECT_EQ(out.teaching.size(), hscotSize);
+    }
+    EXPECT_TRUE(out.facts.is_object());
+  }
+  // The registry's HSCOT is the function's; the order of reports starts with it.
+  EXPECT_EQ(teacherRegistry().front().name, "hscot");
+  EXPECT_EQ(teacherRank("hscot"), 0U);
+  EXPECT_EQ(teacherRank("no-such-teacher"), teacherRegistry().size());
+  try {
+    (void)teacherNamed("hscott");
+    ADD_FAILURE() << "an unknown teacher was found";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("hscott"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("largest-first"), std::string::npos) << e.what();
   }
 }
 

@@ -5,7 +5,7 @@
 //   G_demo ≤ G_comp ≤ G_corr ≤ G_estop   (of the means, at every budget).
 // G is exact (arcs, d = 2); the authors' measure (fraction of the unit disk's points of a 200 × 200 grid on
 // [−1, 1]²) is reported beside it. The reference protocol (the authors' settings: undiscounted sums, horizon 20,
-// 10 trials) is compared with their stored table (python-reference §13.1), and so is the cross-over: the first
+// 10 trials) is compared with their stored table (docs/reference-behaviour.md §13.1), and so is the cross-over: the first
 // budget at which each other modality's mean falls to the demonstration mean at B = 3.
 #include "hscot/analysis/FiniteFeedback.hpp"
 
@@ -54,7 +54,7 @@ struct BudgetSweepResult {
 /// The same from given draws (the heatmap command shares them).
 [[nodiscard]] BudgetSweepResult summarizeBudgetSweep(const FeedbackDraws& draws, const BudgetSweepOptions& options);
 
-/// The authors' stored means and stds (python-reference §13.1): [modality in the order above][budget 1..20 as in the
+/// The authors' stored means and stds (docs/reference-behaviour.md §13.1): [modality in the order above][budget 1..20 as in the
 /// default list]; empty when the budgets are not the default ones.
 struct ReferenceTable {
   std::array<std::array<double, 8>, 4> mean;

@@ -24,8 +24,9 @@
 //   Sampling    n directions u ~ N(0, I) (uniform on the sphere), p̂ = hits / n, Wilson score interval. Converged
 //               when the interval's half-width is at most relativeTarget·p̂; a thin cone (few or no hits within
 //               maxSamples) is Stuck, never a plausible-looking 0.
-//   HitAndRun   multiphase Monte Carlo with an annealed sequence of nested convex bodies (prior-work §7 R3). With c
-//               the cone's Chebyshev direction (below),
+//   HitAndRun   multiphase Monte Carlo with an annealed sequence of nested convex bodies (the multiphase scheme of
+//               Dyer, Frieze and Kannan's volume algorithms, sampled by hit-and-run). With c the cone's Chebyshev
+//               direction (below),
 //                 K(s) = { w : ‖w‖ ≤ 1, c·w ≥ 0, (v̂_i + s c)·w ≥ 0 ∀i },   K(∞) = half ball, K(0) = C ∩ B,
 //               nested as s decreases; G = ½ · Π_k p_k with p_k = vol K(s_{k+1}) / vol K(s_k)
 //                 = P(s_req(w) ≤ s_{k+1} | w uniform in K(s_k)),   s_req(w) = max_i (−v̂_i·w)/(c·w).

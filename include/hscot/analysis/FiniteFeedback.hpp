@@ -10,7 +10,7 @@
 //                  `horizon` steps from every non-terminal state); exact ties give no row;
 //   E-stop         B pool rollouts watched by the rational teacher (halt at the best halted return, Stay semantics);
 //   correction     B pool rollouts corrected by the best same-start alternative (feedback/Correction.hpp).
-// Reference protocol (python-reference §11.2, the authors' notebook): undiscounted sums of entered-state features,
+// Reference protocol (docs/reference-behaviour.md §11.2, the authors' notebook): undiscounted sums of entered-state features,
 // random rollouts with uniform non-terminal starts and horizon 20:
 //   demonstration  B starts drawn with replacement; per start 10 optimal rollouts (≤ 100 steps, random tie breaking)
 //                  against 100 random rollouts from the same start: F_opt − F_rand when w*·(F_opt − F_rand) > 0;

@@ -1,6 +1,6 @@
 #pragma once
 // The gBEC of one MDP from all optimal demonstrations (paper §3 and Appendix "How the feasible regions are
-// computed"; python-reference §11.1): with ψ = ψ^{π*} the action successor features of the tie-averaged optimal
+// computed"; docs/reference-behaviour.md §11.1): with ψ = ψ^{π*} the action successor features of the tie-averaged optimal
 // policy (Q*(s,a) = w*·ψ(s,a)), at every non-terminal state s, for every optimal a* and every non-optimal b,
 //
 //   v = ψ(s,a*) − ψ(s,b),   normalised (rows with ‖v‖₂ ≤ kZeroRow dropped),   gBEC = { w : v·w ≥ 0 for all v },

@@ -1,5 +1,5 @@
 #pragma once
-// The authors' grid measures of a 2-D feasible region (python-reference §11), and the exact values they approximate.
+// The authors' grid measures of a 2-D feasible region (docs/reference-behaviour.md §11.4), and the exact values they approximate.
 //
 //   squareGridFraction(V, n)  fraction of the n × n grid x_i = −1 + 2i/(n−1) (i = 0..n−1, numpy's linspace) on
 //                             [−1, 1]² with v·w ≥ 0 for every non-zero row; the two-MDP notebook uses n = 400, the

@@ -1,5 +1,5 @@
 #pragma once
-// The layout sweep (Appendix "Feasible reward regions across sampled layouts", Figs. 9–10; python-reference
+// The layout sweep (Appendix "Feasible reward regions across sampled layouts", Figs. 9–10; docs/reference-behaviour.md
 // §11.3): 2 × 3 GridWorlds with red [1, 0] and blue [0, 1] cells, γ = 0.99, deterministic moves, the two-MDP
 // example's w* = [−0.9701425, −0.24253563]. For k = 1..5 red cells: all (terminal ∈ 0..5, red subset of size k)
 // combinations, 6·C(6, k) of them (36, 90, 120, 90, 36), shuffled by stream ("layouts", k); the first `perK` are

@@ -6,7 +6,7 @@
 // area(gBEC ∩ [−1, 1]²)/4, and G = the exact fraction of the unit disk (arcs). Inclusion gBEC_1 ⊆ gBEC_2 holds when
 // every irredundant row of MDP 2 is implied by MDP 1's rows (an LP each: constraints/ConeImplication.hpp), strictly
 // when some row of MDP 1 is not implied by MDP 2's.
-// The authors' stored values (python-reference §13.2) are part of the result, for the comparison.
+// The authors' stored values (docs/reference-behaviour.md §13.2) are part of the result, for the comparison.
 #include "hscot/analysis/ConeVolume.hpp"
 #include "hscot/analysis/Gbec.hpp"
 #include "hscot/env/GridLayout.hpp"

@@ -16,7 +16,7 @@
 //
 // Sign. The key is not made sign-invariant: v and −v are different constraints (together they are the equality
 // v·w = 0, and one alone is half of it), so key(−v) = −key(v) ≠ key(v). The reference implementation flipped every
-// direction to a positive leading component, identifying v with −v (python-reference.md §12.8); this does not.
+// direction to a positive leading component, identifying v with −v (docs/reference-behaviour.md §12.8); this does not.
 //
 // Limits. Rounding is a partition of the line, so two rows that differ by noise can still straddle a grid boundary
 // (u_k within noise of (j + ½)·2^-30) and get different keys. That costs only a redundant row that deduplication

@@ -38,7 +38,7 @@ struct ConstraintUniverse {
   std::vector<int> elementOfRow;        ///< per row: the element with the same canonical key, or −1
   std::vector<std::vector<int>> environmentElements;        ///< U_k per training environment, ascending
   std::vector<std::vector<std::vector<int>>> atomElements;  ///< [k][atom]: the elements the atom produces, ascending
-  std::array<UniverseCounts, 4> perModality{};  ///< indexed by Modality
+  PerModality<UniverseCounts> perModality{};
   UniverseCounts total;
   RedundancyResult redundancy;  ///< of the union's distinct rows (indices there are into the distinct rows)
   std::vector<std::size_t> keptBecauseLpFailed;  ///< elements (indices into `elements`) kept only because an LP failed

@@ -7,7 +7,7 @@
 // regret_k over them (evaluateRegrets).
 //
 // Start distribution μ (RegretStart):
-//   UniformNonTerminal (default, the paper's and the authors' LavaWorld choice, python-reference §10.2),
+//   UniformNonTerminal (default, the paper's and the authors' LavaWorld choice, docs/reference-behaviour.md §10.2),
 //   AllStates          uniform over all S states including terminals (the authors' GridWorld choice, §10.1). Both
 //                      conventions give terminals V = 0, so this is UniformNonTerminal × (S − #terminals)/S,
 //   MdpStart           the MDP's own start distribution (Mdp::startDistribution()).
@@ -24,6 +24,7 @@
 // ŵ = c·w* (c > 0) gives π(ŵ) optimal under w*, so regret = 0 (to ties within tieTolerance: a first-index action
 // within tieTolerance of the best costs at most tieTolerance/(1 − γ) per state).
 
+#include "hscot/core/EnumNames.hpp"
 #include "hscot/core/Status.hpp"
 #include "hscot/core/Types.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
@@ -32,6 +33,7 @@
 #include "hscot/mdp/Mdp.hpp"
 #include "hscot/mdp/ValueIteration.hpp"
 
+#include <array>
 #include <limits>
 #include <string_view>
 #include <vector>
@@ -52,6 +54,13 @@ enum class RegretStart {
   }
   return "unknown";
 }
+
+/// The names configs, Python and result files use.
+inline constexpr std::array kRegretStartNames{
+    EnumName<RegretStart>{RegretStart::UniformNonTerminal, "non-terminal"},
+    EnumName<RegretStart>{RegretStart::AllStates, "all-states"},
+    EnumName<RegretStart>{RegretStart::MdpStart, "mdp-start"},
+};
 
 struct RegretOptions {
   RegretStart start = RegretStart::UniformNonTerminal;

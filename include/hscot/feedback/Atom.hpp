@@ -19,6 +19,8 @@
 #include "hscot/feedback/Modality.hpp"
 #include "hscot/feedback/Trajectory.hpp"
 
+#include <cstddef>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -32,6 +34,7 @@ inline constexpr double kTruthConsistencySlack = 1e-9;
 /// (DemonstrationCandidates::EveryState / SampledStates); every distinct (s_t, a_t) of a demonstrated trajectory
 /// for DemonstrationCandidates::Trajectories.
 struct DemonstrationAtom {
+  static constexpr Modality kModality = Modality::Demonstration;
   std::vector<StateId> states;
   std::vector<ActionId> actions;
   bool operator==(const DemonstrationAtom&) const = default;
@@ -39,6 +42,7 @@ struct DemonstrationAtom {
 
 /// Two distinct pool trajectories, the one the teacher preferred first.
 struct ComparisonAtom {
+  static constexpr Modality kModality = Modality::Comparison;
   int preferred = 0;
   int other = 0;
   bool operator==(const ComparisonAtom&) const = default;
@@ -46,6 +50,7 @@ struct ComparisonAtom {
 
 /// The teacher halted rollout `rollout` (a pool index) at time t: after s_0..s_t, 0 ≤ t < L.
 struct EStopAtom {
+  static constexpr Modality kModality = Modality::EStop;
   int rollout = 0;
   int haltTime = 0;
   EStopHalt halt = EStopHalt::Stay;  ///< what the halted trajectory does after s_t (feedback/EStop.hpp)
@@ -54,18 +59,32 @@ struct EStopAtom {
 
 /// The teacher replaced rollout `rollout` (a pool index) by `corrected`, a trajectory from the same start.
 struct CorrectionAtom {
+  static constexpr Modality kModality = Modality::Correction;
   int rollout = 0;
   Trajectory corrected;
   int correctedPoolIndex = -1;  ///< the pool index of `corrected`, or −1 for a fresh rollout
   bool operator==(const CorrectionAtom&) const = default;
 };
 
+/// One alternative per modality, in Modality's order: the payload says which modality an atom is.
 using AtomPayload = std::variant<DemonstrationAtom, ComparisonAtom, EStopAtom, CorrectionAtom>;
+
+namespace detail {
+template <std::size_t... I>
+constexpr bool payloadsInModalityOrder(std::index_sequence<I...>) {
+  return ((modalityIndex(std::variant_alternative_t<I, AtomPayload>::kModality) == I) && ...);
+}
+}  // namespace detail
+static_assert(std::variant_size_v<AtomPayload> == kModalityCount, "AtomPayload needs one alternative per modality");
+static_assert(detail::payloadsInModalityOrder(std::make_index_sequence<kModalityCount>{}),
+              "AtomPayload's alternatives must follow Modality's order");
+
+/// The modality of a payload.
+[[nodiscard]] inline Modality modalityOf(const AtomPayload& payload) { return static_cast<Modality>(payload.index()); }
 
 struct Atom {
   int environment = 0;  ///< index in the list of training environments given to the generator
-  Modality modality = Modality::Demonstration;
-  AtomPayload payload;       ///< the alternative of `modality`
+  AtomPayload payload;  ///< what the teacher said; its alternative is the atom's modality
   std::vector<Vector> rows;  ///< each v means w·v ≥ 0 (preferred minus other), not normalised, never zero
   double beta = 0.0;  ///< the rationality of the teacher who gave it (+∞ = rational; EStopRule::Reference: its β)
   /// Every row satisfies w*·v ≥ −slack (rowsConsistentWith). Always true for the rational teacher's comparisons,
@@ -73,6 +92,7 @@ struct Atom {
   /// teacher made a mistake), as may an E-stop of the authors' rule (EStopRule::Reference).
   bool consistentWithTruth = true;
 
+  [[nodiscard]] Modality modality() const { return modalityOf(payload); }
   bool operator==(const Atom&) const = default;
 };
 

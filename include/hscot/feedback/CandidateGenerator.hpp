@@ -6,7 +6,7 @@
 // training environments in the given order: ⌊B/K⌋ each, the first B mod K environments one more (10 over 4 →
 // 3, 3, 2, 2). A query is one draw of the modality (a pair, a rollout); it yields at most one atom (ties and
 // "the teacher lets it run" yield none). Demonstrations are not budgeted (settings.demoCandidates). Only requested
-// modalities are generated: no demonstrations unless requested (python-reference §12.1).
+// modalities are generated: no demonstrations unless requested (docs/reference-behaviour.md §12.1).
 //
 // Streams (core/Rng.hpp), for the environment with index k in the family and modality m (Modality's order):
 //   pool:           Rng(seed).child("pool", {k}), then .child("state", {s}) per start state, then one seed per
@@ -38,7 +38,7 @@ namespace hscot {
 [[nodiscard]] std::vector<int> splitBudget(int total, int parts);
 
 /// Per-modality numbers, indexed by Modality.
-using ModalityCounts = std::array<std::size_t, 4>;
+using ModalityCounts = PerModality<std::size_t>;
 
 /// The candidates of one training environment.
 struct EnvironmentCandidates {
@@ -46,11 +46,11 @@ struct EnvironmentCandidates {
   int familyIndex = 0;                       ///< index of the MDP in the family
   TrajectoryPool pool;                       ///< empty when no requested modality needed it
   std::vector<Atom> atoms;                   ///< demonstrations, then comparisons, E-stops, corrections
-  std::array<int, 4> queries{};              ///< per modality: the budget share (demonstrations: 0, not budgeted)
-  std::array<PoolRange, 4> modalityRange{};  ///< per modality: its block of `atoms`
+  PerModality<int> queries{};              ///< per modality: the budget share (demonstrations: 0, not budgeted)
+  PerModality<PoolRange> modalityRange{};  ///< per modality: its block of `atoms`
 
   [[nodiscard]] std::span<const Atom> atomsOf(Modality m) const {
-    const PoolRange r = modalityRange[static_cast<std::size_t>(m)];
+    const PoolRange r = modalityRange[m];
     return std::span<const Atom>(atoms).subspan(static_cast<std::size_t>(r.begin), static_cast<std::size_t>(r.size()));
   }
 };
@@ -58,7 +58,7 @@ struct EnvironmentCandidates {
 /// Seconds spent per stage. Stage times are summed over environments (thread-seconds); `wall` is the whole call.
 struct CandidateTimings {
   double pool = 0.0;
-  std::array<double, 4> modality{};  ///< indexed by Modality
+  PerModality<double> modality{};
   double wall = 0.0;
 };
 

@@ -3,8 +3,8 @@
 //
 // Each query draws two distinct pool indices i ≠ j uniformly (i = below(n), then j uniform over the rest), with
 // gain R_i − R_j (returns under w*, stored in the pool):
-//   an exact tie R_i == R_j gives no atom, for every teacher (the query is consumed, no retry: python-reference
-//   §4.1.5);
+//   an exact tie R_i == R_j gives no atom, for every teacher (the query is consumed, no retry:
+//   docs/reference-behaviour.md §4.4);
 //   otherwise the teacher prefers i with probability σ(β (R_i − R_j)) (rational: the higher return) and the atom
 //   is (τ+, τ−) with the single row  v = Φ(τ+) − Φ(τ−).
 // Pairs may repeat across queries. A Boltzmann teacher's row is violated by w* with probability σ(−β |R_i − R_j|).
@@ -20,5 +20,9 @@ namespace hscot {
 /// `queries` comparison queries on the pool (none when it has fewer than two trajectories).
 [[nodiscard]] std::vector<Atom> generateComparisonAtoms(const TrajectoryPool& pool, const Vector& trueReward,
                                                         int environment, int queries, double beta, Rng& rng);
+
+struct ModalityDescriptor;
+/// The comparison entry of the modality table (feedback/ModalityTable.hpp).
+[[nodiscard]] const ModalityDescriptor& comparisonModality();
 
 }  // namespace hscot

@@ -5,7 +5,7 @@
 // Fisher–Yates shuffle, one Rng::below per query, interleaved with the fresh rollouts and the teacher's draws, so a
 // larger budget extends a smaller one). The corrected rollouts are spread over the whole pool and do not depend on
 // thread timing (the authors' code keeps the "first to finish", which come from one or two start states:
-// python-reference §4.1.6, §12.6).
+// docs/reference-behaviour.md §4.5, §12.6).
 // For a rollout ξ_R of length L from s_0, the teacher's best alternative ξ_c is the highest-return trajectory among
 //   the other pool trajectories that start at s_0 (first in pool order among equals), then
 //   `correctionTrials` fresh random rollouts from s_0 with horizon L, drawn in order; one replaces the current
@@ -34,5 +34,9 @@ namespace hscot {
 [[nodiscard]] std::vector<Atom> generateCorrectionAtoms(const Mdp& mdp, const TrajectoryPool& pool,
                                                         const Vector& trueReward, int environment, int queries,
                                                         const FeedbackSettings& settings, Rng& rng);
+
+struct ModalityDescriptor;
+/// The correction entry of the modality table (feedback/ModalityTable.hpp).
+[[nodiscard]] const ModalityDescriptor& correctionModality();
 
 }  // namespace hscot

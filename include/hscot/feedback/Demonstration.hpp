@@ -5,7 +5,7 @@
 // (SolvedEnvironment::successorFeatures, so that Q*(s,a) = w*·ψ(s,a)):
 //   v_b = ψ(s,a*) − ψ(s,b)   for every action b ≠ a* that is not tied with a*,
 // i.e. "a* is at least as good as b". Tied actions give no row: the demonstration says nothing about their order.
-// With demoTieRows (the authors' code, python-reference §5.2 and §12.7) rows for the tied b ≠ a* are emitted too;
+// With demoTieRows (the authors' code, docs/reference-behaviour.md §5.2 and §12.7) rows for the tied b ≠ a* are emitted too;
 // w* satisfies them with equality (up to the 1e-8 accuracy of ψ·w* = Q*).
 //
 // Ties. b is tied with a* at s when
@@ -47,5 +47,9 @@ namespace hscot {
 [[nodiscard]] std::vector<Atom> generateDemonstrationAtoms(const Mdp& mdp, const SolvedEnvironment& solved,
                                                            const Vector& trueReward, int environment,
                                                            const FeedbackSettings& settings, Rng& rng);
+
+struct ModalityDescriptor;
+/// The demonstration entry of the modality table (feedback/ModalityTable.hpp).
+[[nodiscard]] const ModalityDescriptor& demonstrationModality();
 
 }  // namespace hscot

@@ -7,7 +7,7 @@
 //     s_0..s_t, then L − t steps that each re-enter s_t. Under the entering convention each such step earns φ(s_t):
 //       Φ(ξ_halted) = Σ_{k<t} γ^k φ(s_{k+1}) + Σ_{k=t}^{L−1} γ^k φ(s_t).
 //     (A feature-level construct: staying need not be an action of the MDP. t = 0 stays at the start.)
-//   Truncate (the authors' code, python-reference §5.5): the prefix s_0..s_t only,
+//   Truncate (the authors' code, docs/reference-behaviour.md §5.4): the prefix s_0..s_t only,
 //       Φ(ξ_halted) = Σ_{k<t} γ^k φ(s_{k+1}).
 // The atom's single row, formed directly as a sum of differences (no cancellation of two large sums):
 //   Stay:      v = Φ(ξ_halted) − Φ(ξ_R) = Σ_{k=t}^{L−1} γ^k (φ(s_t) − φ(s_{k+1}))
@@ -19,13 +19,13 @@
 //     halt semantics above), with gain g = w*·v(t*) = R(ξ_halted,t*) − R(ξ_R). It halts with probability σ(β g)
 //     (rational: iff g > 0; "continuing is at least as good" gives no atom); g == 0 exactly gives no atom for any
 //     teacher. A halt is an atom; not halting gives none.
-//   Reference: the authors' rule (python-reference §4.1.7), deterministic with its own β = estopReferenceBeta:
+//   Reference: the authors' rule (docs/reference-behaviour.md §4.6), deterministic with its own β = estopReferenceBeta:
 //     with undiscounted prefix returns c_u = Σ_{k≤u} r(s_{k+1}) and F = c_{L−1},
 //       u* = the first argmax over u ∈ [0, L−1] of  ℓ_u = β c_u − logsumexp(β F, β c_u),
 //     evaluated as scipy does in double precision (logsumexp(a, b) = log(e^{a−m} + e^{b−m}) + m, m = max(a, b)), so
 //     ℓ_u saturates to exactly 0 once β(c_u − F) ≳ 36.7 and u* is the first u reaching that. The halt time is
 //     t = u* + 1 (the authors halt after entering s_{u*+1}); t = L gives no atom. The row follows estopHalt (the
-//     authors' profile: Truncate); it may be violated by w* (discounted rows, undiscounted rule: §5.6 there).
+//     authors' profile: Truncate); it may be violated by w* (discounted rows, undiscounted rule: docs/reference-behaviour.md §5.5).
 //
 // Queries: min(budget, n) distinct pool rollouts drawn without replacement (a lazy Fisher–Yates shuffle: one
 // Rng::below per query, interleaved with the teacher's draws, so a larger budget extends a smaller one).
@@ -64,5 +64,9 @@ struct HaltChoice {
 [[nodiscard]] std::vector<Atom> generateEStopAtoms(const Mdp& mdp, const TrajectoryPool& pool, const Vector& trueReward,
                                                    int environment, int queries, const FeedbackSettings& settings,
                                                    Rng& rng);
+
+struct ModalityDescriptor;
+/// The E-stop entry of the modality table (feedback/ModalityTable.hpp).
+[[nodiscard]] const ModalityDescriptor& estopModality();
 
 }  // namespace hscot

@@ -1,10 +1,10 @@
 #pragma once
-// Settings of candidate-feedback generation. Defaults are the paper's settings (python-reference.md §4); the
+// Settings of candidate-feedback generation. Defaults are the paper's settings (docs/reference-behaviour.md §4); the
 // authors' as-run behaviours that differ from the paper are options, collected by the reference profile.
 
+#include "hscot/core/EnumNames.hpp"
 #include "hscot/feedback/Modality.hpp"
 
-#include <array>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -32,10 +32,24 @@ enum class EStopRule {
                      ///< returns c_t, full return F, evaluated in double precision (it saturates)
 };
 
+inline constexpr std::array kDemonstrationCandidatesNames{
+    EnumName<DemonstrationCandidates>{DemonstrationCandidates::EveryState, "every-state"},
+    EnumName<DemonstrationCandidates>{DemonstrationCandidates::SampledStates, "sampled-states"},
+    EnumName<DemonstrationCandidates>{DemonstrationCandidates::Trajectories, "trajectories"},
+};
+inline constexpr std::array kEStopHaltNames{
+    EnumName<EStopHalt>{EStopHalt::Stay, "stay"},
+    EnumName<EStopHalt>{EStopHalt::Truncate, "truncate"},
+};
+inline constexpr std::array kEStopRuleNames{
+    EnumName<EStopRule>{EStopRule::BestHaltedReturn, "best-halted-return"},
+    EnumName<EStopRule>{EStopRule::Reference, "reference"},
+};
+
 struct FeedbackSettings {
   std::vector<Modality> modalities{Modality::Demonstration};  ///< requested; only these are generated
   /// Generate demonstrations even when they are not requested, as the authors' GridWorld script does
-  /// (python-reference.md §12.1; reference profile only). The cell's setting (its name) stays the requested list.
+  /// (docs/reference-behaviour.md §12.1; reference profile only). The cell's setting (its name) stays the requested list.
   bool alwaysAddDemonstrations = false;
 
   // Trajectory pool: trajsPerState random rollouts from every non-terminal state, at most maxHorizon steps.
@@ -63,11 +77,10 @@ struct FeedbackSettings {
   // same horizon.
   int correctionTrials = 5;
 
-  /// Teacher rationality β per modality, indexed by Modality; +∞ = the rational teacher.
-  std::array<double, 4> beta{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                             std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  /// Teacher rationality β per modality; +∞ = the rational teacher.
+  PerModality<double> beta = PerModality<double>::filled(std::numeric_limits<double>::infinity());
 
-  [[nodiscard]] double betaOf(Modality m) const { return beta[static_cast<std::size_t>(m)]; }
+  [[nodiscard]] double betaOf(Modality m) const { return beta[m]; }
   [[nodiscard]] bool requested(Modality m) const;
   /// Throws std::invalid_argument naming the bad setting.
   void validate() const;

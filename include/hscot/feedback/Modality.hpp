@@ -1,7 +1,14 @@
 #pragma once
-// The four feedback modalities of the paper (§2.2).
+// The feedback modalities (paper §2.2), and PerModality<T>: one T per modality, indexed by the modality itself.
+//
+// The modalities are an open set with one table: adding one is its own files (feedback/<Name>.hpp/.cpp: payload,
+// generator, payload JSON, descriptor) plus one entry in each of three lists that are checked against each other at
+// compile time: the enumerator below with its names in kModalityNames, the payload alternative of AtomPayload
+// (feedback/Atom.hpp, same order: a mismatch fails a static_assert there), and its descriptor in
+// src/feedback/ModalityTable.cpp (a missing one fails a static_assert there). docs/development.md walks through it.
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <string_view>
 
@@ -9,25 +16,80 @@ namespace hscot {
 
 enum class Modality { Demonstration, Comparison, EStop, Correction };
 
-inline constexpr std::array<Modality, 4> kAllModalities = {Modality::Demonstration, Modality::Comparison,
-                                                           Modality::EStop, Modality::Correction};
+/// The names of each modality, in the enumerators' order.
+struct ModalityNames {
+  Modality modality;
+  std::string_view name;   ///< in configs and result files: "demonstration"
+  std::string_view label;  ///< in reports and figures: "Demonstration"
+};
 
-/// "demonstration", "comparison", "estop", "correction" (the names configs use).
+inline constexpr std::array kModalityNames{
+    ModalityNames{Modality::Demonstration, "demonstration", "Demonstration"},
+    ModalityNames{Modality::Comparison, "comparison", "Comparison"},
+    ModalityNames{Modality::EStop, "estop", "E-stop"},
+    ModalityNames{Modality::Correction, "correction", "Correction"},
+};
+
+inline constexpr std::size_t kModalityCount = kModalityNames.size();
+
+/// The modality's position in every per-modality list.
+[[nodiscard]] constexpr std::size_t modalityIndex(Modality modality) { return static_cast<std::size_t>(modality); }
+
+namespace detail {
+constexpr bool modalityNamesInOrder() {
+  for (std::size_t i = 0; i < kModalityNames.size(); ++i)
+    if (modalityIndex(kModalityNames[i].modality) != i) return false;
+  return true;
+}
+constexpr std::array<Modality, kModalityCount> allModalities() {
+  std::array<Modality, kModalityCount> out{};
+  for (std::size_t i = 0; i < kModalityCount; ++i) out[i] = kModalityNames[i].modality;
+  return out;
+}
+}  // namespace detail
+static_assert(detail::modalityNamesInOrder(), "kModalityNames must list the modalities in the enumerators' order");
+
+/// Every modality, in the enumerators' order (the order of atom lists and result files).
+inline constexpr std::array<Modality, kModalityCount> kAllModalities = detail::allModalities();
+
+/// The name configs use ("demonstration", "comparison", "estop", "correction").
 [[nodiscard]] constexpr std::string_view toString(Modality modality) {
-  switch (modality) {
-    case Modality::Demonstration: return "demonstration";
-    case Modality::Comparison: return "comparison";
-    case Modality::EStop: return "estop";
-    case Modality::Correction: return "correction";
-  }
-  return "unknown";
+  const std::size_t i = modalityIndex(modality);
+  return i < kModalityCount ? kModalityNames[i].name : std::string_view("unknown");
+}
+
+/// The label reports use ("Demonstration", ..., "E-stop", ...).
+[[nodiscard]] constexpr std::string_view modalityLabel(Modality modality) {
+  const std::size_t i = modalityIndex(modality);
+  return i < kModalityCount ? kModalityNames[i].label : std::string_view("unknown");
 }
 
 /// The modality called `name`, or nothing.
 [[nodiscard]] constexpr std::optional<Modality> modalityFromString(std::string_view name) {
-  for (const Modality m : kAllModalities)
-    if (toString(m) == name) return m;
+  for (const ModalityNames& entry : kModalityNames)
+    if (entry.name == name) return entry.modality;
   return std::nullopt;
 }
+
+/// One T per modality, indexed by Modality (an integer index does not compile), in kAllModalities order.
+template <typename T>
+struct PerModality {
+  std::array<T, kModalityCount> values{};
+
+  [[nodiscard]] constexpr T& operator[](Modality m) { return values[modalityIndex(m)]; }
+  [[nodiscard]] constexpr const T& operator[](Modality m) const { return values[modalityIndex(m)]; }
+  [[nodiscard]] constexpr auto begin() { return values.begin(); }
+  [[nodiscard]] constexpr auto end() { return values.end(); }
+  [[nodiscard]] constexpr auto begin() const { return values.begin(); }
+  [[nodiscard]] constexpr auto end() const { return values.end(); }
+  [[nodiscard]] static constexpr std::size_t size() { return kModalityCount; }
+  /// The same value for every modality.
+  [[nodiscard]] static constexpr PerModality filled(const T& value) {
+    PerModality out;
+    out.values.fill(value);
+    return out;
+  }
+  bool operator==(const PerModality&) const = default;
+};
 
 }  // namespace hscot

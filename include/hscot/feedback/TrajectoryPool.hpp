@@ -10,7 +10,7 @@
 // environments are processed), and any trajectory can be redrawn from its 8-byte seed.
 //
 // Pool index i = k·trajsPerState + j for the j-th rollout of the k-th non-terminal state. Stored once per
-// trajectory, while it is drawn (python-reference §12.19: the authors recompute them per query):
+// trajectory, while it is drawn (docs/reference-behaviour.md §12.19: the authors recompute them per query):
 //   features(): n × d, row i = Φ(τ_i) = Σ_{t<L_i} γ^t φ(s_{t+1})   (entering convention)
 //   returns():  n entries, R_i = w*·Φ(τ_i), summed in index order (so equal Φ give equal R: exact ties are exact)
 //   start, length L_i, endedInTerminal and the seed σ_i.

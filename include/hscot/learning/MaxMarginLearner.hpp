@@ -5,11 +5,11 @@
 // v̂_i = v_i/‖v_i‖₂ (rows with ‖v_i‖₂ < tolerance::kZeroRow constrain nothing and are dropped), so all margins are
 // comparable and lie in [−1, 1] on the ball ‖w‖₁ ≤ 1. ‖w‖₁ ≤ 1 is written as −u_j ≤ w_j ≤ u_j, Σ_j u_j ≤ 1.
 //
-// Objectives (LearnerObjective):
+// Objectives (LearnerObjective; § below: docs/reference-behaviour.md):
 //   MaxMargin (default, the paper's)   maximise t   s.t. v̂_i·w ≥ t ∀i,  ‖w‖₁ ≤ 1.
 //   ReferenceMeanMargin (the authors'  maximise (1/n) Σ_i v̂_i·w   s.t. v̂_i·w ≥ ε ∀i,  ‖w‖₁ ≤ 1
-//     GridWorld LP, python-reference   (their Σ_j a_j = 1 with a_j ≥ ±w_j is exactly ‖w‖₁ ≤ 1). ε = 1e-6 for HSCOT,
-//     §9.1)                             1e-3 for the uniform baseline (§8.2, §12.3).
+//     GridWorld LP, §9.1)              (their Σ_j a_j = 1 with a_j ≥ ±w_j is exactly ‖w‖₁ ≤ 1). ε = 1e-6 for HSCOT,
+//                                      1e-3 for the uniform baseline (§8.2, §12.3).
 //   ReferenceMaximin (the authors'     maximise m   s.t. v̂_i·w ≥ m ∀i,  m ≥ ε,  ‖w‖₁ ≤ 1;   ε = 1e-6 (§2.1, §9.2).
 //     LavaWorld LP, §9.2)
 // The authors return w = 0 whenever their LP is not optimal (§9.3: all Q = 0, the "always UP" policy). Here that
@@ -25,7 +25,7 @@
 //                is an implicit equality (0 = Σ y_i v̂_i·w with every term ≥ 0 on C); move them to E and repeat.
 //      Each round moves at least one row. It ends with
 //        a) the first LP positive: ŵ is the max-margin point of the relative interior (margin > 0 on I, 0 on E).
-//           Status ZeroMarginOnly (e.g. demonstration ties v, −v: python-reference §12.7, which w* meets with
+//           Status ZeroMarginOnly (e.g. demonstration ties v, −v: docs/reference-behaviour.md §12.7, which w* meets with
 //           equality and the authors' ε > 0 excludes).
 //        b) I empty and rank V̂_E < d: C is the linear subspace null(V̂_E); ŵ = a unit vector of it (the last right
 //           singular vector, ‖ŵ‖₁ = 1, first non-negligible entry positive). Status ZeroMarginOnly.
@@ -79,8 +79,8 @@ enum class LearnerObjective {
   return "unknown";
 }
 
-/// The authors' LP margin ε: 1e-6 (GridWorld HSCOT `--lp-epsilon`, LavaWorld `--epsilon`; python-reference §1.1,
-/// §2.1, §9). Their GridWorld uniform baseline hard-codes kReferenceBaselineEpsilon (§8.2, §12.3).
+/// The authors' LP margin ε: 1e-6 (GridWorld HSCOT `--lp-epsilon`, LavaWorld `--epsilon`; docs/reference-behaviour.md
+/// §1.1, §2.1, §9). Their GridWorld uniform baseline hard-codes kReferenceBaselineEpsilon (§8.2, §12.3).
 inline constexpr double kReferenceEpsilon = 1e-6;
 inline constexpr double kReferenceBaselineEpsilon = 1e-3;
 
@@ -145,5 +145,13 @@ struct LearnerResult {
 /// Learns ŵ from the rows of D (see the header comment). Throws std::invalid_argument when `rows` has no columns or
 /// a non-finite entry, or the options are out of range.
 [[nodiscard]] LearnerResult learnReward(const Matrix& rows, LpSolver& solver, const LearnerOptions& options = {});
+
+struct LearnerEntry;
+/// The three objectives in the learner registry (learning/LearnerRegistry.hpp): "max-margin", and the authors'
+/// "reference-mean-margin" and "reference-maximin" (both see D's non-redundant rows, as the authors' code does; keys
+/// epsilon and zero_on_failure).
+[[nodiscard]] LearnerEntry maxMarginLearner();
+[[nodiscard]] LearnerEntry referenceMeanMarginLearner();
+[[nodiscard]] LearnerEntry referenceMaximinLearner();
 
 }  // namespace hscot

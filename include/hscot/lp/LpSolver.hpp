@@ -13,9 +13,8 @@
 // throws std::invalid_argument naming the field and both sizes. Crossed finite bounds (lower > upper) are a valid,
 // infeasible LP.
 //
-// Backends: makeClpSolver() (COIN-OR CLP, the library's solver; src/lp/ClpSolver.cpp is the only file that includes
-// a CLP header). tests/lp/GlpkSolver is a test-only GLPK backend used to cross-check CLP. A solver object keeps state
-// between calls (CLP reuses one model and warm-starts from the last basis), so use one object per thread.
+// Backends: lp/LpBackends.hpp names them; makeDefaultLpSolver() is the one every algorithm of the library uses. A
+// solver object may keep state between calls (a warm start), so use one object per thread.
 
 #include "hscot/core/Types.hpp"
 
@@ -92,12 +91,5 @@ class LpSolver {
   /// from scratch. Callers use it to re-check an answer that looks inconsistent. Backends without state ignore it.
   virtual void reset() {}
 };
-
-/// The CLP backend. One ClpSimplex model per solver object: when a problem has the same variables and starts with
-/// the rows of the previous one, only the differences (new rows, bounds, objective) are passed to CLP and the last
-/// basis is the warm start; otherwise the model is reloaded. CLP's log is off. The first call tunes glibc malloc for
-/// the whole process (mmap threshold 32 MB, trim threshold 64 MB, top pad 16 MB): without it every CLP solve
-/// page-faults its factorization arrays back in, which made LP-heavy code 3× slower (src/lp/ClpSolver.cpp).
-[[nodiscard]] std::unique_ptr<LpSolver> makeClpSolver();
 
 }  // namespace hscot

@@ -1,6 +1,6 @@
 #pragma once
 // Coverage of the constraint universe U by a teaching set D — one definition for every method (the authors computed
-// it three different ways: python-reference.md §7.5, §12.4).
+// it three different ways: docs/reference-behaviour.md §7.4, §12.4).
 //
 //   exact:     u ∈ U is covered when some row of D has u's canonical key (the element's own direction);
 //              in the universe this is atomElements (constraints/Universe.hpp).

@@ -1,5 +1,5 @@
 #pragma once
-// HSCOT with implication coverage (beyond the paper; prior-work.md §7 R2).
+// HSCOT with implication coverage (beyond the paper: hscot's own extension).
 //
 // An element u of U counts as covered by D when the cone of D's rows implies it: u ∈ cone(D), one LP
 // (constraints/ConeImplication.hpp). The teacher
@@ -48,5 +48,9 @@ struct ImplicationHscotResult {
 [[nodiscard]] ImplicationHscotResult teachHscotByImplication(const CandidateAtoms& candidates,
                                                              const ConstraintUniverse& universe, LpSolver& solver,
                                                              const ImplicationHscotOptions& options = {});
+
+struct TeacherEntry;
+/// "hscot-implication" in the teacher registry (teaching/TeacherRegistry.hpp).
+[[nodiscard]] TeacherEntry implicationHscotTeacher();
 
 }  // namespace hscot

@@ -35,4 +35,11 @@ struct ScotResult {
 /// A training environment drawn uniformly from those with at least one atom (rng.below).
 [[nodiscard]] int randomTrainingEnvironment(const CandidateAtoms& candidates, Rng& rng);
 
+struct TeacherEntry;
+/// "scot-largest" and "scot-random" in the teacher registry (teaching/TeacherRegistry.hpp): SCOT in the environment
+/// with the largest |U_k|, or in one drawn from Rng(seed).child("scot-environment"). Facts: scot_environment (its
+/// family index) and scot_universe_size (|U^(k)|).
+[[nodiscard]] TeacherEntry scotLargestTeacher();
+[[nodiscard]] TeacherEntry scotRandomTeacher();
+
 }  // namespace hscot

@@ -44,9 +44,10 @@ except Exception as error:  # pragma: no cover - depends on the machine
 
 SINGLE_SETTINGS = ["demonstration", "comparison", "estop", "correction"]
 MIXED_SETTINGS = ["demonstration+comparison", "demonstration+estop", "demonstration+correction"]
-METHOD_ORDER = ["hscot", "uniform", "hscot-implication", "scot-largest", "scot-random"]
-METHOD_LABELS = {"hscot": "HSCOT", "uniform": "Uniform", "hscot-implication": "HSCOT (implication)",
-                 "scot-largest": "SCOT (largest env.)", "scot-random": "SCOT (random env.)"}
+# The teachers come from the results: their order is summary.csv's (the C++ report writes it in the teacher
+# registry's order), their labels are passed by `hscot report` (--method-labels, from the registry); a teacher
+# without a label is shown by its name.
+METHOD_LABELS: Dict[str, str] = {}
 # (hatch, edge line style) per method; HSCOT is the solid bar, uniform the dashed one as in the paper.
 METHOD_STYLES = {"hscot": ("", "solid"), "uniform": ("///", "dashed"), "hscot-implication": ("...", "solid"),
                  "scot-largest": ("xx", "dotted"), "scot-random": ("\\\\\\", "dashdot")}
@@ -114,6 +115,21 @@ def setting_label(setting: str) -> str:
 def setting_colour(setting: str) -> str:
     """The colour of a setting's bars: its last modality's colour (demo+X takes X's)."""
     return MODALITY_COLOURS.get(setting.split("+")[-1], "tab:gray")
+
+
+def methods_in_order(table: Summary) -> List[str]:
+    """The teachers of summary.csv, in its order (the teacher registry's)."""
+    return list(dict.fromkeys(k[2] for k in table))
+
+
+def parse_labels(text: str) -> Dict[str, str]:
+    """'hscot=HSCOT;uniform=Uniform' -> {'hscot': 'HSCOT', 'uniform': 'Uniform'} (malformed items are skipped)."""
+    labels = {}
+    for item in text.split(";"):
+        name, sep, label = item.partition("=")
+        if sep and name:
+            labels[name] = label
+    return labels
 
 
 def method_style(method: str) -> Tuple[str, str]:
@@ -185,11 +201,11 @@ def bar_figure(table: Summary, domain: str, metric: str, out_dir: str) -> List[s
     if not panels:
         warn(f"{stem}_{domain}: no {metric} rows")
         return []
-    all_methods = {k[2] for k in table}
     in_domain = {k[2] for k in table if k[0] == domain and k[3] == metric}
-    for method in ordered(list(all_methods - in_domain), METHOD_ORDER):
-        warn(f"{metric} {domain}: method {method} absent")
-    methods = ordered(list(in_domain), METHOD_ORDER)
+    for method in methods_in_order(table):
+        if method not in in_domain:
+            warn(f"{metric} {domain}: method {method} absent")
+    methods = [m for m in methods_in_order(table) if m in in_domain]
     widths = [max(3, len(s)) for _, s in panels]
     fig, axes = plt.subplots(1, len(panels), figsize=(1.6 + 1.35 * sum(widths), 4.0), squeeze=False,
                              gridspec_kw={"width_ratios": widths})
@@ -419,6 +435,8 @@ def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
     parser.add_argument("--maps", default="lava*",
                         help="teaching maps for the families matching this glob (default lava*, the paper's; * = all)")
     parser.add_argument("--seed", type=int, help="the seed of the teaching maps (default: the smallest present)")
+    parser.add_argument("--method-labels", default="",
+                        help="display names of the teachers, 'name=Label;...' (hscot report passes the registry's)")
     parser.add_argument("--high-regret", type=float, default=0.1,
                         help="training environments above this HSCOT regret get a yellow border (default 0.1)")
     return parser.parse_args(argv)
@@ -433,6 +451,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     if not os.path.isdir(args.results):
         print(f"report: {args.results} is not a directory", file=sys.stderr)
         return 2
+    METHOD_LABELS.update(parse_labels(args.method_labels))
     out_dir = args.out or os.path.join(args.results, "figures")
     os.makedirs(out_dir, exist_ok=True)
     plt.rcParams.update({"svg.hashsalt": "hscot-report", "font.size": 10})

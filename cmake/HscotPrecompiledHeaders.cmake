@@ -1,0 +1,17 @@
+# hscot_precompile_headers(target [HEADER...]): precompile the heavy third-party headers that most files of a target
+# include (Eigen, nlohmann/json, fmt and the standard library, plus the HEADERs given: GoogleTest for the tests,
+# pybind11 for the module), once per target instead of once per file. It roughly halves a build from scratch on
+# 2 cores (docs/development.md). The precompiled header is added in front of every file of the target, so a missing
+# #include of one of these headers goes unnoticed in such a build: configure with -DHSCOT_PRECOMPILED_HEADERS=OFF to
+# check the includes.
+option(HSCOT_PRECOMPILED_HEADERS "Precompile the heavy third-party headers (faster builds)" ON)
+
+function(hscot_precompile_headers target)
+  if(HSCOT_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} PRIVATE
+      <Eigen/Dense> <nlohmann/json.hpp> <fmt/format.h>
+      <algorithm> <array> <cmath> <cstdint> <filesystem> <functional> <map> <memory> <optional> <set> <span>
+      <string> <string_view> <utility> <variant> <vector>
+      ${ARGN})
+  endif()
+endfunction()

@@ -1,0 +1,51 @@
+#pragma once
+// The configuration of one experiment cell (`hscot run CONFIG`): the feedback stage's config (family, seed, split,
+// feedback settings; FeedbackConfig.hpp), plus the teachers to compare, the learner and the evaluation. Read from TOML
+// (docs/configs.md); every key defaults to the paper's setting; unknown keys, wrong types and bad values are errors
+// naming the file and the key.
+//
+//   [cell]        name = "" (derived: "<family>-<modality>+<modality>...")
+//   [environment] family, seed, count, heldout_fraction, name, true_reward, the family's parameters (FeedbackConfig)
+//   [feedback]    ...                                            (FeedbackConfig)
+//   [teaching]    methods = ["hscot", "uniform"] (teachers' names), uniform_trials = 10
+//   [learner]     objective = "max-margin" (a learner's name), epsilon = 1e-6, uniform_epsilon (unset),
+//                 zero_on_failure = false
+//   [evaluation]  start = "non-terminal" | "all-states" | "mdp-start", worst_case_ties = true
+//   [run]         threads = 0
+
+#include "hscot/evaluation/Regret.hpp"
+#include "hscot/config/FeedbackConfig.hpp"
+#include "hscot/learning/MaxMarginLearner.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hscot {
+
+struct CellConfig {
+  std::string name;  ///< empty: cellName() derives it
+  FeedbackConfig base;
+  std::vector<std::string> methods{"hscot", "uniform"};  ///< teachers by name (teaching/TeacherRegistry.hpp)
+  int uniformTrials = 10;  ///< R, the trials of a repeated teacher
+  std::string learnerName = "max-margin";  ///< learner.objective, by name (learning/LearnerRegistry.hpp)
+  LearnerOptions learner;  ///< the learner's options (its `objective` is set from learnerName when it runs)
+  /// ε of the reference objectives for the uniform baseline only: the authors' GridWorld baseline hard-codes 1e-3
+  /// (docs/reference-behaviour.md §8.2, §12.3; reference profile). Unset: the same learner as every other method.
+  std::optional<double> uniformEpsilon;
+  RegretOptions evaluation;
+};
+
+/// The configured name, or "<family>-<modalities joined by '+'>" (e.g. "gridworld-demonstration").
+[[nodiscard]] std::string cellName(const CellConfig& config);
+
+/// Parses TOML text; `source` names it in error messages, `folder` resolves relative environment.paths (empty: the
+/// working directory). Throws std::invalid_argument.
+[[nodiscard]] CellConfig parseCellConfig(std::string_view text, std::string_view source,
+                                         const std::filesystem::path& folder = {});
+/// Reads and parses a file. Throws std::invalid_argument naming the file.
+[[nodiscard]] CellConfig readCellConfig(const std::filesystem::path& path);
+
+}  // namespace hscot

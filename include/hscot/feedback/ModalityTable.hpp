@@ -1,0 +1,77 @@
+#pragma once
+// The modality descriptor table: what the pipeline needs to know about each modality, in one place, so that the
+// candidate generator, the result files and the analyses treat every modality alike (feedback/Modality.hpp says how
+// to add one).
+//
+//   usesPool        its atoms are drawn from the environment's trajectory pool (feedback/TrajectoryPool.hpp), which
+//                   is then built when the modality has a positive budget share there
+//   budgeted        it gets a share of FeedbackSettings::totalBudget as its queries (demonstrations are not
+//                   budgeted: FeedbackSettings::demoCandidates says how many)
+//   generate        its candidate atoms in one environment (the modality's header defines them exactly)
+//   payloadToJson   its payload as result files record it (docs/feedback-json.md); adds the pool indices it refers
+//                   to (their trajectories are written beside the atoms)
+//   payloadFromJson reads that JSON back, checked against the environment's MDP (indices in range, trajectories
+//                   possible); pool trajectories it refers to come from PayloadSource::poolTrajectory. Throws
+//                   std::invalid_argument naming `where` and the key
+
+#include "hscot/core/Rng.hpp"
+#include "hscot/core/Types.hpp"
+#include "hscot/feedback/Atom.hpp"
+#include "hscot/feedback/FeedbackSettings.hpp"
+#include "hscot/feedback/Modality.hpp"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <set>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace hscot {
+
+class Mdp;
+class TrajectoryPool;
+struct SolvedEnvironment;
+
+/// What a generator may use in one training environment.
+struct ModalityInput {
+  const Mdp& mdp;
+  const SolvedEnvironment& solved;
+  const TrajectoryPool& pool;  ///< empty unless the modality usesPool
+  const Vector& trueReward;    ///< w*
+  int environment = 0;         ///< the atoms' Atom::environment
+  int queries = 0;             ///< the budget share (0 for a modality that is not budgeted)
+  const FeedbackSettings& settings;
+};
+
+/// What a payload reader checks against: the environment, and the pool trajectories its file carries.
+struct PayloadSource {
+  const Mdp& mdp;
+  /// The pool trajectory with this index, or nullptr when the file does not carry it.
+  const Trajectory* (*poolTrajectory)(const void* context, int index) = nullptr;
+  const void* context = nullptr;
+  std::string_view where;  ///< names the payload in error messages, e.g. "atoms[3].payload"
+};
+
+struct ModalityDescriptor {
+  Modality modality = Modality::Demonstration;
+  bool usesPool = false;
+  bool budgeted = false;
+  std::vector<Atom> (*generate)(const ModalityInput& input, Rng& rng) = nullptr;
+  nlohmann::ordered_json (*payloadToJson)(const AtomPayload& payload, std::set<int>& referenced) = nullptr;
+  AtomPayload (*payloadFromJson)(const nlohmann::json& json, const PayloadSource& source) = nullptr;
+};
+
+/// The descriptor of `modality`.
+[[nodiscard]] const ModalityDescriptor& modalityDescriptor(Modality modality);
+
+/// The payload as JSON, by its modality's descriptor; the pool trajectories it refers to are added to `referenced`.
+[[nodiscard]] nlohmann::ordered_json payloadJson(const AtomPayload& payload, std::set<int>& referenced);
+
+/// The payload of modality `modality` read from JSON. Throws std::invalid_argument naming source.where.
+[[nodiscard]] AtomPayload payloadFromJson(Modality modality, const nlohmann::json& json, const PayloadSource& source);
+
+/// {"states": [...], "actions": [...]}
+[[nodiscard]] nlohmann::ordered_json trajectoryJson(std::span<const StateId> states, std::span<const ActionId> actions);
+
+}  // namespace hscot

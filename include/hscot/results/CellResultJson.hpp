@@ -1,0 +1,29 @@
+#pragma once
+// The result file of one experiment cell (`hscot run`; docs/run.md "The result file"): config echo and version,
+// universe sizes, per method the chosen atoms with rows and provenance, environments used, |D|, coverage, ŵ, learner
+// status and margin, regrets per environment and their means (both tie rules), per trial of a repeated teacher. No
+// timings, so the same config and seed give the same bytes whatever the thread count; timingsJson has them.
+
+#include "hscot/config/CellConfig.hpp"
+#include "hscot/run/CellRun.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace hscot {
+
+[[nodiscard]] nlohmann::ordered_json toJson(const CellResult& result);
+
+/// The config as recorded in the result file: family, seed-independent settings, methods, learner, evaluation.
+/// (The seed is recorded beside it.)
+[[nodiscard]] nlohmann::ordered_json cellConfigJson(const CellConfig& config);
+
+/// A hash of the hscot version, the cell name, the seed and cellConfigJson: a result file whose "config_hash"
+/// equals it was computed from this config (a sweep skips such cells when resumed).
+[[nodiscard]] std::string cellConfigHash(const CellConfig& config);
+
+/// Seconds per stage and per method run (the `.timings.json` file beside the result).
+[[nodiscard]] nlohmann::ordered_json timingsJson(const CellResult& result);
+
+}  // namespace hscot

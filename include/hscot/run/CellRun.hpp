@@ -1,0 +1,92 @@
+#pragma once
+// One experiment cell end to end (`hscot run CONFIG`): generate and solve the family, split it, generate the
+// training environments' candidate atoms, build the constraint universe U, then for every configured teacher:
+// teach (a teaching set D), learn ŵ from D's rows (learning/MaxMarginLearner.hpp, the same learner and settings for
+// every method), and evaluate ŵ on the training and held-out environments (evaluation/Regret.hpp), with coverage of
+// U measured one way for all (teaching/Coverage.hpp). Teachers and learners are looked up by name in their
+// registries (teaching/TeacherRegistry.hpp, learning/LearnerRegistry.hpp).
+//
+// Streams (core/Rng.hpp, root = the cell's seed): layouts and feedback as in `hscot feedback` (FeedbackRun.hpp);
+// each teacher's own (its header), e.g. uniform trial t: child("uniform", {t}). The trials of a repeated teacher run
+// in parallel, one slot each, so the result does not depend on the thread count.
+//
+// The learner sees D's rows deduplicated by canonical key (duplicates change no constraint; the max-margin optimum
+// does not depend on them). The authors' reference objectives additionally see D's non-redundant rows, as in their
+// code (docs/reference-behaviour.md §9.1), since their mean-margin objective depends on which rows are present.
+
+#include "hscot/constraints/Universe.hpp"
+#include "hscot/env/EnvironmentFamily.hpp"
+#include "hscot/evaluation/Regret.hpp"
+#include "hscot/config/CellConfig.hpp"
+#include "hscot/run/TrainTestSplit.hpp"
+#include "hscot/feedback/CandidateGenerator.hpp"
+#include "hscot/learning/MaxMarginLearner.hpp"
+#include "hscot/teaching/Coverage.hpp"
+#include "hscot/teaching/TeachingSet.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace hscot {
+
+/// Seconds per stage of one teacher run.
+struct MethodSeconds {
+  double teach = 0.0;
+  double learn = 0.0;     ///< learner LPs
+  double evaluate = 0.0;  ///< regrets + coverage
+};
+
+/// One run of one teacher (a uniform trial is one run).
+struct MethodRun {
+  TeachingSet teaching;
+  std::size_t teachingRows = 0;  ///< rows of D (all atoms' rows)
+  std::size_t learnerRows = 0;   ///< the rows the learner saw (after deduplication, and redundancy removal for the
+                                 ///< reference objectives)
+  CoverageResult coverage;
+  LearnerResult learned;
+  RegretSummary train;
+  RegretSummary heldOut;
+  nlohmann::ordered_json teacherFacts = nlohmann::ordered_json::object();  ///< the teacher's own result fields
+  std::size_t teacherLps = 0;  ///< LPs the teacher itself solved
+  MethodSeconds seconds;
+};
+
+struct MethodResult {
+  std::string method;           ///< the teacher's name
+  bool repeated = false;        ///< the teacher's trials (uniform): `runs` holds them in trial order
+  std::vector<MethodRun> runs;  ///< one run, or R trials
+};
+
+struct CellSeconds {
+  double family = 0.0, solve = 0.0, candidates = 0.0, universe = 0.0, total = 0.0;
+};
+
+struct CellResult {
+  CellConfig config;
+  EnvironmentFamily family;
+  TrainTestSplit split;
+  CandidateAtoms candidates;
+  ConstraintUniverse universe{1};
+  std::vector<MethodResult> methods;  ///< in the configured order
+  CellSeconds seconds;
+};
+
+/// Runs the cell. Throws std::invalid_argument for an invalid config.
+[[nodiscard]] CellResult runCell(const CellConfig& config);
+
+/// Means over a method's runs (for uniform: over trials) of the headline numbers.
+struct MethodSummary {
+  double heldOutRegret = 0.0;
+  double heldOutWorstTieRegret = 0.0;
+  double trainRegret = 0.0;
+  double exactCoverage = 0.0;
+  double impliedCoverage = 0.0;
+  double environmentsUsed = 0.0;
+  double atoms = 0.0;
+  std::size_t runs = 0;
+};
+[[nodiscard]] MethodSummary summarize(const MethodResult& method);
+
+}  // namespace hscot

@@ -1,0 +1,33 @@
+#pragma once
+// One run of the feedback stage (`hscot feedback CONFIG`): generate the family, solve every member under w*, split
+// it into training and held-out environments, generate the candidate atoms of the training environments, and build
+// the constraint universe U with U_k. results/FeedbackResultJson.hpp writes the
+// result as JSON (docs/feedback-json.md).
+
+#include "hscot/constraints/Universe.hpp"
+#include "hscot/env/EnvironmentFamily.hpp"
+#include "hscot/config/FeedbackConfig.hpp"
+#include "hscot/run/TrainTestSplit.hpp"
+#include "hscot/feedback/CandidateGenerator.hpp"
+
+namespace hscot {
+
+struct FeedbackStageSeconds {
+  double family = 0.0;      ///< generating the layouts
+  double solve = 0.0;       ///< value iteration + successor features of every member
+  double candidates = 0.0;  ///< trajectory pools and atoms (wall time)
+  double universe = 0.0;    ///< rows, deduplication, redundancy removal, U_k
+};
+
+struct FeedbackRunResult {
+  FeedbackConfig config;
+  EnvironmentFamily family;
+  TrainTestSplit split;
+  CandidateAtoms candidates;
+  ConstraintUniverse universe{1};
+  FeedbackStageSeconds seconds;
+};
+
+[[nodiscard]] FeedbackRunResult runFeedback(const FeedbackConfig& config);
+
+}  // namespace hscot

@@ -1,0 +1,69 @@
+#pragma once
+// The teachers by name: what `teaching.methods` lists in a config, what the cell runner runs, the order of the report's
+// tables, what Python's `teacher_names()` returns.
+//
+// A teacher maps the cell's candidates and universe to a teaching set D. Its entry says how to run it:
+//   repeated   it is a random baseline: it runs `teaching.uniform_trials` times, trial t with its own stream, and the
+//              result file keeps every trial ("trials" instead of "result")
+//   sizedBy    it draws as many atoms as that teacher chose (the uniform baseline: "hscot"), which then runs first
+//   teach      the teacher itself; `facts` are its own result fields, written into its run's JSON (after
+//              "uncovered_elements"), e.g. SCOT's environment
+// Adding a teacher is its own files (teaching/<Name>.hpp/.cpp, defining its entry) plus one line in kTeachers
+// (src/teaching/TeacherRegistry.cpp); docs/development.md walks through an example.
+
+#include "hscot/constraints/Universe.hpp"
+#include "hscot/feedback/CandidateGenerator.hpp"
+#include "hscot/lp/LpSolver.hpp"
+#include "hscot/teaching/TeachingSet.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace hscot {
+
+/// What a teacher sees.
+struct TeacherInput {
+  const CandidateAtoms& candidates;
+  const ConstraintUniverse& universe;
+  LpSolver& solver;
+  std::uint64_t seed = 0;       ///< the cell's root seed: a teacher's streams are children of Rng(seed)
+  std::size_t trial = 0;        ///< repeated teachers: the trial, 0 ≤ trial < uniform_trials
+  std::size_t atomCount = 0;    ///< teachers with sizedBy: |D| of that teacher
+};
+
+struct TeacherOutput {
+  TeachingSet teaching;
+  nlohmann::ordered_json facts = nlohmann::ordered_json::object();  ///< teacher-specific result fields
+  std::size_t lpsSolved = 0;  ///< LPs the teacher itself solved
+};
+
+struct TeacherEntry {
+  std::string_view name;         ///< in configs and result files, e.g. "hscot"
+  std::string_view label;        ///< in reports and figures, e.g. "HSCOT"
+  std::string_view description;  ///< one line, for docs and error messages
+  bool repeated = false;
+  std::string_view sizedBy;      ///< empty: none
+  TeacherOutput (*teach)(const TeacherInput& input) = nullptr;
+};
+
+/// Every teacher, in the order of reports.
+[[nodiscard]] std::span<const TeacherEntry> teacherRegistry();
+
+/// The teacher called `name`, or nullptr.
+[[nodiscard]] const TeacherEntry* findTeacher(std::string_view name);
+
+/// The teacher called `name`. Throws std::invalid_argument naming it and the known ones.
+[[nodiscard]] const TeacherEntry& teacherNamed(std::string_view name);
+
+/// "hscot, hscot-implication, ...": the names, for error messages.
+[[nodiscard]] std::string teacherNames();
+
+/// The teacher's place in teacherRegistry() (unknown names after every known one).
+[[nodiscard]] std::size_t teacherRank(std::string_view name);
+
+}  // namespace hscot

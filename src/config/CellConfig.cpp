@@ -1,0 +1,98 @@
+#include "hscot/config/CellConfig.hpp"
+
+#include "hscot/core/AtomicFile.hpp"
+#include "hscot/learning/LearnerRegistry.hpp"
+#include "hscot/teaching/TeacherRegistry.hpp"
+#include "CellConfigTable.hpp"
+#include "FeedbackSections.hpp"
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <utility>
+
+namespace hscot {
+namespace {
+
+using config::Section;
+
+}  // namespace
+
+std::string cellName(const CellConfig& config) {
+  if (!config.name.empty()) return config.name;
+  std::string name = familyName(config.base) + "-";
+  for (std::size_t i = 0; i < config.base.feedback.modalities.size(); ++i)
+    name += (i ? "+" : "") + std::string(toString(config.base.feedback.modalities[i]));
+  return name;
+}
+
+CellConfig parseCellConfigTable(const toml::table& root, const std::string& src, bool allowSweep,
+                                const std::filesystem::path& folder) {
+  CellConfig config;
+  std::set<std::string> topKeys{"cell", "environment", "feedback", "teaching", "learner", "evaluation", "run"};
+  if (allowSweep) topKeys.insert("sweep");
+  const Section top(&root, "", src, topKeys);
+
+  const Section cell(top.table("cell"), "cell", src, {"name"});
+  cell.read("name", config.name);
+  if (config.name.find_first_of("/\\") != std::string::npos || config.name == "." || config.name == "..")
+    cell.fail("name", fmt::format("\"{}\" is not a valid folder name", config.name));
+
+  readFeedbackSections(top, config.base, folder);
+
+  const Section teaching(top.table("teaching"), "teaching", src, {"methods", "uniform_trials"});
+  if (const toml::node* node = teaching.find("methods")) {
+    const toml::array* list = node->as_array();
+    if (list == nullptr) teaching.fail("methods", "expected an array of method names");
+    config.methods.clear();
+    for (const toml::node& item : *list) {
+      const auto name = item.value_exact<std::string>();
+      if (!name || findTeacher(*name) == nullptr)
+        teaching.fail("methods", fmt::format("unknown method {} (known: {})",
+                                             name ? "\"" + *name + "\"" : std::string("(not a string)"), teacherNames()));
+      if (std::find(config.methods.begin(), config.methods.end(), *name) != config.methods.end())
+        teaching.fail("methods", fmt::format("\"{}\" is listed twice", *name));
+      config.methods.push_back(*name);
+    }
+    if (config.methods.empty()) teaching.fail("methods", "is empty: list at least one teaching method");
+  }
+  teaching.read("uniform_trials", config.uniformTrials, 1, 1'000'000);
+  for (const std::string& method : config.methods) {
+    const TeacherEntry& teacher = teacherNamed(method);
+    if (!teacher.sizedBy.empty() &&
+        std::find(config.methods.begin(), config.methods.end(), teacher.sizedBy) == config.methods.end())
+      teaching.fail("methods", fmt::format("\"{}\" draws as many atoms as \"{}\" chose: list \"{}\" too", method,
+                                           teacher.sizedBy, teacher.sizedBy));
+  }
+
+  const Section learner(top.table("learner"), "learner", src,
+                        {"objective", "epsilon", "uniform_epsilon", "zero_on_failure"});
+  learner.read("objective", config.learnerName);
+  if (findLearner(config.learnerName) == nullptr)
+    learner.fail("objective", fmt::format("unknown learner \"{}\" (known: {})", config.learnerName, learnerNames()));
+  learner.read("epsilon", config.learner.referenceEpsilon);
+  if (!(config.learner.referenceEpsilon > 0.0 && config.learner.referenceEpsilon < 1.0))
+    learner.fail("epsilon", fmt::format("{} is not in (0, 1)", config.learner.referenceEpsilon));
+  learner.read("zero_on_failure", config.learner.referenceZeroOnFailure);
+  if (learner.find("uniform_epsilon") != nullptr) {
+    double epsilon = 0.0;
+    learner.read("uniform_epsilon", epsilon);
+    if (!(epsilon > 0.0 && epsilon < 1.0)) learner.fail("uniform_epsilon", fmt::format("{} is not in (0, 1)", epsilon));
+    config.uniformEpsilon = epsilon;
+  }
+
+  const Section evaluation(top.table("evaluation"), "evaluation", src, {"start", "worst_case_ties"});
+  evaluation.readChoice("start", config.evaluation.start, kRegretStartNames);
+  evaluation.read("worst_case_ties", config.evaluation.worstCaseTies);
+  return config;
+}
+
+CellConfig parseCellConfig(std::string_view text, std::string_view source, const std::filesystem::path& folder) {
+  return parseCellConfigTable(config::parseToml(text, source), std::string(source), false, folder);
+}
+
+CellConfig readCellConfig(const std::filesystem::path& path) {
+  return parseCellConfig(readTextFile(path), path.string(), path.parent_path());
+}
+
+}  // namespace hscot

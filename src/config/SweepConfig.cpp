@@ -1,0 +1,136 @@
+#include "hscot/config/SweepConfig.hpp"
+
+#include "hscot/core/AtomicFile.hpp"
+#include "hscot/core/Error.hpp"
+#include "CellConfigTable.hpp"
+#include "TomlSection.hpp"
+
+#include <charconv>
+#include <set>
+#include <utility>
+
+namespace hscot {
+namespace {
+
+using config::Section;
+
+constexpr int kMaxIncludeDepth = 8;
+
+SweepConfig parseSweep(std::string_view text, const std::string& source, const std::filesystem::path& folder,
+                       int depth) {
+  if (depth > kMaxIncludeDepth) throwInvalid("{}: sweep.include nests more than {} files deep", source, kMaxIncludeDepth);
+  const toml::table root = config::parseToml(text, source);
+  SweepConfig sweep;
+  const toml::node* sweepNode = root.get("sweep");
+  if (sweepNode == nullptr) {  // one cell
+    sweep.cells.push_back(parseCellConfigTable(root, source, false, folder));
+    return sweep;
+  }
+  if (!sweepNode->is_table()) throwInvalid("{}: sweep: expected a table", source);
+  const Section table(sweepNode->as_table(), "sweep", source, {"include", "modalities", "seeds"});
+
+  if (const toml::node* include = table.find("include")) {
+    if (root.size() != 1 || table.find("modalities") || table.find("seeds"))
+      table.fail("include", "a file that includes others holds nothing but sweep.include");
+    const toml::array* list = include->as_array();
+    if (list == nullptr || list->empty()) table.fail("include", "expected a non-empty array of file names");
+    for (const toml::node& item : *list) {
+      const auto name = item.value_exact<std::string>();
+      if (!name) table.fail("include", "expected file names (strings)");
+      const std::filesystem::path path = folder / *name;
+      SweepConfig part = parseSweep(readTextFile(path), path.string(), path.parent_path(), depth + 1);
+      for (CellConfig& cell : part.cells) sweep.cells.push_back(std::move(cell));
+    }
+  } else {
+    const CellConfig base = parseCellConfigTable(root, source, true, folder);
+    std::vector<std::vector<Modality>> settings;
+    if (const toml::node* node = table.find("modalities")) {
+      const toml::array* list = node->as_array();
+      if (list == nullptr || list->empty()) table.fail("modalities", "expected a non-empty array of modality lists");
+      for (const toml::node& entry : *list) {
+        const toml::array* names = entry.as_array();
+        if (names == nullptr || names->empty())
+          table.fail("modalities", "each entry is a non-empty list of modality names, e.g. [\"demonstration\"]");
+        std::vector<Modality> modalities;
+        for (const toml::node& item : *names) {
+          const auto name = item.value_exact<std::string>();
+          const auto modality = name ? modalityFromString(*name) : std::nullopt;
+          if (!modality)
+            table.fail("modalities", fmt::format("unknown modality {}", name ? "\"" + *name + "\"" : "(not a string)"));
+          for (const Modality m : modalities)
+            if (m == *modality) table.fail("modalities", fmt::format("\"{}\" is listed twice in one entry", *name));
+          modalities.push_back(*modality);
+        }
+        settings.push_back(std::move(modalities));
+      }
+    } else {
+      settings.push_back(base.base.feedback.modalities);
+    }
+    if (!base.name.empty() && settings.size() > 1)
+      table.fail("modalities", "cell.name names one cell: leave it empty to sweep several modality settings");
+    std::vector<std::uint64_t> seeds{base.base.seed};
+    if (const toml::node* node = table.find("seeds")) {
+      const toml::array* list = node->as_array();
+      if (list == nullptr || list->empty()) table.fail("seeds", "expected a non-empty array of seeds");
+      seeds.clear();
+      for (const toml::node& item : *list) {
+        const auto seed = item.value_exact<std::int64_t>();
+        if (!seed || *seed < 0) table.fail("seeds", "expected non-negative integers");
+        seeds.push_back(static_cast<std::uint64_t>(*seed));
+      }
+    }
+    for (const std::vector<Modality>& modalities : settings) {
+      for (const std::uint64_t seed : seeds) {
+        CellConfig cell = base;
+        cell.base.feedback.modalities = modalities;
+        cell.base.seed = seed;
+        cell.name = cellName(cell);
+        sweep.cells.push_back(std::move(cell));
+      }
+    }
+  }
+  std::set<std::pair<std::string, std::uint64_t>> seen;
+  for (const CellConfig& cell : sweep.cells)
+    if (!seen.emplace(cellName(cell), cell.base.seed).second)
+      throwInvalid("{}: cell '{}' with seed {} appears twice in the sweep", source, cellName(cell), cell.base.seed);
+  return sweep;
+}
+
+}  // namespace
+
+SweepConfig parseSweepConfig(std::string_view text, std::string_view source, const std::filesystem::path& folder) {
+  return parseSweep(text, std::string(source), folder, 0);
+}
+
+SweepConfig readSweepConfig(const std::filesystem::path& path) {
+  return parseSweep(readTextFile(path), path.string(), path.parent_path(), 0);
+}
+
+std::vector<std::uint64_t> parseSeedList(std::string_view text) {
+  std::vector<std::uint64_t> seeds;
+  const auto number = [&](std::string_view part) {
+    std::uint64_t value = 0;
+    const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
+    if (error != std::errc() || end != part.data() + part.size() || part.empty())
+      throwInvalid("--seeds: '{}' is not a seed (expected e.g. 1337,1340 or 1337-1346)", part);
+    return value;
+  };
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string_view part = text.substr(start, comma - start);
+    const std::size_t dash = part.find('-');
+    if (dash == std::string_view::npos) {
+      seeds.push_back(number(part));
+    } else {
+      const std::uint64_t first = number(part.substr(0, dash));
+      const std::uint64_t last = number(part.substr(dash + 1));
+      if (last < first || last - first > 1'000'000) throwInvalid("--seeds: '{}' is not an increasing range", part);
+      for (std::uint64_t s = first; s <= last; ++s) seeds.push_back(s);
+    }
+    start = comma + 1;
+  }
+  return seeds;
+}
+
+}  // namespace hscot

@@ -1,0 +1,299 @@
+#include "hscot/report/Report.hpp"
+
+#include "hscot/core/AtomicFile.hpp"
+#include "hscot/core/CsvNumber.hpp"
+#include "hscot/core/Error.hpp"
+#include "hscot/core/ReferenceNumbers.hpp"
+#include "hscot/teaching/TeacherRegistry.hpp"
+#include "hscot/report/PlotScript.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+namespace hscot {
+namespace {
+
+using Json = nlohmann::json;
+
+constexpr std::size_t kMetrics = std::size(kReportMetrics);
+
+constexpr const char* kSettingOrder[] = {"demonstration",
+                                         "comparison",
+                                         "estop",
+                                         "correction",
+                                         "demonstration+comparison",
+                                         "demonstration+estop",
+                                         "demonstration+correction"};
+
+template <std::size_t N>
+std::size_t rank(const char* const (&order)[N], const std::string& value) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (value == order[i]) return i;
+  return N;
+}
+
+double numberOrNan(const Json& value) { return value.is_number() ? value.get<double>() : std::nan(""); }
+
+std::string published(const std::string& domain, const std::string& setting, const std::string& method,
+                      const std::string& metric) {
+  // The authors' LavaMiniGrid is our walled "lavaworld" in paper semantics and "lavaworld-open" as they ran it.
+  const std::string paperDomain = domain == "lavaworld-open" ? std::string("lavaworld") : domain;
+  return publishedReportValue(paperDomain, setting, method, metric);
+}
+
+
+std::string meanPlusMinus(const AggregateRow* row, bool standardError, int decimals) {
+  if (row == nullptr || row->n == 0) return "–";
+  return fmt::format("{:.{}f} ± {:.{}f}", row->mean, decimals, standardError ? row->se : row->std, decimals);
+}
+
+/// Distinct values of a field, in report order.
+std::vector<std::string> domainsOf(const std::vector<AggregateRow>& rows) {
+  std::vector<std::string> out;
+  for (const AggregateRow& r : rows)
+    if (std::find(out.begin(), out.end(), r.domain) == out.end()) out.push_back(r.domain);
+  return out;
+}
+std::vector<std::string> settingsOf(const std::vector<AggregateRow>& rows, const std::string& domain) {
+  std::vector<std::string> out;
+  for (const AggregateRow& r : rows)
+    if (r.domain == domain && std::find(out.begin(), out.end(), r.setting) == out.end()) out.push_back(r.setting);
+  return out;
+}
+std::vector<std::string> methodsOf(const std::vector<AggregateRow>& rows) {
+  std::vector<std::string> out;
+  for (const AggregateRow& r : rows)
+    if (std::find(out.begin(), out.end(), r.method) == out.end()) out.push_back(r.method);
+  std::sort(out.begin(), out.end(), [](const std::string& a, const std::string& b) {
+    return std::make_pair(teacherRank(a), a) < std::make_pair(teacherRank(b), b);
+  });
+  return out;
+}
+
+/// A per-domain table: rows = settings, columns = methods (value, and the paper's beside hscot and uniform).
+void metricTable(std::ostringstream& md, const std::vector<AggregateRow>& rows, const AggregateIndex& index,
+                 const std::string& metric, bool standardError, int decimals) {
+  const std::vector<std::string> methods = methodsOf(rows);
+  for (const std::string& domain : domainsOf(rows)) {
+    md << "\n**" << domain << "**\n\n| setting |";
+    for (const std::string& m : methods) {
+      md << " " << m << " |";
+      if (m == "hscot" || m == "uniform") md << " " << m << " (paper) |";
+    }
+    md << "\n|---|";
+    for (const std::string& m : methods) md << (m == "hscot" || m == "uniform" ? "---|---|" : "---|");
+    md << "\n";
+    for (const std::string& setting : settingsOf(rows, domain)) {
+      md << "| " << setting << " |";
+      for (const std::string& m : methods) {
+        md << " " << meanPlusMinus(index.find(domain, setting, m, metric), standardError, decimals) << " |";
+        if (m == "hscot" || m == "uniform") {
+          const std::string paper = published(domain, setting, m, metric);
+          md << " " << (paper.empty() ? "–" : paper) << " |";
+        }
+      }
+      md << "\n";
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<ResultRecord> readResults(const std::filesystem::path& folder) {
+  std::error_code error;
+  if (!std::filesystem::is_directory(folder, error)) throwInvalid("report: {}: no such folder", folder.string());
+  std::vector<std::filesystem::path> files;
+  for (const auto& cell : std::filesystem::directory_iterator(folder)) {
+    if (!cell.is_directory()) continue;
+    for (const auto& entry : std::filesystem::directory_iterator(cell.path())) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("seed_", 0) == 0 && name.size() > 10 && name.ends_with(".json") && !name.ends_with(".timings.json"))
+        files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throwInvalid("report: {} holds no result file (<cell>/seed_<S>.json)", folder.string());
+
+  std::vector<ResultRecord> records;
+  for (const std::filesystem::path& file : files) {
+    Json json;
+    try {
+      json = Json::parse(readTextFile(file));
+      if (json.value("job", "") != "run") throwInvalid("not a result of hscot run");
+      std::string setting;
+      for (const Json& m : json.at("config").at("settings").at("modalities"))
+        setting += (setting.empty() ? "" : "+") + m.get<std::string>();
+      for (const auto& [method, entry] : json.at("methods").items()) {
+        ResultRecord record;
+        record.cell = json.at("cell").get<std::string>();
+        record.domain = json.at("config").at("family").get<std::string>();
+        record.setting = setting;
+        record.seed = json.at("seed").get<std::uint64_t>();
+        record.method = method;
+        const Json& summary = entry.at("summary");
+        for (const char* metric : kReportMetrics)  // the cell file's summary key is "mean_<metric>"
+          record.values.push_back(numberOrNan(summary.at(std::string("mean_") + metric)));
+        records.push_back(std::move(record));
+      }
+    } catch (const std::exception& e) {
+      throwInvalid("report: {}: {}", file.string(), e.what());
+    }
+  }
+  return records;
+}
+
+AggregateIndex::AggregateIndex(const std::vector<AggregateRow>& rows) {
+  for (const AggregateRow& r : rows) index_[r.domain + "/" + r.setting + "/" + r.method + "/" + r.metric] = &r;
+}
+
+const AggregateRow* AggregateIndex::find(const std::string& domain, const std::string& setting,
+                                         const std::string& method, const std::string& metric) const {
+  const auto it = index_.find(domain + "/" + setting + "/" + method + "/" + metric);
+  return it == index_.end() ? nullptr : it->second;
+}
+
+std::vector<AggregateRow> aggregateResults(const std::vector<ResultRecord>& records) {
+  using Key = std::tuple<std::string, std::size_t, std::string, std::size_t, std::string, std::size_t>;
+  std::map<Key, std::vector<double>> groups;
+  for (const ResultRecord& r : records) {
+    for (std::size_t m = 0; m < kMetrics && m < r.values.size(); ++m) {
+      const Key key{r.domain, rank(kSettingOrder, r.setting), r.setting, teacherRank(r.method), r.method, m};
+      auto& values = groups[key];
+      if (!std::isnan(r.values[m])) values.push_back(r.values[m]);
+    }
+  }
+  std::vector<AggregateRow> rows;
+  for (const auto& [key, values] : groups) {
+    AggregateRow row;
+    row.domain = std::get<0>(key);
+    row.setting = std::get<2>(key);
+    row.method = std::get<4>(key);
+    row.metric = kReportMetrics[std::get<5>(key)];
+    row.n = values.size();
+    if (row.n == 0) {
+      row.mean = row.std = row.se = std::nan("");
+    } else {
+      double sum = 0.0;
+      for (const double v : values) sum += v;
+      row.mean = sum / static_cast<double>(row.n);
+      double squares = 0.0;
+      for (const double v : values) squares += (v - row.mean) * (v - row.mean);
+      row.std = std::sqrt(squares / static_cast<double>(row.n));  // population standard deviation
+      row.se = row.std / std::sqrt(static_cast<double>(row.n));
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) {
+  ReportResult result;
+  result.records = readResults(folder);
+  result.rows = aggregateResults(result.records);
+
+  std::set<std::pair<std::string, std::uint64_t>> present;
+  for (const ResultRecord& r : result.records) present.emplace(r.cell, r.seed);
+  result.files = present.size();
+  const std::filesystem::path manifest = folder / kSweepManifest;
+  std::error_code error;
+  if (std::filesystem::is_regular_file(manifest, error)) {
+    std::istringstream in(readTextFile(manifest));
+    std::string cell;
+    std::uint64_t seed = 0;
+    while (in >> cell >> seed)
+      if (!present.count({cell, seed})) result.missing.push_back(fmt::format("{} seed {}", cell, seed));
+  }
+
+  std::ostringstream csv;
+  csv << "domain,setting,method,metric,mean,std,se,n\n";
+  for (const AggregateRow& r : result.rows)
+    csv << r.domain << ',' << r.setting << ',' << r.method << ',' << r.metric << ',' << csvNumber(r.mean) << ','
+        << csvNumber(r.std) << ',' << csvNumber(r.se) << ',' << r.n << '\n';
+  writeFileAtomically(folder / "summary.csv", csv.str());
+
+  const AggregateIndex index(result.rows);
+  std::set<std::uint64_t> seeds;
+  for (const ResultRecord& r : result.records) seeds.insert(r.seed);
+  std::ostringstream md;
+  md << "# Report\n\n" << result.files << " result files (cell × seed), " << seeds.size()
+     << " seeds. Means over seeds; a uniform seed is the mean of its trials. Paper values: "
+        "data/reference/reference-numbers.json, described in docs/reference-behaviour.md §13 (≈: read off the "
+        "published bar charts).\n";
+  if (!result.missing.empty()) {
+    md << "\n**Missing** (expected by " << kSweepManifest << "): ";
+    for (std::size_t i = 0; i < result.missing.size(); ++i) md << (i ? ", " : "") << result.missing[i];
+    md << "\n";
+  }
+
+  md << "\n## Table 1: environments activated (mean ± std over seeds)\n\n| setting |";
+  const std::vector<std::string> domains = domainsOf(result.rows);
+  for (const std::string& d : domains) md << " " << d << " HSCOT | (paper) | " << d << " uniform | (paper) |";
+  md << " aggregate HSCOT | aggregate uniform |\n|---|";
+  for (std::size_t i = 0; i < domains.size(); ++i) md << "---|---|---|---|";
+  md << "---|---|\n";
+  for (const char* setting : {"demonstration", "correction", "comparison", "estop"}) {
+    bool any = false;
+    for (const std::string& d : domains) any = any || index.find(d, setting, "hscot", "environments") != nullptr;
+    if (!any) continue;
+    md << "| " << setting << " |";
+    double sumH = 0.0, sumU = 0.0;
+    int nH = 0, nU = 0;
+    for (const std::string& d : domains) {
+      for (const char* method : {"hscot", "uniform"}) {
+        const AggregateRow* row = index.find(d, setting, method, "environments");
+        const std::string paper = published(d, setting, method, "environments");
+        md << " " << meanPlusMinus(row, false, 1) << " | " << (paper.empty() ? "–" : paper) << " |";
+        if (row != nullptr && row->n > 0) {
+          (std::string(method) == "hscot" ? sumH : sumU) += row->mean;
+          ++(std::string(method) == "hscot" ? nH : nU);
+        }
+      }
+    }
+    md << " " << (nH ? fmt::format("{:.1f}", sumH / nH) : "–") << " | " << (nU ? fmt::format("{:.1f}", sumU / nU) : "–")
+       << " |\n";
+  }
+  md << "\n(The paper's Table 1 caption says ± std; the authors' notebook computes standard errors, "
+        "docs/reference-behaviour.md §10.4 and §13.3. Aggregate = the mean of the domain means.)\n";
+
+  md << "\n## Held-out regret (mean ± standard error over seeds; first-index ties)\n";
+  metricTable(md, result.rows, index, "heldout_regret", true, 4);
+  md << "\n## Held-out regret of the worst ŵ-greedy tie (mean ± standard error)\n";
+  metricTable(md, result.rows, index, "heldout_worst_tie_regret", true, 4);
+  md << "\n## Coverage of U, exact (mean ± standard error)\n";
+  metricTable(md, result.rows, index, "exact_coverage", true, 3);
+  md << "\n## Coverage of U, by implication (mean ± standard error)\n";
+  metricTable(md, result.rows, index, "implied_coverage", true, 3);
+  md << "\n## Atoms chosen |D| (mean ± standard error)\n";
+  metricTable(md, result.rows, index, "atoms", true, 1);
+  if (drawFigures) {
+    const std::filesystem::path figures = folder / "figures";
+    std::string labels;  // the teachers' display names, from their registry
+    for (const TeacherEntry& teacher : teacherRegistry())
+      labels += fmt::format("{}{}={}", labels.empty() ? "" : ";", teacher.name, teacher.label);
+    const PlotScriptResult plot =
+        runPlotScript("report", {folder.string(), "--out", figures.string(), "--method-labels", labels});
+    result.figures = plot.drawn ? fmt::format("figures in {}", figures.string()) : plot.message;
+    if (plot.drawn) {
+      md << "\n## Figures\n\n";
+      std::vector<std::string> names;
+      for (const auto& entry : std::filesystem::directory_iterator(figures))
+        if (entry.path().extension() == ".png") names.push_back(entry.path().filename().string());
+      std::sort(names.begin(), names.end());
+      for (const std::string& name : names) md << "![" << name << "](figures/" << name << ")\n";
+    } else {
+      md << "\n(Figures were not drawn: " << plot.message << ")\n";
+    }
+  }
+  writeFileAtomically(folder / "report.md", md.str());
+  return result;
+}
+
+}  // namespace hscot

@@ -1,0 +1,233 @@
+#include "hscot/results/CellResultJson.hpp"
+
+#include "hscot/env/FamilySpec.hpp"
+#include "hscot/env/LayoutText.hpp"
+#include "hscot/results/FeedbackResultJson.hpp"
+#include "hscot/results/ResultJson.hpp"
+
+#include <fmt/format.h>
+
+#include <set>
+
+namespace hscot {
+
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+/// Family indices of training positions.
+std::vector<int> toFamilyIndices(const std::vector<int>& training, const TrainTestSplit& split) {
+  std::vector<int> out;
+  out.reserve(training.size());
+  for (const int k : training) out.push_back(split.training[static_cast<std::size_t>(k)]);
+  return out;
+}
+
+Json regretJson(const RegretSummary& summary) {
+  Json out;
+  out["environments"] = summary.environments;
+  out["regret"] = summary.regrets;
+  out["worst_tie_regret"] = summary.worstTieRegrets;
+  out["mean_regret"] = summary.meanRegret;
+  out["mean_worst_tie_regret"] = summary.meanWorstTieRegret;
+  out["environments_with_ties"] = summary.environmentsWithTies;
+  return out;
+}
+
+Json runJson(const MethodRun& run, const CellResult& cell) {
+  Json out;
+  const std::vector<int> used = environmentsUsed(run.teaching);
+  out["num_atoms"] = run.teaching.size();
+  out["num_rows"] = run.teachingRows;
+  out["num_environments"] = used.size();
+  out["environments_used"] = toFamilyIndices(used, cell.split);
+  out["selected_environments"] = toFamilyIndices(run.teaching.selectedEnvironments, cell.split);
+  out["complete"] = run.teaching.complete;
+  out["uncovered_elements"] = run.teaching.uncoveredElements;
+  for (const auto& [key, value] : run.teacherFacts.items()) out[key] = value;  // the teacher's own fields
+
+  Json coverage;
+  coverage["exact"] = run.coverage.exactFraction;
+  coverage["implied"] = run.coverage.impliedFraction;
+  coverage["exact_elements"] = run.coverage.exact;
+  coverage["implied_elements"] = run.coverage.implied;
+  coverage["implication_lp_failures"] = run.coverage.impliedUnknown;
+  out["coverage"] = coverage;
+
+  Json learner;
+  learner["status"] = std::string(toString(run.learned.status));
+  learner["weights"] = vectorJson(run.learned.weights);
+  learner["margin"] = run.learned.margin;
+  learner["objective_value"] = run.learned.primaryObjective;
+  learner["fell_back"] = run.learned.primaryFellBack;
+  learner["rows"] = run.learnerRows;
+  learner["violated_rows"] = run.learned.violatedRows;
+  out["learner"] = learner;
+  out["train"] = regretJson(run.train);
+  out["heldout"] = regretJson(run.heldOut);
+
+  Json atoms = Json::array();
+  for (const ChosenAtom& chosen : run.teaching.atoms) {
+    const Atom& atom = atomOf(cell.candidates, chosen);
+    const EnvironmentCandidates& env = cell.candidates.environments[static_cast<std::size_t>(chosen.environment)];
+    Json a;
+    a["environment"] = env.familyIndex;
+    a["modality"] = std::string(toString(atom.modality()));
+    a["atom"] = chosen.atom;
+    std::set<int> referenced;
+    a["payload"] = payloadJson(atom.payload, referenced);
+    Json trajectories = Json::array();
+    for (const int index : referenced) {
+      const Trajectory t = env.pool.trajectory(index);
+      Json tj = trajectoryJson(t.states(), t.actions());
+      tj["pool_index"] = index;
+      trajectories.push_back(std::move(tj));
+    }
+    if (!trajectories.empty()) a["trajectories"] = std::move(trajectories);
+    Json rows = Json::array();
+    for (const Vector& row : atom.rows) rows.push_back(vectorJson(row));
+    a["rows"] = rows;
+    a["universe_elements"] =
+        cell.universe.atomElements[static_cast<std::size_t>(chosen.environment)][static_cast<std::size_t>(chosen.atom)];
+    a["consistent_with_truth"] = atom.consistentWithTruth;
+    atoms.push_back(std::move(a));
+  }
+  out["atoms"] = std::move(atoms);
+  return out;
+}
+
+Json summaryJson(const MethodSummary& s) {
+  Json out;
+  out["runs"] = s.runs;
+  out["mean_heldout_regret"] = s.heldOutRegret;
+  out["mean_heldout_worst_tie_regret"] = s.heldOutWorstTieRegret;
+  out["mean_train_regret"] = s.trainRegret;
+  out["mean_exact_coverage"] = s.exactCoverage;
+  out["mean_implied_coverage"] = s.impliedCoverage;
+  out["mean_environments"] = s.environmentsUsed;
+  out["mean_atoms"] = s.atoms;
+  return out;
+}
+
+}  // namespace
+
+Json cellConfigJson(const CellConfig& config) {
+  Json echo;
+  echo["family"] = familyName(config.base);
+  echo["environment"] = familyRecordJson(config.base);
+  echo["settings"] = feedbackSettingsJson(config.base);
+  echo["methods"] = config.methods;
+  echo["uniform_trials"] = config.uniformTrials;
+  Json learner;
+  learner["objective"] = config.learnerName;
+  learner["epsilon"] = config.learner.referenceEpsilon;
+  learner["uniform_epsilon"] = config.uniformEpsilon ? Json(*config.uniformEpsilon) : Json(nullptr);
+  learner["zero_on_failure"] = config.learner.referenceZeroOnFailure;
+  echo["learner"] = learner;
+  Json evaluation;
+  evaluation["start"] = std::string(toString(config.evaluation.start));
+  evaluation["worst_case_ties"] = config.evaluation.worstCaseTies;
+  echo["evaluation"] = evaluation;
+  return echo;
+}
+
+std::string cellConfigHash(const CellConfig& config) {
+  // FNV-1a (64 bit) of the version, the cell, the seed and the config echo: any change of a setting or of hscot
+  // changes it.
+  return contentDigest(fmt::format("{}\n{}\n{}\n{}", HSCOT_VERSION, cellName(config), config.base.seed,
+                                   cellConfigJson(config).dump()));
+}
+
+Json toJson(const CellResult& result) {
+  const CellConfig& config = result.config;
+  Json out;
+  out["job"] = "run";
+  out["version"] = HSCOT_VERSION;
+  out["cell"] = cellName(config);
+  out["seed"] = config.base.seed;
+
+  out["config"] = cellConfigJson(config);
+  out["config_hash"] = cellConfigHash(config);
+
+  out["true_reward"] = vectorJson(result.family.trueReward);
+  Json layouts = Json::array();  // ASCII (docs/layout-format.md), for the teaching maps of the report
+  for (const GridLayout& layout : result.family.layouts)
+    layouts.push_back(hasAsciiForm(layout) ? toAsciiLayout(layout) : std::string());
+  out["layouts"] = layouts;
+  out["training_environments"] = result.split.training;
+  out["heldout_environments"] = result.split.heldOut;
+
+  Json universe;
+  universe["size"] = result.universe.size();
+  Json elements = Json::array();
+  const Matrix rows = result.universe.elementRows();
+  for (Eigen::Index e = 0; e < rows.rows(); ++e) elements.push_back(vectorJson(rows.row(e).transpose()));
+  universe["elements"] = elements;
+  Json counts;
+  for (const Modality m : kAllModalities)
+    counts[std::string(toString(m))] = countsJson(result.universe.perModality[m]);
+  counts["all"] = countsJson(result.universe.total);
+  universe["counts"] = counts;
+  Json perEnvironment = Json::object();
+  for (std::size_t k = 0; k < result.universe.environmentElements.size(); ++k)
+    perEnvironment[std::to_string(result.split.training[k])] = result.universe.environmentElements[k];
+  universe["environment_elements"] = perEnvironment;
+  universe["kept_because_lp_failed"] = result.universe.keptBecauseLpFailed;
+  out["universe"] = universe;
+
+  Json candidates;
+  for (const Modality m : kAllModalities) {
+    Json c;
+    c["atoms"] = result.candidates.atoms[m];
+    c["rows"] = result.candidates.rows[m];
+    c["inconsistent_atoms"] = result.candidates.inconsistentAtoms[m];
+    candidates[std::string(toString(m))] = c;
+  }
+  out["candidates"] = candidates;
+
+  Json methodResults;
+  for (const MethodResult& method : result.methods) {
+    Json m;
+    m["summary"] = summaryJson(summarize(method));
+    if (method.repeated) {
+      Json trials = Json::array();
+      for (const MethodRun& run : method.runs) trials.push_back(runJson(run, result));
+      m["trials"] = std::move(trials);
+    } else {
+      m["result"] = runJson(method.runs.front(), result);
+    }
+    methodResults[method.method] = std::move(m);
+  }
+  out["methods"] = std::move(methodResults);
+  return out;
+}
+
+Json timingsJson(const CellResult& result) {
+  Json out;
+  out["cell"] = cellName(result.config);
+  out["seed"] = result.config.base.seed;
+  out["threads"] = result.config.base.threads;
+  Json stages;
+  stages["family"] = result.seconds.family;
+  stages["solve"] = result.seconds.solve;
+  stages["candidates"] = result.seconds.candidates;
+  stages["universe"] = result.seconds.universe;
+  stages["total"] = result.seconds.total;
+  out["stages"] = stages;
+  Json methods;
+  for (const MethodResult& method : result.methods) {
+    Json runs = Json::array();
+    for (const MethodRun& run : method.runs) {
+      Json r;
+      r["teach"] = run.seconds.teach;
+      r["learn"] = run.seconds.learn;
+      r["evaluate"] = run.seconds.evaluate;
+      runs.push_back(std::move(r));
+    }
+    methods[method.method] = std::move(runs);
+  }
+  out["methods"] = std::move(methods);
+  return out;
+}
+
+}  // namespace hscot

@@ -1,0 +1,199 @@
+#include "hscot/run/CellRun.hpp"
+
+#include "hscot/constraints/CanonicalKey.hpp"
+#include "hscot/constraints/Redundancy.hpp"
+#include "hscot/core/Error.hpp"
+#include "hscot/core/Parallel.hpp"
+#include "hscot/core/Rng.hpp"
+#include "hscot/env/LayoutText.hpp"
+#include "hscot/env/SolvedFamily.hpp"
+#include "hscot/learning/LearnerRegistry.hpp"
+#include "hscot/run/FeedbackRun.hpp"
+#include "hscot/lp/LpBackends.hpp"
+#include "hscot/teaching/TeacherRegistry.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+
+namespace hscot {
+namespace {
+
+using Json = nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+/// What every teacher run needs from the cell.
+struct CellContext {
+  const CellConfig& config;
+  const EnvironmentFamily& family;
+  const std::vector<SolvedEnvironment>& solved;
+  const TrainTestSplit& split;
+  const CandidateAtoms& candidates;
+  const ConstraintUniverse& universe;
+  int dimension;
+  const LearnerEntry& learner;
+};
+
+/// The rows the learner sees: D's rows deduplicated, and for a learner that asks for it their non-redundant subset.
+Matrix learnerRows(const Matrix& rows, const LearnerEntry& learner, LpSolver& solver) {
+  if (rows.rows() == 0) return rows;
+  const std::vector<std::size_t> distinct = deduplicateRows(rows);
+  Matrix out(static_cast<Eigen::Index>(distinct.size()), rows.cols());
+  for (std::size_t i = 0; i < distinct.size(); ++i)
+    out.row(static_cast<Eigen::Index>(i)) = rows.row(static_cast<Eigen::Index>(distinct[i]));
+  if (!learner.irredundantRows) return out;
+  const RedundancyResult reduced = removeRedundantRows(out, solver);
+  Matrix kept(static_cast<Eigen::Index>(reduced.kept.size()), rows.cols());
+  for (std::size_t i = 0; i < reduced.kept.size(); ++i)
+    kept.row(static_cast<Eigen::Index>(i)) = out.row(static_cast<Eigen::Index>(reduced.kept[i]));
+  return kept;
+}
+
+/// Learn from `run.teaching` and evaluate; `threads` for the regret evaluations.
+void learnAndEvaluate(MethodRun& run, const CellContext& cell, const LearnerOptions& options, LpSolver& solver,
+                      unsigned threads) {
+  auto start = Clock::now();
+  const Matrix rows = teachingRows(run.teaching, cell.candidates, cell.dimension);
+  run.teachingRows = static_cast<std::size_t>(rows.rows());
+  const Matrix seen = learnerRows(rows, cell.learner, solver);
+  run.learnerRows = static_cast<std::size_t>(seen.rows());
+  run.learned = cell.learner.learn(seen, solver, options);
+  run.seconds.learn = secondsSince(start);
+
+  start = Clock::now();
+  run.coverage = measureCoverage(run.teaching, rows, cell.universe, solver);
+  run.train = evaluateRegrets(cell.family, cell.solved, cell.split.training, run.learned.weights,
+                              cell.config.evaluation, threads);
+  run.heldOut = evaluateRegrets(cell.family, cell.solved, cell.split.heldOut, run.learned.weights,
+                                cell.config.evaluation, threads);
+  run.seconds.evaluate = secondsSince(start);
+}
+
+/// One run of a teacher: teach, learn, evaluate.
+MethodRun runTeacher(const TeacherEntry& teacher, const CellContext& cell, std::size_t trial, std::size_t atomCount,
+                     const LearnerOptions& learner, LpSolver& solver, unsigned threads) {
+  MethodRun run;
+  const auto start = Clock::now();
+  TeacherOutput taught = teacher.teach(
+      TeacherInput{cell.candidates, cell.universe, solver, cell.config.base.seed, trial, atomCount});
+  run.teaching = std::move(taught.teaching);
+  run.teacherFacts = std::move(taught.facts);
+  run.teacherLps = taught.lpsSolved;
+  run.seconds.teach = secondsSince(start);
+  learnAndEvaluate(run, cell, learner, solver, threads);
+  return run;
+}
+
+/// Every run of a teacher: one, or (repeated) uniform_trials trials in parallel, one solver and slot each.
+std::vector<MethodRun> runsOf(const TeacherEntry& teacher, const CellContext& cell, std::size_t atomCount,
+                              LpSolver& solver, unsigned threads) {
+  LearnerOptions learner = cell.config.learner;
+  // learner.uniform_epsilon: ε of the reference objectives for the uniform baseline only (the reference profile).
+  if (teacher.name == "uniform" && cell.config.uniformEpsilon) learner.referenceEpsilon = *cell.config.uniformEpsilon;
+  if (!teacher.repeated) return {runTeacher(teacher, cell, 0, atomCount, learner, solver, threads)};
+  std::vector<MethodRun> runs(static_cast<std::size_t>(cell.config.uniformTrials));
+  parallelFor(runs.size(), threads, [&](std::size_t t) {
+    const auto trialSolver = makeDefaultLpSolver();
+    runs[t] = runTeacher(teacher, cell, t, atomCount, learner, *trialSolver, 1);
+  });
+  return runs;
+}
+
+double mean(const std::vector<double>& values) {
+  if (values.empty()) return std::nan("");
+  double sum = 0.0;
+  for (const double v : values) sum += v;
+  return sum / static_cast<double>(values.size());
+}
+
+}  // namespace
+
+CellResult runCell(const CellConfig& config) {
+  config.base.feedback.validate();
+  const auto cellStart = Clock::now();
+  CellResult result;
+  result.config = config;
+  const unsigned threads = config.base.threads;
+
+  auto start = Clock::now();
+  result.family = makeConfiguredFamily(config.base);
+  result.seconds.family = secondsSince(start);
+  start = Clock::now();
+  const std::vector<SolvedEnvironment> solved = solveFamily(result.family, threads);
+  result.seconds.solve = secondsSince(start);
+
+  result.split = splitEnvironments(static_cast<int>(result.family.size()), config.base.heldoutFraction, config.base.seed);
+  start = Clock::now();
+  result.candidates = generateCandidateAtoms(result.family, solved, result.split.training, config.base.feedback,
+                                             config.base.seed, threads);
+  result.seconds.candidates = secondsSince(start);
+
+  const int d = static_cast<int>(result.family.trueReward.size());
+  const auto solver = makeDefaultLpSolver();
+  start = Clock::now();
+  result.universe = buildConstraintUniverse(result.candidates, d, *solver);
+  result.seconds.universe = secondsSince(start);
+
+  const CellContext cell{config,           result.family,   solved, result.split, result.candidates,
+                         result.universe,  d,               learnerNamed(config.learnerName)};
+  // A teacher sized by another (uniform draws as many atoms as HSCOT chose) needs that one's runs: a listed size
+  // reference runs first, whatever its place in the list (the LP solver's warm starts make the order part of the
+  // result); each teacher runs once.
+  std::map<std::string, std::vector<MethodRun>> done;
+  const auto runsOfTeacher = [&](const std::string& name, auto& self) -> const std::vector<MethodRun>& {
+    if (const auto it = done.find(name); it != done.end()) return it->second;
+    const TeacherEntry& teacher = teacherNamed(name);
+    std::size_t atomCount = 0;
+    if (!teacher.sizedBy.empty()) {
+      if (std::find(config.methods.begin(), config.methods.end(), teacher.sizedBy) == config.methods.end())
+        throwInvalid("teaching.methods: \"{}\" draws as many atoms as \"{}\" chose: list \"{}\" too", name,
+                     teacher.sizedBy, teacher.sizedBy);
+      atomCount = self(std::string(teacher.sizedBy), self).front().teaching.size();
+    }
+    return done.emplace(name, runsOf(teacher, cell, atomCount, *solver, threads)).first->second;
+  };
+  for (const TeacherEntry& teacher : teacherRegistry()) {  // a listed size reference runs first (HSCOT)
+    const std::string reference(teacher.sizedBy);
+    if (!reference.empty() && std::find(config.methods.begin(), config.methods.end(), reference) != config.methods.end())
+      (void)runsOfTeacher(reference, runsOfTeacher);
+  }
+  for (const std::string& method : config.methods) {
+    MethodResult entry;
+    entry.method = method;
+    entry.repeated = teacherNamed(method).repeated;
+    entry.runs = runsOfTeacher(method, runsOfTeacher);
+    result.methods.push_back(std::move(entry));
+  }
+  result.seconds.total = secondsSince(cellStart);
+  return result;
+}
+
+MethodSummary summarize(const MethodResult& method) {
+  MethodSummary s;
+  s.runs = method.runs.size();
+  std::vector<double> heldOut, heldOutWorst, train, exact, implied, envs, atoms;
+  for (const MethodRun& run : method.runs) {
+    heldOut.push_back(run.heldOut.meanRegret);
+    heldOutWorst.push_back(run.heldOut.meanWorstTieRegret);
+    train.push_back(run.train.meanRegret);
+    exact.push_back(run.coverage.exactFraction);
+    implied.push_back(run.coverage.impliedFraction);
+    envs.push_back(static_cast<double>(environmentsUsed(run.teaching).size()));
+    atoms.push_back(static_cast<double>(run.teaching.size()));
+  }
+  s.heldOutRegret = mean(heldOut);
+  s.heldOutWorstTieRegret = mean(heldOutWorst);
+  s.trainRegret = mean(train);
+  s.exactCoverage = mean(exact);
+  s.impliedCoverage = mean(implied);
+  s.environmentsUsed = mean(envs);
+  s.atoms = mean(atoms);
+  return s;
+}
+
+}  // namespace hscot

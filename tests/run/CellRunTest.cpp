@@ -1,0 +1,135 @@
+// One experiment cell end to end: invariants of every method's result, byte-identical JSON at 1 and 2 threads, and
+// the two-MDP example's reading of the paper's Fig. 4 (teaching from MDP 1 alone generalises to MDP 2, not back).
+#include "hscot/run/CellRun.hpp"
+
+#include "hscot/lp/LpBackends.hpp"
+#include "hscot/results/CellResultJson.hpp"
+
+#include "hscot/constraints/Universe.hpp"
+#include "hscot/env/SolvedFamily.hpp"
+#include "hscot/env/TwoMdpExample.hpp"
+#include "hscot/teaching/Hscot.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace hscot {
+namespace {
+
+constexpr const char* kSmallCell = R"(
+[environment]
+family = "%s"
+count = 12
+heldout_fraction = 0.25
+[feedback]
+modalities = ["demonstration", "comparison", "estop", "correction"]
+trajs_per_state = 8
+max_horizon = 40
+total_budget = 240
+[teaching]
+methods = ["hscot", "hscot-implication", "uniform", "scot-largest", "scot-random"]
+uniform_trials = 3
+)";
+
+CellConfig smallCellConfig(const std::string& family, unsigned threads) {
+  std::string text(kSmallCell);
+  text.replace(text.find("%s"), 2, family);
+  CellConfig config = parseCellConfig(text, "small.toml");
+  config.base.threads = threads;
+  return config;
+}
+
+TEST(CellRun, EveryMethodsResultHoldsItsInvariants) {
+  for (const char* family : {"gridworld", "lavaworld"}) {
+    SCOPED_TRACE(family);
+    const CellResult result = runCell(smallCellConfig(family, 2));
+    ASSERT_EQ(result.family.size(), 12U);
+    ASSERT_EQ(result.split.training.size(), 9U);
+    ASSERT_EQ(result.methods.size(), 5U);
+    ASSERT_GT(result.universe.size(), 0U);
+    const std::set<int> training(result.split.training.begin(), result.split.training.end());
+    const MethodRun& hscot = result.methods[0].runs.front();
+    EXPECT_EQ(hscot.coverage.exactFraction, 1.0);  // by construction
+    EXPECT_TRUE(hscot.teaching.complete);
+    EXPECT_EQ(hscot.learned.status, LearnerStatus::Separated);
+    EXPECT_GT(hscot.learned.margin, 0.0);  // ŵ satisfies every row of D with margin t > 0
+    EXPECT_EQ(hscot.learned.violatedRows, 0U);
+    for (const MethodResult& method : result.methods) {
+      SCOPED_TRACE(method.method);
+      EXPECT_EQ(method.repeated, method.method == "uniform");
+      if (method.method == "uniform") {
+        ASSERT_EQ(method.runs.size(), 3U);
+        for (const MethodRun& run : method.runs) EXPECT_EQ(run.teaching.size(), hscot.teaching.size());
+      }
+      for (const MethodRun& run : method.runs) {
+        EXPECT_LE(run.coverage.exactFraction, run.coverage.impliedFraction);
+        EXPECT_EQ(run.train.regrets.size(), 9U);
+        EXPECT_EQ(run.heldOut.regrets.size(), 3U);
+        for (const double r : run.train.regrets) EXPECT_GE(r, 0.0);
+        for (std::size_t i = 0; i < run.heldOut.regrets.size(); ++i) {
+          EXPECT_GE(run.heldOut.regrets[i], 0.0);
+          EXPECT_GE(run.heldOut.worstTieRegrets[i], run.heldOut.regrets[i] - 1e-12);
+        }
+        for (const int k : environmentsUsed(run.teaching)) {
+          EXPECT_TRUE(training.count(result.split.training[static_cast<std::size_t>(k)]));
+        }
+        if (run.learned.consistent()) {
+          EXPECT_EQ(run.learned.violatedRows, 0U);
+        }
+      }
+    }
+    const MethodRun& implication = result.methods[1].runs.front();
+    EXPECT_EQ(implication.coverage.impliedFraction, 1.0);
+    EXPECT_LE(implication.teaching.size(), hscot.teaching.size());
+    EXPECT_EQ(result.methods[1].method, "hscot-implication");
+    EXPECT_TRUE(implication.teacherFacts.contains("atoms_before_pruning"));
+    const MethodRun& scot = result.methods[3].runs.front();
+    ASSERT_EQ(environmentsUsed(scot.teaching).size(), 1U);
+    ASSERT_TRUE(scot.teacherFacts.contains("scot_environment"));  // the family index of the one environment used
+    EXPECT_EQ(scot.teacherFacts["scot_environment"].get<int>(),
+              result.split.training[static_cast<std::size_t>(environmentsUsed(scot.teaching).front())]);
+  }
+}
+
+TEST(CellRun, SameSeedGivesByteIdenticalJsonAtOneAndTwoThreads) {
+  const std::string one = toJson(runCell(smallCellConfig("gridworld", 1))).dump();
+  const std::string two = toJson(runCell(smallCellConfig("gridworld", 2))).dump();
+  EXPECT_EQ(one, two);
+  CellConfig other = smallCellConfig("gridworld", 2);
+  other.base.seed = 1338;
+  EXPECT_NE(toJson(runCell(other)).dump(), two);
+}
+
+TEST(CellRun, ConfiguredCountLargerThanTheFamilyIsAnError) {
+  CellConfig config = smallCellConfig("gridworld", 1);
+  config.base.environments = 51;
+  EXPECT_THROW((void)runCell(config), std::invalid_argument);
+}
+
+/// Everything that can be taught from demonstrations in one MDP of the two-MDP example, learned by max-margin, and
+/// the regret of the learned reward in the other MDP.
+double regretInOtherMdp(int teachIn) {
+  const EnvironmentFamily family = makeTwoMdpExample();
+  const std::vector<SolvedEnvironment> solved = solveFamily(family, 1);
+  FeedbackSettings settings;  // demonstrations at every non-terminal state, the rational teacher
+  const CandidateAtoms candidates = generateCandidateAtoms(family, solved, {teachIn}, settings, 1337, 1);
+  const auto solver = makeDefaultLpSolver();
+  const ConstraintUniverse universe = buildConstraintUniverse(candidates, 2, *solver);
+  const HscotResult taught = teachHscot(candidates, universe);
+  EXPECT_TRUE(taught.teaching.complete);
+  const LearnerResult learned = learnReward(teachingRows(taught.teaching, candidates, 2), *solver);
+  EXPECT_TRUE(learned.consistent());
+  const int other = 1 - teachIn;
+  return evaluateRegrets(family, solved, {other}, learned.weights).meanRegret;
+}
+
+TEST(CellRun, TwoMdpExampleTeachingFromMdp1GeneralisesToMdp2ButNotBack) {
+  // Fig. 4: gBEC(MDP 1) ⊂ gBEC(MDP 2), so every reward consistent with MDP 1's demonstrations is optimal in MDP 2,
+  // while MDP 2's larger gBEC admits rewards that act wrongly in MDP 1.
+  EXPECT_NEAR(regretInOtherMdp(0), 0.0, 1e-9);
+  EXPECT_GT(regretInOtherMdp(1), 1e-3);
+}
+
+}  // namespace
+}  // namespace hscot
