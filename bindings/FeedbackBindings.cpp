@@ -32,12 +32,6 @@ Matrix atomRows(const Atom& atom) {
   return rows;
 }
 
-FeedbackConfig configWith(const FeedbackSettings& settings) {
-  FeedbackConfig config;
-  config.feedback = settings;
-  return config;
-}
-
 }  // namespace
 
 void bindFeedback(py::module_& m) {
@@ -56,7 +50,7 @@ Build them with feedback_settings({...}) from the keys of a config's [feedback] 
       .def_readonly("max_horizon", &FeedbackSettings::maxHorizon)
       .def_readonly("total_budget", &FeedbackSettings::totalBudget)
       .def("to_dict",
-           [](const FeedbackSettings& s) { return toPython(feedbackSettingsJson(configWith(s))); },
+           [](const FeedbackSettings& s) { return toPython(feedbackTableJson(s)); },
            "Every setting, as result files record them (beta None: the rational teacher).");
 
   m.def(

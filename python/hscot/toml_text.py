@@ -1,7 +1,9 @@
 """A dict as TOML text: the configs ``hscot.run`` accepts as dicts are handed to the library as TOML.
 
 Supported values are what configs hold: tables (nested dicts), strings, booleans, integers, floats (inf and nan
-included), and lists of those or of lists. Anything else raises TypeError naming the key.
+included), and lists of those or of lists. A key whose value is None is left out (the config's default: the way
+result files and ``FeedbackSettings.to_dict()`` write an unset value, e.g. β of the rational teacher). Anything else
+raises TypeError naming the key.
 """
 
 from __future__ import annotations
@@ -37,7 +39,7 @@ def _key(key: Any, where: str) -> str:
 
 def _table(table: Mapping[str, Any], path: List[str], lines: List[str]) -> None:
     where = ".".join(path) or "the config"
-    scalars = [(k, v) for k, v in table.items() if not isinstance(v, Mapping)]
+    scalars = [(k, v) for k, v in table.items() if not isinstance(v, Mapping) and v is not None]
     tables = [(k, v) for k, v in table.items() if isinstance(v, Mapping)]
     if path and (scalars or not tables):
         lines.append("[" + ".".join(_key(p, where) for p in path) + "]")

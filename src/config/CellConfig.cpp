@@ -6,6 +6,8 @@
 #include "CellConfigTable.hpp"
 #include "FeedbackSections.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <array>
 #include <map>
@@ -24,6 +26,21 @@ std::string cellName(const CellConfig& config) {
   for (std::size_t i = 0; i < config.base.feedback.modalities.size(); ++i)
     name += (i ? "+" : "") + std::string(toString(config.base.feedback.modalities[i]));
   return name;
+}
+
+nlohmann::ordered_json cellTablesJson(const CellConfig& config) {
+  using Json = nlohmann::ordered_json;
+  Json tables;
+  tables["teaching"]["methods"] = config.methods;
+  tables["teaching"]["uniform_trials"] = config.uniformTrials;
+  Json& learner = tables["learner"];
+  learner["objective"] = config.learnerName;
+  learner["epsilon"] = config.learner.referenceEpsilon;
+  learner["uniform_epsilon"] = config.uniformEpsilon ? Json(*config.uniformEpsilon) : Json(nullptr);
+  learner["zero_on_failure"] = config.learner.referenceZeroOnFailure;
+  tables["evaluation"]["start"] = nameOf(kRegretStartNames, config.evaluation.start);
+  tables["evaluation"]["worst_case_ties"] = config.evaluation.worstCaseTies;
+  return tables;
 }
 
 CellConfig parseCellConfigTable(const toml::table& root, const std::string& src, bool allowSweep,

@@ -200,6 +200,43 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config, const std:
   }
 }
 
+nlohmann::ordered_json feedbackTableJson(const FeedbackSettings& fb) {
+  using Json = nlohmann::ordered_json;
+  Json table;
+  Json modalities = Json::array();
+  for (const Modality m : fb.modalities) modalities.push_back(std::string(toString(m)));
+  table["modalities"] = modalities;
+  table["always_add_demonstrations"] = fb.alwaysAddDemonstrations;
+  table["trajs_per_state"] = fb.trajsPerState;
+  table["max_horizon"] = fb.maxHorizon;
+  table["total_budget"] = fb.totalBudget;
+  table["correction_trials"] = fb.correctionTrials;
+  Json demonstration;
+  demonstration["candidates"] = nameOf(kDemonstrationCandidatesNames, fb.demoCandidates);
+  demonstration["count"] = fb.demoCount;
+  demonstration["length"] = fb.demoLength;
+  demonstration["tie_rows"] = fb.demoTieRows;
+  table["demonstration"] = demonstration;
+  Json estop;
+  estop["halt"] = nameOf(kEStopHaltNames, fb.estopHalt);
+  estop["rule"] = nameOf(kEStopRuleNames, fb.estopRule);
+  estop["reference_beta"] = fb.estopReferenceBeta;
+  table["estop"] = estop;
+  Json beta;
+  for (const Modality m : kAllModalities)
+    beta[std::string(toString(m))] = std::isinf(fb.betaOf(m)) ? Json(nullptr) : Json(fb.betaOf(m));
+  table["beta"] = beta;
+  return table;
+}
+
+nlohmann::ordered_json feedbackSettingsJson(const FeedbackConfig& config) {
+  nlohmann::ordered_json settings;
+  settings["environment"]["count"] = config.environments;
+  settings["environment"]["heldout_fraction"] = config.heldoutFraction;
+  settings["feedback"] = feedbackTableJson(config.feedback);
+  return settings;
+}
+
 FeedbackConfig parseFeedbackConfig(std::string_view text, std::string_view source, const std::filesystem::path& folder) {
   const toml::table root = config::parseToml(text, source);
   FeedbackConfig config;

@@ -10,6 +10,17 @@
 
 namespace hscot {
 
+namespace {
+
+/// The kind's resolved parameters as the family's parameter struct.
+GridWorldParams gridWorldParams(const FamilyParameters& p) {
+  return {.size = p.integer("size"), .numColors = p.integer("colors"), .shareMin = p.number("share_min"),
+          .shareMax = p.number("share_max"), .slip = p.number("slip"), .gamma = p.number("gamma"),
+          .numLayouts = p.integer("layouts")};
+}
+
+}  // namespace
+
 void GridWorldParams::validate() const {
   if (size < 1) throwInvalid("GridWorld: size must be at least 1, got {}", size);
   if (numColors < 1) throwInvalid("GridWorld: colors (numColors) must be at least 1, got {}", numColors);
@@ -82,22 +93,6 @@ EnvironmentFamily makeGridWorldFamily(const GridWorldParams& params, std::uint64
   }
   return family;
 }
-
-namespace {
-
-GridWorldParams gridWorldParams(const FamilyParameters& p) {
-  GridWorldParams params;
-  params.size = p.integer("size");
-  params.numColors = p.integer("colors");
-  params.numLayouts = p.integer("layouts");
-  params.shareMin = p.number("share_min");
-  params.shareMax = p.number("share_max");
-  params.slip = p.number("slip");
-  params.gamma = p.number("gamma");
-  return params;
-}
-
-}  // namespace
 
 FamilyKind gridWorldFamilyKind() {
   const GridWorldParams defaults;

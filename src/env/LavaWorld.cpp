@@ -9,6 +9,17 @@
 
 namespace hscot {
 
+namespace {
+
+/// The kind's resolved parameters as the family's parameter struct.
+LavaWorldParams lavaWorldParams(const FamilyParameters& p) {
+  return {.size = p.integer("size"), .walls = p.boolean("walls"), .gamma = p.number("gamma"),
+          .slip = p.number("slip"), .numLayouts = p.integer("layouts"),
+          .lavaWallShare = p.number("lava_wall_share"), .lavaShare = p.number("lava_share")};
+}
+
+}  // namespace
+
 void LavaWorldParams::validate() const {
   if (size < 4) throwInvalid("LavaWorld: size must be at least 4, got {}", size);
   if (numLayouts < 1) throwInvalid("LavaWorld: layouts (numLayouts) must be at least 1, got {}", numLayouts);
@@ -91,22 +102,6 @@ EnvironmentFamily makeLavaWorldFamily(const LavaWorldParams& params, std::uint64
   }
   return family;
 }
-
-namespace {
-
-LavaWorldParams lavaWorldParams(const FamilyParameters& p) {
-  LavaWorldParams params;
-  params.size = p.integer("size");
-  params.walls = p.boolean("walls");
-  params.numLayouts = p.integer("layouts");
-  params.lavaWallShare = p.number("lava_wall_share");
-  params.lavaShare = p.number("lava_share");
-  params.slip = p.number("slip");
-  params.gamma = p.number("gamma");
-  return params;
-}
-
-}  // namespace
 
 FamilyKind lavaWorldFamilyKind() {
   const LavaWorldParams defaults;

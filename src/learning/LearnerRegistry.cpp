@@ -1,6 +1,7 @@
 #include "hscot/learning/LearnerRegistry.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/core/NamedEntries.hpp"
 
 #include <array>
 #include <vector>
@@ -11,24 +12,14 @@ namespace {
 /// The learners, the default first (each entry is defined in its learner's source file).
 constexpr std::array kLearners{&maxMarginLearner, &referenceMeanMarginLearner, &referenceMaximinLearner};
 
-const std::vector<LearnerEntry>& entries() {
-  static const std::vector<LearnerEntry> all = [] {
-    std::vector<LearnerEntry> out;
-    for (const auto entry : kLearners) out.push_back(entry());
-    return out;
-  }();
-  return all;
-}
-
 }  // namespace
 
-std::span<const LearnerEntry> learnerRegistry() { return entries(); }
-
-const LearnerEntry* findLearner(std::string_view name) {
-  for (const LearnerEntry& entry : entries())
-    if (entry.name == name) return &entry;
-  return nullptr;
+std::span<const LearnerEntry> learnerRegistry() {
+  static const std::vector<LearnerEntry> entries = makeEntries<LearnerEntry>(kLearners);
+  return entries;
 }
+
+const LearnerEntry* findLearner(std::string_view name) { return findNamed(learnerRegistry(), name); }
 
 const LearnerEntry& learnerNamed(std::string_view name) {
   const LearnerEntry* entry = findLearner(name);
@@ -36,10 +27,6 @@ const LearnerEntry& learnerNamed(std::string_view name) {
   return *entry;
 }
 
-std::string learnerNames() {
-  std::string names;
-  for (const LearnerEntry& entry : entries()) names += (names.empty() ? "" : ", ") + std::string(entry.name);
-  return names;
-}
+std::string learnerNames() { return joinNames(learnerRegistry()); }
 
 }  // namespace hscot

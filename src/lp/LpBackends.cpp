@@ -1,6 +1,7 @@
 #include "hscot/lp/LpBackends.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/core/NamedEntries.hpp"
 #include "hscot/lp/ClpSolver.hpp"
 
 #include <array>
@@ -17,19 +18,14 @@ constexpr std::array kLpBackends{
     LpBackend{"clp", "COIN-OR CLP, dual and primal simplex with warm starts", &makeClpSolver},
 };
 
-std::string knownBackends() {
-  std::string names;
-  for (const LpBackend& backend : kLpBackends) names += (names.empty() ? "" : ", ") + std::string(backend.name);
-  return names;
-}
+std::string knownBackends() { return joinNames(lpBackends()); }
 
 }  // namespace
 
 std::span<const LpBackend> lpBackends() { return kLpBackends; }
 
 std::unique_ptr<LpSolver> makeLpSolver(std::string_view name) {
-  for (const LpBackend& backend : kLpBackends)
-    if (backend.name == name) return backend.make();
+  if (const LpBackend* backend = findNamed(lpBackends(), name)) return backend->make();
   throwInvalid("LP backend \"{}\" is not in this build (known: {})", name, knownBackends());
 }
 
@@ -40,8 +36,7 @@ std::string defaultLpBackendName() {
 
 std::unique_ptr<LpSolver> makeDefaultLpSolver() {
   const std::string name = defaultLpBackendName();
-  for (const LpBackend& backend : kLpBackends)
-    if (backend.name == name) return backend.make();
+  if (const LpBackend* backend = findNamed(lpBackends(), name)) return backend->make();
   throwInvalid("HSCOT_LP_BACKEND: \"{}\" is not an LP backend of this build (known: {})", name, knownBackends());
 }
 

@@ -129,7 +129,9 @@ std::vector<ResultRecord> readResults(const std::filesystem::path& folder) {
       json = Json::parse(readTextFile(file));
       if (json.value("job", "") != "run") throwInvalid("not a result of hscot run");
       std::string setting;
-      for (const Json& m : json.at("config").at("settings").at("modalities"))
+      const Json& settings = json.at("config").at("settings");
+      // The [feedback] table's modalities (files written before the echo took the config's key names: settings.modalities).
+      for (const Json& m : (settings.contains("feedback") ? settings.at("feedback") : settings).at("modalities"))
         setting += (setting.empty() ? "" : "+") + m.get<std::string>();
       for (const auto& [method, entry] : json.at("methods").items()) {
         ResultRecord record;

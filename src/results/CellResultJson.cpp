@@ -2,7 +2,6 @@
 
 #include "hscot/env/FamilySpec.hpp"
 #include "hscot/env/LayoutText.hpp"
-#include "hscot/results/FeedbackResultJson.hpp"
 #include "hscot/results/ResultJson.hpp"
 
 #include <fmt/format.h>
@@ -116,18 +115,8 @@ Json cellConfigJson(const CellConfig& config) {
   echo["family"] = familyName(config.base);
   echo["environment"] = familyRecordJson(config.base);
   echo["settings"] = feedbackSettingsJson(config.base);
-  echo["methods"] = config.methods;
-  echo["uniform_trials"] = config.uniformTrials;
-  Json learner;
-  learner["objective"] = config.learnerName;
-  learner["epsilon"] = config.learner.referenceEpsilon;
-  learner["uniform_epsilon"] = config.uniformEpsilon ? Json(*config.uniformEpsilon) : Json(nullptr);
-  learner["zero_on_failure"] = config.learner.referenceZeroOnFailure;
-  echo["learner"] = learner;
-  Json evaluation;
-  evaluation["start"] = std::string(toString(config.evaluation.start));
-  evaluation["worst_case_ties"] = config.evaluation.worstCaseTies;
-  echo["evaluation"] = evaluation;
+  const Json tables = cellTablesJson(config);  // teaching, learner, evaluation
+  for (const auto& [table, value] : tables.items()) echo[table] = value;
   return echo;
 }
 

@@ -8,32 +8,6 @@ namespace hscot {
 
 using Json = nlohmann::ordered_json;
 
-Json feedbackSettingsJson(const FeedbackConfig& config) {
-  const FeedbackSettings& fb = config.feedback;
-  Json settings;
-  settings["environments"] = config.environments;
-  settings["heldout_fraction"] = config.heldoutFraction;
-  Json modalities = Json::array();
-  for (const Modality m : fb.modalities) modalities.push_back(std::string(toString(m)));
-  settings["modalities"] = modalities;
-  settings["always_add_demonstrations"] = fb.alwaysAddDemonstrations;
-  settings["trajs_per_state"] = fb.trajsPerState;
-  settings["max_horizon"] = fb.maxHorizon;
-  settings["total_budget"] = fb.totalBudget;
-  settings["correction_trials"] = fb.correctionTrials;
-  settings["demo_candidates"] = nameOf(kDemonstrationCandidatesNames, fb.demoCandidates);
-  settings["demo_count"] = fb.demoCount;
-  settings["demo_length"] = fb.demoLength;
-  settings["demo_tie_rows"] = fb.demoTieRows;
-  settings["estop_halt"] = nameOf(kEStopHaltNames, fb.estopHalt);
-  settings["estop_rule"] = nameOf(kEStopRuleNames, fb.estopRule);
-  settings["estop_reference_beta"] = fb.estopReferenceBeta;
-  Json beta;
-  for (const Modality m : kAllModalities) beta[std::string(toString(m))] = betaJson(fb.betaOf(m));
-  settings["beta"] = beta;
-  return settings;
-}
-
 Json toJson(const FeedbackRunResult& result) {
   const FeedbackConfig& config = result.config;
   const ConstraintUniverse& universe = result.universe;

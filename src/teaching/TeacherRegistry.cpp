@@ -1,6 +1,7 @@
 #include "hscot/teaching/TeacherRegistry.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/core/NamedEntries.hpp"
 #include "hscot/teaching/Hscot.hpp"
 #include "hscot/teaching/ImplicationHscot.hpp"
 #include "hscot/teaching/LargestFirstTeacher.hpp"
@@ -17,24 +18,14 @@ namespace {
 constexpr std::array kTeachers{&hscotTeacher,       &implicationHscotTeacher, &uniformTeacher,
                                &scotLargestTeacher, &scotRandomTeacher,       &largestFirstTeacher};
 
-const std::vector<TeacherEntry>& entries() {
-  static const std::vector<TeacherEntry> all = [] {
-    std::vector<TeacherEntry> out;
-    for (const auto entry : kTeachers) out.push_back(entry());
-    return out;
-  }();
-  return all;
-}
-
 }  // namespace
 
-std::span<const TeacherEntry> teacherRegistry() { return entries(); }
-
-const TeacherEntry* findTeacher(std::string_view name) {
-  for (const TeacherEntry& entry : entries())
-    if (entry.name == name) return &entry;
-  return nullptr;
+std::span<const TeacherEntry> teacherRegistry() {
+  static const std::vector<TeacherEntry> entries = makeEntries<TeacherEntry>(kTeachers);
+  return entries;
 }
+
+const TeacherEntry* findTeacher(std::string_view name) { return findNamed(teacherRegistry(), name); }
 
 const TeacherEntry& teacherNamed(std::string_view name) {
   const TeacherEntry* entry = findTeacher(name);
@@ -42,17 +33,12 @@ const TeacherEntry& teacherNamed(std::string_view name) {
   return *entry;
 }
 
-std::string teacherNames() {
-  std::string names;
-  for (const TeacherEntry& entry : entries()) names += (names.empty() ? "" : ", ") + std::string(entry.name);
-  return names;
-}
+std::string teacherNames() { return joinNames(teacherRegistry()); }
 
 std::size_t teacherRank(std::string_view name) {
-  const auto all = entries();
-  for (std::size_t i = 0; i < all.size(); ++i)
-    if (all[i].name == name) return i;
-  return all.size();
+  const auto all = teacherRegistry();
+  const TeacherEntry* entry = findNamed(all, name);
+  return entry == nullptr ? all.size() : static_cast<std::size_t>(entry - all.data());
 }
 
 }  // namespace hscot

@@ -1,9 +1,13 @@
 // Cell configs: the built-in default is the shipped default.toml, every key is read, errors name the key.
 #include "hscot/config/CellConfig.hpp"
 
+#include "hscot/results/CellResultJson.hpp"
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <sstream>
 
 namespace hscot {
 namespace {
@@ -85,6 +89,67 @@ threads = 2
   // Without a name: family and modalities in the configured order.
   EXPECT_EQ(cellName(parseCellConfig("[feedback]\nmodalities = [\"estop\", \"demonstration\"]\n", "t.toml")),
             "gridworld-estop+demonstration");
+}
+
+/// JSON as TOML: objects become tables, null values are left out (the key's default), the rest as TOML writes it.
+void writeToml(const nlohmann::ordered_json& table, const std::string& path, std::ostringstream& out) {
+  if (!path.empty()) out << "[" << path << "]\n";
+  for (const auto& [key, value] : table.items())
+    if (!value.is_object() && !value.is_null()) out << key << " = " << value.dump() << "\n";
+  for (const auto& [key, value] : table.items())
+    if (value.is_object()) writeToml(value, path.empty() ? key : path + "." + key, out);
+}
+
+TEST(CellConfig, TheResultFileSpellsEverySettingAsTheConfigDoes) {
+  // The echo's tables, written back as a config, are read to the same config: one name per key both ways.
+  const CellConfig config = parseCellConfig(R"(
+[environment]
+family = "lavaworld"
+count = 12
+heldout_fraction = 0.25
+[feedback]
+modalities = ["estop", "demonstration"]
+always_add_demonstrations = true
+trajs_per_state = 7
+max_horizon = 33
+total_budget = 99
+correction_trials = 2
+[feedback.demonstration]
+candidates = "sampled-states"
+count = 5
+length = 3
+tie_rows = true
+[feedback.estop]
+halt = "truncate"
+rule = "reference"
+reference_beta = 2.5
+[feedback.beta]
+comparison = 3.0
+[teaching]
+methods = ["scot-random", "hscot", "uniform"]
+uniform_trials = 4
+[learner]
+objective = "reference-mean-margin"
+epsilon = 1e-4
+uniform_epsilon = 1e-3
+zero_on_failure = true
+[evaluation]
+start = "mdp-start"
+worst_case_ties = false
+)",
+                                            "t.toml");
+  const nlohmann::ordered_json echo = cellConfigJson(config);
+  nlohmann::ordered_json tables;
+  tables["environment"] = echo.at("settings").at("environment");
+  tables["environment"]["family"] = "lavaworld";
+  tables["feedback"] = echo.at("settings").at("feedback");
+  for (const char* table : {"teaching", "learner", "evaluation"}) tables[table] = echo.at(table);
+  std::ostringstream toml;
+  writeToml(tables, "", toml);
+  const CellConfig reread = parseCellConfig(toml.str(), "echo.toml");
+  EXPECT_EQ(cellConfigJson(reread).dump(), echo.dump()) << toml.str();
+  EXPECT_EQ(echo.at("evaluation").at("start"), "mdp-start");
+  EXPECT_EQ(echo.at("settings").at("feedback").at("beta").at("estop"), nullptr);  // rational: null, i.e. unset
 }
 
 TEST(CellConfig, ErrorsNameTheFileAndTheKey) {

@@ -23,6 +23,13 @@ def test_settings_from_dict(pipeline):
     assert settings.modalities == ["demonstration", "comparison"]
     assert settings.to_dict()["total_budget"] == 100
     assert hscot.FeedbackSettings().to_dict()["trajs_per_state"] == 500  # the paper's default
+    # to_dict() is the config's [feedback] table: it reads back to the same settings.
+    tuned = hscot.feedback_settings({"modalities": ["estop"], "estop": {"halt": "truncate", "reference_beta": 3.0},
+                                     "demonstration": {"candidates": "sampled-states", "count": 7},
+                                     "beta": {"estop": 2.5}})
+    assert tuned.to_dict()["estop"] == {"halt": "truncate", "rule": "best-halted-return", "reference_beta": 3.0}
+    assert tuned.to_dict()["beta"]["demonstration"] is None  # the rational teacher
+    assert hscot.feedback_settings(tuned.to_dict()).to_dict() == tuned.to_dict()
 
 
 def test_candidates_and_universe_agree(pipeline, gridworld):

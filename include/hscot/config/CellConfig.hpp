@@ -17,6 +17,8 @@
 #include "hscot/config/FeedbackConfig.hpp"
 #include "hscot/learning/MaxMarginLearner.hpp"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -37,6 +39,10 @@ struct CellConfig {
   std::optional<double> uniformEpsilon;
   RegretOptions evaluation;
 };
+
+/// The [teaching], [learner] and [evaluation] tables as JSON, with the reader's key names (uniform_epsilon: null when
+/// unset): {"teaching": {...}, "learner": {...}, "evaluation": {...}}.
+[[nodiscard]] nlohmann::ordered_json cellTablesJson(const CellConfig& config);
 
 /// The configured name, or "<family>-<modalities joined by '+'>" (e.g. "gridworld-demonstration").
 [[nodiscard]] std::string cellName(const CellConfig& config);

@@ -53,6 +53,14 @@ struct FeedbackConfig {
 /// Reads and parses a file. Throws std::invalid_argument naming the file.
 [[nodiscard]] FeedbackConfig readFeedbackConfig(const std::filesystem::path& path);
 
+/// The [feedback] table as JSON, with the reader's key names and sub-tables (demonstration, estop, beta; β null for
+/// the rational teacher, an absent key in TOML): parseFeedbackConfig reads the same keys back to the same settings.
+[[nodiscard]] nlohmann::ordered_json feedbackTableJson(const FeedbackSettings& settings);
+
+/// The settings a result file records (its "settings" object): {"environment": {"count", "heldout_fraction"},
+/// "feedback": feedbackTableJson} — the [environment] keys that are not the family's, and the [feedback] table.
+[[nodiscard]] nlohmann::ordered_json feedbackSettingsJson(const FeedbackConfig& config);
+
 /// The configured family: the given one, or the spec's family made at the seed; cut to its first `environments`
 /// members when that is set. Throws std::invalid_argument when the family has fewer members.
 [[nodiscard]] EnvironmentFamily makeConfiguredFamily(const FeedbackConfig& config);

@@ -46,14 +46,6 @@ enum class RegretStart {
   MdpStart,            ///< the MDP's start distribution
 };
 
-[[nodiscard]] constexpr std::string_view toString(RegretStart start) {
-  switch (start) {
-    case RegretStart::UniformNonTerminal: return "uniform-non-terminal";
-    case RegretStart::AllStates: return "all-states";
-    case RegretStart::MdpStart: return "mdp-start";
-  }
-  return "unknown";
-}
 
 /// The names configs, Python and result files use.
 inline constexpr std::array kRegretStartNames{
@@ -61,6 +53,9 @@ inline constexpr std::array kRegretStartNames{
     EnumName<RegretStart>{RegretStart::AllStates, "all-states"},
     EnumName<RegretStart>{RegretStart::MdpStart, "mdp-start"},
 };
+
+/// "non-terminal", "all-states", "mdp-start": as configs, Python and result files spell it.
+[[nodiscard]] constexpr std::string_view toString(RegretStart start) { return nameOf(kRegretStartNames, start); }
 
 struct RegretOptions {
   RegretStart start = RegretStart::UniformNonTerminal;

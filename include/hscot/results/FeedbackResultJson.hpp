@@ -13,8 +13,6 @@ namespace hscot {
 /// gives the same bytes whatever the thread count.
 [[nodiscard]] nlohmann::ordered_json toJson(const FeedbackRunResult& result);
 
-/// The settings part of a config as JSON (environment count, held-out fraction and every feedback setting; β = null
-/// for the rational teacher): the "settings" object of the feedback JSON, echoed by every result file.
-[[nodiscard]] nlohmann::ordered_json feedbackSettingsJson(const FeedbackConfig& config);
+// Its "settings" object is config/FeedbackConfig.hpp's feedbackSettingsJson, written beside the reader it mirrors.
 
 }  // namespace hscot
