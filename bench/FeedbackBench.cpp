@@ -6,9 +6,10 @@
 //     deduplication, redundancy removal with CLP, U_k): the whole feedback stage of one cell. Target: < 2 s.
 //   BM_FeedbackStagePaperLavaWorld  the same for "lavaworld" (trajsPerState 500, maxHorizon 400).
 // Generating and solving the family is outside the timed region.
+#include "hscot/constraints/Universe.hpp"
+
 #include "hscot/env/Registry.hpp"
 #include "hscot/env/SolvedFamily.hpp"
-#include "hscot/constraints/Universe.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"
 #include "hscot/lp/LpBackends.hpp"
 

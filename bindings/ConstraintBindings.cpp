@@ -9,9 +9,9 @@
 #include "hscot/constraints/Universe.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Rng.hpp"
-#include "hscot/results/ResultJson.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/lp/LpBackends.hpp"
+#include "hscot/results/ResultJson.hpp"
 
 #include <fmt/format.h>
 #include <pybind11/eigen.h>

@@ -2,13 +2,13 @@
 // writes), sweeps, and results folders read back (records, aggregates, the report).
 #include "Bindings.hpp"
 
-#include "hscot/core/AtomicFile.hpp"
 #include "hscot/config/CellConfig.hpp"
-#include "hscot/run/CellRun.hpp"
-#include "hscot/results/CellResultJson.hpp"
-#include "hscot/report/Report.hpp"
-#include "hscot/sweep/Sweep.hpp"
 #include "hscot/config/SweepConfig.hpp"
+#include "hscot/core/AtomicFile.hpp"
+#include "hscot/report/Report.hpp"
+#include "hscot/results/CellResultJson.hpp"
+#include "hscot/run/CellRun.hpp"
+#include "hscot/sweep/Sweep.hpp"
 #include "hscot/sweep/SweepShard.hpp"
 
 #include <fmt/format.h>

@@ -4,11 +4,11 @@
 #include "Bindings.hpp"
 
 #include "hscot/config/FeedbackConfig.hpp"
-#include "hscot/run/FeedbackRun.hpp"
+#include "hscot/feedback/CandidateGenerator.hpp"
 #include "hscot/results/FeedbackResultJson.hpp"
 #include "hscot/results/ResultJson.hpp"
+#include "hscot/run/FeedbackRun.hpp"
 #include "hscot/run/TrainTestSplit.hpp"
-#include "hscot/feedback/CandidateGenerator.hpp"
 
 #include <fmt/format.h>
 #include <pybind11/eigen.h>

@@ -2,9 +2,7 @@
 // DIR/NAME.json and DIR/NAME.csv atomically and draws DIR/NAME*.png with python/hscot/plots/analysis.py.
 #include "Commands.hpp"
 
-#include "hscot/core/ReferenceNumbers.hpp"
 #include "Format.hpp"
-
 #include "hscot/analysis/BudgetSweep.hpp"
 #include "hscot/analysis/FeasibilityHeatmap.hpp"
 #include "hscot/analysis/Identifiability.hpp"
@@ -15,6 +13,7 @@
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
+#include "hscot/core/ReferenceNumbers.hpp"
 #include "hscot/env/Registry.hpp"
 #include "hscot/report/PlotScript.hpp"
 
@@ -112,7 +111,7 @@ void printSweep(const BudgetSweepResult& r) {
   fmt::print("  order\n");
   for (std::size_t b = 0; b < r.cells.size(); ++b) {
     fmt::print("{:>3}", r.options.budgets[b]);
-    for (std::size_t k = 0; k < 4; ++k) {
+    for (std::size_t k = 0; k < kModalityCount; ++k) {
       const BudgetCell& c = r.cells[b][k];
       std::string cell = fmt::format("{:.4f} ± {:.4f} [{:.4f}]", c.mean, c.std, c.gridMean);
       if (authors && r.options.feedback.protocol == FeedbackProtocol::Reference)
@@ -163,7 +162,7 @@ void runHeatmap(const AnalyzeOptions& o) {
   fmt::print("\n");
   for (std::size_t b = 0; b < maps.budgets.size(); ++b) {
     fmt::print("{:>3}", maps.budgets[b]);
-    for (std::size_t k = 0; k < 4; ++k)
+    for (std::size_t k = 0; k < kModalityCount; ++k)
       fmt::print("  {:<26}", fmt::format("G {:.4f}, P(w*) {:.2f}", maps.sweep.cells[b][k].mean, maps.atTruth[b][k]));
     fmt::print("\n");
   }

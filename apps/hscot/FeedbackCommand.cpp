@@ -3,8 +3,8 @@
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Parallel.hpp"
-#include "hscot/run/FeedbackRun.hpp"
 #include "hscot/results/FeedbackResultJson.hpp"
+#include "hscot/run/FeedbackRun.hpp"
 
 #include <fmt/format.h>
 

@@ -5,11 +5,11 @@
 #include "Commands.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
-#include "hscot/core/Parallel.hpp"
 #include "hscot/core/Error.hpp"
-#include "hscot/run/CellRun.hpp"
-#include "hscot/results/CellResultJson.hpp"
+#include "hscot/core/Parallel.hpp"
 #include "hscot/report/Report.hpp"
+#include "hscot/results/CellResultJson.hpp"
+#include "hscot/run/CellRun.hpp"
 #include "hscot/sweep/Sweep.hpp"
 #include "hscot/sweep/SweepShard.hpp"
 

@@ -1,6 +1,6 @@
 #include "hscot/analysis/ConeVolume.hpp"
-#include "hscot/constraints/ConeGeometry.hpp"
 
+#include "hscot/constraints/ConeGeometry.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
 

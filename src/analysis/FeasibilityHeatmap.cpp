@@ -90,7 +90,7 @@ nlohmann::ordered_json toJson(const FeasibilityHeatmaps& maps) {
   j["modalities"] = modalities;
   Json panels = Json::array();
   for (std::size_t b = 0; b < maps.budgets.size(); ++b)
-    for (std::size_t k = 0; k < 4; ++k) {
+    for (std::size_t k = 0; k < kModalityCount; ++k) {
       Json p;
       p["budget"] = maps.budgets[b];
       p["modality"] = std::string(toString(maps.modalities[k]));
@@ -108,7 +108,7 @@ std::string toCsv(const FeasibilityHeatmaps& maps) {
   using analysis_detail::csvNumber;
   std::string out = "budget,modality,mean_G,at_truth,majority_area\n";
   for (std::size_t b = 0; b < maps.budgets.size(); ++b)
-    for (std::size_t k = 0; k < 4; ++k)
+    for (std::size_t k = 0; k < kModalityCount; ++k)
       out += fmt::format("{},{},{},{},{}\n", maps.budgets[b], toString(maps.modalities[k]),
                          csvNumber(maps.sweep.cells[b][k].mean), csvNumber(maps.atTruth[b][k]),
                          csvNumber(majorityArea(maps.counts[b][k], maps.resolution, maps.repetitions)));

@@ -1,7 +1,6 @@
 #include "hscot/analysis/FiniteFeedback.hpp"
-#include "hscot/constraints/ConeGeometry.hpp"
-#include "hscot/lp/LpBackends.hpp"
 
+#include "hscot/constraints/ConeGeometry.hpp"
 #include "hscot/constraints/Redundancy.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
@@ -13,6 +12,7 @@
 #include "hscot/feedback/ModalityTable.hpp"
 #include "hscot/feedback/Rollout.hpp"
 #include "hscot/feedback/TrajectoryPool.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,7 +1,7 @@
 #include "hscot/analysis/GridArea.hpp"
-#include "hscot/constraints/ConeGeometry.hpp"
 
 #include "hscot/analysis/ConeVolume.hpp"
+#include "hscot/constraints/ConeGeometry.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
 

@@ -1,15 +1,15 @@
 #include "hscot/analysis/Identifiability.hpp"
-#include "hscot/constraints/ConeGeometry.hpp"
-#include "hscot/lp/LpBackends.hpp"
 
 #include "AnalysisJson.hpp"
 #include "hscot/analysis/Gbec.hpp"
 #include "hscot/analysis/LayoutSweep.hpp"
+#include "hscot/constraints/ConeGeometry.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/core/Tolerances.hpp"
 #include "hscot/env/Registry.hpp"
 #include "hscot/env/SolvedFamily.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <Eigen/SVD>
 
@@ -22,14 +22,6 @@ namespace hscot {
 namespace {
 
 using analysis_detail::Json;
-
-Matrix stack(const Matrix& a, const Matrix& b) {
-  const Eigen::Index d = std::max(a.cols(), b.cols());
-  Matrix out(a.rows() + b.rows(), d);
-  if (a.rows() > 0) out.topRows(a.rows()) = a;
-  if (b.rows() > 0) out.bottomRows(b.rows()) = b;
-  return out;
-}
 
 int rankOf(const Matrix& rows) { return rowSpan(rows).rank; }
 
@@ -87,7 +79,7 @@ TheoremWitness theoremWitness(const SpanGenerators& s1, const SpanGenerators& s2
   TheoremWitness w;
   w.kind = kind;
   const Eigen::Index d = trueReward.size();
-  if (s2.generators.rows() == 0 || rankOf(stack(s1.basis, s2.basis)) <= s1.rank) return w;
+  if (s2.generators.rows() == 0 || rankOf(stackRows(s1.basis, s2.basis)) <= s1.rank) return w;
   const Matrix& P = s1.basis;
   const auto offSpan = [&](const Vector& g) -> Vector {
     return P.rows() > 0 ? Vector(g - P.transpose() * (P * g)) : g;
@@ -158,7 +150,7 @@ FamilyIdentifiability analyzeFamilyIdentifiability(const EnvironmentFamily& fami
   const auto envsToFull = [&](const std::vector<SpanGenerators>& spans) {
     Matrix acc(0, f.dimension);
     for (std::size_t k = 0; k < spans.size(); ++k) {
-      acc = stack(acc, spans[k].basis);
+      acc = stackRows(acc, spans[k].basis);
       if (rankOf(acc) == f.dimension) return static_cast<int>(k) + 1;
     }
     return -1;
@@ -174,7 +166,7 @@ FamilyIdentifiability analyzeFamilyIdentifiability(const EnvironmentFamily& fami
       std::size_t bestK = 0;
       for (std::size_t k = 0; k < family.size(); ++k) {
         if (used[k]) continue;
-        const int gain = rankOf(stack(acc, demo[k].basis)) - rank;
+        const int gain = rankOf(stackRows(acc, demo[k].basis)) - rank;
         if (gain > bestGain) {
           bestGain = gain;
           bestK = k;
@@ -182,7 +174,7 @@ FamilyIdentifiability analyzeFamilyIdentifiability(const EnvironmentFamily& fami
       }
       if (bestGain == 0) break;
       used[bestK] = true;
-      acc = stack(acc, demo[bestK].basis);
+      acc = stackRows(acc, demo[bestK].basis);
       rank += bestGain;
       if (rank == f.dimension) {
         f.demonstrationGreedyToFull = step;
@@ -193,7 +185,7 @@ FamilyIdentifiability analyzeFamilyIdentifiability(const EnvironmentFamily& fami
   for (std::size_t i = 0; i < family.size(); ++i)
     for (std::size_t j = 0; j < family.size(); ++j) {
       if (i == j) continue;
-      if (rankOf(stack(traj[i].basis, traj[j].basis)) > traj[i].rank) {
+      if (rankOf(stackRows(traj[i].basis, traj[j].basis)) > traj[i].rank) {
         ++f.trajectoryPairs;
         if (!f.trajectoryWitness.found) {
           f.trajectoryWitness = theoremWitness(traj[i], traj[j], gbecRows[i], family.trueReward, SpanKind::Trajectory);
@@ -201,7 +193,7 @@ FamilyIdentifiability analyzeFamilyIdentifiability(const EnvironmentFamily& fami
           f.trajectoryWitness.second = static_cast<int>(j);
         }
       }
-      if (rankOf(stack(demo[i].basis, demo[j].basis)) > demo[i].rank) {
+      if (rankOf(stackRows(demo[i].basis, demo[j].basis)) > demo[i].rank) {
         ++f.demonstrationPairs;
         if (!f.demonstrationWitness.found) {
           f.demonstrationWitness =

@@ -1,13 +1,13 @@
 #include "hscot/analysis/LayoutSweep.hpp"
-#include "hscot/core/ReferenceNumbers.hpp"
-#include "hscot/lp/LpBackends.hpp"
 
 #include "AnalysisJson.hpp"
 #include "hscot/analysis/ConeVolume.hpp"
 #include "hscot/analysis/GridArea.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
+#include "hscot/core/ReferenceNumbers.hpp"
 #include "hscot/env/FourMoveGrid.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <algorithm>
 #include <bit>

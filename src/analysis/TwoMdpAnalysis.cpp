@@ -1,12 +1,12 @@
 #include "hscot/analysis/TwoMdpAnalysis.hpp"
-#include "hscot/core/ReferenceNumbers.hpp"
-#include "hscot/lp/LpBackends.hpp"
 
 #include "AnalysisJson.hpp"
 #include "hscot/analysis/GridArea.hpp"
 #include "hscot/constraints/ConeImplication.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/core/ReferenceNumbers.hpp"
 #include "hscot/env/TwoMdpExample.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <cmath>
 
@@ -16,7 +16,7 @@ namespace {
 using analysis_detail::Json;
 
 /// Every row of `implied` is implied by the cone of `by`.
-bool coneInside(const Matrix& by, const Matrix& implied, LpSolver& solver) {
+bool gbecConeInside(const Matrix& by, const Matrix& implied, LpSolver& solver) {
   for (Eigen::Index i = 0; i < implied.rows(); ++i)
     if (!coneImplies(by, implied.row(i).transpose(), solver).implied()) return false;
   return true;
@@ -60,8 +60,8 @@ TwoMdpResult analyzeTwoMdp(const TwoMdpOptions& options) {
     result.rowDeviation.push_back(rowDeviation(member.gbec.keptRows, member.referenceRows));
     result.members.push_back(std::move(member));
   }
-  result.firstInsideSecond = coneInside(result.members[0].gbec.keptRows, result.members[1].gbec.keptRows, *solver);
-  result.secondInsideFirst = coneInside(result.members[1].gbec.keptRows, result.members[0].gbec.keptRows, *solver);
+  result.firstInsideSecond = gbecConeInside(result.members[0].gbec.keptRows, result.members[1].gbec.keptRows, *solver);
+  result.secondInsideFirst = gbecConeInside(result.members[1].gbec.keptRows, result.members[0].gbec.keptRows, *solver);
   return result;
 }
 

@@ -1,9 +1,8 @@
 #include "hscot/analysis/UnlimitedData.hpp"
-#include "hscot/constraints/ConeGeometry.hpp"
-#include "hscot/lp/LpBackends.hpp"
 
 #include "AnalysisJson.hpp"
 #include "hscot/analysis/LayoutSweep.hpp"
+#include "hscot/constraints/ConeGeometry.hpp"
 #include "hscot/constraints/ConeImplication.hpp"
 #include "hscot/constraints/Redundancy.hpp"
 #include "hscot/core/Error.hpp"
@@ -11,6 +10,7 @@
 #include "hscot/core/Tolerances.hpp"
 #include "hscot/env/TwoMdpExample.hpp"
 #include "hscot/feedback/EStop.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <algorithm>
 #include <cmath>

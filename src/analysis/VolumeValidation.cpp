@@ -1,11 +1,12 @@
 #include "hscot/analysis/VolumeValidation.hpp"
-#include "hscot/lp/LpBackends.hpp"
 
 #include "AnalysisJson.hpp"
 #include "hscot/analysis/Gbec.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/core/Stopwatch.hpp"
 #include "hscot/env/Registry.hpp"
 #include "hscot/env/SolvedFamily.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -15,10 +16,6 @@ namespace hscot {
 namespace {
 
 using analysis_detail::Json;
-
-double seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 double exactIfLowDimensional(const Matrix& V) {
   if (V.cols() == 2) return coneVolume2d(V).value;
@@ -71,12 +68,12 @@ VolumeValidationResult runVolumeValidation(const VolumeValidationOptions& option
     Rng sampling = root.child("volume-sampling", {index});
     Rng walk = root.child("volume-walk", {index});
     ++index;
-    auto start = std::chrono::steady_clock::now();
+    auto start = StopwatchClock::now();
     c.sampling = samplingConeVolume(V, *solver, sampling, options.sampling);
-    c.samplingSeconds = seconds(start);
-    start = std::chrono::steady_clock::now();
+    c.samplingSeconds = secondsSince(start);
+    start = StopwatchClock::now();
     c.hitAndRun = hitAndRunConeVolume(V, *solver, walk, options.hitAndRun);
-    c.hitAndRunSeconds = seconds(start);
+    c.hitAndRunSeconds = secondsSince(start);
     result.cases.push_back(std::move(c));
   };
   for (int d = 2; d <= 6; ++d) {

@@ -1,10 +1,10 @@
 #include "hscot/config/CellConfig.hpp"
 
+#include "CellConfigTable.hpp"
+#include "FeedbackSections.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/learning/LearnerRegistry.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
-#include "CellConfigTable.hpp"
-#include "FeedbackSections.hpp"
 
 #include <nlohmann/json.hpp>
 

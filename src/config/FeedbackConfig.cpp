@@ -1,10 +1,10 @@
 #include "hscot/config/FeedbackConfig.hpp"
 
+#include "FeedbackSections.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
-#include "hscot/env/Registry.hpp"
-#include "FeedbackSections.hpp"
 #include "hscot/env/FamilyKind.hpp"
+#include "hscot/env/Registry.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,9 +1,9 @@
 #include "hscot/config/SweepConfig.hpp"
 
-#include "hscot/core/AtomicFile.hpp"
-#include "hscot/core/Error.hpp"
 #include "CellConfigTable.hpp"
 #include "TomlSection.hpp"
+#include "hscot/core/AtomicFile.hpp"
+#include "hscot/core/Error.hpp"
 
 #include <charconv>
 #include <set>

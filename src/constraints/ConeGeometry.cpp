@@ -4,11 +4,19 @@
 
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 
 namespace hscot {
 
 using Index = Eigen::Index;
+
+Matrix stackRows(const Matrix& top, const Matrix& bottom) {
+  Matrix out(top.rows() + bottom.rows(), std::max(top.cols(), bottom.cols()));
+  if (top.rows() > 0) out.topRows(top.rows()) = top;
+  if (bottom.rows() > 0) out.bottomRows(bottom.rows()) = bottom;
+  return out;
+}
 
 bool isZeroRow(const Eigen::Ref<const Vector>& v) { return v.norm() < tolerance::kZeroRow; }
 

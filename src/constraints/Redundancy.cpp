@@ -99,7 +99,6 @@
 #include "hscot/core/Error.hpp"
 #include "hscot/lp/CountingLpSolver.hpp"
 
-
 #include <algorithm>
 #include <bit>
 #include <cmath>

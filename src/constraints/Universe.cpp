@@ -9,7 +9,6 @@
 namespace hscot {
 namespace {
 
-
 // The rows of `set` with the given indices, as a matrix.
 Matrix rowsAt(const ConstraintSet& set, const std::vector<std::size_t>& indices) {
   Matrix out(static_cast<Eigen::Index>(indices.size()), set.dimension());

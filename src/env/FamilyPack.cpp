@@ -6,19 +6,19 @@
 namespace hscot {
 namespace {
 
-constexpr const char* kFormat = "hscot-family";
-constexpr int kVersion = 1;
+constexpr const char* kFamilyPackFormat = "hscot-family";
+constexpr int kFamilyPackVersion = 1;
 
 }  // namespace
 
 bool isFamilyPackJson(const nlohmann::json& json) {
-  return json.is_object() && json.contains("format") && json["format"] == kFormat;
+  return json.is_object() && json.contains("format") && json["format"] == kFamilyPackFormat;
 }
 
 nlohmann::ordered_json toJson(const FamilyPack& pack) {
   nlohmann::ordered_json out;
-  out["format"] = kFormat;
-  out["version"] = kVersion;
+  out["format"] = kFamilyPackFormat;
+  out["version"] = kFamilyPackVersion;
   out["name"] = pack.name;
   if (pack.trueReward) {
     nlohmann::ordered_json w = nlohmann::ordered_json::array();
@@ -32,10 +32,10 @@ nlohmann::ordered_json toJson(const FamilyPack& pack) {
 }
 
 FamilyPack familyPackFromJson(const nlohmann::json& json) {
-  if (!isFamilyPackJson(json)) throwInvalid("format: expected \"{}\"", kFormat);
+  if (!isFamilyPackJson(json)) throwInvalid("format: expected \"{}\"", kFamilyPackFormat);
   const auto version = json.find("version");
-  if (version == json.end() || !version->is_number_integer() || version->get<std::int64_t>() != kVersion)
-    throwInvalid("version: expected {}", kVersion);
+  if (version == json.end() || !version->is_number_integer() || version->get<std::int64_t>() != kFamilyPackVersion)
+    throwInvalid("version: expected {}", kFamilyPackVersion);
   for (const auto& [key, value] : json.items())
     if (key != "format" && key != "version" && key != "name" && key != "true_reward" && key != "members")
       throwInvalid("unknown field \"{}\" (known: format, version, name, true_reward, members)", key);

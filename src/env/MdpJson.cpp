@@ -8,13 +8,13 @@
 namespace hscot {
 namespace {
 
-using Json = nlohmann::json;
+using MdpJsonValue = nlohmann::json;
 
-constexpr const char* kFormat = "hscot-mdp";
-constexpr int kVersion = 1;
+constexpr const char* kMdpJsonFormat = "hscot-mdp";
+constexpr int kMdpJsonVersion = 1;
 
 // Typed access that names the JSON path of a problem.
-const Json& member(const Json& object, const char* key, const std::string& path) {
+const MdpJsonValue& member(const MdpJsonValue& object, const char* key, const std::string& path) {
   const auto it = object.find(key);
   if (it == object.end()) throwInvalid("{}: missing field \"{}\"", path.empty() ? "document" : path, key);
   return *it;
@@ -22,48 +22,48 @@ const Json& member(const Json& object, const char* key, const std::string& path)
 
 std::string child(const std::string& path, std::size_t index) { return fmt::format("{}[{}]", path, index); }
 
-const Json& requireArray(const Json& value, const std::string& path) {
+const MdpJsonValue& requireArray(const MdpJsonValue& value, const std::string& path) {
   if (!value.is_array()) throwInvalid("{}: expected an array, got {}", path, value.type_name());
   return value;
 }
 
-double asDouble(const Json& value, const std::string& path) {
+double asDouble(const MdpJsonValue& value, const std::string& path) {
   if (!value.is_number()) throwInvalid("{}: expected a number, got {}", path, value.type_name());
   return value.get<double>();
 }
 
-std::int64_t asInteger(const Json& value, const std::string& path) {
+std::int64_t asInteger(const MdpJsonValue& value, const std::string& path) {
   if (!value.is_number_integer()) throwInvalid("{}: expected an integer, got {}", path, value.type_name());
   return value.get<std::int64_t>();
 }
 
-int asIndex(const Json& value, const std::string& path, std::int64_t bound, const char* what) {
+int asIndex(const MdpJsonValue& value, const std::string& path, std::int64_t bound, const char* what) {
   const std::int64_t v = asInteger(value, path);
   if (v < 0 || v >= bound) throwInvalid("{}: {} {} is out of range [0, {})", path, what, v, bound);
   return static_cast<int>(v);
 }
 
-std::string asString(const Json& value, const std::string& path) {
+std::string asString(const MdpJsonValue& value, const std::string& path) {
   if (!value.is_string()) throwInvalid("{}: expected a string, got {}", path, value.type_name());
   return value.get<std::string>();
 }
 
-Vector asVector(const Json& value, const std::string& path) {
+Vector asVector(const MdpJsonValue& value, const std::string& path) {
   requireArray(value, path);
   Vector v(static_cast<Eigen::Index>(value.size()));
   for (std::size_t i = 0; i < value.size(); ++i) v(static_cast<Eigen::Index>(i)) = asDouble(value[i], child(path, i));
   return v;
 }
 
-std::vector<std::string> asStrings(const Json& value, const std::string& path) {
+std::vector<std::string> asStrings(const MdpJsonValue& value, const std::string& path) {
   requireArray(value, path);
   std::vector<std::string> out;
   for (std::size_t i = 0; i < value.size(); ++i) out.push_back(asString(value[i], child(path, i)));
   return out;
 }
 
-Json vectorJson(const Vector& v) {
-  Json out = Json::array();
+MdpJsonValue vectorJson(const Vector& v) {
+  MdpJsonValue out = MdpJsonValue::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
   return out;
 }
@@ -73,8 +73,8 @@ Json vectorJson(const Vector& v) {
 nlohmann::ordered_json toJson(const MdpDocument& document) {
   const MdpSpec& spec = document.mdp.spec();
   nlohmann::ordered_json out;
-  out["format"] = kFormat;
-  out["version"] = kVersion;
+  out["format"] = kMdpJsonFormat;
+  out["version"] = kMdpJsonVersion;
   out["name"] = spec.name;
   if (document.family) out["family"] = *document.family;
   if (document.index) out["index"] = *document.index;
@@ -85,15 +85,15 @@ nlohmann::ordered_json toJson(const MdpDocument& document) {
   out["action_names"] = spec.actionNames;
   out["gamma"] = spec.gamma;
   out["feature_names"] = spec.featureNames;
-  Json features = Json::array();
+  MdpJsonValue features = MdpJsonValue::array();
   for (Eigen::Index s = 0; s < spec.features.rows(); ++s) features.push_back(vectorJson(spec.features.row(s).transpose()));
   out["features"] = std::move(features);
-  Json transitions = Json::array();
+  MdpJsonValue transitions = MdpJsonValue::array();
   for (StateId s = 0; s < spec.numStates; ++s) {
-    Json perAction = Json::array();
+    MdpJsonValue perAction = MdpJsonValue::array();
     for (ActionId a = 0; a < spec.numActions; ++a) {
-      Json successors = Json::array();
-      for (const Transition& tr : document.mdp.transitions(s, a)) successors.push_back(Json::array({tr.next, tr.probability}));
+      MdpJsonValue successors = MdpJsonValue::array();
+      for (const Transition& tr : document.mdp.transitions(s, a)) successors.push_back(MdpJsonValue::array({tr.next, tr.probability}));
       perAction.push_back(std::move(successors));
     }
     transitions.push_back(std::move(perAction));
@@ -102,12 +102,12 @@ nlohmann::ordered_json toJson(const MdpDocument& document) {
   out["terminals"] = spec.terminals;
   out["start_distribution"] = vectorJson(spec.startDistribution);
   if (!spec.labels.empty()) {
-    Json labels = Json::array();
-    for (const StateLabel& label : spec.labels) labels.push_back(Json::array({label.x, label.y, label.direction}));
+    MdpJsonValue labels = MdpJsonValue::array();
+    for (const StateLabel& label : spec.labels) labels.push_back(MdpJsonValue::array({label.x, label.y, label.direction}));
     out["labels"] = std::move(labels);
   }
   if (document.layout && hasAsciiForm(*document.layout)) {  // colours above 9 have no ASCII character
-    Json rows = Json::array();
+    MdpJsonValue rows = MdpJsonValue::array();
     const std::string ascii = toAsciiLayout(*document.layout);
     std::size_t start = 0;
     for (std::size_t end = ascii.find('\n'); end != std::string::npos; end = ascii.find('\n', start)) {
@@ -122,9 +122,9 @@ nlohmann::ordered_json toJson(const MdpDocument& document) {
 MdpDocument mdpDocumentFromJson(const nlohmann::json& json) {
   if (!json.is_object()) throwInvalid("document: expected a JSON object, got {}", json.type_name());
   const std::string format = asString(member(json, "format", ""), "format");
-  if (format != kFormat) throwInvalid("format: got \"{}\", expected \"{}\"", format, kFormat);
+  if (format != kMdpJsonFormat) throwInvalid("format: got \"{}\", expected \"{}\"", format, kMdpJsonFormat);
   const std::int64_t version = asInteger(member(json, "version", ""), "version");
-  if (version != kVersion) throwInvalid("version: got {}, expected {}", version, kVersion);
+  if (version != kMdpJsonVersion) throwInvalid("version: got {}, expected {}", version, kMdpJsonVersion);
 
   MdpSpec spec;
   if (json.contains("name")) spec.name = asString(json["name"], "name");
@@ -138,7 +138,7 @@ MdpDocument mdpDocumentFromJson(const nlohmann::json& json) {
   spec.gamma = asDouble(member(json, "gamma", ""), "gamma");
   if (json.contains("feature_names")) spec.featureNames = asStrings(json["feature_names"], "feature_names");
 
-  const Json& features = requireArray(member(json, "features", ""), "features");
+  const MdpJsonValue& features = requireArray(member(json, "features", ""), "features");
   if (features.size() != static_cast<std::size_t>(S))
     throwInvalid("features: {} rows, expected num_states = {}", features.size(), S);
   std::size_t d = 0;
@@ -154,13 +154,13 @@ MdpDocument mdpDocumentFromJson(const nlohmann::json& json) {
     spec.features.row(static_cast<Eigen::Index>(s)) = row.transpose();
   }
 
-  const Json& transitions = requireArray(member(json, "transitions", ""), "transitions");
+  const MdpJsonValue& transitions = requireArray(member(json, "transitions", ""), "transitions");
   if (transitions.size() != static_cast<std::size_t>(S))
     throwInvalid("transitions: {} states, expected num_states = {}", transitions.size(), S);
   spec.transitions.resize(static_cast<std::size_t>(S * A));
   for (std::size_t s = 0; s < transitions.size(); ++s) {
     const std::string statePath = child("transitions", s);
-    const Json& perAction = requireArray(transitions[s], statePath);
+    const MdpJsonValue& perAction = requireArray(transitions[s], statePath);
     if (perAction.size() != static_cast<std::size_t>(A))
       throwInvalid("{}: {} actions, expected num_actions = {}", statePath, perAction.size(), A);
     for (std::size_t a = 0; a < perAction.size(); ++a) {
@@ -168,7 +168,7 @@ MdpDocument mdpDocumentFromJson(const nlohmann::json& json) {
       auto& list = spec.transitions[s * static_cast<std::size_t>(A) + a];
       for (std::size_t k = 0; k < requireArray(perAction[a], actionPath).size(); ++k) {
         const std::string entryPath = child(actionPath, k);
-        const Json& entry = requireArray(perAction[a][k], entryPath);
+        const MdpJsonValue& entry = requireArray(perAction[a][k], entryPath);
         if (entry.size() != 2) throwInvalid("{}: expected [next_state, probability], got {} values", entryPath, entry.size());
         list.push_back({asIndex(entry[0], child(entryPath, std::size_t{0}), S, "state"), asDouble(entry[1], child(entryPath, std::size_t{1}))});
       }
@@ -176,16 +176,16 @@ MdpDocument mdpDocumentFromJson(const nlohmann::json& json) {
   }
 
   if (json.contains("terminals")) {
-    const Json& terminals = requireArray(json["terminals"], "terminals");
+    const MdpJsonValue& terminals = requireArray(json["terminals"], "terminals");
     for (std::size_t i = 0; i < terminals.size(); ++i)
       spec.terminals.push_back(asIndex(terminals[i], child("terminals", i), S, "state"));
   }
   if (json.contains("start_distribution")) spec.startDistribution = asVector(json["start_distribution"], "start_distribution");
   if (json.contains("labels")) {
-    const Json& labels = requireArray(json["labels"], "labels");
+    const MdpJsonValue& labels = requireArray(json["labels"], "labels");
     for (std::size_t i = 0; i < labels.size(); ++i) {
       const std::string path = child("labels", i);
-      const Json& label = requireArray(labels[i], path);
+      const MdpJsonValue& label = requireArray(labels[i], path);
       if (label.size() != 3) throwInvalid("{}: expected [x, y, direction], got {} values", path, label.size());
       spec.labels.push_back({static_cast<int>(asInteger(label[0], child(path, std::size_t{0}))),
                              static_cast<int>(asInteger(label[1], child(path, std::size_t{1}))),

@@ -3,16 +3,13 @@
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/core/Rng.hpp"
+#include "hscot/core/Stopwatch.hpp"
 #include "hscot/feedback/ModalityTable.hpp"
 
 #include <chrono>
 
 namespace hscot {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 struct EnvironmentWork {
   EnvironmentCandidates candidates;
@@ -37,7 +34,7 @@ EnvironmentWork generateForEnvironment(const EnvironmentFamily& family, const So
   for (const Modality m : kAllModalities)
     needPool = needPool || (modalityDescriptor(m).usesPool && settings.requested(m) && queries[m] > 0);
   if (needPool) {
-    const auto start = Clock::now();
+    const auto start = StopwatchClock::now();
     out.pool = TrajectoryPool::build(mdp, w, TrajectoryPoolOptions{settings.trajsPerState, settings.maxHorizon},
                                      root.child("pool", {k}));
     work.poolSeconds = secondsSince(start);
@@ -46,7 +43,7 @@ EnvironmentWork generateForEnvironment(const EnvironmentFamily& family, const So
   for (const Modality m : kAllModalities) {  // the order of the atom list
     const int begin = static_cast<int>(out.atoms.size());
     if (settings.requested(m)) {
-      const auto start = Clock::now();
+      const auto start = StopwatchClock::now();
       Rng rng = root.child("feedback", {k, static_cast<std::uint64_t>(modalityIndex(m))});
       const ModalityInput input{mdp, solved, out.pool, w, environment, queries[m], settings};
       for (Atom& atom : modalityDescriptor(m).generate(input, rng)) out.atoms.push_back(std::move(atom));
@@ -76,7 +73,7 @@ std::size_t CandidateAtoms::totalAtoms() const {
 CandidateAtoms generateCandidateAtoms(const EnvironmentFamily& family, const std::vector<SolvedEnvironment>& solved,
                                       const std::vector<int>& trainingEnvironments, const FeedbackSettings& settings,
                                       std::uint64_t seed, unsigned threads) {
-  const auto wallStart = Clock::now();
+  const auto wallStart = StopwatchClock::now();
   settings.validate();
   requireEqual(solved.size(), family.size(), "generateCandidateAtoms: solved environments (one per family member)");
   if (trainingEnvironments.empty())

@@ -1,9 +1,9 @@
 #include "hscot/feedback/Comparison.hpp"
 
 #include "PayloadJson.hpp"
-#include "hscot/feedback/ModalityTable.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
+#include "hscot/feedback/ModalityTable.hpp"
 #include "hscot/feedback/Teacher.hpp"
 
 namespace hscot {
@@ -42,7 +42,7 @@ std::vector<Atom> generateComparisonAtoms(const TrajectoryPool& pool, const Vect
 
 namespace {
 
-std::vector<Atom> generateFromTable(const ModalityInput& in, Rng& rng) {
+std::vector<Atom> comparisonAtomsFromTable(const ModalityInput& in, Rng& rng) {
   return generateComparisonAtoms(in.pool, in.trueReward, in.environment, in.queries,
                                  in.settings.betaOf(Modality::Comparison), rng);
 }
@@ -70,7 +70,7 @@ AtomPayload comparisonFromJson(const nlohmann::json& json, const PayloadSource& 
 
 const ModalityDescriptor& comparisonModality() {
   static const ModalityDescriptor descriptor{Modality::Comparison, /*usesPool=*/true, /*budgeted=*/true,
-                                             &generateFromTable, &comparisonToJson, &comparisonFromJson};
+                                             &comparisonAtomsFromTable, &comparisonToJson, &comparisonFromJson};
   return descriptor;
 }
 

@@ -1,12 +1,12 @@
 #include "hscot/feedback/Correction.hpp"
 
-#include "PayloadJson.hpp"
-#include "hscot/feedback/ModalityTable.hpp"
 #include "DistinctDraws.hpp"
 #include "FeatureSum.hpp"
+#include "PayloadJson.hpp"
 #include "RolloutKernel.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
+#include "hscot/feedback/ModalityTable.hpp"
 #include "hscot/feedback/Rollout.hpp"
 #include "hscot/feedback/Teacher.hpp"
 
@@ -109,7 +109,7 @@ std::vector<Atom> generateCorrectionAtoms(const Mdp& mdp, const TrajectoryPool& 
 
 namespace {
 
-std::vector<Atom> generateFromTable(const ModalityInput& in, Rng& rng) {
+std::vector<Atom> correctionAtomsFromTable(const ModalityInput& in, Rng& rng) {
   return generateCorrectionAtoms(in.mdp, in.pool, in.trueReward, in.environment, in.queries, in.settings, rng);
 }
 
@@ -142,7 +142,7 @@ AtomPayload correctionFromJson(const nlohmann::json& json, const PayloadSource& 
 
 const ModalityDescriptor& correctionModality() {
   static const ModalityDescriptor descriptor{Modality::Correction, /*usesPool=*/true, /*budgeted=*/true,
-                                             &generateFromTable, &correctionToJson, &correctionFromJson};
+                                             &correctionAtomsFromTable, &correctionToJson, &correctionFromJson};
   return descriptor;
 }
 

@@ -1,9 +1,9 @@
 #include "hscot/feedback/Demonstration.hpp"
 
 #include "PayloadJson.hpp"
-#include "hscot/feedback/ModalityTable.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
+#include "hscot/feedback/ModalityTable.hpp"
 #include "hscot/feedback/Rollout.hpp"
 #include "hscot/feedback/Teacher.hpp"
 
@@ -134,7 +134,7 @@ std::vector<Atom> generateDemonstrationAtoms(const Mdp& mdp, const SolvedEnviron
 
 namespace {
 
-std::vector<Atom> generateFromTable(const ModalityInput& in, Rng& rng) {
+std::vector<Atom> demonstrationAtomsFromTable(const ModalityInput& in, Rng& rng) {
   return generateDemonstrationAtoms(in.mdp, in.solved, in.trueReward, in.environment, in.settings, rng);
 }
 
@@ -160,7 +160,7 @@ AtomPayload demonstrationFromJson(const nlohmann::json& json, const PayloadSourc
 
 const ModalityDescriptor& demonstrationModality() {
   static const ModalityDescriptor descriptor{Modality::Demonstration, /*usesPool=*/false, /*budgeted=*/false,
-                                             &generateFromTable, &demonstrationToJson, &demonstrationFromJson};
+                                             &demonstrationAtomsFromTable, &demonstrationToJson, &demonstrationFromJson};
   return descriptor;
 }
 

@@ -1,11 +1,11 @@
 #include "hscot/feedback/EStop.hpp"
 
-#include "PayloadJson.hpp"
-#include "hscot/feedback/ModalityTable.hpp"
 #include "DistinctDraws.hpp"
 #include "FeatureSum.hpp"
+#include "PayloadJson.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
+#include "hscot/feedback/ModalityTable.hpp"
 #include "hscot/feedback/Teacher.hpp"
 
 #include <cmath>
@@ -152,7 +152,7 @@ std::vector<Atom> generateEStopAtoms(const Mdp& mdp, const TrajectoryPool& pool,
 
 namespace {
 
-std::vector<Atom> generateFromTable(const ModalityInput& in, Rng& rng) {
+std::vector<Atom> estopAtomsFromTable(const ModalityInput& in, Rng& rng) {
   return generateEStopAtoms(in.mdp, in.pool, in.trueReward, in.environment, in.queries, in.settings, rng);
 }
 
@@ -182,7 +182,7 @@ AtomPayload estopFromJson(const nlohmann::json& json, const PayloadSource& sourc
 
 const ModalityDescriptor& estopModality() {
   static const ModalityDescriptor descriptor{Modality::EStop, /*usesPool=*/true, /*budgeted=*/true,
-                                             &generateFromTable, &estopToJson, &estopFromJson};
+                                             &estopAtomsFromTable, &estopToJson, &estopFromJson};
   return descriptor;
 }
 

@@ -7,6 +7,7 @@
 // (The authors write Σ_j a_j = 1 with a_j ≥ ±w_j; since a_j may exceed |w_j| that is the same set of w.)
 
 #include "hscot/learning/MaxMarginLearner.hpp"
+
 #include "hscot/learning/LearnerRegistry.hpp"
 
 #include "hscot/constraints/ConeGeometry.hpp"

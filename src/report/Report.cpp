@@ -4,8 +4,8 @@
 #include "hscot/core/CsvNumber.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/ReferenceNumbers.hpp"
-#include "hscot/teaching/TeacherRegistry.hpp"
 #include "hscot/report/PlotScript.hpp"
+#include "hscot/teaching/TeacherRegistry.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -21,7 +21,7 @@
 namespace hscot {
 namespace {
 
-using Json = nlohmann::json;
+using ParsedJson = nlohmann::json;
 
 constexpr std::size_t kMetrics = std::size(kReportMetrics);
 
@@ -40,7 +40,7 @@ std::size_t rank(const char* const (&order)[N], const std::string& value) {
   return N;
 }
 
-double numberOrNan(const Json& value) { return value.is_number() ? value.get<double>() : std::nan(""); }
+double numberOrNan(const ParsedJson& value) { return value.is_number() ? value.get<double>() : std::nan(""); }
 
 std::string published(const std::string& domain, const std::string& setting, const std::string& method,
                       const std::string& metric) {
@@ -48,7 +48,6 @@ std::string published(const std::string& domain, const std::string& setting, con
   const std::string paperDomain = domain == "lavaworld-open" ? std::string("lavaworld") : domain;
   return publishedReportValue(paperDomain, setting, method, metric);
 }
-
 
 std::string meanPlusMinus(const AggregateRow* row, bool standardError, int decimals) {
   if (row == nullptr || row->n == 0) return "–";
@@ -124,14 +123,14 @@ std::vector<ResultRecord> readResults(const std::filesystem::path& folder) {
 
   std::vector<ResultRecord> records;
   for (const std::filesystem::path& file : files) {
-    Json json;
+    ParsedJson json;
     try {
-      json = Json::parse(readTextFile(file));
+      json = ParsedJson::parse(readTextFile(file));
       if (json.value("job", "") != "run") throwInvalid("not a result of hscot run");
       std::string setting;
-      const Json& settings = json.at("config").at("settings");
+      const ParsedJson& settings = json.at("config").at("settings");
       // The [feedback] table's modalities (files written before the echo took the config's key names: settings.modalities).
-      for (const Json& m : (settings.contains("feedback") ? settings.at("feedback") : settings).at("modalities"))
+      for (const ParsedJson& m : (settings.contains("feedback") ? settings.at("feedback") : settings).at("modalities"))
         setting += (setting.empty() ? "" : "+") + m.get<std::string>();
       for (const auto& [method, entry] : json.at("methods").items()) {
         ResultRecord record;
@@ -140,7 +139,7 @@ std::vector<ResultRecord> readResults(const std::filesystem::path& folder) {
         record.setting = setting;
         record.seed = json.at("seed").get<std::uint64_t>();
         record.method = method;
-        const Json& summary = entry.at("summary");
+        const ParsedJson& summary = entry.at("summary");
         for (const char* metric : kReportMetrics)  // the cell file's summary key is "mean_<metric>"
           record.values.push_back(numberOrNan(summary.at(std::string("mean_") + metric)));
         records.push_back(std::move(record));

@@ -5,11 +5,12 @@
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/core/Rng.hpp"
+#include "hscot/core/Stopwatch.hpp"
 #include "hscot/env/LayoutText.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/learning/LearnerRegistry.hpp"
-#include "hscot/run/FeedbackRun.hpp"
 #include "hscot/lp/LpBackends.hpp"
+#include "hscot/run/FeedbackRun.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
 
 #include <fmt/format.h>
@@ -23,9 +24,6 @@ namespace hscot {
 namespace {
 
 using Json = nlohmann::ordered_json;
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 /// What every teacher run needs from the cell.
 struct CellContext {
@@ -57,7 +55,7 @@ Matrix learnerRows(const Matrix& rows, const LearnerEntry& learner, LpSolver& so
 /// Learn from `run.teaching` and evaluate; `threads` for the regret evaluations.
 void learnAndEvaluate(MethodRun& run, const CellContext& cell, const LearnerOptions& options, LpSolver& solver,
                       unsigned threads) {
-  auto start = Clock::now();
+  auto start = StopwatchClock::now();
   const Matrix rows = teachingRows(run.teaching, cell.candidates, cell.dimension);
   run.teachingRows = static_cast<std::size_t>(rows.rows());
   const Matrix seen = learnerRows(rows, cell.learner, solver);
@@ -65,7 +63,7 @@ void learnAndEvaluate(MethodRun& run, const CellContext& cell, const LearnerOpti
   run.learned = cell.learner.learn(seen, solver, options);
   run.seconds.learn = secondsSince(start);
 
-  start = Clock::now();
+  start = StopwatchClock::now();
   run.coverage = measureCoverage(run.teaching, rows, cell.universe, solver);
   run.train = evaluateRegrets(cell.family, cell.solved, cell.split.training, run.learned.weights,
                               cell.config.evaluation, threads);
@@ -78,7 +76,7 @@ void learnAndEvaluate(MethodRun& run, const CellContext& cell, const LearnerOpti
 MethodRun runTeacher(const TeacherEntry& teacher, const CellContext& cell, std::size_t trial, std::size_t atomCount,
                      const LearnerOptions& learner, LpSolver& solver, unsigned threads) {
   MethodRun run;
-  const auto start = Clock::now();
+  const auto start = StopwatchClock::now();
   TeacherOutput taught = teacher.teach(
       TeacherInput{cell.candidates, cell.universe, solver, cell.config.base.seed, trial, atomCount});
   run.teaching = std::move(taught.teaching);
@@ -115,27 +113,27 @@ double mean(const std::vector<double>& values) {
 
 CellResult runCell(const CellConfig& config) {
   config.base.feedback.validate();
-  const auto cellStart = Clock::now();
+  const auto cellStart = StopwatchClock::now();
   CellResult result;
   result.config = config;
   const unsigned threads = config.base.threads;
 
-  auto start = Clock::now();
+  auto start = StopwatchClock::now();
   result.family = makeConfiguredFamily(config.base);
   result.seconds.family = secondsSince(start);
-  start = Clock::now();
+  start = StopwatchClock::now();
   const std::vector<SolvedEnvironment> solved = solveFamily(result.family, threads);
   result.seconds.solve = secondsSince(start);
 
   result.split = splitEnvironments(static_cast<int>(result.family.size()), config.base.heldoutFraction, config.base.seed);
-  start = Clock::now();
+  start = StopwatchClock::now();
   result.candidates = generateCandidateAtoms(result.family, solved, result.split.training, config.base.feedback,
                                              config.base.seed, threads);
   result.seconds.candidates = secondsSince(start);
 
   const int d = static_cast<int>(result.family.trueReward.size());
   const auto solver = makeDefaultLpSolver();
-  start = Clock::now();
+  start = StopwatchClock::now();
   result.universe = buildConstraintUniverse(result.candidates, d, *solver);
   result.seconds.universe = secondsSince(start);
 

@@ -1,5 +1,6 @@
 #include "hscot/run/SolverDemo.hpp"
 
+#include "hscot/core/Stopwatch.hpp"
 #include "hscot/env/Registry.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/mdp/PolicyEvaluation.hpp"
@@ -12,7 +13,7 @@ namespace hscot {
 namespace {
 
 FamilySolveSummary summarize(const std::string& name, std::uint64_t seed, unsigned threads) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = StopwatchClock::now();
   const EnvironmentFamily family = makeEnvironmentFamily(name, seed);
   const std::vector<SolvedEnvironment> solved = solveFamily(family, threads);
 
@@ -49,7 +50,7 @@ FamilySolveSummary summarize(const std::string& name, std::uint64_t seed, unsign
   }
   summary.meanIterations /= static_cast<double>(family.size());
   summary.meanTiedStates /= static_cast<double>(family.size());
-  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.seconds = secondsSince(start);
   return summary;
 }
 

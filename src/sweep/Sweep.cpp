@@ -3,11 +3,12 @@
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
-#include "hscot/run/CellRun.hpp"
-#include "hscot/results/CellResultJson.hpp"
+#include "hscot/core/Stopwatch.hpp"
 #include "hscot/feedback/ModalityTable.hpp"
-#include "hscot/teaching/TeacherRegistry.hpp"
 #include "hscot/report/Report.hpp"
+#include "hscot/results/CellResultJson.hpp"
+#include "hscot/run/CellRun.hpp"
+#include "hscot/teaching/TeacherRegistry.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -23,8 +24,6 @@
 
 namespace hscot {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 std::filesystem::path resultFile(const std::filesystem::path& out, const CellConfig& cell) {
   return out / cellName(cell) / fmt::format("seed_{}.json", cell.base.seed);
@@ -92,7 +91,7 @@ bool isFinished(const std::filesystem::path& file, const CellConfig& cell) {
 }
 
 SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
-  const auto start = Clock::now();
+  const auto start = StopwatchClock::now();
   const std::vector<CellConfig> selected = selectCells(sweep, options);
   if (selected.empty())
     throwInvalid("run: no cell of the sweep matches the selection (--only '{}', --seeds)", options.only);
@@ -144,7 +143,7 @@ SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
     }
     const std::size_t i = pending[j];
     SweepCellOutcome& outcome = result.cells[i];
-    const auto cellStart = Clock::now();
+    const auto cellStart = StopwatchClock::now();
     try {
       CellConfig cell = cells[i];
       cell.base.threads = 1;
@@ -159,7 +158,7 @@ SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
       if (failure.empty()) failure = fmt::format("cell {} seed {}: {}", outcome.cell, outcome.seed, error.what());
       return;
     }
-    outcome.seconds = std::chrono::duration<double>(Clock::now() - cellStart).count();
+    outcome.seconds = secondsSince(cellStart);
     const std::size_t finished = ++done;
     if (options.progress) options.progress(finished, cells.size(), outcome.cell, outcome.seed, false);
   });
@@ -169,7 +168,7 @@ SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
     std::error_code error;
     result.present += std::filesystem::is_regular_file(resultFile(options.out, cell), error) ? 1 : 0;
   }
-  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  result.seconds = secondsSince(start);
   return result;
 }
 

@@ -1,5 +1,6 @@
 #include "hscot/teaching/ImplicationHscot.hpp"
 
+#include "hscot/constraints/ConeGeometry.hpp"
 #include "hscot/constraints/ConeImplication.hpp"
 #include "hscot/teaching/Hscot.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
@@ -22,13 +23,6 @@ bool satisfiesAll(const Matrix& rows, const Vector& w) {
   for (Eigen::Index i = 0; i < rows.rows(); ++i)
     if (rows.row(i).dot(w) < 0.0) return false;
   return true;
-}
-
-Matrix stack(const Matrix& top, const Matrix& bottom) {
-  Matrix out(top.rows() + bottom.rows(), top.cols());
-  out.topRows(top.rows()) = top;
-  out.bottomRows(bottom.rows()) = bottom;
-  return out;
 }
 
 /// A point just across u's facet of C(U): max t s.t. e·w ≥ t (other elements e), u·w = −δ, −1 ≤ w ≤ 1, t ≤ 1.
@@ -142,7 +136,7 @@ ImplicationHscotResult teachHscotByImplication(const CandidateAtoms& candidates,
           continue;
         }
         if (witness[ui] && satisfiesAll(atomRows[i], *witness[ui])) continue;  // w_u ∈ C(D ∪ a), u·w_u < 0
-        if (!joint) joint = stack(D, atomRows[i]);
+        if (!joint) joint = stackRows(D, atomRows[i]);
         if (implies(*joint, u) == 1) gained.push_back(static_cast<int>(u));
       }
       if (static_cast<int>(gained.size()) > bestGain) {  // strict: ties to the first candidate
@@ -155,7 +149,7 @@ ImplicationHscotResult teachHscotByImplication(const CandidateAtoms& candidates,
     const auto b = static_cast<std::size_t>(best);
     chosen[b] = 1;
     result.beforePruning.push_back(pool[b]);
-    D = stack(D, atomRows[b]);
+    D = stackRows(D, atomRows[b]);
     for (const int u : bestList) {
       implied[static_cast<std::size_t>(u)] = 1;
       --remaining;
@@ -171,7 +165,7 @@ ImplicationHscotResult teachHscotByImplication(const CandidateAtoms& candidates,
       std::vector<std::size_t> rest = kept;
       rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(r));
       Matrix rows(0, d);
-      for (const std::size_t i : rest) rows = stack(rows, atomRows[i]);
+      for (const std::size_t i : rest) rows = stackRows(rows, atomRows[i]);
       bool stillImplied = true;
       for (Eigen::Index u = 0; u < n && stillImplied; ++u) {
         const auto ui = static_cast<std::size_t>(u);

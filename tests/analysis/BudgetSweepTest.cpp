@@ -1,10 +1,10 @@
 // Finite feedback sets and the budget sweep: rational rows hold at w*, draws do not depend on the thread count,
 // the ordering check reads the means.
 #include "hscot/analysis/BudgetSweep.hpp"
-#include "hscot/lp/LpBackends.hpp"
-#include "hscot/analysis/FeasibilityHeatmap.hpp"
 
+#include "hscot/analysis/FeasibilityHeatmap.hpp"
 #include "hscot/env/TwoMdpExample.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // G(D): exact 2-D and 3-D volumes against closed forms and against the seeded estimators (within their intervals),
 // statuses for thin and empty cones, the authors' grid measures against their exact values.
 #include "hscot/analysis/ConeVolume.hpp"
-#include "hscot/lp/LpBackends.hpp"
-#include "hscot/analysis/GridArea.hpp"
-#include "hscot/analysis/VolumeValidation.hpp"
 
 #include "TestSeed.hpp"
+#include "hscot/analysis/GridArea.hpp"
+#include "hscot/analysis/VolumeValidation.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <gtest/gtest.h>
 

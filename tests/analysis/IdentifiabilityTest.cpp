@@ -1,12 +1,12 @@
 // Theorem 1: the span V_k of trajectory feature differences (its closed form against enumeration), and the witness
 // w̃ = w* + εu lies in W(M_1) but not in W(M_2).
 #include "hscot/analysis/Identifiability.hpp"
-#include "hscot/lp/LpBackends.hpp"
 
 #include "hscot/analysis/Gbec.hpp"
 #include "hscot/analysis/UnlimitedData.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/env/TwoMdpExample.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <gtest/gtest.h>
 

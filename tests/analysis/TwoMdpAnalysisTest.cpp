@@ -2,6 +2,8 @@
 // gBEC_1 ⊊ gBEC_2 (the paper's Fig. 4).
 #include "hscot/analysis/TwoMdpAnalysis.hpp"
 
+
+
 #include <gtest/gtest.h>
 
 namespace hscot {

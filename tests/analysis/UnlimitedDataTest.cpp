@@ -2,11 +2,11 @@
 // (by LP implication), their strictness exactly where Assumption 1 holds; Proposition 3's inclusion can fail because
 // a halted trajectory (staying at s_t) is not itself a trajectory of a grid world, and then the LP's witness is real.
 #include "hscot/analysis/UnlimitedData.hpp"
-#include "hscot/lp/LpBackends.hpp"
 
 #include "hscot/analysis/LayoutSweep.hpp"
 #include "hscot/constraints/ConeImplication.hpp"
 #include "hscot/env/TwoMdpExample.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <gtest/gtest.h>
 

@@ -12,7 +12,7 @@
 namespace hscot {
 namespace {
 
-std::string errorOf(const std::string& text) {
+std::string cellConfigError(const std::string& text) {
   try {
     (void)parseCellConfig(text, "cell.toml");
   } catch (const std::invalid_argument& error) {
@@ -153,22 +153,22 @@ worst_case_ties = false
 }
 
 TEST(CellConfig, ErrorsNameTheFileAndTheKey) {
-  EXPECT_NE(errorOf("[teaching]\nmethod = [\"hscot\"]\n").find("cell.toml: unknown key 'teaching.method'"),
+  EXPECT_NE(cellConfigError("[teaching]\nmethod = [\"hscot\"]\n").find("cell.toml: unknown key 'teaching.method'"),
             std::string::npos);
-  EXPECT_NE(errorOf("[teaching]\nmethods = [\"hscott\"]\n").find("teaching.methods: unknown method \"hscott\""),
+  EXPECT_NE(cellConfigError("[teaching]\nmethods = [\"hscott\"]\n").find("teaching.methods: unknown method \"hscott\""),
             std::string::npos);
-  EXPECT_NE(errorOf("[teaching]\nmethods = [\"uniform\"]\n").find("list \"hscot\" too"), std::string::npos);
-  EXPECT_NE(errorOf("[teaching]\nmethods = []\n").find("is empty"), std::string::npos);
-  EXPECT_NE(errorOf("[teaching]\nuniform_trials = 0\n").find("teaching.uniform_trials: 0 is out of range"),
+  EXPECT_NE(cellConfigError("[teaching]\nmethods = [\"uniform\"]\n").find("list \"hscot\" too"), std::string::npos);
+  EXPECT_NE(cellConfigError("[teaching]\nmethods = []\n").find("is empty"), std::string::npos);
+  EXPECT_NE(cellConfigError("[teaching]\nuniform_trials = 0\n").find("teaching.uniform_trials: 0 is out of range"),
             std::string::npos);
-  EXPECT_NE(errorOf("[learner]\nobjective = \"bayes\"\n").find("learner.objective: unknown learner \"bayes\" (known: max-margin, reference-mean-margin, reference-maximin)"),
+  EXPECT_NE(cellConfigError("[learner]\nobjective = \"bayes\"\n").find("learner.objective: unknown learner \"bayes\" (known: max-margin, reference-mean-margin, reference-maximin)"),
             std::string::npos);
-  EXPECT_NE(errorOf("[learner]\nepsilon = 0\n").find("learner.epsilon"), std::string::npos);
-  EXPECT_NE(errorOf("[evaluation]\nstart = \"first\"\n").find("evaluation.start"), std::string::npos);
-  EXPECT_NE(errorOf("[cell]\nname = \"a/b\"\n").find("cell.name"), std::string::npos);
-  EXPECT_NE(errorOf("[environment]\ncount = -1\n").find("environment.count"), std::string::npos);
-  EXPECT_NE(errorOf("[feedback]\nmax_horizon = 0\n").find("feedback.max_horizon"), std::string::npos);
-  EXPECT_NE(errorOf("[cel]\n").find("unknown key 'cel'"), std::string::npos);
+  EXPECT_NE(cellConfigError("[learner]\nepsilon = 0\n").find("learner.epsilon"), std::string::npos);
+  EXPECT_NE(cellConfigError("[evaluation]\nstart = \"first\"\n").find("evaluation.start"), std::string::npos);
+  EXPECT_NE(cellConfigError("[cell]\nname = \"a/b\"\n").find("cell.name"), std::string::npos);
+  EXPECT_NE(cellConfigError("[environment]\ncount = -1\n").find("environment.count"), std::string::npos);
+  EXPECT_NE(cellConfigError("[feedback]\nmax_horizon = 0\n").find("feedback.max_horizon"), std::string::npos);
+  EXPECT_NE(cellConfigError("[cel]\n").find("unknown key 'cel'"), std::string::npos);
 }
 
 TEST(CellConfig, ShippedConfigsParse) {
@@ -200,8 +200,8 @@ uniform_epsilon = 1e-3
   ASSERT_TRUE(config.uniformEpsilon.has_value());
   EXPECT_EQ(*config.uniformEpsilon, 1e-3);
   EXPECT_FALSE(parseCellConfig("", "e.toml").uniformEpsilon.has_value());
-  EXPECT_NE(errorOf("[learner]\nuniform_epsilon = 2\n").find("learner.uniform_epsilon"), std::string::npos);
-  EXPECT_NE(errorOf("[feedback.estop]\nreference_beta = inf\n").find("feedback.estop.reference_beta"),
+  EXPECT_NE(cellConfigError("[learner]\nuniform_epsilon = 2\n").find("learner.uniform_epsilon"), std::string::npos);
+  EXPECT_NE(cellConfigError("[feedback.estop]\nreference_beta = inf\n").find("feedback.estop.reference_beta"),
             std::string::npos);
 }
 

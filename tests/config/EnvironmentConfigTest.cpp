@@ -1,9 +1,10 @@
 // The [environment] table: a family's parameters by name, checked and recorded; the config hash covers them and the
 // member files' digests; families from files resolved against the config's folder.
+#include "hscot/config/CellConfig.hpp"
+
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/env/MdpJson.hpp"
 #include "hscot/env/Registry.hpp"
-#include "hscot/config/CellConfig.hpp"
 #include "hscot/results/CellResultJson.hpp"
 #include "hscot/run/CellRun.hpp"
 
@@ -15,7 +16,7 @@
 namespace hscot {
 namespace {
 
-std::string errorOf(const std::string& text) {
+std::string environmentConfigError(const std::string& text) {
   try {
     (void)parseCellConfig(text, "cell.toml");
   } catch (const std::invalid_argument& error) {
@@ -58,24 +59,24 @@ TEST(EnvironmentConfig, TheHashCoversEveryParameter) {
 }
 
 TEST(EnvironmentConfig, ErrorsNameTheFileAndTheKey) {
-  EXPECT_NE(errorOf("[environment]\nsize = 0\n").find("cell.toml: environment.size: 0 is out of range [1, 100]"),
+  EXPECT_NE(environmentConfigError("[environment]\nsize = 0\n").find("cell.toml: environment.size: 0 is out of range [1, 100]"),
             std::string::npos);
-  EXPECT_NE(errorOf("[environment]\ncolors = 2.5\n").find("cell.toml: environment.colors: expected an integer, got a number"),
+  EXPECT_NE(environmentConfigError("[environment]\ncolors = 2.5\n").find("cell.toml: environment.colors: expected an integer, got a number"),
             std::string::npos);
-  EXPECT_NE(errorOf("[environment]\nfamily = \"lavaworld\"\ncolors = 3\n").find("unknown key 'environment.colors'"),
+  EXPECT_NE(environmentConfigError("[environment]\nfamily = \"lavaworld\"\ncolors = 3\n").find("unknown key 'environment.colors'"),
             std::string::npos);
-  EXPECT_NE(errorOf("[environment]\nfamily = \"lavagap-s5\"\nkind = \"maze\"\n").find("environment.kind: unknown value"),
+  EXPECT_NE(environmentConfigError("[environment]\nfamily = \"lavagap-s5\"\nkind = \"maze\"\n").find("environment.kind: unknown value"),
             std::string::npos);
-  EXPECT_NE(errorOf("[environment]\nshare_min = 0.9\nshare_max = 0.5\n").find("cell.toml: environment: GridWorld: colour shares"),
+  EXPECT_NE(environmentConfigError("[environment]\nshare_min = 0.9\nshare_max = 0.5\n").find("cell.toml: environment: GridWorld: colour shares"),
             std::string::npos)
-      << errorOf("[environment]\nshare_min = 0.9\nshare_max = 0.5\n");
-  EXPECT_NE(errorOf("[environment]\ntrue_reward = [1, 2]\n").find("environment.true_reward: 2 entries, expected d = 4"),
+      << environmentConfigError("[environment]\nshare_min = 0.9\nshare_max = 0.5\n");
+  EXPECT_NE(environmentConfigError("[environment]\ntrue_reward = [1, 2]\n").find("environment.true_reward: 2 entries, expected d = 4"),
             std::string::npos);
-  EXPECT_NE(errorOf("[environment]\ntrue_reward = [0, 0, 0, 0]\n").find("all zeros"), std::string::npos);
-  EXPECT_NE(errorOf("[environment]\ntrue_reward = [1, \"a\", 0, 0]\n").find("entry 1 is not a finite number"),
+  EXPECT_NE(environmentConfigError("[environment]\ntrue_reward = [0, 0, 0, 0]\n").find("all zeros"), std::string::npos);
+  EXPECT_NE(environmentConfigError("[environment]\ntrue_reward = [1, \"a\", 0, 0]\n").find("entry 1 is not a finite number"),
             std::string::npos);
-  EXPECT_NE(errorOf("[environment]\nname = \"a/b\"\n").find("not a valid family name"), std::string::npos);
-  EXPECT_NE(errorOf("[environment]\nfamily = \"files\"\n").find("environment.paths: is empty"), std::string::npos);
+  EXPECT_NE(environmentConfigError("[environment]\nname = \"a/b\"\n").find("not a valid family name"), std::string::npos);
+  EXPECT_NE(environmentConfigError("[environment]\nfamily = \"files\"\n").find("environment.paths: is empty"), std::string::npos);
 }
 
 TEST(EnvironmentConfig, FilesAreResolvedAgainstTheConfigsFolderAndDigested) {

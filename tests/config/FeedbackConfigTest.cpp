@@ -1,6 +1,8 @@
 // Feedback configs: the paper's defaults, every key read, unknown keys and bad values reported with their name.
 #include "hscot/config/FeedbackConfig.hpp"
 
+
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,7 @@
 namespace hscot {
 namespace {
 
-std::string errorOf(const std::string& text) {
+std::string feedbackConfigError(const std::string& text) {
   try {
     (void)parseFeedbackConfig(text, "test.toml");
   } catch (const std::invalid_argument& error) {
@@ -89,25 +91,25 @@ TEST(FeedbackConfig, InfinityIsTheRationalTeacher) {
 }
 
 TEST(FeedbackConfig, ErrorsNameTheFileAndTheKey) {
-  EXPECT_NE(errorOf("[feedback]\ntrajs_per_stat = 3\n").find("test.toml: unknown key 'feedback.trajs_per_stat'"),
+  EXPECT_NE(feedbackConfigError("[feedback]\ntrajs_per_stat = 3\n").find("test.toml: unknown key 'feedback.trajs_per_stat'"),
             std::string::npos);
-  EXPECT_NE(errorOf("[feedbak]\n").find("unknown key 'feedbak'"), std::string::npos);
-  EXPECT_NE(errorOf("[environment]\nfamily = \"gridwrld\"\n").find("environment.family: unknown environment"),
+  EXPECT_NE(feedbackConfigError("[feedbak]\n").find("unknown key 'feedbak'"), std::string::npos);
+  EXPECT_NE(feedbackConfigError("[environment]\nfamily = \"gridwrld\"\n").find("environment.family: unknown environment"),
             std::string::npos);
-  EXPECT_NE(errorOf("[feedback]\nmax_horizon = \"long\"\n").find("feedback.max_horizon: expected an integer"),
+  EXPECT_NE(feedbackConfigError("[feedback]\nmax_horizon = \"long\"\n").find("feedback.max_horizon: expected an integer"),
             std::string::npos);
-  EXPECT_NE(errorOf("[feedback]\nmax_horizon = 0\n").find("feedback.max_horizon: 0 is out of range"),
+  EXPECT_NE(feedbackConfigError("[feedback]\nmax_horizon = 0\n").find("feedback.max_horizon: 0 is out of range"),
             std::string::npos);
-  EXPECT_NE(errorOf("[feedback]\nmodalities = [\"demo\"]\n").find("unknown modality \"demo\""), std::string::npos);
-  EXPECT_NE(errorOf("[feedback]\nmodalities = []\n").find("is empty"), std::string::npos);
-  EXPECT_NE(errorOf("[feedback]\nmodalities = [\"estop\", \"estop\"]\n").find("listed twice"), std::string::npos);
-  EXPECT_NE(errorOf("[feedback.estop]\nhalt = \"jump\"\n").find("unknown value \"jump\""), std::string::npos);
-  EXPECT_NE(errorOf("[feedback.beta]\nestop = -1\n").find("feedback.beta.estop: β must be positive"),
+  EXPECT_NE(feedbackConfigError("[feedback]\nmodalities = [\"demo\"]\n").find("unknown modality \"demo\""), std::string::npos);
+  EXPECT_NE(feedbackConfigError("[feedback]\nmodalities = []\n").find("is empty"), std::string::npos);
+  EXPECT_NE(feedbackConfigError("[feedback]\nmodalities = [\"estop\", \"estop\"]\n").find("listed twice"), std::string::npos);
+  EXPECT_NE(feedbackConfigError("[feedback.estop]\nhalt = \"jump\"\n").find("unknown value \"jump\""), std::string::npos);
+  EXPECT_NE(feedbackConfigError("[feedback.beta]\nestop = -1\n").find("feedback.beta.estop: β must be positive"),
             std::string::npos);
-  EXPECT_NE(errorOf("[feedback.beta]\nestop = nan\n").find("feedback.beta.estop"), std::string::npos);
-  EXPECT_NE(errorOf("[environment]\nheldout_fraction = 1.0\n").find("environment.heldout_fraction"),
+  EXPECT_NE(feedbackConfigError("[feedback.beta]\nestop = nan\n").find("feedback.beta.estop"), std::string::npos);
+  EXPECT_NE(feedbackConfigError("[environment]\nheldout_fraction = 1.0\n").find("environment.heldout_fraction"),
             std::string::npos);
-  EXPECT_NE(errorOf("[environment\n").find("test.toml:1:"), std::string::npos);
+  EXPECT_NE(feedbackConfigError("[environment\n").find("test.toml:1:"), std::string::npos);
 }
 
 TEST(FeedbackConfig, ShippedConfigsParse) {

@@ -3,11 +3,12 @@
 // (and only them) on CLP and GLPK alike.
 #include "hscot/constraints/ConeGeometry.hpp"
 
+#include "TestMatrices.hpp"
 #include "TestSeed.hpp"
+#include "lp/GlpkSolver.hpp"
 #include "hscot/core/Rng.hpp"
 #include "hscot/core/Tolerances.hpp"
 #include "hscot/lp/LpBackends.hpp"
-#include "lp/GlpkSolver.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,18 +17,9 @@
 namespace hscot {
 namespace {
 
-using Index = Eigen::Index;
+using testing::rowsOf;
 
-Matrix rowsOf(std::initializer_list<std::initializer_list<double>> rows) {
-  Matrix out(static_cast<Index>(rows.size()), static_cast<Index>(rows.begin()->size()));
-  Index i = 0;
-  for (const auto& row : rows) {
-    Index j = 0;
-    for (const double v : row) out(i, j++) = v;
-    ++i;
-  }
-  return out;
-}
+using Index = Eigen::Index;
 
 TEST(ConeGeometry, UnitRowsDropExactlyTheZeroRows) {
   const Matrix V = rowsOf({{3.0, 4.0}, {0.0, 0.0}, {1e-13, 0.0}, {0.0, -2.0}});

@@ -1,10 +1,11 @@
 // coneImplies: Farkas-consistent answers with witnesses, trivial cases, solver failure visible, bad input rejected.
 #include "hscot/constraints/ConeImplication.hpp"
-#include "hscot/lp/LpBackends.hpp"
 
+#include "TestMatrices.hpp"
 #include "TestSeed.hpp"
-#include "hscot/core/Rng.hpp"
 #include "lp/GlpkSolver.hpp"
+#include "hscot/core/Rng.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,24 +14,15 @@
 namespace hscot {
 namespace {
 
+using testing::rowsOf;
+
 using testing::seedTrace;
 using testing::testSeeds;
 
-class AlwaysFails final : public LpSolver {
+class AlwaysFailingLp final : public LpSolver {
  public:
   LpResult solve(const LpProblem&) override { return {}; }
 };
-
-Matrix rowsOf(std::initializer_list<std::initializer_list<double>> rows) {
-  Matrix m(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows.begin()->size()));
-  Eigen::Index i = 0;
-  for (const auto& row : rows) {
-    Eigen::Index j = 0;
-    for (const double value : row) m(i, j++) = value;
-    ++i;
-  }
-  return m;
-}
 
 TEST(ConeImplication, QuadrantImpliesItsPositiveCombinationsOnly) {
   const auto solver = makeDefaultLpSolver();
@@ -100,7 +92,7 @@ TEST(ConeImplication, MatchesFarkasOnRandomCones) {
 }
 
 TEST(ConeImplication, SolverFailureIsVisible) {
-  AlwaysFails failing;
+  AlwaysFailingLp failing;
   const ConeImplicationResult result = coneImplies(rowsOf({{1.0, 0.0}}), Vector{{0.0, 1.0}}, failing);
   EXPECT_EQ(result.status, ImplicationStatus::SolverFailed);
   EXPECT_EQ(result.lpStatus, LpStatus::Failed);

@@ -2,13 +2,14 @@
 // on thousands of random cones of every kind; agreement between backends, with and without the extreme-ray
 // prefilter, and with cddlib's exact GMP canonical form; the §12.9 counterexample; known answers; solver failures.
 #include "hscot/constraints/Redundancy.hpp"
-#include "hscot/lp/LpBackends.hpp"
 
+#include "TestMatrices.hpp"
 #include "TestSeed.hpp"
 #include "constraints/CddOracle.hpp"
+#include "lp/GlpkSolver.hpp"
 #include "hscot/constraints/ConeImplication.hpp"
 #include "hscot/core/Rng.hpp"
-#include "lp/GlpkSolver.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -24,19 +25,10 @@
 namespace hscot {
 namespace {
 
+using testing::rowsOf;
+
 using testing::seedTrace;
 using testing::testSeeds;
-
-Matrix rowsOf(std::initializer_list<std::initializer_list<double>> rows) {
-  Matrix m(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows.begin()->size()));
-  Eigen::Index i = 0;
-  for (const auto& row : rows) {
-    Eigen::Index j = 0;
-    for (const double value : row) m(i, j++) = value;
-    ++i;
-  }
-  return m;
-}
 
 Matrix selectRows(const Matrix& V, const std::vector<std::size_t>& rows) {
   Matrix out(static_cast<Eigen::Index>(rows.size()), V.cols());

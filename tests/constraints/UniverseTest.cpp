@@ -1,11 +1,12 @@
 // The constraint universe: U describes the cone of all candidate rows, its elements are distinct, non-redundant and
 // produced by atoms; U_k and the atoms' elements are consistent; v and −v stay apart.
 #include "hscot/constraints/CanonicalKey.hpp"
-#include "hscot/lp/LpBackends.hpp"
+
 #include "hscot/constraints/ConeImplication.hpp"
 #include "hscot/constraints/Universe.hpp"
 #include "hscot/env/Registry.hpp"
 #include "hscot/env/SolvedFamily.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,7 @@
 // The paper's two-MDP example: optimal actions, Q values and successor features against the authors' stored
 // outputs (docs/reference-behaviour.md §13.2).
 #include "hscot/env/FourMoveGrid.hpp"
+
 #include "hscot/env/TwoMdpExample.hpp"
 #include "hscot/mdp/SuccessorFeatures.hpp"
 

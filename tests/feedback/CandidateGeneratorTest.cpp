@@ -2,6 +2,7 @@
 // 50 LavaWorld layouts; budgets; determinism across thread counts; independence of the requested modalities and
 // of the training list; validation.
 #include "FeedbackFixtures.hpp"
+
 #include "TestSeed.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"
 #include "hscot/feedback/Comparison.hpp"

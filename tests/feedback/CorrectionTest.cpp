@@ -2,6 +2,7 @@
 // against brute force, corrections spread over the pool (not the authors' first start states), and a Boltzmann
 // teacher's mistake rate.
 #include "FeedbackFixtures.hpp"
+
 #include "TestSeed.hpp"
 #include "hscot/feedback/Correction.hpp"
 #include "hscot/feedback/Teacher.hpp"

@@ -1,6 +1,7 @@
 // Demonstration atoms: rows by hand on the two-MDP example, ties (and the authors' tie rows, satisfied by w* with
 // equality), the three candidate modes, and the noisy demonstrator's semantics.
 #include "FeedbackFixtures.hpp"
+
 #include "TestSeed.hpp"
 #include "hscot/env/TwoMdpExample.hpp"
 #include "hscot/feedback/Demonstration.hpp"

@@ -1,6 +1,7 @@
 // E-stop atoms: the halted trajectory by hand (both halt semantics), the best halt against brute force, the
 // authors' saturating rule, the paper's trajectory-locality lemma, and a Boltzmann teacher's mistake rate.
 #include "FeedbackFixtures.hpp"
+
 #include "TestSeed.hpp"
 #include "hscot/env/TwoMdpExample.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"

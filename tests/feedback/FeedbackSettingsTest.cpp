@@ -1,6 +1,8 @@
 // FeedbackSettings: requested modalities and every validation error.
 #include "hscot/feedback/FeedbackSettings.hpp"
 
+
+
 #include <gtest/gtest.h>
 
 #include <cmath>

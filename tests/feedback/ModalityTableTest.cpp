@@ -1,6 +1,7 @@
 // The modality table: one descriptor per modality in Modality's order; the table's generators are the modalities'
 // own; every payload survives its JSON writer and reader; the readers reject bad payloads naming the place.
 #include "FeedbackFixtures.hpp"
+
 #include "hscot/feedback/CandidateGenerator.hpp"
 #include "hscot/feedback/ModalityTable.hpp"
 

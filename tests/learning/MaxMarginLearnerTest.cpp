@@ -1,13 +1,13 @@
 #include "hscot/learning/MaxMarginLearner.hpp"
-#include "hscot/learning/LearnerRegistry.hpp"
-#include "hscot/lp/LpBackends.hpp"
 
+#include "TestMatrices.hpp"
 #include "TestSeed.hpp"
 #include "feedback/FeedbackFixtures.hpp"
 #include "lp/GlpkSolver.hpp"
-
 #include "hscot/core/Rng.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"
+#include "hscot/learning/LearnerRegistry.hpp"
+#include "hscot/lp/LpBackends.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,19 +20,10 @@
 namespace hscot {
 namespace {
 
+using testing::rowsOf;
+
 // Feasibility slack of the LP answers (the backends work to tolerance::kLpFeasibility = 1e-9).
 constexpr double kLpSlack = 1e-8;
-
-Matrix rowsOf(std::initializer_list<std::initializer_list<double>> list) {
-  Matrix m(static_cast<Eigen::Index>(list.size()), static_cast<Eigen::Index>(list.begin()->size()));
-  Eigen::Index i = 0;
-  for (const auto& row : list) {
-    Eigen::Index j = 0;
-    for (const double x : row) m(i, j++) = x;
-    ++i;
-  }
-  return m;
-}
 
 Vector randomUnit(Rng& rng, Eigen::Index d) {
   Vector v(d);

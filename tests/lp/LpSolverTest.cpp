@@ -2,12 +2,12 @@
 // input, and CLP vs GLPK agreement on random bounded LPs — both as independent problems and as the sequences of
 // related problems that exercise CLP's in-place updates and warm starts.
 #include "hscot/lp/ClpSolver.hpp"
-#include "hscot/lp/LpBackends.hpp"
-#include "hscot/lp/LpSolver.hpp"
 
 #include "TestSeed.hpp"
-#include "hscot/core/Rng.hpp"
 #include "lp/GlpkSolver.hpp"
+#include "hscot/core/Rng.hpp"
+#include "hscot/lp/LpBackends.hpp"
+#include "hscot/lp/LpSolver.hpp"
 
 #include <gtest/gtest.h>
 

@@ -25,7 +25,7 @@ using testing::randomWeights;
 using testing::seedTrace;
 using testing::testSeeds;
 
-constexpr std::size_t kRandomCases = 10;
+constexpr std::size_t kRandomSuccessorCases = 10;
 
 double scaleOf(const Matrix& m) { return std::max(1.0, m.lpNorm<Eigen::Infinity>()); }
 
@@ -46,7 +46,7 @@ TEST(SuccessorFeatures, HaveTheDocumentedShapes) {
 
 // For a random policy and random weights, w·ψ^π reproduces policy evaluation's V^π and Q^π.
 TEST(SuccessorFeatures, LinearInWeightsGiveValuesOfThePolicy) {
-  for (const auto seed : testSeeds(kRandomCases)) {
+  for (const auto seed : testSeeds(kRandomSuccessorCases)) {
     SCOPED_TRACE(seedTrace(seed));
     Rng rng = Rng(seed).child("successor-features", {1});
     const Mdp mdp = randomMdp(rng);
@@ -67,7 +67,7 @@ TEST(SuccessorFeatures, LinearInWeightsGiveValuesOfThePolicy) {
 
 // For the tie-averaged optimal policy of value iteration, w*·ψ(s,a) = Q*(s,a) on non-terminal states.
 TEST(SuccessorFeatures, OptimalSuccessorFeaturesGiveQStar) {
-  for (const auto seed : testSeeds(kRandomCases)) {
+  for (const auto seed : testSeeds(kRandomSuccessorCases)) {
     SCOPED_TRACE(seedTrace(seed));
     Rng rng = Rng(seed).child("successor-features", {2});
     const Mdp mdp = randomMdp(rng);
@@ -91,7 +91,7 @@ TEST(SuccessorFeatures, OptimalSuccessorFeaturesGiveQStar) {
 
 // ψ(t) = 0 and ψ(t, ·) = 0 at every terminal, even though terminals' features are non-zero.
 TEST(SuccessorFeatures, AreZeroAtTerminals) {
-  for (const auto seed : testSeeds(kRandomCases)) {
+  for (const auto seed : testSeeds(kRandomSuccessorCases)) {
     SCOPED_TRACE(seedTrace(seed));
     Rng rng = Rng(seed).child("successor-features", {3});
     const Mdp mdp = randomMdp(rng);
@@ -104,7 +104,7 @@ TEST(SuccessorFeatures, AreZeroAtTerminals) {
 }
 
 TEST(SuccessorFeatures, ExactAndIterativeAgree) {
-  for (const auto seed : testSeeds(kRandomCases)) {
+  for (const auto seed : testSeeds(kRandomSuccessorCases)) {
     SCOPED_TRACE(seedTrace(seed));
     Rng rng = Rng(seed).child("successor-features", {4});
     const Mdp mdp = randomMdp(rng);

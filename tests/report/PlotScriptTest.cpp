@@ -1,6 +1,8 @@
 // PlotScript: a missing interpreter is reported in one line, never thrown; module names are checked.
 #include "hscot/report/PlotScript.hpp"
 
+
+
 #include <gtest/gtest.h>
 
 namespace hscot {

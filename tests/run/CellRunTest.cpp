@@ -2,12 +2,11 @@
 // the two-MDP example's reading of the paper's Fig. 4 (teaching from MDP 1 alone generalises to MDP 2, not back).
 #include "hscot/run/CellRun.hpp"
 
-#include "hscot/lp/LpBackends.hpp"
-#include "hscot/results/CellResultJson.hpp"
-
 #include "hscot/constraints/Universe.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/env/TwoMdpExample.hpp"
+#include "hscot/lp/LpBackends.hpp"
+#include "hscot/results/CellResultJson.hpp"
 #include "hscot/teaching/Hscot.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,8 @@
 // The train/held-out split: sizes, disjoint sorted lists covering every environment, determinism in the seed.
 #include "hscot/run/TrainTestSplit.hpp"
 
+
+
 #include <gtest/gtest.h>
 
 #include <algorithm>

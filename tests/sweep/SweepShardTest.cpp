@@ -4,11 +4,11 @@
 #include "hscot/sweep/SweepShard.hpp"
 
 #include "TestSeed.hpp"
+#include "sweep/SmallSweep.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Rng.hpp"
 #include "hscot/report/Report.hpp"
 #include "hscot/sweep/Sweep.hpp"
-#include "sweep/SmallSweep.hpp"
 
 #include <gtest/gtest.h>
 

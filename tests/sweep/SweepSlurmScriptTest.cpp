@@ -2,6 +2,8 @@
 // the one-line errors for bad options.
 #include "hscot/sweep/SweepSlurmScript.hpp"
 
+
+
 #include <gtest/gtest.h>
 
 #include <algorithm>

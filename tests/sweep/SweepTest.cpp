@@ -1,12 +1,12 @@
 // Sweeps: the config product and includes, selection by glob and seeds, resuming (finished cells with the same config
 // hash are skipped, changed ones recomputed), and results identical to single-cell runs.
-#include "hscot/sweep/Sweep.hpp"
 #include "sweep/SmallSweep.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
+#include "hscot/report/Report.hpp"
 #include "hscot/results/CellResultJson.hpp"
 #include "hscot/run/CellRun.hpp"
-#include "hscot/report/Report.hpp"
+#include "hscot/sweep/Sweep.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,6 +2,9 @@
 // greedy's order; implication HSCOT implies all of U with a minimal set; uniform draws exactly |D| distinct atoms;
 // single-environment SCOT covers its own universe from one environment; coverage is measured the same way for all.
 #include "hscot/constraints/ConeImplication.hpp"
+
+#include "feedback/FeedbackFixtures.hpp"
+#include "lp/GlpkSolver.hpp"
 #include "hscot/lp/LpBackends.hpp"
 #include "hscot/teaching/Coverage.hpp"
 #include "hscot/teaching/Hscot.hpp"
@@ -10,9 +13,6 @@
 #include "hscot/teaching/Scot.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
 #include "hscot/teaching/UniformTeacher.hpp"
-
-#include "feedback/FeedbackFixtures.hpp"
-#include "lp/GlpkSolver.hpp"
 
 #include <gtest/gtest.h>
 

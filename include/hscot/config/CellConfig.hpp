@@ -13,8 +13,8 @@
 //   [evaluation]  start = "non-terminal" | "all-states" | "mdp-start", worst_case_ties = true
 //   [run]         threads = 0
 
-#include "hscot/evaluation/Regret.hpp"
 #include "hscot/config/FeedbackConfig.hpp"
+#include "hscot/evaluation/Regret.hpp"
 #include "hscot/learning/MaxMarginLearner.hpp"
 
 #include <nlohmann/json_fwd.hpp>

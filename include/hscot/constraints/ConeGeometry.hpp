@@ -13,6 +13,9 @@
 
 namespace hscot {
 
+/// The rows of `top` above those of `bottom` (as many columns as the wider; an empty side may have none).
+[[nodiscard]] Matrix stackRows(const Matrix& top, const Matrix& bottom);
+
 /// Whether a row is too short to have a direction: ‖v‖₂ < tolerance::kZeroRow.
 [[nodiscard]] bool isZeroRow(const Eigen::Ref<const Vector>& v);
 

@@ -46,7 +46,6 @@ enum class RegretStart {
   MdpStart,            ///< the MDP's start distribution
 };
 
-
 /// The names configs, Python and result files use.
 inline constexpr std::array kRegretStartNames{
     EnumName<RegretStart>{RegretStart::UniformNonTerminal, "non-terminal"},

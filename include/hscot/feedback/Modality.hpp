@@ -52,6 +52,16 @@ static_assert(detail::modalityNamesInOrder(), "kModalityNames must list the moda
 /// Every modality, in the enumerators' order (the order of atom lists and result files).
 inline constexpr std::array<Modality, kModalityCount> kAllModalities = detail::allModalities();
 
+/// Whether `order` lists every modality exactly once (for fixed orders such as a figure's).
+[[nodiscard]] constexpr bool isModalityOrder(const std::array<Modality, kModalityCount>& order) {
+  for (const Modality m : kAllModalities) {
+    std::size_t seen = 0;
+    for (const Modality o : order) seen += o == m ? 1 : 0;
+    if (seen != 1) return false;
+  }
+  return true;
+}
+
 /// The name configs use ("demonstration", "comparison", "estop", "correction").
 [[nodiscard]] constexpr std::string_view toString(Modality modality) {
   const std::size_t i = modalityIndex(modality);

@@ -14,13 +14,13 @@
 // does not depend on them). The authors' reference objectives additionally see D's non-redundant rows, as in their
 // code (docs/reference-behaviour.md §9.1), since their mean-margin objective depends on which rows are present.
 
+#include "hscot/config/CellConfig.hpp"
 #include "hscot/constraints/Universe.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
 #include "hscot/evaluation/Regret.hpp"
-#include "hscot/config/CellConfig.hpp"
-#include "hscot/run/TrainTestSplit.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"
 #include "hscot/learning/MaxMarginLearner.hpp"
+#include "hscot/run/TrainTestSplit.hpp"
 #include "hscot/teaching/Coverage.hpp"
 #include "hscot/teaching/TeachingSet.hpp"
 

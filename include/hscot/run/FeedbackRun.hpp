@@ -4,11 +4,11 @@
 // the constraint universe U with U_k. results/FeedbackResultJson.hpp writes the
 // result as JSON (docs/feedback-json.md).
 
+#include "hscot/config/FeedbackConfig.hpp"
 #include "hscot/constraints/Universe.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
-#include "hscot/config/FeedbackConfig.hpp"
-#include "hscot/run/TrainTestSplit.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"
+#include "hscot/run/TrainTestSplit.hpp"
 
 namespace hscot {
 
