@@ -4,6 +4,7 @@
 #include "hscot/core/CsvNumber.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/ReferenceNumbers.hpp"
+#include "hscot/feedback/Modality.hpp"
 #include "hscot/report/PlotScript.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
 
@@ -279,8 +280,11 @@ ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) 
     std::string labels;  // the teachers' display names, from their registry
     for (const TeacherEntry& teacher : teacherRegistry())
       labels += fmt::format("{}{}={}", labels.empty() ? "" : ";", teacher.name, teacher.label);
-    const PlotScriptResult plot =
-        runPlotScript("report", {folder.string(), "--out", figures.string(), "--method-labels", labels});
+    std::string modalityLabels;  // the modalities' display names, from their table
+    for (const ModalityNames& modality : kModalityNames)
+      modalityLabels += fmt::format("{}{}={}", modalityLabels.empty() ? "" : ";", modality.name, modality.label);
+    const PlotScriptResult plot = runPlotScript("report", {folder.string(), "--out", figures.string(), "--method-labels",
+                                                           labels, "--modality-labels", modalityLabels});
     result.figures = plot.drawn ? fmt::format("figures in {}", figures.string()) : plot.message;
     if (plot.drawn) {
       md << "\n## Figures\n\n";

@@ -4,26 +4,20 @@
 #include "hscot/constraints/Redundancy.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
-#include "hscot/core/Rng.hpp"
 #include "hscot/core/Stopwatch.hpp"
-#include "hscot/env/LayoutText.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/learning/LearnerRegistry.hpp"
 #include "hscot/lp/LpBackends.hpp"
 #include "hscot/run/FeedbackRun.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <map>
 
 namespace hscot {
 namespace {
 
-using Json = nlohmann::ordered_json;
 
 /// What every teacher run needs from the cell.
 struct CellContext {

@@ -20,11 +20,11 @@ enum class Modality { Demonstration, Comparison, EStop, Correction };
 struct ModalityNames {
   Modality modality;
   std::string_view name;   ///< in configs and result files: "demonstration"
-  std::string_view label;  ///< in reports and figures: "Demonstration"
+  std::string_view label;  ///< in figures, short as the paper's: "Demo" (settings read "Demo+E-stop")
 };
 
 inline constexpr std::array kModalityNames{
-    ModalityNames{Modality::Demonstration, "demonstration", "Demonstration"},
+    ModalityNames{Modality::Demonstration, "demonstration", "Demo"},
     ModalityNames{Modality::Comparison, "comparison", "Comparison"},
     ModalityNames{Modality::EStop, "estop", "E-stop"},
     ModalityNames{Modality::Correction, "correction", "Correction"},
@@ -68,7 +68,7 @@ inline constexpr std::array<Modality, kModalityCount> kAllModalities = detail::a
   return i < kModalityCount ? kModalityNames[i].name : std::string_view("unknown");
 }
 
-/// The label reports use ("Demonstration", ..., "E-stop", ...).
+/// The label figures use ("Demo", "Comparison", "E-stop", "Correction").
 [[nodiscard]] constexpr std::string_view modalityLabel(Modality modality) {
   const std::size_t i = modalityIndex(modality);
   return i < kModalityCount ? kModalityNames[i].label : std::string_view("unknown");

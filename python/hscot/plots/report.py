@@ -54,8 +54,9 @@ METHOD_STYLES = {"hscot": ("", "solid"), "uniform": ("///", "dashed"), "hscot-im
 EXTRA_HATCHES = ["++", "oo", "--", "||", "**"]
 MODALITY_COLOURS = {"demonstration": "tab:blue", "comparison": "tab:orange", "correction": "tab:green",
                     "estop": "tab:red"}
-MODALITY_LABELS = {"demonstration": "Demo", "comparison": "Comparison", "correction": "Correction",
-                   "estop": "E-stop"}
+# The modalities' labels, passed by `hscot report` (--modality-labels, from the modality table); a modality without
+# one is shown by its name.
+MODALITY_LABELS: Dict[str, str] = {}
 DOMAIN_LABELS = {"gridworld": "GridWorld", "lavaworld": "LavaWorld (LavaMiniGrid)",
                  "lavaworld-open": "LavaWorld (open)"}
 METRICS = {"heldout_regret": ("fig5_heldout_regret", "Held-out regret", "Held-out regret (lower is better)"),
@@ -437,6 +438,8 @@ def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
     parser.add_argument("--seed", type=int, help="the seed of the teaching maps (default: the smallest present)")
     parser.add_argument("--method-labels", default="",
                         help="display names of the teachers, 'name=Label;...' (hscot report passes the registry's)")
+    parser.add_argument("--modality-labels", default="",
+                        help="display names of the modalities, 'name=Label;...' (hscot report passes the table's)")
     parser.add_argument("--high-regret", type=float, default=0.1,
                         help="training environments above this HSCOT regret get a yellow border (default 0.1)")
     return parser.parse_args(argv)
@@ -452,6 +455,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         print(f"report: {args.results} is not a directory", file=sys.stderr)
         return 2
     METHOD_LABELS.update(parse_labels(args.method_labels))
+    MODALITY_LABELS.update(parse_labels(args.modality_labels))
     out_dir = args.out or os.path.join(args.results, "figures")
     os.makedirs(out_dir, exist_ok=True)
     plt.rcParams.update({"svg.hashsalt": "hscot-report", "font.size": 10})
