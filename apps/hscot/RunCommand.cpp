@@ -131,7 +131,7 @@ void runRunCommand(const RunOptions& options) {
     SweepConfig sweep = readSweepConfig(options.config);
     if (options.seed)
       for (CellConfig& cell : sweep.cells) cell.base.seed = *options.seed;
-    if (sweep.cells.size() > 1 || !options.only.empty() || !options.seeds.empty() || shard) {
+    if (sweep.hasSweepTable || sweep.cells.size() > 1 || !options.only.empty() || !options.seeds.empty() || shard) {
       if (options.seed) throwInvalid("run: --seed sets the seed of one cell; select seeds of a sweep with --seeds");
       runSweepCommand(sweep, options, shard);
       return;

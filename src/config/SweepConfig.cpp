@@ -27,6 +27,7 @@ SweepConfig parseSweep(std::string_view text, const std::string& source, const s
     return sweep;
   }
   if (!sweepNode->is_table()) throwInvalid("{}: sweep: expected a table", source);
+  sweep.hasSweepTable = true;
   const Section table(sweepNode->as_table(), "sweep", source, {"include", "modalities", "seeds"});
 
   if (const toml::node* include = table.find("include")) {

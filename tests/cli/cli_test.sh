@@ -133,6 +133,19 @@ TOML
     printf '[learner]\nobjectiv = "max-margin"\n' >"$work/typo.toml"
     expect_error "unknown key 'learner.objectiv'" run "$work/typo.toml"
     expect_error "no such file" run "$work/missing.toml"
+    # A [sweep] that selects one cell runs as a sweep: one seed, an empty [sweep] table, an include of one cell file.
+    sed '/^\[cell\]/,+1d' "$work/cell.toml" >"$work/base.toml"
+    { cat "$work/base.toml"; printf '[sweep]\nseeds = [1341]\n'; } >"$work/one-seed.toml"
+    { cat "$work/base.toml"; printf '[sweep]\n'; } >"$work/empty-sweep.toml"
+    printf '[sweep]\ninclude = ["base.toml"]\n' >"$work/include-one.toml"
+    for sweep in one-seed empty-sweep include-one; do
+      "$hscot" run "$work/$sweep.toml" --threads 2 --quiet --out "$work/$sweep" >"$work/$sweep.log" 2>&1 ||
+        fail "a one-cell sweep ($sweep) failed: $(tail -2 "$work/$sweep.log")"
+      [ "$(find "$work/$sweep" -name 'seed_*.json' ! -name '*.timings.json' | wc -l)" -eq 1 ] ||
+        fail "the one-cell sweep $sweep wrote $(find "$work/$sweep" -name 'seed_*.json' ! -name '*.timings.json' | wc -l) result files"
+      [ -s "$work/$sweep/summary.csv" ] || fail "the one-cell sweep $sweep wrote no summary"
+    done
+    [ -s "$work/one-seed/gridworld-demonstration+comparison/seed_1341.json" ] || fail "the one-seed sweep missed its seed"
     ;;
   sweep-kill)
     # A sweep killed with SIGKILL midway and restarted gives the same result files as an uninterrupted one.

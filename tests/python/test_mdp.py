@@ -124,7 +124,15 @@ def test_gil_is_released_in_long_calls():
     import threading
     import time
 
-    family = hscot.lavaworld_family(seed=5, num_layouts=50)
+    # A call as long as the test needs, whatever the build type: grow the family until one solve takes 50 ms.
+    layouts = 50
+    while True:
+        family = hscot.lavaworld_family(seed=5, num_layouts=layouts)
+        start = time.perf_counter()
+        hscot.solve_family(family, threads=1)
+        if time.perf_counter() - start >= 0.05 or layouts >= 50 * 2**10:
+            break
+        layouts *= 2
     window = {}
 
     def solve():
@@ -141,7 +149,7 @@ def test_gil_is_released_in_long_calls():
     worker.join()
     duration = window["end"] - window["start"]
     inside = [t for t in ticks if window["start"] + 0.25 * duration < t < window["end"] - 0.25 * duration]
-    assert duration > 0.02, "the solve is too short to tell"
+    assert duration > 0.02, f"the solve of {layouts} layouts is too short to tell"
     assert len(inside) >= 3, f"no Python ran during a {duration:.3f} s solve: the GIL was held"
 
 

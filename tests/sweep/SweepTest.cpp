@@ -29,6 +29,13 @@ TEST(Sweep, ConfigIsTheProductOfModalitiesAndSeeds) {
   EXPECT_EQ(sweep.cells[4].base.feedback.modalities, (std::vector<Modality>{Modality::Demonstration, Modality::EStop}));
   // Without [sweep]: one cell.
   EXPECT_EQ(parseSweepConfig("[environment]\nseed = 9\n", "c.toml", ".").cells.size(), 1U);
+  EXPECT_FALSE(parseSweepConfig("[environment]\nseed = 9\n", "c.toml", ".").hasSweepTable);
+  // A [sweep] table that selects one cell is still a sweep: one seed, or an empty table.
+  for (const char* text : {"[sweep]\nseeds = [4]\n", "[sweep]\n"}) {
+    const SweepConfig one = parseSweepConfig(text, "one.toml", ".");
+    EXPECT_TRUE(one.hasSweepTable) << text;
+    EXPECT_EQ(one.cells.size(), 1U) << text;
+  }
 }
 
 TEST(Sweep, IncludesConcatenateAndDuplicatesAreErrors) {

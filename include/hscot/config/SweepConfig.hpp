@@ -23,6 +23,9 @@ namespace hscot {
 
 struct SweepConfig {
   std::vector<CellConfig> cells;  ///< in file order: modalities entry major, then seeds; each with its seed and name
+  /// The file has a [sweep] table: `hscot run` runs it as a sweep (result folders, summary and report) even when it
+  /// selects a single cell (one seed, an empty table, an include of one cell file).
+  bool hasSweepTable = false;
 };
 
 /// Parses a sweep (or single-cell) config. `source` names it in errors; `folder` resolves includes.
