@@ -141,7 +141,14 @@ Raises HscotError naming the first problem.)")
              return list;
            },
            py::arg("state"), py::arg("action"), "[(s', p), ...]: the successors of (s, a).")
-      .def("is_terminal", &Mdp::isTerminal, py::arg("state"))
+      .def(
+          "is_terminal",
+          [](const Mdp& mdp, StateId s) {
+            if (s < 0 || s >= mdp.numStates())
+              throwInvalid("Mdp.is_terminal: state {} is outside [0, {})", s, mdp.numStates());
+            return mdp.isTerminal(s);
+          },
+          py::arg("state"), "Whether state s is terminal (absorbing, V = 0).")
       .def("state_rewards", &Mdp::stateRewards, py::arg("w"), "Phi w: the reward of entering each state.")
       .def("to_json",
            [](const Mdp& mdp) { return toJson(MdpDocument{mdp, {}, {}, {}, {}, {}}).dump(2); },

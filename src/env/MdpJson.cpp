@@ -187,9 +187,14 @@ MdpDocument mdpDocumentFromJson(const nlohmann::json& json) {
       const std::string path = child("labels", i);
       const MdpJsonValue& label = requireArray(labels[i], path);
       if (label.size() != 3) throwInvalid("{}: expected [x, y, direction], got {} values", path, label.size());
-      spec.labels.push_back({static_cast<int>(asInteger(label[0], child(path, std::size_t{0}))),
-                             static_cast<int>(asInteger(label[1], child(path, std::size_t{1}))),
-                             static_cast<int>(asInteger(label[2], child(path, std::size_t{2})))});
+      // Checked here, before narrowing to int, so that the error names the JSON path (Mdp checks them again).
+      const auto entry = [&](std::size_t k, std::int64_t lowest, std::int64_t highest) {
+        const std::int64_t v = asInteger(label[k], child(path, k));
+        if (v < lowest || v > highest)
+          throwInvalid("{}: {} is out of range [{}, {}]", child(path, k), v, lowest, highest);
+        return static_cast<int>(v);
+      };
+      spec.labels.push_back({entry(0, 0, kMaxLabelCoordinate), entry(1, 0, kMaxLabelCoordinate), entry(2, -1, 3)});
     }
   }
 

@@ -42,6 +42,10 @@ std::string renderOptimalPolicy(const Mdp& mdp, const ValueIterationResult& solu
     oriented = oriented || mdp.label(s).direction >= 0;
   }
   const int planes = oriented ? 4 : 1;
+  constexpr double kMaxDrawnCells = 4e6;  // the labels place states on at most this many grid cells (planes included)
+  if (static_cast<double>(width) * height * planes > kMaxDrawnCells)
+    throwInvalid("renderOptimalPolicy: the state labels span a {} × {} grid{}, more than {:.0f} cells to draw", width,
+                 height, oriented ? " × 4 directions" : "", kMaxDrawnCells);
   // cells[plane][y][x]: the text of one cell; "#" where no state is.
   std::vector<std::vector<std::vector<std::string>>> cells(
       static_cast<std::size_t>(planes),

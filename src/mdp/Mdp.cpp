@@ -103,6 +103,15 @@ Mdp::Mdp(MdpSpec spec) : spec_(std::move(spec)) {
 
   if (!spec_.labels.empty() && spec_.labels.size() != static_cast<std::size_t>(S))
     throwInvalid("{}: {} state labels, expected none or S = {}", place, spec_.labels.size(), S);
+  for (std::size_t s = 0; s < spec_.labels.size(); ++s) {
+    const StateLabel& label = spec_.labels[s];
+    if (label.x < 0 || label.y < 0 || label.x > kMaxLabelCoordinate || label.y > kMaxLabelCoordinate)
+      throwInvalid("{}: the label of state {} is at ({}, {}), expected 0 ≤ x, y ≤ {}", place, s, label.x, label.y,
+                   kMaxLabelCoordinate);
+    if (label.direction < -1 || label.direction > 3)
+      throwInvalid("{}: the label of state {} faces direction {}, expected −1 (none) or 0..3", place, s,
+                   label.direction);
+  }
 }
 
 Vector Mdp::stateRewards(const Vector& w) const {

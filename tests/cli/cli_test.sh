@@ -316,6 +316,19 @@ uniform_trials = 2'
  "transitions": [[[[0, 0.3], [1, 0.4]]], [[[1, 1.0]]]]}
 JSON
     expect_error "sum to 0.7" env import "$work/bad-rows.json"
+    # State labels off the grid are rejected where the file is read, by env import and env show alike (no crash).
+    cat >"$work/bad-label.json" <<'JSON'
+{"format": "hscot-mdp", "version": 1, "num_states": 2, "num_actions": 1, "gamma": 0.9,
+ "features": [[0.0], [1.0]], "terminals": [1], "labels": [[0, 0, -1], [-4, 0, 9]],
+ "transitions": [[[[1, 1.0]]], [[[1, 1.0]]]]}
+JSON
+    expect_error "labels[1][0]: -4 is out of range [0, 65535]" env import "$work/bad-label.json"
+    expect_error "labels[1][0]: -4 is out of range [0, 65535]" env show "$work/bad-label.json"
+    sed 's/\[-4, 0, 9\]/[1, 0, 9]/' "$work/bad-label.json" >"$work/bad-direction.json"
+    expect_error "labels[1][2]: 9 is out of range [-1, 3]" env show "$work/bad-direction.json"
+    sed 's/\[-4, 0, 9\]/[60000, 60000, -1]/; s/"terminals"/"true_reward": [1.0], "terminals"/' "$work/bad-label.json" \
+      >"$work/huge-grid.json"
+    expect_error "more than 4000000 cells to draw" env show "$work/huge-grid.json"
     expect_error "--index 50 is out of range" env show gridworld --index 50
     expect_error "see hscot --help" env show
     expect_error "see hscot --help" solve gridworld --epsilon -1

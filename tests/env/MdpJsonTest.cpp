@@ -75,6 +75,16 @@ TEST(MdpJson, ErrorsNameThePlace) {
   nlohmann::json json = good;
   json["transitions"][3][1][0][1] = 0.5;
   EXPECT_NE(expectError(json).find("state 3 action 1"), std::string::npos);
+  // Labels are checked before they are narrowed to int: 2^32 does not wrap to 0.
+  for (const auto& [label, place] : std::vector<std::pair<nlohmann::json, std::string>>{
+           {nlohmann::json::array({4294967296LL, 0, -1}), "labels[1][0]: 4294967296 is out of range [0, 65535]"},
+           {nlohmann::json::array({0, -3, -1}), "labels[1][1]: -3 is out of range"},
+           {nlohmann::json::array({0, 0, 7}), "labels[1][2]: 7 is out of range [-1, 3]"}}) {
+    json = good;
+    ASSERT_TRUE(json.contains("labels"));
+    json["labels"][1] = label;
+    EXPECT_NE(expectError(json).find(place), std::string::npos) << expectError(json);
+  }
   json = good;
   json["transitions"][2][0][0][0] = 17;
   EXPECT_NE(expectError(json).find("transitions[2][0][0][0]"), std::string::npos);

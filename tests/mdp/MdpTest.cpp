@@ -87,6 +87,19 @@ TEST(Mdp, RejectsSuccessorOutOfRange) {
   expectInvalid([](MdpSpec& s) { s.transitions[2] = {{-1, 1.0}}; }, "successor -1 out of range");
 }
 
+TEST(Mdp, RejectsLabelsOffTheGridOrFacingNowhere) {
+  const auto labelled = [](std::vector<StateLabel> labels) {
+    return [labels](MdpSpec& s) { s.labels = labels; };
+  };
+  expectInvalid(labelled({{0, 0, -1}, {-1, 0, -1}, {2, 0, -1}}), "the label of state 1 is at (-1, 0)");
+  expectInvalid(labelled({{0, 0, -1}, {1, 0, -1}, {kMaxLabelCoordinate + 1, 0, -1}}), "the label of state 2 is at");
+  expectInvalid(labelled({{0, 0, 4}, {1, 0, 0}, {2, 0, 0}}), "the label of state 0 faces direction 4");
+  expectInvalid(labelled({{0, 0, -2}, {1, 0, 0}, {2, 0, 0}}), "faces direction -2");
+  MdpSpec fine = validSpec();
+  fine.labels = {{0, 0, 3}, {kMaxLabelCoordinate, 0, 0}, {2, kMaxLabelCoordinate, -1}};
+  EXPECT_NO_THROW(Mdp{std::move(fine)});
+}
+
 TEST(Mdp, RejectsRepeatedSuccessor) {
   expectInvalid([](MdpSpec& s) { s.transitions[1] = {{0, 0.5}, {0, 0.5}}; }, "successor 0 twice");
 }

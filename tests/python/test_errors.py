@@ -34,6 +34,18 @@ def test_wrong_shapes():
         hscot.Mdp(T, np.eye(3), terminals=[1])
 
 
+def test_state_and_action_indices_are_checked():
+    T = np.zeros((2, 1, 2))
+    T[:, 0, 1] = 1.0
+    mdp = hscot.Mdp(T, np.eye(2), terminals=[1])
+    assert mdp.is_terminal(1) and not mdp.is_terminal(0)
+    for state in (-1, 2, 10**9):  # an index equal to the state count is outside too
+        with pytest.raises(hscot.HscotError, match=f"Mdp.is_terminal: state {state} is outside"):
+            mdp.is_terminal(state)
+    with pytest.raises(hscot.HscotError, match="outside"):
+        mdp.successors(0, 1)
+
+
 def test_nan_rows():
     with pytest.raises(hscot.HscotError):
         hscot.learn_reward(np.array([[1.0, np.nan]]))

@@ -23,7 +23,10 @@ struct Transition {
 };
 
 /// Where a state sits, for rendering: grid column x, grid row y (origin top left), and for oriented worlds the
-/// facing direction (0 right, 1 down, 2 left, 3 up, as in Minigrid; -1 for none).
+/// facing direction (0 right, 1 down, 2 left, 3 up, as in Minigrid; -1 for none). Checked when an Mdp is built:
+/// 0 ≤ x, y ≤ kMaxLabelCoordinate and direction ∈ {−1, 0, 1, 2, 3}.
+inline constexpr int kMaxLabelCoordinate = 65'535;
+
 struct StateLabel {
   int x = 0;
   int y = 0;
