@@ -9,9 +9,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <array>
-#include <map>
-#include <utility>
 
 namespace hscot {
 namespace {

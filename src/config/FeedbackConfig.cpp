@@ -10,7 +10,6 @@
 
 #include <cmath>
 #include <limits>
-#include <map>
 #include <optional>
 #include <set>
 

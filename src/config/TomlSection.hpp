@@ -11,7 +11,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -93,19 +92,6 @@ class Section {
     const auto value = node->value_exact<std::string>();
     if (!value) fail(key, fmt::format("expected a string, got {}", typeName(*node)));
     out = *value;
-  }
-  template <typename Enum>
-  void readChoice(const std::string& key, Enum& out, const std::map<std::string, Enum>& choices) const {
-    std::string text;
-    read(key, text);
-    if (text.empty() && find(key) == nullptr) return;
-    const auto it = choices.find(text);
-    if (it == choices.end()) {
-      std::string list;
-      for (const auto& [name, value] : choices) list += (list.empty() ? "\"" : ", \"") + name + "\"";
-      fail(key, fmt::format("unknown value \"{}\" (expected one of {})", text, list));
-    }
-    out = it->second;
   }
 
   /// A string naming one entry of an enum's name table (core/EnumNames.hpp); absent: `out` is kept.

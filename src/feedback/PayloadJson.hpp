@@ -47,7 +47,7 @@ inline std::vector<int> indices(const nlohmann::json& json, std::string_view key
 
 /// A pool trajectory the file carries.
 inline const Trajectory& poolTrajectory(int poolIndex, std::string_view key, const PayloadSource& source) {
-  const Trajectory* t = source.poolTrajectory != nullptr ? source.poolTrajectory(source.context, poolIndex) : nullptr;
+  const Trajectory* t = source.poolTrajectory ? source.poolTrajectory(poolIndex) : nullptr;
   if (t == nullptr) throwInvalid("{}.{}: pool trajectory {} is not in the file", source.where, key, poolIndex);
   return *t;
 }

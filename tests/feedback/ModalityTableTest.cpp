@@ -34,16 +34,6 @@ TEST(ModalityTable, HasOneDescriptorPerModalityInOrder) {
   EXPECT_EQ(modalityLabel(Modality::EStop), "E-stop");
 }
 
-/// The pool trajectories of one environment, as a result file carries them.
-struct CarriedPool {
-  std::map<int, Trajectory> trajectories;
-  static const Trajectory* lookup(const void* context, int index) {
-    const auto& map = static_cast<const CarriedPool*>(context)->trajectories;
-    const auto it = map.find(index);
-    return it == map.end() ? nullptr : &it->second;
-  }
-};
-
 TEST(ModalityTable, EveryPayloadRoundTripsThroughItsJson) {
   const testing::SolvedFixture& fixture = testing::registryFixture("lavaworld");
   FeedbackSettings settings = testing::smallSettings(400);
@@ -56,10 +46,15 @@ TEST(ModalityTable, EveryPayloadRoundTripsThroughItsJson) {
       const Atom& atom = env.atoms[i];
       std::set<int> referenced;
       const std::string text = payloadJson(atom.payload, referenced).dump();
-      CarriedPool carried;
-      for (const int index : referenced) carried.trajectories.emplace(index, env.pool.trajectory(index));
+      std::map<int, Trajectory> carried;  // the pool trajectories a result file carries beside the atom
+      for (const int index : referenced) carried.emplace(index, env.pool.trajectory(index));
       const std::string where = "atoms[" + std::to_string(i) + "].payload";
-      const PayloadSource source{mdp, &CarriedPool::lookup, &carried, where};
+      const PayloadSource source{mdp,
+                                 [&carried](int index) -> const Trajectory* {
+                                   const auto it = carried.find(index);
+                                   return it == carried.end() ? nullptr : &it->second;
+                                 },
+                                 where};
       const AtomPayload read = payloadFromJson(atom.modality(), nlohmann::json::parse(text), source);
       EXPECT_EQ(read, atom.payload) << toString(atom.modality()) << " " << text;
       ++seen[atom.modality()];
@@ -69,7 +64,7 @@ TEST(ModalityTable, EveryPayloadRoundTripsThroughItsJson) {
 }
 
 std::string readError(Modality modality, const std::string& text, const Mdp& mdp) {
-  const PayloadSource source{mdp, nullptr, nullptr, "atoms[7].payload"};
+  const PayloadSource source{mdp, {}, "atoms[7].payload"};
   try {
     (void)payloadFromJson(modality, nlohmann::json::parse(text), source);
   } catch (const std::invalid_argument& e) {

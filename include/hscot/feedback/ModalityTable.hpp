@@ -22,6 +22,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <functional>
 #include <set>
 #include <span>
 #include <string_view>
@@ -47,9 +48,8 @@ struct ModalityInput {
 /// What a payload reader checks against: the environment, and the pool trajectories its file carries.
 struct PayloadSource {
   const Mdp& mdp;
-  /// The pool trajectory with this index, or nullptr when the file does not carry it.
-  const Trajectory* (*poolTrajectory)(const void* context, int index) = nullptr;
-  const void* context = nullptr;
+  /// The pool trajectory with this index, or nullptr when the file does not carry it (empty: the file carries none).
+  std::function<const Trajectory*(int index)> poolTrajectory;
   std::string_view where;  ///< names the payload in error messages, e.g. "atoms[3].payload"
 };
 
