@@ -21,7 +21,8 @@
 namespace hscot::python {
 namespace {
 
-VolumeEstimate coneVolumeBy(const Matrix& rows, const std::string& method, std::uint64_t seed) {
+VolumeEstimate coneVolumeBy(const DenseMatrixArray& rowsArray, const std::string& method, std::uint64_t seed) {
+  const Matrix rows = matrixArgument(rowsArray, "cone_volume: rows");
   const auto solver = makeDefaultLpSolver();
   Rng rng(seed);
   if (method == "auto") return coneVolume(rows, *solver, rng);
@@ -60,7 +61,8 @@ Rows are stored at unit length; a (numerically) zero row is dropped on insertion
       .def(py::init<int>(), py::arg("dimension"))
       .def_static(
           "from_rows",
-          [](const Matrix& rows) {
+          [](const DenseMatrixArray& rowsArray) {
+            const Matrix rows = matrixArgument(rowsArray, "ConstraintSet.from_rows: rows");
             ConstraintSet set(static_cast<int>(rows.cols()));
             for (Eigen::Index i = 0; i < rows.rows(); ++i) set.add(rows.row(i).transpose(), RowProvenance{});
             return set;
@@ -126,7 +128,8 @@ U = the non-redundant rows of every candidate atom's rows; U_k = the elements en
       .def_property_readonly("complete", &RedundancyResult::complete, "No row was kept only because an LP failed.");
   m.def(
       "remove_redundant_rows",
-      [](const Matrix& rows) {
+      [](const DenseMatrixArray& rowsArray) {
+        const Matrix rows = matrixArgument(rowsArray, "remove_redundant_rows: rows");
         const auto solver = makeDefaultLpSolver();
         return removeRedundantRows(rows, *solver);
       },

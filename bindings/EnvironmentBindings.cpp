@@ -297,7 +297,7 @@ the first lava_wall_share of the layouts have a lava wall (docs/environments/lav
 
   m.def(
       "mdp_from_transition_dict",
-      [](const py::object& P, const Matrix& features, double gamma, std::optional<Vector> trueReward,
+      [](const py::object& P, const DenseMatrixArray& featureArray, double gamma, std::optional<Vector> trueReward,
          std::optional<Vector> start, const std::string& name, std::vector<std::string> actionNames,
          std::vector<std::string> featureNames) {
         TabularMdpOptions options;
@@ -307,7 +307,8 @@ the first lava_wall_share of the layouts have a lava wall (docs/environments/lav
         options.name = name;
         options.actionNames = std::move(actionNames);
         options.featureNames = std::move(featureNames);
-        return mdpFromTabularModel(tabularModelFromPython(P), features, options);
+        return mdpFromTabularModel(tabularModelFromPython(P),
+                                   matrixArgument(featureArray, "mdp_from_transition_dict: features"), options);
       },
       py::arg("P"), py::arg("features"), py::arg("gamma") = 0.99, py::kw_only(), py::arg("true_reward") = std::nullopt,
       py::arg("start") = std::nullopt, py::arg("name") = "", py::arg("action_names") = std::vector<std::string>{},

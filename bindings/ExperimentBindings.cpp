@@ -5,6 +5,7 @@
 #include "hscot/config/CellConfig.hpp"
 #include "hscot/config/SweepConfig.hpp"
 #include "hscot/core/AtomicFile.hpp"
+#include "hscot/core/FolderLock.hpp"
 #include "hscot/report/Report.hpp"
 #include "hscot/results/CellResultJson.hpp"
 #include "hscot/run/CellRun.hpp"
@@ -131,6 +132,8 @@ override the config's; the result does not depend on threads. timings=True retur
         SweepResult result;
         {
           const py::gil_scoped_release release;
+          // Shared, as a shard: only `hscot run` of a whole sweep has a folder to itself (core/FolderLock.hpp).
+          const FolderLock lock(out, kRunLockFile, FolderLockMode::Shared, /*wait=*/false, "run_sweep");
           result = runSweep(sweep, options);
         }
         py::list cells;
@@ -178,6 +181,9 @@ shard "I/N" runs only shard I of N of the selected cells (as `hscot run --shard 
         ReportResult report;
         {
           const py::gil_scoped_release release;
+          std::optional<FolderLock> lock;
+          if (std::error_code error; std::filesystem::is_directory(folder, error))
+            lock.emplace(folder, kRunLockFile, FolderLockMode::Shared, /*wait=*/false, "write_report");
           report = writeReport(folder, figures);
         }
         py::dict dict;

@@ -47,7 +47,8 @@ void bindLearning(py::module_& m) {
       });
   m.def(
       "learn_reward",
-      [](const Matrix& rows, const std::string& objective, double epsilon, bool zeroOnFailure) {
+      [](const DenseMatrixArray& rowsArray, const std::string& objective, double epsilon, bool zeroOnFailure) {
+        const Matrix rows = matrixArgument(rowsArray, "learn_reward: rows");
         const LearnerEntry* learner = findLearner(objective);
         if (learner == nullptr)
           throwInvalid("learn_reward: objective \"{}\" is not a learner (known: {})", objective, learnerNames());

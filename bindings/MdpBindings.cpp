@@ -41,7 +41,7 @@ DenseArray transitionArray(const Mdp& mdp) {
 }
 
 /// An Mdp from a dense (S, A, S) transition array (entries equal to 0 are no successor) and an (S, d) feature matrix.
-Mdp mdpFromArrays(const DenseArray& transitions, const Matrix& features, double gamma, std::vector<StateId> terminals,
+Mdp mdpFromArrays(const DenseArray& transitions, const DenseMatrixArray& features, double gamma, std::vector<StateId> terminals,
                   const std::optional<Vector>& start, std::string name, std::vector<std::string> actionNames,
                   std::vector<std::string> featureNames) {
   if (transitions.ndim() != 3)
@@ -57,7 +57,7 @@ Mdp mdpFromArrays(const DenseArray& transitions, const Matrix& features, double 
   spec.numActions = static_cast<int>(A);
   spec.actionNames = std::move(actionNames);
   spec.featureNames = std::move(featureNames);
-  spec.features = features;
+  spec.features = matrixArgument(features, "Mdp: features");
   spec.gamma = gamma;
   spec.terminals = std::move(terminals);
   if (start) spec.startDistribution = *start;
@@ -155,9 +155,7 @@ Raises HscotError naming the first problem.)")
            "The MDP in hscot's JSON format (docs/mdp-json.md).")
       .def_static("from_json",
                   [](const std::string& text) {
-                    const nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
-                    if (json.is_discarded()) throwInvalid("Mdp.from_json: the text is not valid JSON");
-                    return mdpDocumentFromJson(json).mdp;
+                    return mdpDocumentFromText(text, "Mdp.from_json").mdp;
                   },
                   py::arg("text"), "Parses and validates an MDP in hscot's JSON format.")
       .def(py::self == py::self)
@@ -222,8 +220,8 @@ Actions within tie_tolerance of the best are optimal (ties).)");
 
   m.def(
       "evaluate_policy",
-      [](const Mdp& mdp, const Matrix& policy, const Vector& w) {
-        return evaluatePolicy(mdp, Policy(mdp, policy), w);
+      [](const Mdp& mdp, const DenseMatrixArray& policy, const Vector& w) {
+        return evaluatePolicy(mdp, Policy(mdp, matrixArgument(policy, "evaluate_policy: policy")), w);
       },
       py::arg("mdp"), py::arg("policy"), py::arg("w"), ReleaseGil(),
       "V^pi and Q^pi for an (S, A) policy array under weights w (exact LU for the paper's sizes).");
@@ -238,7 +236,9 @@ Actions within tie_tolerance of the best are optimal (ties).)");
 
   m.def(
       "successor_features",
-      [](const Mdp& mdp, const Matrix& policy) { return computeSuccessorFeatures(mdp, Policy(mdp, policy)); },
+      [](const Mdp& mdp, const DenseMatrixArray& policy) {
+        return computeSuccessorFeatures(mdp, Policy(mdp, matrixArgument(policy, "successor_features: policy")));
+      },
       py::arg("mdp"), py::arg("policy"), ReleaseGil(), "psi^pi for an (S, A) policy array.");
   m.def("optimal_successor_features",
         [](const Mdp& mdp, const ValueIterationResult& solution) {

@@ -3,7 +3,11 @@
 
 #include <fmt/format.h>
 
+#include "hscot/core/Error.hpp"
+#include "hscot/core/PrintableText.hpp"
+
 #include <cmath>
+#include <new>
 #include <stdexcept>
 
 namespace hscot::python {
@@ -46,6 +50,20 @@ int candidateRowDimension(const CandidateAtoms& candidates) {
   return 0;
 }
 
+Matrix matrixArgument(const DenseMatrixArray& array, std::string_view what) {
+  if (array.ndim() != 2) {
+    std::string shape;
+    for (py::ssize_t k = 0; k < array.ndim(); ++k) shape += fmt::format("{}{}", k ? ", " : "", array.shape(k));
+    throwInvalid("{}: expected a 2-D array, got {} dimension{} (shape ({}{}))", what, array.ndim(),
+                 array.ndim() == 1 ? "" : "s", shape, array.ndim() == 1 ? "," : "");
+  }
+  const auto view = array.unchecked<2>();
+  Matrix out(static_cast<Eigen::Index>(array.shape(0)), static_cast<Eigen::Index>(array.shape(1)));
+  for (py::ssize_t i = 0; i < array.shape(0); ++i)
+    for (py::ssize_t j = 0; j < array.shape(1); ++j) out(i, j) = view(i, j);
+  return out;
+}
+
 Modality modalityNamed(std::string_view name) {
   if (const auto modality = modalityFromString(name)) return *modality;
   throw std::invalid_argument(fmt::format(
@@ -63,7 +81,22 @@ PYBIND11_MODULE(_hscot, module) {
       "baselines), the max-margin learner, regret evaluation, and whole experiment cells and sweeps.";
   module.attr("__version__") = HSCOT_VERSION;
   // std::invalid_argument (bad input anywhere in the library) becomes hscot.HscotError, a ValueError.
-  py::register_exception<std::invalid_argument>(module, "HscotError", PyExc_ValueError);
+  // Every other exception of the library (an exhausted allocation, a JSON library error, a runtime failure) becomes
+  // HscotError too, with its message made printable; pybind11's own exceptions (casts, StopIteration) pass through.
+  static py::exception<std::invalid_argument> hscotError(module, "HscotError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr thrown) {
+    try {
+      if (thrown) std::rethrow_exception(thrown);
+    } catch (const py::builtin_exception&) {
+      throw;
+    } catch (const py::error_already_set&) {
+      throw;
+    } catch (const std::bad_alloc&) {
+      hscotError("out of memory (the arguments ask for more than this machine has)");
+    } catch (const std::exception& error) {
+      hscotError(hscot::printableText(error.what()).c_str());
+    }
+  });
   bindMdp(module);
   bindEnvironments(module);
   bindFeedback(module);

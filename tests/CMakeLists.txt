@@ -42,6 +42,12 @@ foreach(cli_case help env-list env-show export-import solve demo-determinism fee
   add_test(NAME cli.${cli_case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:hscot_cli> ${cli_case})
 endforeach()
 
+# The bad-input table (tests/cli/hardening_test.sh): one test per class of hostile input.
+foreach(hardening_class overflow silent-acceptance output-after-error memory messages concurrency signals)
+  add_test(NAME cli.hardening.${hardening_class}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hardening_test.sh $<TARGET_FILE:hscot_cli> ${hardening_class})
+endforeach()
+
 # A sweep as a job array on a real one-node Slurm cluster started on localhost (skipped, exit 77, when it cannot run:
 # not root, Slurm or munge missing). Not under the sanitizers: the array tasks would run the instrumented binary.
 if(NOT HSCOT_SANITIZE)

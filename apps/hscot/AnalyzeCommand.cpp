@@ -1,6 +1,7 @@
 // hscot analyze NAME: the reward-ambiguity analyses (analysis/*.hpp). Each prints its key numbers, writes
 // DIR/NAME.json and DIR/NAME.csv atomically and draws DIR/NAME*.png with python/hscot/plots/analysis.py.
 #include "Commands.hpp"
+#include "OptionChecks.hpp"
 
 #include "Format.hpp"
 #include "hscot/analysis/BudgetSweep.hpp"
@@ -294,17 +295,22 @@ void addAnalyzeCommand(CLI::App& app) {
       "analyze", "reward-ambiguity analyses: volume, two-mdp, identifiability, budget-sweep, heatmap, unlimited, "
                  "layout-sweep, or all");
   analyze->add_option("NAME", options->name, "which analysis (or all)")->required();
-  analyze->add_option("--out", options->out, "output folder for NAME.json, NAME.csv and figures (default results/analysis)");
-  analyze->add_option("--seed", options->seed, "root seed (default 1337)");
-  analyze->add_option("--threads", options->threads, "threads (0 = every core); results do not depend on it");
+  analyze->add_option("--out", options->out, "output folder for NAME.json, NAME.csv and figures (default results/analysis)")
+      ->check(kNonEmptyPath);
+  analyze->add_option("--seed", options->seed, "root seed (default 1337)")->check(seedValue());
+  analyze->add_option("--threads", options->threads, "threads (0 = every core); results do not depend on it")
+      ->check(threadCount());
   analyze->add_flag("--no-plots", options->noPlots, "do not draw figures");
   analyze->add_option("--repetitions", options->repetitions,
-                      "feedback sets per (modality, budget): budget-sweep and heatmap (default 100; 10 with --reference)");
+                      "feedback sets per (modality, budget): budget-sweep and heatmap (default 100; 10 with --reference)")
+      ->check(integerIn(1, 65535));
   analyze->add_flag("--reference", options->reference,
                     "budget-sweep/heatmap: the authors' settings (undiscounted sums, horizon 20, 10 trials)");
   analyze->add_option("--horizon", options->horizon, "random-rollout horizon (budget-sweep, heatmap; default 20) or "
-                                                     "episode horizon (unlimited; default 7)");
-  analyze->add_option("--resolution", options->resolution, "heatmap grid points per axis (default 151)");
+                                                     "episode horizon (unlimited; default 7)")
+      ->check(integerIn(1, 10000));
+  analyze->add_option("--resolution", options->resolution, "heatmap grid points per axis (default 151)")
+      ->check(integerIn(2, 2001));
   analyze->callback([options] { runAnalyze(*options); });
 }
 

@@ -4,6 +4,7 @@ add_executable(hscot_cli
   EnvCommands.cpp
   AnalyzeCommand.cpp
   FeedbackCommand.cpp
+  Interrupt.cpp
   MdpSource.cpp
   ReportCommand.cpp
   RunCommand.cpp

@@ -1,5 +1,6 @@
 // hscot demo: the main job until the teaching pipeline exists (run/SolverDemo.hpp).
 #include "Commands.hpp"
+#include "OptionChecks.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Parallel.hpp"
@@ -43,10 +44,10 @@ void runDemo(const DemoOptions& options) {
 void addDemoCommand(CLI::App& app) {
   auto options = std::make_shared<DemoOptions>();
   CLI::App* demo = app.add_subcommand("demo", "generate every registered family, solve it and cross-check the solvers");
-  demo->add_option("--seed", options->demo.seed, "root seed")->capture_default_str();
-  demo->add_option("--threads", options->demo.threads, "threads (0 = every core)")->capture_default_str();
+  demo->add_option("--seed", options->demo.seed, "root seed")->check(seedValue())->capture_default_str();
+  demo->add_option("--threads", options->demo.threads, "threads (0 = every core)")->check(threadCount())->capture_default_str();
   demo->add_option("--family", options->demo.families, "only these registry names (repeatable)");
-  demo->add_option("--out", options->out, "output folder")->capture_default_str();
+  demo->add_option("--out", options->out, "output folder")->check(kNonEmptyPath)->capture_default_str();
   demo->callback([options] { runDemo(*options); });
 }
 

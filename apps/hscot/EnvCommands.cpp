@@ -1,5 +1,6 @@
 // hscot env list | show | export | import | pack
 #include "Commands.hpp"
+#include "OptionChecks.hpp"
 #include "Format.hpp"
 #include "MdpSource.hpp"
 
@@ -118,7 +119,7 @@ void addEnvCommands(CLI::App& app) {
   CLI::App* exportCommand =
       env->add_subcommand("export", "write one member (or --all) of a family as MDP JSON files");
   addMdpArgument(*exportCommand, *exported, "named configuration (or files, a folder or a family file)");
-  exportCommand->add_option("--out", *out, "output JSON file (with --all: output folder)")->required();
+  exportCommand->add_option("--out", *out, "output JSON file (with --all: output folder)")->required()->check(kNonEmptyPath);
   exportCommand->add_flag("--all", *all, "write every member to the folder --out as <family>-<NN>.json");
   exportCommand->callback([exported, out, all] {
     if (out->empty()) throwInvalid("--out: empty path");
@@ -151,7 +152,7 @@ void addEnvCommands(CLI::App& app) {
   auto packOut = std::make_shared<std::string>();
   CLI::App* packCommand = env->add_subcommand("pack", "write a family (files, a folder, a named configuration) as one family file");
   addMdpArgument(*packCommand, *packed, "folder, glob pattern, files or named configuration");
-  packCommand->add_option("--out", *packOut, "output family file (JSON)")->required();
+  packCommand->add_option("--out", *packOut, "output family file (JSON)")->required()->check(kNonEmptyPath);
   packCommand->callback([packed, packOut] {
     if (packOut->empty()) throwInvalid("--out: empty path");
     const EnvironmentFamily family = loadFamily(*packed);

@@ -1,5 +1,6 @@
 // hscot feedback CONFIG: candidate atoms and the constraint universe (run/FeedbackRun.hpp).
 #include "Commands.hpp"
+#include "OptionChecks.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Parallel.hpp"
@@ -80,8 +81,10 @@ void addFeedbackCommand(CLI::App& app) {
   CLI::App* feedback =
       app.add_subcommand("feedback", "generate candidate feedback atoms and the constraint universe from a TOML config");
   feedback->add_option("CONFIG", options->config, "feedback config (TOML; docs/configs.md)")->required();
-  feedback->add_option("--out", options->out, "write atoms, rows with provenance, U and U_k as JSON");
-  feedback->add_option("--threads", options->threads, "threads (0 = every core); overrides run.threads");
+  feedback->add_option("--out", options->out, "write atoms, rows with provenance, U and U_k as JSON")
+      ->check(kNonEmptyPath);
+  feedback->add_option("--threads", options->threads, "threads (0 = every core); overrides run.threads")
+      ->check(threadCount());
   feedback->add_flag("--per-environment", options->perEnvironment, "print the atoms and |U_k| of every environment");
   feedback->callback([options] { runFeedbackCommand(*options); });
 }

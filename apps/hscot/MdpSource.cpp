@@ -1,4 +1,5 @@
 #include "MdpSource.hpp"
+#include "OptionChecks.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
@@ -9,6 +10,7 @@
 
 #include <charconv>
 #include <filesystem>
+#include <limits>
 
 namespace hscot::cli {
 namespace {
@@ -73,8 +75,12 @@ bool looksLikeFile(const std::string& argument) {
 
 void addMdpArgument(CLI::App& command, MdpArgument& argument, const char* what) {
   command.add_option("NAME", argument.name, what)->required();
-  command.add_option("--seed", argument.seed, "root seed of the family")->capture_default_str();
-  command.add_option("--index", argument.index, "which member of the family")->capture_default_str();
+  command.add_option("--seed", argument.seed, "root seed of the family")
+      ->check(seedValue())
+      ->capture_default_str();
+  command.add_option("--index", argument.index, "which member of the family")
+      ->check(integerIn(0, std::numeric_limits<int>::max()))
+      ->capture_default_str();
   command.add_option("--set", argument.set, "KEY=VALUE: a parameter of the named family's kind (hscot env list)");
   command.add_option("--format", argument.format, "how to read the file: auto, json, ascii or minigrid (pprint_grid)")
       ->check(CLI::IsMember({"auto", "json", "ascii", "minigrid"}))
@@ -83,12 +89,12 @@ void addMdpArgument(CLI::App& command, MdpArgument& argument, const char* what) 
       ->check(CLI::IsMember({"auto", "gridworld", "lavaworld", "minigrid-lava"}))
       ->capture_default_str();
   command.add_option("--colors", argument.colors, "layout texts under gridworld rules: the number of colours d")
-      ->check(CLI::Range(1, 64))
+      ->check(integerIn(1, 64))
       ->capture_default_str();
-  command.add_option("--gamma", argument.gamma, "layout texts: the discount γ")->check(CLI::Range(0.0, 0.999999999))
+  command.add_option("--gamma", argument.gamma, "layout texts: the discount γ")->check(numberIn(0.0, 0.999999999))
       ->capture_default_str();
   command.add_option("--slip", argument.slip, "layout texts: probability of each perpendicular move")
-      ->check(CLI::Range(0.0, 0.499999999))
+      ->check(numberIn(0.0, 0.499999999))
       ->capture_default_str();
   command.add_option("--true-reward", argument.trueReward, "w1,w2,...: the true reward w*, replacing the family's");
 }

@@ -1,14 +1,22 @@
 // hscot report DIR: aggregate a results folder into summary.csv and report.md (report/Report.hpp).
 #include "Commands.hpp"
+#include "OptionChecks.hpp"
 
+#include "hscot/core/FolderLock.hpp"
 #include "hscot/report/Report.hpp"
 
 #include <fmt/format.h>
+
+#include <filesystem>
+#include <optional>
 
 namespace hscot::cli {
 namespace {
 
 void runReportCommand(const std::string& folder) {
+  std::optional<FolderLock> lock;  // not while a whole sweep writes the folder (core/FolderLock.hpp)
+  if (std::error_code error; std::filesystem::is_directory(folder, error))
+    lock.emplace(folder, kRunLockFile, FolderLockMode::Shared, /*wait=*/false, "hscot report");
   const ReportResult report = writeReport(folder, /*drawFigures=*/true);
   std::size_t groups = 0;
   for (const AggregateRow& row : report.rows) groups += row.metric == std::string(kReportMetrics[0]) ? 1 : 0;
@@ -26,7 +34,7 @@ void runReportCommand(const std::string& folder) {
 void addReportCommand(CLI::App& app) {
   auto folder = std::make_shared<std::string>();
   CLI::App* report = app.add_subcommand("report", "aggregate a results folder: summary.csv, report.md");
-  report->add_option("DIR", *folder, "the results folder of hscot run")->required();
+  report->add_option("DIR", *folder, "the results folder of hscot run")->required()->check(kNonEmptyPath);
   report->callback([folder] { runReportCommand(*folder); });
 }
 

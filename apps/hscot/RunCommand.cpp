@@ -3,9 +3,12 @@
 // built-in default (the paper's GridWorld demonstration cell, HSCOT vs uniform; configs/run/default.toml spells it
 // out).
 #include "Commands.hpp"
+#include "Interrupt.hpp"
+#include "OptionChecks.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/core/FolderLock.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/report/Report.hpp"
 #include "hscot/results/CellResultJson.hpp"
@@ -52,6 +55,9 @@ std::string clock(double seconds) {
 /// Many cells: run (or resume) them in parallel, with a progress line on a terminal, then print the aggregate table.
 /// A shard (--shard) runs its part only and leaves the aggregation to `hscot report` once every shard is done.
 void runSweepCommand(const SweepConfig& sweep, const RunOptions& options, const std::optional<Shard>& shard) {
+  // A whole sweep ends with the report, so it has the folder to itself; the shards of one sweep share it.
+  const FolderLock lock(options.out, kRunLockFile, shard ? FolderLockMode::Shared : FolderLockMode::Exclusive,
+                        /*wait=*/false, shard ? "hscot run --shard" : "hscot run");
   SweepOptions sweepOptions;
   sweepOptions.out = options.out;
   sweepOptions.only = options.only;
@@ -76,18 +82,25 @@ void runSweepCommand(const SweepConfig& sweep, const RunOptions& options, const 
                  options.out);
   }
   std::fflush(stdout);
+  setCellProgress(0, shard ? shardCells(selectedCells, *shard).size() : selected);
   const bool showProgress = !options.quiet && isatty(fileno(stderr)) != 0;
   const auto start = std::chrono::steady_clock::now();
   std::mutex printing;
   if (showProgress) {
     sweepOptions.progress = [&](std::size_t done, std::size_t total, const std::string&, std::uint64_t, bool) {
-      const std::lock_guard<std::mutex> lock(printing);
+      const std::lock_guard<std::mutex> printingLock(printing);
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const double eta = done == 0 ? 0.0 : elapsed / static_cast<double>(done) * static_cast<double>(total - done);
       fmt::print(stderr, "\r{}/{} cells, {} elapsed, ETA {}   ", done, total, clock(elapsed), clock(eta));
       std::fflush(stderr);
     };
   }
+  sweepOptions.progress = [&, show = std::move(sweepOptions.progress)](std::size_t done, std::size_t total,
+                                                                       const std::string& cell, std::uint64_t seed,
+                                                                       bool skipped) {
+    setCellProgress(done, total);  // for the line printed when interrupted (Interrupt.hpp)
+    if (show) show(done, total, cell, seed, skipped);
+  };
   const SweepResult result = runSweep(sweep, sweepOptions);
   if (showProgress) fmt::print(stderr, "\n");
   fmt::print("{} cells computed, {} already finished (skipped), {:.1f} s\n", result.computed, result.skipped,
@@ -143,6 +156,7 @@ void runRunCommand(const RunOptions& options) {
   if (options.threads) config.base.threads = *options.threads;
   const unsigned threads = config.base.threads == 0 ? defaultThreadCount() : config.base.threads;
   const std::string name = cellName(config);
+  const FolderLock lock(options.out, kRunLockFile, FolderLockMode::Shared, /*wait=*/false, "hscot run");
   fmt::print("hscot run: cell {} (family {}, seed {}, {} thread{})\n", name, familyName(config.base), config.base.seed,
              threads, threads == 1 ? "" : "s");
 
@@ -179,9 +193,8 @@ void runRunCommand(const RunOptions& options) {
 
   const std::filesystem::path folder = std::filesystem::path(options.out) / name;
   const std::filesystem::path file = folder / fmt::format("seed_{}.json", config.base.seed);
-  std::filesystem::create_directories(folder);
-  writeFileAtomically(file, toJson(result).dump() + "\n");
-  writeFileAtomically(folder / fmt::format("seed_{}.timings.json", config.base.seed), timingsJson(result).dump(2) + "\n");
+  writeFilesAtomically({{folder / fmt::format("seed_{}.timings.json", config.base.seed), timingsJson(result).dump(2) + "\n"},
+                        {file, toJson(result).dump() + "\n"}});
   fmt::print("wrote {}\n", file.string());
 }
 
@@ -191,9 +204,12 @@ void addRunCommand(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand("run", "run one experiment cell: feedback, universe, teachers, learner, regret");
   run->add_option("CONFIG", options->config, "cell config (TOML; docs/configs.md); default: the built-in paper cell");
-  run->add_option("--seed", options->seed, "root seed; overrides environment.seed");
-  run->add_option("--out", options->out, "results folder (default: results); writes OUT/<cell>/seed_<S>.json");
-  run->add_option("--threads", options->threads, "threads (0 = every core); overrides run.threads");
+  run->add_option("--seed", options->seed, "root seed; overrides environment.seed")
+      ->check(seedValue());
+  run->add_option("--out", options->out, "results folder (default: results); writes OUT/<cell>/seed_<S>.json")
+      ->check(kNonEmptyPath);
+  run->add_option("--threads", options->threads, "threads (0 = every core); overrides run.threads")
+      ->check(threadCount());
   run->add_option("--only", options->only, "sweep: run only the cells whose name matches this glob ('*', '?')");
   run->add_option("--seeds", options->seeds, "sweep: run only these seeds, e.g. 1337,1340 or 1337-1339");
   run->add_option("--shard", options->shard,

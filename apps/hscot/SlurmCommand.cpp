@@ -1,9 +1,11 @@
 // hscot slurm CONFIG --out DIR: a sweep as a Slurm job array. Writes DIR/slurm/sweep.sbatch (one array task per
 // shard, sweep/SweepSlurmScript.hpp) and, with --submit, submits it with `sbatch --parsable`.
 #include "Commands.hpp"
+#include "OptionChecks.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/core/Parallel.hpp"
 #include "hscot/sweep/Sweep.hpp"
 #include "hscot/sweep/SweepShard.hpp"
 #include "hscot/sweep/SweepSlurmScript.hpp"
@@ -122,7 +124,8 @@ std::string submit(const std::filesystem::path& script) {
 
 void runSlurmCommand(const SlurmOptions& options) {
   if (options.array && *options.array < 1) throwInvalid("--array {} must be at least 1", *options.array);
-  if (options.cpus < 1) throwInvalid("--cpus {} must be at least 1", options.cpus);
+  if (options.cpus < 1 || options.cpus > static_cast<long long>(kMaxThreads))
+    throwInvalid("--cpus {} is out of range [1, {}]", options.cpus, kMaxThreads);
   (void)parseSlurmTime(options.time);
 
   const SweepConfig sweep = readSweepConfig(options.config);
@@ -132,6 +135,9 @@ void runSlurmCommand(const SlurmOptions& options) {
   const std::vector<CellConfig> cells = selectCells(sweep, selection);
   if (cells.empty())
     throwInvalid("slurm: no cell of the sweep matches the selection (--only '{}', --seeds)", options.only);
+  if (options.array && static_cast<std::size_t>(*options.array) > cells.size())
+    throwInvalid("--array {}: more array tasks than the {} selected cells (each task runs one shard of them)",
+                 *options.array, cells.size());
   const std::size_t shards =
       options.array ? static_cast<std::size_t>(*options.array) : std::min(cells.size(), kDefaultMaxShards);
 
@@ -149,16 +155,17 @@ void runSlurmCommand(const SlurmOptions& options) {
   script.jobName = "hscot-" + std::filesystem::path(options.config).stem().string();
   script.only = options.only;
   script.seeds = options.seeds;
-  const std::string text = slurmArrayScript(script);
-  const std::filesystem::path path = slurmScriptPath(script.out);
-  writeFileAtomically(path, text);
-
   std::vector<std::size_t> perShard(shards, 0);
   std::vector<ShardItem> items;
   for (const CellConfig& cell : cells) items.push_back({expectedCellCost(cell), cellName(cell), cell.base.seed});
   for (const std::size_t s : assignShards(items, shards)) ++perShard[s];
   const auto [fewest, most] = std::minmax_element(perShard.begin(), perShard.end());
   const std::string perTask = *fewest == *most ? fmt::format("{}", *most) : fmt::format("{}-{}", *fewest, *most);
+
+  // Written last, once everything it depends on has succeeded.
+  const std::string text = slurmArrayScript(script);
+  const std::filesystem::path path = slurmScriptPath(script.out);
+  writeFileAtomically(path, text);
   fmt::print("hscot slurm: {} of {} cells in {} shard{} ({} cells each), {} CPU{} and time limit {} per task{}\n",
              cells.size(), sweep.cells.size(), shards, shards == 1 ? "" : "s", perTask, script.cpus,
              script.cpus == 1 ? "" : "s", options.time,
@@ -181,9 +188,12 @@ void addSlurmCommand(CLI::App& app) {
   CLI::App* slurm = app.add_subcommand("slurm", "write (and submit) a sweep as a Slurm job array, one task per shard");
   slurm->add_option("CONFIG", options->config, "sweep config (TOML; docs/configs.md)")->required();
   slurm->add_option("--out", options->out, "shared results folder; the script goes to OUT/slurm/sweep.sbatch")
-      ->required();
-  slurm->add_option("--array", options->array, "N: array tasks = shards (default: min(cells, 32))");
-  slurm->add_option("--cpus", options->cpus, "CPUs per task = hscot run --threads (default 1)");
+      ->required()
+      ->check(kNonEmptyPath);
+  slurm->add_option("--array", options->array, "N: array tasks = shards (default: min(cells, 32); at most the selected cells)")
+      ->check(integerIn(1, 1000000));
+  slurm->add_option("--cpus", options->cpus, "CPUs per task = hscot run --threads (default 1)")
+      ->check(integerIn(1, hscot::kMaxThreads));
   slurm->add_option("--time", options->time,
                     "time limit per task: M, M:S, H:M:S, D-H, D-H:M or D-H:M:S (default 1:00:00)");
   slurm->add_option("--partition", options->partition, "Slurm partition (default: the cluster's)");

@@ -1,5 +1,6 @@
 // hscot solve NAME|FILE.json
 #include "Commands.hpp"
+#include "OptionChecks.hpp"
 #include "Format.hpp"
 #include "MdpSource.hpp"
 
@@ -63,7 +64,7 @@ void addSolveCommand(CLI::App& app) {
   CLI::App* solve = app.add_subcommand("solve", "value iteration under w*: V* range, optimal actions, sweeps, residual");
   addMdpArgument(*solve, options->mdp, "registry name or MDP JSON file (with a true_reward)");
   solve->add_option("--epsilon", options->epsilon, "stop when ‖V_{k+1} − V_k‖∞ ≤ ε(1−γ)/γ")
-      ->check(CLI::PositiveNumber.description(""))
+      ->check(numberIn(1e-300, 1e6))
       ->capture_default_str();
   solve->add_flag("--actions", options->listActions, "list V* and the optimal actions of every state");
   solve->callback([options] { runSolve(*options); });

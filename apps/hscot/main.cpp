@@ -1,11 +1,16 @@
 // hscot: machine teaching of reward functions across many environments and feedback modalities.
-// Exit status: 0 success, 2 bad input or failure (one line on stderr naming the problem).
+// Exit status: 0 success, 2 bad input or failure (one line on stderr naming the problem), 130 or 143 when interrupted
+// by SIGINT or SIGTERM (Interrupt.hpp).
 #include "Commands.hpp"
+#include "Interrupt.hpp"
+
+#include "hscot/core/PrintableText.hpp"
 
 #include <fmt/format.h>
 
 #include <cstdio>
 #include <exception>
+#include <new>
 
 int main(int argc, char** argv) {
   CLI::App app{"hscot: machine teaching of reward functions across many environments and feedback modalities.\n"
@@ -20,6 +25,7 @@ int main(int argc, char** argv) {
   hscot::cli::addReportCommand(app);
   hscot::cli::addSlurmCommand(app);
   hscot::cli::addAnalyzeCommand(app);
+  hscot::cli::handleInterrupts();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {
@@ -29,10 +35,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& version) {
     return app.exit(version);
   } catch (const CLI::ParseError& error) {
-    fmt::print(stderr, "hscot: error: {} (see hscot --help)\n", error.what());
+    fmt::print(stderr, "hscot: error: {} (see hscot --help)\n", hscot::printableText(error.what()));
+    return 2;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "hscot: error: out of memory (the input asks for more than this machine has; docs/cli.md lists "
+                       "the limits)\n");
     return 2;
   } catch (const std::exception& error) {
-    fmt::print(stderr, "hscot: error: {}\n", error.what());
+    fmt::print(stderr, "hscot: error: {}\n", hscot::printableText(error.what()));
     return 2;
   }
   return 0;

@@ -3,6 +3,7 @@
 #include "CellConfigTable.hpp"
 #include "FeedbackSections.hpp"
 #include "hscot/core/AtomicFile.hpp"
+#include "hscot/core/PrintableText.hpp"
 #include "hscot/learning/LearnerRegistry.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
 
@@ -26,14 +27,14 @@ std::string cellName(const CellConfig& config) {
 }
 
 nlohmann::ordered_json cellTablesJson(const CellConfig& config) {
-  using Json = nlohmann::ordered_json;
-  Json tables;
+  using OrderedJson = nlohmann::ordered_json;
+  OrderedJson tables;
   tables["teaching"]["methods"] = config.methods;
   tables["teaching"]["uniform_trials"] = config.uniformTrials;
-  Json& learner = tables["learner"];
+  OrderedJson& learner = tables["learner"];
   learner["objective"] = config.learnerName;
   learner["epsilon"] = config.learner.referenceEpsilon;
-  learner["uniform_epsilon"] = config.uniformEpsilon ? Json(*config.uniformEpsilon) : Json(nullptr);
+  learner["uniform_epsilon"] = config.uniformEpsilon ? OrderedJson(*config.uniformEpsilon) : OrderedJson(nullptr);
   learner["zero_on_failure"] = config.learner.referenceZeroOnFailure;
   tables["evaluation"]["start"] = nameOf(kRegretStartNames, config.evaluation.start);
   tables["evaluation"]["worst_case_ties"] = config.evaluation.worstCaseTies;
@@ -49,8 +50,15 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
 
   const Section cell(top.table("cell"), "cell", src, {"name"});
   cell.read("name", config.name);
-  if (config.name.find_first_of("/\\") != std::string::npos || config.name == "." || config.name == "..")
-    cell.fail("name", fmt::format("\"{}\" is not a valid folder name", config.name));
+  // The name is a folder of the results: one path component of printable characters, short enough for any file system.
+  const bool control = std::any_of(config.name.begin(), config.name.end(), [](char c) {
+    return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+  });
+  if (control || config.name.size() > 200 || config.name.find_first_of("/\\") != std::string::npos ||
+      config.name == "." || config.name == "..")
+    cell.fail("name", fmt::format("\"{}\" is not a valid folder name (one path component of at most 200 printable "
+                                  "characters)",
+                                  printableText(config.name)));
 
   readFeedbackSections(top, config.base, folder);
 

@@ -3,6 +3,7 @@
 #include "FeedbackSections.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/core/Parallel.hpp"
 #include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/Registry.hpp"
 
@@ -159,6 +160,13 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config, const std:
   constexpr int kMaxCount = 100'000'000;
   feedback.read("trajs_per_state", fb.trajsPerState, 1, kMaxCount);
   feedback.read("max_horizon", fb.maxHorizon, 1, kMaxCount);
+  // The pool holds up to trajs_per_state × max_horizon steps per state: bounded, so that two numbers in a small
+  // file cannot ask for terabytes (the paper's sweep uses 500 × 400 = 2·10⁵).
+  constexpr std::int64_t kMaxPoolStepsPerState = 100'000'000;
+  if (static_cast<std::int64_t>(fb.trajsPerState) * fb.maxHorizon > kMaxPoolStepsPerState)
+    feedback.fail("max_horizon", fmt::format("trajs_per_state × max_horizon = {} × {} exceeds {} rollout steps per "
+                                             "state",
+                                             fb.trajsPerState, fb.maxHorizon, kMaxPoolStepsPerState));
   feedback.read("total_budget", fb.totalBudget, 0, kMaxCount);
   feedback.read("correction_trials", fb.correctionTrials, 0, kMaxCount);
 
@@ -173,9 +181,9 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config, const std:
   estop.readChoice("halt", fb.estopHalt, kEStopHaltNames);
   estop.readChoice("rule", fb.estopRule, kEStopRuleNames);
   estop.read("reference_beta", fb.estopReferenceBeta);
-  if (!(fb.estopReferenceBeta > 0.0) || std::isinf(fb.estopReferenceBeta))
-    estop.fail("reference_beta", fmt::format("β of the reference rule must be positive and finite, got {}",
-                                             fb.estopReferenceBeta));
+  if (!(fb.estopReferenceBeta > 0.0) || !(fb.estopReferenceBeta <= FeedbackSettings::kMaxFiniteBeta))
+    estop.fail("reference_beta", fmt::format("β of the reference rule must be in (0, {:g}], got {:.6g}",
+                                             FeedbackSettings::kMaxFiniteBeta, fb.estopReferenceBeta));
 
   std::set<std::string> modalityNames;
   for (const Modality m : kAllModalities) modalityNames.insert(std::string(toString(m)));
@@ -184,12 +192,14 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config, const std:
     const std::string key(toString(m));
     double& value = fb.beta[m];
     beta.read(key, value);
-    if (!(value > 0.0)) beta.fail(key, fmt::format("β must be positive (inf for the rational teacher), got {}", value));
+    if (!(value > 0.0) || (std::isfinite(value) && value > FeedbackSettings::kMaxFiniteBeta))
+      beta.fail(key, fmt::format("β must be in (0, {:g}], or inf for the rational teacher; got {:.6g}",
+                                 FeedbackSettings::kMaxFiniteBeta, value));
   }
 
   const Section run(top.table("run"), "run", src, {"threads"});
   int threads = 0;
-  run.read("threads", threads, 0, 4096);
+  run.read("threads", threads, 0, static_cast<int>(kMaxThreads));
   config.threads = static_cast<unsigned>(threads);
 
   try {
@@ -200,9 +210,9 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config, const std:
 }
 
 nlohmann::ordered_json feedbackTableJson(const FeedbackSettings& fb) {
-  using Json = nlohmann::ordered_json;
-  Json table;
-  Json modalities = Json::array();
+  using OrderedJson = nlohmann::ordered_json;
+  OrderedJson table;
+  OrderedJson modalities = OrderedJson::array();
   for (const Modality m : fb.modalities) modalities.push_back(std::string(toString(m)));
   table["modalities"] = modalities;
   table["always_add_demonstrations"] = fb.alwaysAddDemonstrations;
@@ -210,20 +220,20 @@ nlohmann::ordered_json feedbackTableJson(const FeedbackSettings& fb) {
   table["max_horizon"] = fb.maxHorizon;
   table["total_budget"] = fb.totalBudget;
   table["correction_trials"] = fb.correctionTrials;
-  Json demonstration;
+  OrderedJson demonstration;
   demonstration["candidates"] = nameOf(kDemonstrationCandidatesNames, fb.demoCandidates);
   demonstration["count"] = fb.demoCount;
   demonstration["length"] = fb.demoLength;
   demonstration["tie_rows"] = fb.demoTieRows;
   table["demonstration"] = demonstration;
-  Json estop;
+  OrderedJson estop;
   estop["halt"] = nameOf(kEStopHaltNames, fb.estopHalt);
   estop["rule"] = nameOf(kEStopRuleNames, fb.estopRule);
   estop["reference_beta"] = fb.estopReferenceBeta;
   table["estop"] = estop;
-  Json beta;
+  OrderedJson beta;
   for (const Modality m : kAllModalities)
-    beta[std::string(toString(m))] = std::isinf(fb.betaOf(m)) ? Json(nullptr) : Json(fb.betaOf(m));
+    beta[std::string(toString(m))] = std::isinf(fb.betaOf(m)) ? OrderedJson(nullptr) : OrderedJson(fb.betaOf(m));
   table["beta"] = beta;
   return table;
 }

@@ -20,14 +20,20 @@ Matrix stackRows(const Matrix& top, const Matrix& bottom) {
 
 bool isZeroRow(const Eigen::Ref<const Vector>& v) { return v.norm() < tolerance::kZeroRow; }
 
+Vector unitDirection(const Eigen::Ref<const Vector>& v) {
+  const double norm = v.norm();
+  if (std::isfinite(norm)) return v / norm;
+  const Vector scaled = v / v.cwiseAbs().maxCoeff();
+  return scaled / scaled.norm();
+}
+
 UnitRows unitRows(const Matrix& V) {
   UnitRows out;
   for (Index i = 0; i < V.rows(); ++i)
     if (!isZeroRow(V.row(i).transpose())) out.kept.push_back(i);
   out.rows.resize(static_cast<Index>(out.kept.size()), V.cols());
   for (Index k = 0; k < out.rows.rows(); ++k) {
-    const auto source = V.row(out.kept[static_cast<std::size_t>(k)]);
-    out.rows.row(k) = source / source.norm();
+    out.rows.row(k) = unitDirection(V.row(out.kept[static_cast<std::size_t>(k)]).transpose()).transpose();
   }
   return out;
 }

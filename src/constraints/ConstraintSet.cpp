@@ -1,5 +1,6 @@
 #include "hscot/constraints/ConstraintSet.hpp"
 
+#include "hscot/constraints/ConeGeometry.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
 
@@ -20,7 +21,8 @@ bool ConstraintSet::add(const Vector& v, const RowProvenance& provenance) {
     ++droppedZero_;
     return false;
   }
-  for (Eigen::Index k = 0; k < v.size(); ++k) data_.push_back(v(k) / norm);
+  const Vector unit = unitDirection(v);
+  for (Eigen::Index k = 0; k < v.size(); ++k) data_.push_back(unit(k));
   provenance_.push_back(provenance);
   return true;
 }

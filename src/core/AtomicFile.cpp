@@ -1,9 +1,16 @@
 #include "hscot/core/AtomicFile.hpp"
 
+#include "hscot/core/Interruption.hpp"
+
 #include <fmt/format.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <mutex>
+#include <shared_mutex>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -21,33 +28,67 @@ std::string temporarySuffix() {
   return fmt::format(".tmp-{}-{}-{}", host[0] != '\0' ? host : "host", ::getpid(), writes.fetch_add(1));
 }
 
+/// Creates `path` and writes `content` to it; "" on success, else what failed (a full disk shows at write or close).
+std::string writeWholeFile(const std::filesystem::path& path, std::string_view content) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return fmt::format("cannot open for writing: {}", std::strerror(errno));
+  std::size_t written = 0;
+  while (written < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string reason = n < 0 ? std::strerror(errno) : "no progress";
+      ::close(fd);
+      return fmt::format("write failed: {}", reason);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) return fmt::format("write failed: {}", std::strerror(errno));
+  return {};
+}
+
 }  // namespace
 
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
+  writeFilesAtomically({{path, std::string(content)}});
+}
+
+void writeFilesAtomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files) {
   namespace fs = std::filesystem;
-  std::error_code error;
-  const fs::path parent = path.parent_path();
-  if (!parent.empty()) {
-    fs::create_directories(parent, error);
-    if (error) throw std::runtime_error(fmt::format("{}: cannot create folder: {}", parent.string(), error.message()));
-  }
-  const fs::path temporary = path.string() + temporarySuffix();
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", temporary.string()));
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      fs::remove(temporary, error);
-      throw std::runtime_error(fmt::format("{}: write failed", path.string()));
-    }
-  }
-  fs::rename(temporary, path, error);
-  if (error) {
+  // Held from the first temporary file to the last rename: an interrupted process waits for it (core/Interruption.hpp).
+  const std::shared_lock<std::shared_mutex> writing(outputWriteLock());
+  std::vector<fs::path> temporaries;
+  const auto removeTemporaries = [&] {
     std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw std::runtime_error(fmt::format("{}: cannot replace: {}", path.string(), error.message()));
+    for (const fs::path& temporary : temporaries) fs::remove(temporary, ignored);
+  };
+  for (const auto& [path, content] : files) {
+    std::error_code error;
+    const fs::path parent = path.parent_path();
+    if (!parent.empty()) {
+      fs::create_directories(parent, error);
+      if (error) {
+        removeTemporaries();
+        throw std::runtime_error(fmt::format("{}: cannot create folder: {}", parent.string(), error.message()));
+      }
+    }
+    const fs::path temporary = path.string() + temporarySuffix();
+    const std::string problem = writeWholeFile(temporary, content);
+    if (!problem.empty()) {
+      temporaries.push_back(temporary);
+      removeTemporaries();
+      throw std::runtime_error(fmt::format("{}: {}", path.string(), problem));
+    }
+    temporaries.push_back(temporary);
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::error_code error;
+    fs::rename(temporaries[i], files[i].first, error);
+    if (error) {
+      temporaries.erase(temporaries.begin(), temporaries.begin() + static_cast<std::ptrdiff_t>(i));
+      removeTemporaries();
+      throw std::runtime_error(fmt::format("{}: cannot replace: {}", files[i].first.string(), error.message()));
+    }
   }
 }
 

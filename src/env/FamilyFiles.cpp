@@ -2,6 +2,7 @@
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/core/JsonInput.hpp"
 #include "hscot/env/FamilyPack.hpp"
 #include "hscot/env/LayoutMdp.hpp"
 #include "hscot/env/MdpJson.hpp"
@@ -83,12 +84,7 @@ std::vector<MemberDocument> readMembers(const FamilyFile& file, const LayoutMdpO
   std::vector<MemberDocument> members;
   try {
     if (file.path.extension() == ".json") {
-      nlohmann::json json;
-      try {
-        json = nlohmann::json::parse(bytes);
-      } catch (const nlohmann::json::parse_error& error) {
-        throwInvalid("invalid JSON: {}", error.what());
-      }
+      const nlohmann::json json = parseJsonDocument(bytes, "");  // the catch below adds the file
       if (isFamilyPackJson(json)) {
         FamilyPack pack = familyPackFromJson(json);
         for (std::size_t i = 0; i < pack.members.size(); ++i) {

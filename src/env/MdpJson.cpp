@@ -2,8 +2,11 @@
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/core/JsonInput.hpp"
 #include "hscot/env/LayoutConsistency.hpp"
 #include "hscot/env/LayoutText.hpp"
+
+#include <limits>
 
 namespace hscot {
 namespace {
@@ -33,13 +36,16 @@ double asDouble(const MdpJsonValue& value, const std::string& path) {
 }
 
 std::int64_t asInteger(const MdpJsonValue& value, const std::string& path) {
-  if (!value.is_number_integer()) throwInvalid("{}: expected an integer, got {}", path, value.type_name());
-  return value.get<std::int64_t>();
+  return jsonInteger(value, path, std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::max());
 }
 
 int asIndex(const MdpJsonValue& value, const std::string& path, std::int64_t bound, const char* what) {
-  const std::int64_t v = asInteger(value, path);
-  if (v < 0 || v >= bound) throwInvalid("{}: {} {} is out of range [0, {})", path, what, v, bound);
+  if (!value.is_number_integer()) throwInvalid("{}: expected an integer, got {}", path, value.type_name());
+  const bool huge = value.is_number_unsigned() &&
+                    value.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+  const std::int64_t v = huge ? std::numeric_limits<std::int64_t>::max() : value.get<std::int64_t>();
+  if (huge || v < 0 || v >= bound)
+    throwInvalid("{}: {} {} is out of range [0, {})", path, what, value.dump(), bound);
   return static_cast<int>(v);
 }
 
@@ -121,6 +127,11 @@ nlohmann::ordered_json toJson(const MdpDocument& document) {
 
 MdpDocument mdpDocumentFromJson(const nlohmann::json& json) {
   if (!json.is_object()) throwInvalid("document: expected a JSON object, got {}", json.type_name());
+  requireKnownKeys(json,
+                   {"format", "version", "name", "family", "index", "seed", "true_reward", "num_states", "num_actions",
+                    "action_names", "gamma", "feature_names", "features", "transitions", "terminals",
+                    "start_distribution", "labels", "layout"},
+                   "document");
   const std::string format = asString(member(json, "format", ""), "format");
   if (format != kMdpJsonFormat) throwInvalid("format: got \"{}\", expected \"{}\"", format, kMdpJsonFormat);
   const std::int64_t version = asInteger(member(json, "version", ""), "version");
@@ -138,31 +149,32 @@ MdpDocument mdpDocumentFromJson(const nlohmann::json& json) {
   spec.gamma = asDouble(member(json, "gamma", ""), "gamma");
   if (json.contains("feature_names")) spec.featureNames = asStrings(json["feature_names"], "feature_names");
 
+  // Every size is checked against the content before anything is allocated in proportion to it: the features are
+  // an S × d matrix only once every row is an array of the first row's length.
   const MdpJsonValue& features = requireArray(member(json, "features", ""), "features");
   if (features.size() != static_cast<std::size_t>(S))
     throwInvalid("features: {} rows, expected num_states = {}", features.size(), S);
-  std::size_t d = 0;
-  for (std::size_t s = 0; s < features.size(); ++s) {
-    const Vector row = asVector(features[s], child("features", s));
-    if (s == 0) {
-      d = static_cast<std::size_t>(row.size());
-      if (d == 0) throwInvalid("features[0]: empty, expected at least one feature");
-      spec.features.resize(S, static_cast<Eigen::Index>(d));
-    } else if (static_cast<std::size_t>(row.size()) != d) {
-      throwInvalid("features[{}]: {} entries, expected {} like features[0]", s, row.size(), d);
-    }
-    spec.features.row(static_cast<Eigen::Index>(s)) = row.transpose();
-  }
+  const std::size_t d = requireArray(features[0], "features[0]").size();
+  if (d == 0) throwInvalid("features[0]: empty, expected at least one feature");
+  for (std::size_t s = 1; s < features.size(); ++s)
+    if (requireArray(features[s], child("features", s)).size() != d)
+      throwInvalid("features[{}]: {} entries, expected {} like features[0]", s, features[s].size(), d);
+  spec.features.resize(S, static_cast<Eigen::Index>(d));
+  for (std::size_t s = 0; s < features.size(); ++s)
+    spec.features.row(static_cast<Eigen::Index>(s)) = asVector(features[s], child("features", s)).transpose();
 
   const MdpJsonValue& transitions = requireArray(member(json, "transitions", ""), "transitions");
   if (transitions.size() != static_cast<std::size_t>(S))
     throwInvalid("transitions: {} states, expected num_states = {}", transitions.size(), S);
+  for (std::size_t s = 0; s < transitions.size(); ++s) {  // S × A lists only once the file holds S × A of them
+    const std::string statePath = child("transitions", s);
+    if (requireArray(transitions[s], statePath).size() != static_cast<std::size_t>(A))
+      throwInvalid("{}: {} actions, expected num_actions = {}", statePath, transitions[s].size(), A);
+  }
   spec.transitions.resize(static_cast<std::size_t>(S * A));
   for (std::size_t s = 0; s < transitions.size(); ++s) {
     const std::string statePath = child("transitions", s);
-    const MdpJsonValue& perAction = requireArray(transitions[s], statePath);
-    if (perAction.size() != static_cast<std::size_t>(A))
-      throwInvalid("{}: {} actions, expected num_actions = {}", statePath, perAction.size(), A);
+    const MdpJsonValue& perAction = transitions[s];
     for (std::size_t a = 0; a < perAction.size(); ++a) {
       const std::string actionPath = child(statePath, a);
       auto& list = spec.transitions[s * static_cast<std::size_t>(A) + a];
@@ -213,7 +225,8 @@ MdpDocument mdpDocumentFromJson(const nlohmann::json& json) {
   std::optional<std::string> family;
   if (json.contains("family")) family = asString(json["family"], "family");
   std::optional<int> index;
-  if (json.contains("index")) index = static_cast<int>(asInteger(json["index"], "index"));
+  if (json.contains("index"))
+    index = static_cast<int>(jsonInteger(json["index"], "index", 0, std::numeric_limits<int>::max()));
   std::optional<GridLayout> layout;
   if (json.contains("layout")) {
     std::string ascii;
@@ -242,22 +255,28 @@ MdpDocument mdpDocumentFromJson(const nlohmann::json& json) {
 }
 
 void writeMdpDocument(const MdpDocument& document, const std::filesystem::path& path) {
-  writeFileAtomically(path, toJson(document).dump(1) + "\n");
+  const nlohmann::ordered_json json = toJson(document);
+  // What is written must read back: the reader's rules are checked on the document before the file is written
+  // (a true reward of the wrong length, a NaN written as null, an MDP beyond the reader's limits).
+  try {
+    static_cast<void>(mdpDocumentFromJson(nlohmann::json(json)));
+  } catch (const std::invalid_argument& error) {
+    throwInvalid("{}: not written, the MDP file would not read back: {}", path.string(), error.what());
+  }
+  writeFileAtomically(path, json.dump(1) + "\n");
 }
 
-MdpDocument readMdpDocument(const std::filesystem::path& path) {
-  const std::string text = readTextFile(path);
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    throwInvalid("{}: invalid JSON: {}", path.string(), error.what());
-  }
+MdpDocument mdpDocumentFromText(std::string_view text, std::string_view source) {
+  const nlohmann::json json = parseJsonDocument(text, source);
   try {
     return mdpDocumentFromJson(json);
   } catch (const std::invalid_argument& error) {
-    throwInvalid("{}: {}", path.string(), error.what());
+    throwInvalid("{}: {}", source, error.what());
   }
+}
+
+MdpDocument readMdpDocument(const std::filesystem::path& path) {
+  return mdpDocumentFromText(readTextFile(path), path.string());
 }
 
 }  // namespace hscot

@@ -48,11 +48,13 @@ void FeedbackSettings::validate() const {
     throwInvalid("FeedbackSettings.estopRule: value {} is not a choice, expected 0..1", static_cast<int>(estopRule));
   for (const Modality m : kAllModalities) {
     const double b = betaOf(m);
-    if (!(b > 0.0))
-      throwInvalid("FeedbackSettings.beta[{}]: got {}, expected β > 0 (inf for the rational teacher)", toString(m), b);
+    if (!(b > 0.0) || (std::isfinite(b) && b > kMaxFiniteBeta))
+      throwInvalid("FeedbackSettings.beta[{}]: got {:.6g}, expected 0 < β ≤ {:g}, or inf for the rational teacher",
+                   toString(m), b, kMaxFiniteBeta);
   }
-  if (!(estopReferenceBeta > 0.0) || !std::isfinite(estopReferenceBeta))
-    throwInvalid("FeedbackSettings.estopReferenceBeta: got {}, expected a finite β > 0", estopReferenceBeta);
+  if (!(estopReferenceBeta > 0.0) || !(estopReferenceBeta <= kMaxFiniteBeta))
+    throwInvalid("FeedbackSettings.estopReferenceBeta: got {:.6g}, expected 0 < β ≤ {:g}", estopReferenceBeta,
+                 kMaxFiniteBeta);
 }
 
 }  // namespace hscot

@@ -116,7 +116,14 @@ Mdp::Mdp(MdpSpec spec) : spec_(std::move(spec)) {
 
 Vector Mdp::stateRewards(const Vector& w) const {
   requireRewardWeights(*this, w, "Mdp::stateRewards");
-  return spec_.features * w;
+  Vector rewards = spec_.features * w;
+  // Finite features and weights can still overflow (|φ| near 1e308): every solver downstream would then report
+  // infinities as converged values, so the overflow is an error here, where every reward is computed.
+  for (Eigen::Index s = 0; s < rewards.size(); ++s)
+    if (!std::isfinite(rewards(s)))
+      throwInvalid("{}: the reward Φw of state {} is {} (features times weights overflow a double; scale them down)",
+                   spec_.name.empty() ? std::string("Mdp") : spec_.name, s, rewards(s));
+  return rewards;
 }
 
 bool Mdp::operator==(const Mdp& other) const {

@@ -108,6 +108,7 @@ ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const 
     v.swap(vNext);
     result.iterations = k;
     result.residual = change;
+    if (!std::isfinite(change)) break;  // overflow: reported below
     if (change <= threshold) {
       result.status = SolveStatus::Converged;
       break;
@@ -115,6 +116,11 @@ ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const 
   }
 
   result.values = Eigen::Map<const Vector>(v.data(), static_cast<Eigen::Index>(S));
+  // Finite rewards can still give values beyond a double (|r| near 1e308, γ near 1); an infinity is never a result.
+  if (!std::isfinite(result.residual) || !result.values.allFinite())
+    throwInvalid("solveValueIteration: the values of '{}' overflow a double after {} sweeps (|Φw| up to {:.3g}, "
+                 "γ = {}); scale the features or the weights down",
+                 mdp.name(), result.iterations, mdp.stateRewards(w).cwiseAbs().maxCoeff(), gamma);
   result.q = Matrix::Zero(static_cast<Eigen::Index>(S), static_cast<Eigen::Index>(A));
   std::size_t i = 0;
   for (const StateId s : flat.states)

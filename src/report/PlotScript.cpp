@@ -1,6 +1,7 @@
 #include "hscot/report/PlotScript.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/core/Interruption.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -8,6 +9,7 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <cerrno>
 #include <cstdlib>
 #include <fstream>
 
@@ -50,10 +52,13 @@ int runProcess(const std::vector<std::string>& argv, const std::vector<std::stri
   const int spawned = posix_spawn(&pid, argp[0], &actions, nullptr, argp.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0) return -1;
+  registerChildProcess(pid);  // an interrupted hscot stops it (core/Interruption.hpp)
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
+  int waited = 0;
+  while ((waited = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
   }
+  unregisterChildProcess(pid);
+  if (waited < 0) return -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 

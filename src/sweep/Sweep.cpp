@@ -2,6 +2,7 @@
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/core/FolderLock.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/core/Stopwatch.hpp"
 #include "hscot/feedback/ModalityTable.hpp"
@@ -19,6 +20,7 @@
 #include <fstream>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -100,6 +102,8 @@ SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
   // The manifest of expected cells (every selected cell of every shard, plus those already listed), so that
   // `hscot report` can say which are missing.
   std::filesystem::create_directories(options.out);
+  std::optional<FolderLock> manifestLock;  // concurrent shards merge their entries one at a time
+  manifestLock.emplace(options.out, kManifestLockFile, FolderLockMode::Exclusive, /*wait=*/true, "the manifest");
   std::set<std::pair<std::string, std::uint64_t>> manifest;
   const std::filesystem::path manifestFile = options.out / kSweepManifest;
   if (std::error_code error; std::filesystem::is_regular_file(manifestFile, error)) {
@@ -112,6 +116,7 @@ SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
   std::string manifestText;
   for (const auto& [name, seed] : manifest) manifestText += fmt::format("{} {}\n", name, seed);
   writeManifest(manifestFile, manifestText);
+  manifestLock.reset();
 
   SweepResult result;
   result.selected = selected.size();
@@ -148,11 +153,11 @@ SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
       CellConfig cell = cells[i];
       cell.base.threads = 1;
       const CellResult cellResult = runCell(cell);
-      std::filesystem::create_directories(outcome.file.parent_path());
       std::filesystem::path timings = outcome.file;
       timings.replace_extension(".timings.json");
-      writeFileAtomically(timings, timingsJson(cellResult).dump(2) + "\n");
-      writeFileAtomically(outcome.file, toJson(cellResult).dump() + "\n");
+      // Both or neither; the result file last, since it marks the cell as done.
+      writeFilesAtomically({{timings, timingsJson(cellResult).dump(2) + "\n"},
+                            {outcome.file, toJson(cellResult).dump() + "\n"}});
     } catch (const std::exception& error) {
       const std::lock_guard<std::mutex> lock(failureMutex);
       if (failure.empty()) failure = fmt::format("cell {} seed {}: {}", outcome.cell, outcome.seed, error.what());

@@ -35,7 +35,7 @@ Shard parseShard(std::string_view text) {
 // max load − min load ≤ p_max at the end. Sorting longest first also bounds the largest load by (4/3 − 1/(3N)) times
 // the best possible one.
 //
-// Cost: O(n log n) for the sort plus O(n·N) for the scans (N ≤ a few hundred shards, n ≤ a few thousand cells).
+// Cost: O(n log n) for the sort plus O(n·min(n, N)) for the scans.
 std::vector<std::size_t> assignShards(const std::vector<ShardItem>& items, std::size_t count) {
   if (count == 0) throwInvalid("assignShards: the shard count must be at least 1");
   std::vector<std::size_t> order(items.size());
@@ -47,7 +47,9 @@ std::vector<std::size_t> assignShards(const std::vector<ShardItem>& items, std::
     if (x.name != y.name) return x.name < y.name;
     return x.seed < y.seed;
   });
-  std::vector<double> load(count, 0.0);
+  // Only the first min(N, n) shards can receive an item (an empty shard of lower index is always among the lightest),
+  // so only they are kept: the memory does not grow with N (--shard 0/100000000 is 100000000 empty shards but one).
+  std::vector<double> load(std::max<std::size_t>(1, std::min(count, items.size())), 0.0);
   std::vector<std::size_t> shard(items.size(), 0);
   for (const std::size_t i : order) {
     const std::size_t lightest = static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());

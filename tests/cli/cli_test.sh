@@ -292,9 +292,9 @@ uniform_trials = 2'
     out=$(PATH="$work/okbin:$PATH" "$hscot" slurm "$work/sweep.toml" --out "$work/sub" --submit) || fail "submit"
     grep -q '^submitted job array 4242 (6 tasks)' <<<"$out" || fail "submit does not print the job id: $out"
     # Bad options: one line each, no script.
-    expect_error "--array 0 must be at least 1" slurm "$work/sweep.toml" --out "$work/bad" --array 0
-    expect_error "--array -2 must be at least 1" slurm "$work/sweep.toml" --out "$work/bad" --array=-2
-    expect_error "--cpus 0 must be at least 1" slurm "$work/sweep.toml" --out "$work/bad" --cpus 0
+    expect_error "--array: 0 is out of range [1, 1000000]" slurm "$work/sweep.toml" --out "$work/bad" --array 0
+    expect_error "--array: -2 is out of range [1, 1000000]" slurm "$work/sweep.toml" --out "$work/bad" --array=-2
+    expect_error "--cpus: 0 is out of range [1, 4096]" slurm "$work/sweep.toml" --out "$work/bad" --cpus 0
     expect_error "--time: expected a positive limit" slurm "$work/sweep.toml" --out "$work/bad" --time 1h
     expect_error "--time: expected a positive limit" slurm "$work/sweep.toml" --out "$work/bad" --time 0
     expect_error "--partition: 'a b' is not a partition name" \
@@ -526,7 +526,7 @@ colors = "eight"'
     grep -q '"gbec1_inside_gbec2": true' "$work/an/two-mdp.json" || fail "inclusion not recorded"
     expect_error "unknown analysis 'nope'" analyze nope --out "$work/bad"
     [ ! -e "$work/bad" ] || fail "a failed analyze left output behind"
-    expect_error "--repetitions 0 must be at least 1" analyze budget-sweep --repetitions 0 --out "$work/bad"
+    expect_error "--repetitions: 0 is out of range [1, 65535]" analyze budget-sweep --repetitions 0 --out "$work/bad"
     ;;
   *)
     fail "unknown case"

@@ -104,7 +104,7 @@ TEST(FeedbackConfig, ErrorsNameTheFileAndTheKey) {
   EXPECT_NE(feedbackConfigError("[feedback]\nmodalities = []\n").find("is empty"), std::string::npos);
   EXPECT_NE(feedbackConfigError("[feedback]\nmodalities = [\"estop\", \"estop\"]\n").find("listed twice"), std::string::npos);
   EXPECT_NE(feedbackConfigError("[feedback.estop]\nhalt = \"jump\"\n").find("unknown value \"jump\""), std::string::npos);
-  EXPECT_NE(feedbackConfigError("[feedback.beta]\nestop = -1\n").find("feedback.beta.estop: β must be positive"),
+  EXPECT_NE(feedbackConfigError("[feedback.beta]\nestop = -1\n").find("feedback.beta.estop: β must be in (0, 1e+09]"),
             std::string::npos);
   EXPECT_NE(feedbackConfigError("[feedback.beta]\nestop = nan\n").find("feedback.beta.estop"), std::string::npos);
   EXPECT_NE(feedbackConfigError("[environment]\nheldout_fraction = 1.0\n").find("environment.heldout_fraction"),

@@ -138,5 +138,60 @@ TEST_F(TempDir, FailedWriteLeavesNoFile) {
   EXPECT_FALSE(fs::exists(dir_ / "plain" / "out.json"));
 }
 
+TEST(MdpJson, UnknownAndDuplicateKeysAreErrors) {
+  const std::string good = toJson(documentOf("two-mdp", 0)).dump();
+  nlohmann::json json = nlohmann::json::parse(good);
+  json["terminal"] = json["terminals"];  // a typo is not ignored
+  json.erase("terminals");
+  EXPECT_NE(expectError(json).find("document: unknown key \"terminal\""), std::string::npos) << expectError(json);
+  const std::string twice = good.substr(0, good.size() - 1) + ",\"gamma\":0.5}";
+  try {
+    (void)mdpDocumentFromText(twice, "m.json");
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_STREQ(error.what(), "m.json: document: duplicate key \"gamma\"");
+  }
+  EXPECT_EQ(mdpDocumentFromText(good, "m.json").mdp, documentOf("two-mdp", 0).mdp);
+}
+
+TEST(MdpJson, IntegersAboveTheirRangeAreNotTruncated) {
+  nlohmann::json json = nlohmann::json::parse(toJson(documentOf("two-mdp", 0)).dump());
+  json["index"] = 4294967296LL;
+  EXPECT_NE(expectError(json).find("index: 4294967296 is out of range"), std::string::npos) << expectError(json);
+  json = nlohmann::json::parse(toJson(documentOf("two-mdp", 0)).dump());
+  json["transitions"][0][0][0][0] = 4294967297LL;  // 2^32 + 1 would narrow to state 1
+  EXPECT_NE(expectError(json).find("transitions[0][0][0][0]: state 4294967297 is out of range"), std::string::npos);
+  json["transitions"][0][0][0][0] = 18446744073709551615ULL;
+  EXPECT_NE(expectError(json).find("state 18446744073709551615 is out of range"), std::string::npos);
+}
+
+TEST(MdpJson, DeclaredSizesAreCheckedAgainstTheContentFirst) {
+  // A million actions declared over two states holding one each: an error, found before S × A lists exist.
+  nlohmann::json json = nlohmann::json::parse(toJson(documentOf("two-mdp", 0)).dump());
+  json["num_actions"] = 1'000'000;
+  EXPECT_NE(expectError(json).find("transitions[0]: 4 actions, expected num_actions = 1000000"), std::string::npos)
+      << expectError(json);
+  // A long first feature row: the S × d matrix is not sized from it before every row is seen.
+  json = nlohmann::json::parse(toJson(documentOf("two-mdp", 0)).dump());
+  json["features"][0] = std::vector<double>(100'000, 0.0);
+  EXPECT_NE(expectError(json).find("features[1]: 2 entries, expected 100000 like features[0]"), std::string::npos)
+      << expectError(json);
+}
+
+TEST_F(TempDir, WhatIsWrittenReadsBack) {
+  MdpDocument document = documentOf("two-mdp", 0);
+  document.trueReward = Vector::Constant(3, 1.0);  // d = 2
+  const fs::path path = dir_ / "wrong.json";
+  try {
+    writeMdpDocument(document, path);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("would not read back: true_reward: 3 entries"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_FALSE(fs::exists(path));
+}
+
 }  // namespace
 }  // namespace hscot
+

@@ -328,5 +328,24 @@ TEST(MaxMarginLearner, DeterministicAcrossSolverObjects) {
   EXPECT_TRUE(a.weights == b.weights);
 }
 
+TEST(MaxMarginLearner, RowsBeyondTheSquareRootOfTheLargestDoubleKeepTheirDirection) {
+  // ‖v‖₂ of entries near 1e154 overflows; the rows are scaled before they are normalised, so ŵ satisfies them.
+  for (const double scale : {1.0, 1e154, 1e300}) {
+    SCOPED_TRACE("scale " + std::to_string(scale));
+    Matrix rows(3, 3);
+    rows << 1.0, -0.5, 0.2, 0.3, 1.0, -0.1, -0.2, 0.4, 1.0;
+    const Matrix scaled = rows * scale;
+    const auto solver = makeDefaultLpSolver();
+    const LearnerResult learned = learnReward(scaled, *solver, {});
+    ASSERT_EQ(learned.status, LearnerStatus::Separated);
+    EXPECT_EQ(learned.violatedRows, 0u);
+    EXPECT_TRUE(learned.weights.allFinite());
+    for (Eigen::Index i = 0; i < rows.rows(); ++i) EXPECT_GT(rows.row(i).dot(learned.weights), 0.0) << "row " << i;
+    const LearnerResult unscaled = learnReward(rows, *solver, {});
+    EXPECT_LT((learned.weights - unscaled.weights).lpNorm<Eigen::Infinity>(), 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace hscot
+

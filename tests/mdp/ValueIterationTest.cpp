@@ -5,11 +5,15 @@
 
 #include "SmallMdps.hpp"
 
+#include "hscot/mdp/Policy.hpp"
+#include "hscot/mdp/PolicyEvaluation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace hscot {
 namespace {
@@ -200,6 +204,25 @@ TEST(ValueIteration, RejectsBadOptionsAndWeights) {
   EXPECT_THROW((void)solveValueIteration(mdp, Vector::Zero(2), {}), std::invalid_argument);
   EXPECT_THROW((void)solveValueIteration(mdp, Vector::Constant(1, nan), {}), std::invalid_argument);
   EXPECT_NO_THROW((void)solveValueIteration(mdp, kOne, {.tieTolerance = 0.0}));
+}
+
+TEST(ValueIteration, OverflowIsAnErrorNeverAConvergedInfinity) {
+  // Finite weights times finite features beyond a double: the reward itself overflows.
+  EXPECT_THROW((void)solveValueIteration(chainMdp(), Vector::Constant(1, 1e308), {}), std::invalid_argument);
+  try {
+    (void)chainMdp().stateRewards(Vector::Constant(1, 1e308));
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("the reward Φw of state 2 is inf"), std::string::npos) << error.what();
+  }
+  // Finite rewards whose values overflow: s0 ↔ s1 loop at r = 1.7e308 / 10 per step, γ = 0.99 → |V| ≈ 1.7e309.
+  const Mdp mdp = chainMdp(0.99);
+  EXPECT_THROW((void)solveValueIteration(mdp, Vector::Constant(1, -1.7e307), {}), std::invalid_argument);
+  EXPECT_THROW((void)evaluatePolicy(mdp, Policy::deterministic(mdp, {0, 1, 0}), Vector::Constant(1, -1.7e307)),
+               std::invalid_argument);
+  // Large but representable values are fine.
+  const auto fine = solveValueIteration(mdp, Vector::Constant(1, 1e300), {});
+  EXPECT_TRUE(fine.values.allFinite());
 }
 
 }  // namespace

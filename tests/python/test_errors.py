@@ -97,3 +97,70 @@ def test_universe_of_no_atoms(gridworld, gridworld_solved):
     assert candidates.total_atoms() == 0
     with pytest.raises(hscot.HscotError, match="no atom"):
         hscot.build_universe(candidates)
+
+
+def test_one_dimensional_arrays_are_not_taken_as_d_equal_1():
+    rows = np.array([1.0, -0.5, 0.25])
+    with pytest.raises(hscot.HscotError, match=r"learn_reward: rows: expected a 2-D array, got 1 dimension \(shape \(3,\)\)"):
+        hscot.learn_reward(rows)
+    for call, name in ((hscot.remove_redundant_rows, "remove_redundant_rows"),
+                       (hscot.ConstraintSet.from_rows, "ConstraintSet.from_rows"),
+                       (hscot.cone_volume, "cone_volume")):
+        with pytest.raises(hscot.HscotError, match=f"{name}: rows: expected a 2-D array"):
+            call(rows)
+    with pytest.raises(hscot.HscotError, match="expected a 2-D array, got 3 dimensions"):
+        hscot.learn_reward(np.zeros((2, 2, 2)))
+    T = np.zeros((2, 1, 2))
+    T[:, 0, 1] = 1.0
+    with pytest.raises(hscot.HscotError, match="Mdp: features: expected a 2-D array"):
+        hscot.Mdp(T, np.array([0.0, 1.0]), terminals=[1])
+    mdp = hscot.Mdp(T, np.eye(2), terminals=[1])
+    with pytest.raises(hscot.HscotError, match="evaluate_policy: policy: expected a 2-D array"):
+        hscot.evaluate_policy(mdp, np.array([1.0, 1.0]), np.ones(2))
+    # The 2-D forms work.
+    assert hscot.learn_reward(rows.reshape(1, 3)).consistent
+
+
+def test_rows_beyond_the_square_root_of_the_largest_double():
+    rows = np.array([[1.0, -0.5], [0.3, 1.0]]) * 1e154
+    learned = hscot.learn_reward(rows)
+    assert learned.status == "separated" and learned.violated_rows == 0
+    assert np.all(rows @ learned.weights > 0)
+
+
+def test_json_errors_are_hscot_errors_naming_the_place(tmp_path):
+    two = hscot.make_family("two-mdp")[0]
+    good = two.to_json()
+    with pytest.raises(hscot.HscotError, match=r"Mdp.from_json: invalid JSON in gamma: .*1e999"):
+        hscot.Mdp.from_json(good.replace('"gamma": 0.99', '"gamma": 1e999'))
+    with pytest.raises(hscot.HscotError, match='Mdp.from_json: document: duplicate key "gamma"'):
+        hscot.Mdp.from_json(good[:-1].rstrip() + ', "gamma": 0.5}')
+    with pytest.raises(hscot.HscotError, match='unknown key "terminal"'):
+        hscot.Mdp.from_json(good.replace('"terminals"', '"terminal"'))
+    with pytest.raises(hscot.HscotError, match="invalid JSON at line 1"):
+        hscot.Mdp.from_json("{")
+    path = tmp_path / "nul.json"
+    path.write_text(good[:-1].rstrip() + ', "a\\u0000b": 1}')
+    with pytest.raises(hscot.HscotError, match=r'unknown key "a\\x00b"'):
+        hscot.read_mdp(path)
+
+
+def test_write_mdp_writes_only_what_read_mdp_reads(tmp_path):
+    two = hscot.make_family("two-mdp")[0]
+    path = tmp_path / "m.json"
+    with pytest.raises(hscot.HscotError, match="would not read back: true_reward: 3 entries"):
+        hscot.write_mdp(path, two, np.ones(3))
+    assert not path.exists() and list(tmp_path.iterdir()) == []
+    hscot.write_mdp(path, two, np.array([-1.0, 0.5]))
+    document = hscot.read_mdp(path)
+    assert document.mdp == two and list(document.true_reward) == [-1.0, 0.5]
+
+
+def test_overflowing_rewards_are_errors():
+    T = np.zeros((2, 1, 2))
+    T[:, 0, 1] = 1.0
+    mdp = hscot.Mdp(T, np.array([[1.5e308], [1.0]]), terminals=[1])
+    with pytest.raises(hscot.HscotError, match="the reward .* of state 0 is inf"):
+        hscot.value_iteration(mdp, np.array([10.0]))
+    with pytest.raises(hscot.HscotError, match=r"β must be in \(0, 1e\+09\]"):
+        hscot.feedback_settings({"modalities": ["comparison"], "beta": {"comparison": 1e308}})

@@ -181,5 +181,25 @@ TEST(SweepShard, ShardsMergeIntoTheUnshardedFilesWhateverIsFinished) {
   for (const auto& folder : {whole, sharded, empty}) std::filesystem::remove_all(folder);
 }
 
+TEST(SweepShard, ShardCountsBeyondTheItemsCostNoMemoryAndChangeNoShard) {
+  // With N ≥ n shards every item has a shard of its own, the same as with exactly n; 10⁸ shards allocate nothing
+  // in proportion to N (an allocation of 10⁸ loads would take 800 MB).
+  for (const std::uint64_t seed : testSeeds()) {
+    SCOPED_TRACE(seedTrace(seed));
+    Rng rng = Rng(seed).child("sweep-shard-huge");
+    const std::size_t n = 1 + static_cast<std::size_t>(rng.below(40));
+    std::vector<ShardItem> items;
+    for (std::size_t i = 0; i < n; ++i) items.push_back({static_cast<double>(rng.below(3)), "c", i});
+    const std::vector<std::size_t> exact = assignShards(items, n);
+    EXPECT_EQ(assignShards(items, 100'000'000), exact);
+    EXPECT_EQ(assignShards(items, n + 1), exact);
+    for (std::size_t count = 1; count < n; ++count) {
+      const std::vector<std::size_t> shard = assignShards(items, count);
+      for (const std::size_t s : shard) ASSERT_LT(s, count);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hscot
+

@@ -19,7 +19,11 @@ namespace hscot {
 /// Whether a row is too short to have a direction: ‖v‖₂ < tolerance::kZeroRow.
 [[nodiscard]] bool isZeroRow(const Eigen::Ref<const Vector>& v);
 
-/// The non-zero rows of V (n × d) scaled to unit length, and which rows they were.
+/// v / ‖v‖₂ for a row that is not zero. When ‖v‖₂ overflows a double (entries from about 1e154 up), v is divided by
+/// max_j |v_j| first, so the direction is still exact; otherwise the plain quotient (the same bits as always).
+[[nodiscard]] Vector unitDirection(const Eigen::Ref<const Vector>& v);
+
+/// The non-zero rows of V (n × d) scaled to unit length (unitDirection), and which rows they were.
 struct UnitRows {
   Matrix rows;                      ///< k × d, ‖row‖₂ = 1
   std::vector<Eigen::Index> kept;   ///< ascending: the source row of each unit row

@@ -7,6 +7,9 @@
 
 namespace hscot {
 
+/// The most threads a user may ask for (run.threads, --threads, --cpus).
+inline constexpr unsigned kMaxThreads = 4096;
+
 /// Number of threads to use when the user asks for 0 ("all cores").
 [[nodiscard]] unsigned defaultThreadCount();
 

@@ -39,7 +39,10 @@ struct MdpDocument {
 [[nodiscard]] MdpDocument mdpDocumentFromJson(const nlohmann::json& json);
 
 /// Writes the document atomically (a temporary file in the same folder, then a rename): a failure leaves no file.
+/// A document the reader would reject (true reward of the wrong length, …) is an error and is not written.
 void writeMdpDocument(const MdpDocument& document, const std::filesystem::path& path);
+/// Parses (strictly: core/JsonInput.hpp) and validates an MDP file's text; errors are prefixed with `source`.
+[[nodiscard]] MdpDocument mdpDocumentFromText(std::string_view text, std::string_view source);
 /// Reads and validates a file; errors are prefixed with the file's path.
 [[nodiscard]] MdpDocument readMdpDocument(const std::filesystem::path& path);
 

@@ -77,6 +77,9 @@ struct FeedbackSettings {
   // same horizon.
   int correctionTrials = 5;
 
+  /// The largest finite β accepted (a Boltzmann teacher's β, the E-stop rule's β). Beyond it β·value can overflow
+  /// a double; such a teacher is the rational one: β = +∞.
+  static constexpr double kMaxFiniteBeta = 1e9;
   /// Teacher rationality β per modality; +∞ = the rational teacher.
   PerModality<double> beta = PerModality<double>::filled(std::numeric_limits<double>::infinity());
 

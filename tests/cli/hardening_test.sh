@@ -1,0 +1,189 @@
+#!/usr/bin/env bash
+# The bad-input table of the CLI: hardening_test.sh HSCOT_BINARY CLASS. One case per class of hostile input; each
+# asserts exit status 2, one printable line on stderr naming the file or option and the place, and no output left.
+set -uo pipefail
+hscot=$1
+class=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+fail() { echo "FAIL [hardening $class]: $*" >&2; exit 1; }
+
+# expect_error EXPECTED_TEXT ARGS...: exit status 2, one line on stderr holding EXPECTED_TEXT and no control byte.
+expect_error() {
+  local expected=$1; shift
+  "$hscot" "$@" >"$work/out" 2>"$work/err"
+  local status=$?
+  [ "$status" -eq 2 ] || fail "hscot $* exited $status, expected 2 (stderr: $(head -c 300 "$work/err"))"
+  [ "$(wc -l <"$work/err")" -eq 1 ] || fail "hscot $* printed $(wc -l <"$work/err") lines on stderr: $(cat "$work/err")"
+  grep -qF -- "$expected" "$work/err" || fail "hscot $*: stderr '$(cat "$work/err")' lacks '$expected'"
+  ! LC_ALL=C grep -q '[[:cntrl:]]' <(tr -d '\n' <"$work/err") || fail "hscot $*: control bytes on stderr"
+}
+
+# expect_nothing_at PATH: the failed command left no file there.
+expect_nothing_at() { [ ! -e "$1" ] || fail "a failed command left $1"; }
+
+# peak_rss_mb ARGS...: runs hscot ARGS (any exit status) and prints its peak resident memory in MB.
+peak_rss_mb() {
+  /usr/bin/python3 - "$hscot" "$@" <<'PY'
+import resource, subprocess, sys
+subprocess.run(sys.argv[1:], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss // 1024)
+PY
+}
+
+# mdp_json FILE EXTRA: a valid 2-state MDP file with the JSON members EXTRA (", key: value" …) added at the end.
+mdp_json() {
+  cat >"$1" <<JSON
+{"format": "hscot-mdp", "version": 1, "num_states": 2, "num_actions": 1, "gamma": 0.9,
+ "features": [[0.0], [1.0]], "terminals": [1], "true_reward": [1.0],
+ "transitions": [[[[1, 1.0]]], [[[1, 1.0]]]]$2}
+JSON
+}
+
+small_sweep='[environment]
+family = "gridworld"
+count = 8
+heldout_fraction = 0.25
+[feedback]
+trajs_per_state = 6
+max_horizon = 30
+total_budget = 60
+[teaching]
+methods = ["hscot", "uniform"]
+uniform_trials = 2
+[sweep]
+modalities = [["demonstration"], ["comparison"], ["estop"], ["correction"]]
+seeds = [1, 2, 3]'
+
+case $class in
+  overflow)
+    # Features near the largest double: the reward Φw overflows; no "converged" infinity.
+    cat >"$work/huge.json" <<'JSON'
+{"format": "hscot-mdp", "version": 1, "num_states": 2, "num_actions": 1, "gamma": 0.9,
+ "features": [[1.5e308], [1.0]], "terminals": [1], "true_reward": [10.0],
+ "transitions": [[[[1, 1.0]]], [[[1, 1.0]]]]}
+JSON
+    expect_error "the reward Φw of state 0 is inf" solve "$work/huge.json"
+    # Finite rewards whose values overflow.
+    sed 's/"true_reward": \[10.0\]/"true_reward": [1.0]/; s/\[\[1, 1.0\]\]\], \[\[\[1, 1.0\]\]\]\]/[[0, 1.0]]], [[[1, 1.0]]]]/; s/"gamma": 0.9/"gamma": 0.999/; s/"terminals": \[1\]/"terminals": [1], "start_distribution": [1.0, 0.0]/' \
+      "$work/huge.json" >"$work/values.json"
+    expect_error "overflow a double" solve "$work/values.json"
+    # A finite β too large to compute with is refused where the config is read.
+    printf '[feedback]\nmodalities = ["estop"]\n[feedback.beta]\nestop = 1e308\n' >"$work/beta.toml"
+    expect_error "beta.toml: feedback.beta.estop: β must be in (0, 1e+09]" run "$work/beta.toml" --out "$work/r"
+    expect_nothing_at "$work/r"
+    ;;
+  silent-acceptance)
+    for seed in -1 18446744073709551616 1.5 ''; do
+      expect_error "--seed" env show gridworld --seed "$seed"
+    done
+    expect_error "--threads: 5000 is out of range [0, 4096]" run --threads 5000 --out "$work/r"
+    expect_error "--out: the path is empty" run --out ''
+    expect_nothing_at "$work/r"
+    mdp_json "$work/typo.json" ', "terminal": [1]'
+    expect_error "typo.json: document: unknown key \"terminal\"" env import "$work/typo.json"
+    mdp_json "$work/twice.json" ', "gamma": 0.5'
+    expect_error "twice.json: document: duplicate key \"gamma\"" env import "$work/twice.json"
+    sed 's/\[\[\[1, 1.0\]\]\], \[\[\[1, 1.0\]\]\]\]/[[[4294967297, 1.0]]], [[[1, 1.0]]]]/' "$work/typo.json" |
+      sed 's/, "terminal": \[1\]//' >"$work/wide.json"
+    expect_error "wide.json: transitions[0][0][0][0]: state 4294967297 is out of range [0, 2)" env import "$work/wide.json"
+    mdp_json "$work/index.json" ', "index": 4294967296'
+    expect_error "index.json: index: 4294967296 is out of range" env import "$work/index.json"
+    mdp_json "$work/nested.json" ', "labels": [[0, 0, -1], [1, 0, -1]], "x": {"a": 1, "a": 2}'
+    expect_error "nested.json: x: duplicate key \"a\"" env import "$work/nested.json"
+    ;;
+  output-after-error)
+    printf '%s\n' "$small_sweep" >"$work/sweep.toml"
+    expect_error "--array 1000000: more array tasks than the 12 selected cells" \
+      slurm "$work/sweep.toml" --out "$work/cluster" --array 1000000
+    expect_nothing_at "$work/cluster/slurm/sweep.sbatch"
+    expect_error "--array: 1000000000 is out of range [1, 1000000]" \
+      slurm "$work/sweep.toml" --out "$work/cluster" --array 1000000000
+    expect_error "--array: 0 is out of range" slurm "$work/sweep.toml" --out "$work/cluster" --array 0
+    expect_error "--cpus: 99999 is out of range" slurm "$work/sweep.toml" --out "$work/cluster" --cpus 99999
+    expect_nothing_at "$work/cluster"
+    ;;
+  memory)
+    # A small file declaring a million actions: the error comes before anything is allocated for them.
+    printf '{"format": "hscot-mdp", "version": 1, "num_states": 1000, "num_actions": 1000000, "gamma": 0.9, "features": [%s[0.0]], "transitions": [[]]}\n' \
+      "$(printf '[0.0],%.0s' $(seq 1 999))" >"$work/actions.json"
+    expect_error "actions.json: transitions: 1 states, expected num_states = 1000" env import "$work/actions.json"
+    # One long features row among short ones: the S × d matrix is not allocated from the first row's length.
+    printf '{"format": "hscot-mdp", "version": 1, "num_states": 3000, "num_actions": 1, "gamma": 0.9, "features": [[%s0.0]%s], "transitions": []}\n' \
+      "$(printf '0.0,%.0s' $(seq 1 2999))" "$(printf ',[0.0]%.0s' $(seq 1 2999))" >"$work/rows.json"
+    expect_error "rows.json: features[1]: 1 entries, expected 3000 like features[0]" env import "$work/rows.json"
+    for file in actions rows; do
+      rss=$(peak_rss_mb env import "$work/$file.json")
+      [ "$rss" -lt 400 ] || fail "env import $file.json peaked at $rss MB"
+    done
+    printf '%s\n' "$small_sweep" >"$work/sweep.toml"
+    out=$("$hscot" run "$work/sweep.toml" --shard 0/100000000 --only 'gridworld-estop' --seeds 1 --out "$work/s") ||
+      fail "a shard of a huge shard count"
+    grep -q "shard 0/100000000: 1 of 1 selected cells" <<<"$out" || fail "shard 0/100000000: $out"
+    rss=$(peak_rss_mb run "$work/sweep.toml" --shard 5/100000000 --out "$work/s2")
+    [ "$rss" -lt 400 ] || fail "--shard 5/100000000 peaked at $rss MB"
+    ;;
+  messages)
+    mdp_json "$work/big.json" ', "seed": 1e999'
+    expect_error "big.json: invalid JSON in seed: number overflow" env import "$work/big.json"
+    printf '{"format": "hscot-mdp",\n "version": 1,\n "num_states": 2 2}\n' >"$work/syntax.json"
+    expect_error "syntax.json: invalid JSON at line 3, column" env import "$work/syntax.json"
+    mdp_json "$work/nul.json" ', "a\u0000b\r": 1'
+    expect_error 'unknown key "a\x00b\r"' env import "$work/nul.json"
+    expect_error "unknown environment 'no\\rwhere'" env show "$(printf 'no\rwhere')"
+    expect_error "--epsilon: 1e+300 is out of range" solve gridworld --epsilon 1e300
+    printf '[cell]\nname = "a\\u0000b"\n' >"$work/name.toml"
+    expect_error 'name.toml: cell.name: "a\x00b" is not a valid folder name' run "$work/name.toml" --out "$work/r"
+    expect_nothing_at "$work/r"
+    ;;
+  concurrency)
+    printf '%s\n' "$small_sweep" >"$work/sweep.toml"
+    mkdir -p "$work/busy"
+    # The folder's run lock held by another process (as a running sweep holds it): a second sweep refuses at once.
+    exec 9>"$work/busy/.hscot-lock"
+    flock -n 9 || fail "could not take the lock"
+    expect_error "busy: in use by another hscot process" run "$work/sweep.toml" --out "$work/busy"
+    expect_error "busy: in use by another hscot process" report "$work/busy"
+    exec 9>&-
+    # Shards share the folder: two at once both finish, and the report then finds every cell.
+    "$hscot" run "$work/sweep.toml" --shard 0/2 --quiet --out "$work/shared" >/dev/null &
+    first=$!
+    "$hscot" run "$work/sweep.toml" --shard 1/2 --quiet --out "$work/shared" >/dev/null || fail "shard 1/2"
+    wait "$first" || fail "shard 0/2"
+    out=$("$hscot" report "$work/shared") || fail "report of two shards"
+    grep -q "^hscot report: 12 result files" <<<"$out" || fail "report: $out"
+    ! grep -q "missing" <<<"$out" || fail "report lists missing cells: $out"
+    ;;
+  signals)
+    printf '%s\n' "$small_sweep" >"$work/sweep.toml"
+    for signal in TERM INT; do
+      out="$work/run-$signal"
+      # setsid: a background job of a script ignores SIGINT; its own session does not.
+      setsid "$hscot" run "$work/sweep.toml" --threads 1 --quiet --out "$out" >"$work/stdout" 2>"$work/stderr" &
+      pid=$!
+      for _ in $(seq 1 1200); do  # until the first cell is done
+        [ -n "$(find "$out" -name 'seed_*.json' ! -name '*.timings.json' 2>/dev/null | head -1)" ] && break
+        sleep 0.05
+      done
+      kill -"$signal" "$pid"
+      wait "$pid"
+      status=$?
+      expected=$([ "$signal" = TERM ] && echo 143 || echo 130)
+      [ "$status" -eq "$expected" ] || fail "SIG$signal: exit status $status, expected $expected ($(cat "$work/stderr"))"
+      grep -qE "^hscot: interrupted \(SIG$signal\): [0-9]+ of 12 cells done; rerun to resume$" "$work/stderr" ||
+        fail "SIG$signal: stderr '$(cat "$work/stderr")'"
+      [ -z "$(find "$out" -name '*.tmp-*')" ] || fail "SIG$signal left temporary files: $(find "$out" -name '*.tmp-*')"
+      for result in $(find "$out" -name 'seed_*.json' ! -name '*.timings.json'); do
+        /usr/bin/python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$result" || fail "$result is not whole"
+        [ -s "${result%.json}.timings.json" ] || fail "$result has no timings file"
+      done
+    done
+    rerun=$("$hscot" run "$work/sweep.toml" --threads 2 --quiet --out "$work/run-TERM") || fail "rerun after SIGTERM"
+    grep -q "already finished (skipped)" <<<"$rerun" || fail "the rerun did not resume: $rerun"
+    ;;
+  *)
+    fail "unknown class"
+    ;;
+esac
+echo "ok [hardening $class]"
