@@ -3,7 +3,7 @@
 #include "CellConfigTable.hpp"
 #include "FeedbackSections.hpp"
 #include "hscot/core/AtomicFile.hpp"
-#include "hscot/core/PrintableText.hpp"
+#include "hscot/core/FolderName.hpp"
 #include "hscot/learning/LearnerRegistry.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
 
@@ -51,14 +51,10 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
   const Section cell(top.table("cell"), "cell", src, {"name"});
   cell.read("name", config.name);
   // The name is a folder of the results: one path component of printable characters, short enough for any file system.
-  const bool control = std::any_of(config.name.begin(), config.name.end(), [](char c) {
-    return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
-  });
-  if (control || config.name.size() > 200 || config.name.find_first_of("/\\") != std::string::npos ||
-      config.name == "." || config.name == "..")
-    cell.fail("name", fmt::format("\"{}\" is not a valid folder name (one path component of at most 200 printable "
+  if (!config.name.empty() && !isFolderName(config.name))
+    cell.fail("name", fmt::format("\"{}\" is not a valid folder name (one path component of at most {} printable "
                                   "characters)",
-                                  printableText(config.name)));
+                                  config.name, kMaxFolderNameLength));
 
   readFeedbackSections(top, config.base, folder);
 

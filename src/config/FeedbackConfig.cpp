@@ -3,6 +3,7 @@
 #include "FeedbackSections.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/core/FolderName.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/Registry.hpp"
@@ -79,8 +80,10 @@ void readEnvironment(const Section& top, FeedbackConfig& config, const std::file
     }
   }
   environment.read("name", spec.name);
-  if (spec.name.empty() || spec.name.find_first_of("/\\") != std::string::npos || spec.name == "." || spec.name == "..")
-    environment.fail("name", fmt::format("\"{}\" is not a valid family name (it names results folders)", spec.name));
+  if (!isFolderName(spec.name))
+    environment.fail("name", fmt::format("\"{}\" is not a valid family name (it names results folders: one path "
+                                         "component of at most {} printable characters)",
+                                         spec.name, kMaxFolderNameLength));
   if (const toml::node* node = environment.find("true_reward")) {
     const toml::array* list = node->as_array();
     if (list == nullptr || list->empty()) environment.fail("true_reward", "expected a non-empty array of numbers");
