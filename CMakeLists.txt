@@ -11,6 +11,10 @@ option(HSCOT_BUILD_TESTS "Build the unit and CLI tests" ON)
 option(HSCOT_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 option(HSCOT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(HSCOT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The coverage-guided fuzzers of fuzz/ (libFuzzer; needs clang): every target compiles with -fsanitize=fuzzer-no-link
+# and the fuzz targets link libFuzzer. Without it, the fuzz targets are built with a replay main (fuzz/ReplayMain.cpp)
+# that runs their corpora once, as regression tests.
+option(HSCOT_BUILD_FUZZERS "Build the libFuzzer fuzz targets of fuzz/ (clang only)" OFF)
 # The Python module needs pybind11 (pybind11-dev) and Debian's Python (python3-dev); it is built by default when they
 # are present, except in sanitizer builds (an instrumented extension cannot be loaded into a plain interpreter).
 set(HSCOT_PYTHON_DEFAULT ON)
@@ -69,4 +73,9 @@ endif()
 if(HSCOT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# The fuzz targets: libFuzzer binaries with HSCOT_BUILD_FUZZERS, otherwise replay binaries for the regression tests.
+if(HSCOT_BUILD_FUZZERS OR HSCOT_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()

@@ -10,3 +10,13 @@ if(HSCOT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# Coverage instrumentation for libFuzzer on every target (library, CLI, tests); only the fuzz targets link libFuzzer
+# itself (-fsanitize=fuzzer, fuzz/CMakeLists.txt). Without libFuzzer the instrumentation's callbacks are the
+# sanitizer runtime's no-ops.
+if(HSCOT_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HSCOT_BUILD_FUZZERS needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()

@@ -16,6 +16,11 @@ packages=(
   python3-matplotlib python3-numpy python3-dev python3-venv pybind11-dev python3-pytest
   slurm-wlm munge
 )
+# The asan preset builds with clang, whose libFuzzer and sanitizer runtimes are in libclang-rt-14-dev (the fuzz targets
+# of fuzz/, docs/development.md); the other presets build with g++.
+if [ "$preset" = asan ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for package in "${packages[@]}"; do
@@ -35,8 +40,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   fi
 fi
 
+# Configure once, and afresh (a new cache) when CMakePresets.json changed since, e.g. the compiler of a preset.
 if [ ! -f "build/$preset/CMakeCache.txt" ]; then
   cmake --preset "$preset"
+elif [ CMakePresets.json -nt "build/$preset/CMakeCache.txt" ]; then
+  cmake --preset "$preset" --fresh
 fi
 if [ ${#targets[@]} -gt 0 ]; then
   cmake --build --preset "$preset" -j "$(nproc)" --target "${targets[@]}"

@@ -148,6 +148,11 @@ GridLayout parseMinigridLayout(std::string_view text) {
 
 std::string toMinigridLayout(const GridLayout& layout) {
   layout.validate();
+  // A last row of empty cells would be a blank last line, which the reader takes for trailing whitespace: its cells
+  // are written as Minigrid's floor tiles ("FB", a blue Floor), which read back as floor.
+  const int lastRow = layout.height - 1;
+  bool blankLastRow = !(layout.agent && layout.agent->y == lastRow);
+  for (int x = 0; x < layout.width && blankLastRow; ++x) blankLastRow = layout.at(x, lastRow) == Cell::Floor;
   std::string out;
   for (int y = 0; y < layout.height; ++y) {
     for (int x = 0; x < layout.width; ++x) {
@@ -156,7 +161,7 @@ std::string toMinigridLayout(const GridLayout& layout) {
         continue;
       }
       switch (layout.at(x, y)) {
-        case Cell::Floor: out += "  "; break;
+        case Cell::Floor: out += y == lastRow && blankLastRow ? "FB" : "  "; break;
         case Cell::Wall: out += "WG"; break;
         case Cell::Lava: out += "VR"; break;
         case Cell::Goal: out += "GG"; break;

@@ -129,8 +129,11 @@ Vector Mdp::stateRewards(const Vector& w) const {
 bool Mdp::operator==(const Mdp& other) const {
   const MdpSpec& a = spec_;
   const MdpSpec& b = other.spec_;
+  // Eigen's == needs equal sizes (it asserts, or reads out of bounds in a release build): compare the shapes first.
+  const auto sameShape = [](const auto& x, const auto& y) { return x.rows() == y.rows() && x.cols() == y.cols(); };
   return a.name == b.name && a.numStates == b.numStates && a.numActions == b.numActions &&
-         a.actionNames == b.actionNames && a.transitions == b.transitions && a.features == b.features &&
+         a.actionNames == b.actionNames && a.transitions == b.transitions && sameShape(a.features, b.features) &&
+         a.features == b.features && sameShape(a.startDistribution, b.startDistribution) &&
          a.featureNames == b.featureNames && a.gamma == b.gamma && a.terminals == b.terminals &&
          a.startDistribution == b.startDistribution && a.labels == b.labels;
 }

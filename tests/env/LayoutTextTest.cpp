@@ -87,5 +87,16 @@ TEST(LayoutText, MinigridToleratesStrippedTrailingSpacesAndRejectsUnknownObjects
   }
 }
 
+TEST(LayoutText, MinigridFormOfABlankLastRowReadsBack) {
+  // A last row of plain floor would be a blank last line, which the reader drops as trailing whitespace; it is
+  // written as floor tiles instead (found by the layout fuzzer: fuzz/regressions/LayoutTextFuzzer/).
+  for (const char* ascii : {".\n", "##\n..\n", "#.G\n...\n"}) {
+    SCOPED_TRACE(ascii);
+    const GridLayout layout = parseAsciiLayout(ascii);
+    EXPECT_EQ(parseMinigridLayout(toMinigridLayout(layout)), layout);
+  }
+}
+
 }  // namespace
 }  // namespace hscot
+

@@ -270,6 +270,8 @@ TEST(Mdp, EqualityComparesAllData) {
       [](MdpSpec& s) { s.featureNames = {"x", "y"}; },
       [](MdpSpec& s) { s.startDistribution = Vector{{1.0, 0.0, 0.0}}; },
       [](MdpSpec& s) { s.labels = {{0, 0, -1}, {1, 0, -1}, {2, 0, -1}}; },
+      // Another feature width: compared by shape first (Eigen's == of unequal sizes asserts).
+      [](MdpSpec& s) { s.features = Matrix::Zero(s.features.rows(), s.features.cols() + 1); },
   };
   for (std::size_t i = 0; i < edits.size(); ++i) {
     MdpSpec spec = validSpec();

@@ -25,7 +25,8 @@ namespace hscot {
 /// Parses Minigrid's pprint_grid text. Throws std::invalid_argument naming the row and column of a bad cell.
 [[nodiscard]] GridLayout parseMinigridLayout(std::string_view text);
 /// Writes Minigrid's pprint_grid text (rows joined by '\n', no final newline, as Minigrid prints it). Colours
-/// cannot be represented and are dropped.
+/// cannot be represented and are dropped. A last row of empty cells is written as floor tiles ("FB"), since a blank
+/// last line would not read back as a row.
 [[nodiscard]] std::string toMinigridLayout(const GridLayout& layout);
 
 }  // namespace hscot
