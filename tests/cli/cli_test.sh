@@ -3,20 +3,8 @@
 set -uo pipefail
 hscot=$1
 case_name=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-
-fail() { echo "FAIL [$case_name]: $*" >&2; exit 1; }
-
-# expect_error EXPECTED_TEXT ARGS...: exit status 2, exactly one line on stderr containing EXPECTED_TEXT.
-expect_error() {
-  local expected=$1; shift
-  "$hscot" "$@" >"$work/out" 2>"$work/err"
-  local status=$?
-  [ "$status" -eq 2 ] || fail "hscot $* exited $status, expected 2"
-  [ "$(wc -l <"$work/err")" -eq 1 ] || fail "hscot $* printed $(wc -l <"$work/err") lines on stderr: $(cat "$work/err")"
-  grep -qF -- "$expected" "$work/err" || fail "hscot $*: stderr '$(cat "$work/err")' lacks '$expected'"
-}
+test_name=$case_name
+source "$(dirname "$0")/cli_common.sh"
 
 # write_small_sweep FILE TEACHING: a 6-cell sweep (3 modalities × seeds 1, 2) of 8 small GridWorld layouts, with the
 # lines TEACHING as its [teaching] table.

@@ -4,21 +4,8 @@
 set -uo pipefail
 hscot=$1
 class=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-
-fail() { echo "FAIL [hardening $class]: $*" >&2; exit 1; }
-
-# expect_error EXPECTED_TEXT ARGS...: exit status 2, one line on stderr holding EXPECTED_TEXT and no control byte.
-expect_error() {
-  local expected=$1; shift
-  "$hscot" "$@" >"$work/out" 2>"$work/err"
-  local status=$?
-  [ "$status" -eq 2 ] || fail "hscot $* exited $status, expected 2 (stderr: $(head -c 300 "$work/err"))"
-  [ "$(wc -l <"$work/err")" -eq 1 ] || fail "hscot $* printed $(wc -l <"$work/err") lines on stderr: $(cat "$work/err")"
-  grep -qF -- "$expected" "$work/err" || fail "hscot $*: stderr '$(cat "$work/err")' lacks '$expected'"
-  ! LC_ALL=C grep -q '[[:cntrl:]]' <(tr -d '\n' <"$work/err") || fail "hscot $*: control bytes on stderr"
-}
+test_name="hardening $class"
+source "$(dirname "$0")/cli_common.sh"
 
 # expect_nothing_at PATH: the failed command left no file there.
 expect_nothing_at() { [ ! -e "$1" ] || fail "a failed command left $1"; }
