@@ -133,6 +133,17 @@ JSON
     expect_error "busy: in use by another hscot process" run "$work/sweep.toml" --out "$work/busy"
     expect_error "busy: in use by another hscot process" report "$work/busy"
     exec 9>&-
+    # A real second sweep into a folder a running sweep writes: refused at once, and the first ends whole.
+    "$hscot" run "$work/sweep.toml" --threads 1 --quiet --out "$work/race" >/dev/null &
+    first=$!
+    for _ in $(seq 1 1200); do  # until the first sweep holds the folder (its manifest is written under the lock)
+      [ -e "$work/race/sweep-cells.txt" ] && break
+      sleep 0.05
+    done
+    expect_error "race: in use by another hscot process" run "$work/sweep.toml" --quiet --out "$work/race"
+    wait "$first" || fail "the first sweep failed"
+    out=$("$hscot" report "$work/race") || fail "report after the race"
+    grep -q "^hscot report: 12 result files" <<<"$out" && ! grep -q "missing" <<<"$out" || fail "report: $out"
     # Shards share the folder: two at once both finish, and the report then finds every cell.
     "$hscot" run "$work/sweep.toml" --shard 0/2 --quiet --out "$work/shared" >/dev/null &
     first=$!
