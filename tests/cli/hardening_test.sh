@@ -93,9 +93,10 @@ JSON
     ;;
   memory)
     # A small file declaring a million actions: the error comes before anything is allocated for them.
-    printf '{"format": "hscot-mdp", "version": 1, "num_states": 1000, "num_actions": 1000000, "gamma": 0.9, "features": [%s[0.0]], "transitions": [[]]}\n' \
-      "$(printf '[0.0],%.0s' $(seq 1 999))" >"$work/actions.json"
-    expect_error "actions.json: transitions: 1 states, expected num_states = 1000" env import "$work/actions.json"
+    # (S × A = 10⁹ successor lists, 24 GB, were allocated before the per-state counts were compared.)
+    printf '{"format": "hscot-mdp", "version": 1, "num_states": 1000, "num_actions": 1000000, "gamma": 0.9, "features": [%s[0.0]], "transitions": [%s[]]}\n' \
+      "$(printf '[0.0],%.0s' $(seq 1 999))" "$(printf '[],%.0s' $(seq 1 999))" >"$work/actions.json"
+    expect_error "actions.json: transitions[0]: 0 actions, expected num_actions = 1000000" env import "$work/actions.json"
     # One long features row among short ones: the S × d matrix is not allocated from the first row's length.
     printf '{"format": "hscot-mdp", "version": 1, "num_states": 3000, "num_actions": 1, "gamma": 0.9, "features": [[%s0.0]%s], "transitions": []}\n' \
       "$(printf '0.0,%.0s' $(seq 1 2999))" "$(printf ',[0.0]%.0s' $(seq 1 2999))" >"$work/rows.json"
