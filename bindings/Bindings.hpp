@@ -43,11 +43,11 @@ template <typename Owner, typename Element>
 /// d of the candidates' rows (that of the first atom row), or 0 when they hold no atom.
 [[nodiscard]] int candidateRowDimension(const CandidateAtoms& candidates);
 
-/// A numpy array as given, converted to doubles (C order) but not reshaped: matrixArgument checks its dimensions.
-using DenseMatrixArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+/// A numpy array as given, converted to doubles (C order) but not reshaped: matrixArgument checks a matrix's dimensions.
+using DenseArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 /// The 2-D array as a Matrix. A 1-D array is an error naming `what` ("learn_reward: rows"), never a d = 1 matrix.
-[[nodiscard]] Matrix matrixArgument(const DenseMatrixArray& array, std::string_view what);
+[[nodiscard]] Matrix matrixArgument(const DenseArray& array, std::string_view what);
 
 /// The modality called `name`; throws std::invalid_argument listing the names.
 [[nodiscard]] Modality modalityNamed(std::string_view name);

@@ -21,7 +21,7 @@
 namespace hscot::python {
 namespace {
 
-VolumeEstimate coneVolumeBy(const DenseMatrixArray& rowsArray, const std::string& method, std::uint64_t seed) {
+VolumeEstimate coneVolumeBy(const DenseArray& rowsArray, const std::string& method, std::uint64_t seed) {
   const Matrix rows = matrixArgument(rowsArray, "cone_volume: rows");
   const auto solver = makeDefaultLpSolver();
   Rng rng(seed);
@@ -61,7 +61,7 @@ Rows are stored at unit length; a (numerically) zero row is dropped on insertion
       .def(py::init<int>(), py::arg("dimension"))
       .def_static(
           "from_rows",
-          [](const DenseMatrixArray& rowsArray) {
+          [](const DenseArray& rowsArray) {
             const Matrix rows = matrixArgument(rowsArray, "ConstraintSet.from_rows: rows");
             ConstraintSet set(static_cast<int>(rows.cols()));
             for (Eigen::Index i = 0; i < rows.rows(); ++i) set.add(rows.row(i).transpose(), RowProvenance{});
@@ -128,7 +128,7 @@ U = the non-redundant rows of every candidate atom's rows; U_k = the elements en
       .def_property_readonly("complete", &RedundancyResult::complete, "No row was kept only because an LP failed.");
   m.def(
       "remove_redundant_rows",
-      [](const DenseMatrixArray& rowsArray) {
+      [](const DenseArray& rowsArray) {
         const Matrix rows = matrixArgument(rowsArray, "remove_redundant_rows: rows");
         const auto solver = makeDefaultLpSolver();
         return removeRedundantRows(rows, *solver);

@@ -297,7 +297,7 @@ the first lava_wall_share of the layouts have a lava wall (docs/environments/lav
 
   m.def(
       "mdp_from_transition_dict",
-      [](const py::object& P, const DenseMatrixArray& featureArray, double gamma, std::optional<Vector> trueReward,
+      [](const py::object& P, const DenseArray& featureArray, double gamma, std::optional<Vector> trueReward,
          std::optional<Vector> start, const std::string& name, std::vector<std::string> actionNames,
          std::vector<std::string> featureNames) {
         TabularMdpOptions options;

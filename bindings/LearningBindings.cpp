@@ -47,7 +47,7 @@ void bindLearning(py::module_& m) {
       });
   m.def(
       "learn_reward",
-      [](const DenseMatrixArray& rowsArray, const std::string& objective, double epsilon, bool zeroOnFailure) {
+      [](const DenseArray& rowsArray, const std::string& objective, double epsilon, bool zeroOnFailure) {
         const Matrix rows = matrixArgument(rowsArray, "learn_reward: rows");
         const LearnerEntry* learner = findLearner(objective);
         if (learner == nullptr)

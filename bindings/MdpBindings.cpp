@@ -23,8 +23,6 @@
 namespace hscot::python {
 namespace {
 
-using DenseArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
 /// T as a dense (S, A, S) array: T[s, a, s'] = T(s'|s,a).
 DenseArray transitionArray(const Mdp& mdp) {
   const auto S = static_cast<py::ssize_t>(mdp.numStates());
@@ -41,7 +39,7 @@ DenseArray transitionArray(const Mdp& mdp) {
 }
 
 /// An Mdp from a dense (S, A, S) transition array (entries equal to 0 are no successor) and an (S, d) feature matrix.
-Mdp mdpFromArrays(const DenseArray& transitions, const DenseMatrixArray& features, double gamma, std::vector<StateId> terminals,
+Mdp mdpFromArrays(const DenseArray& transitions, const DenseArray& features, double gamma, std::vector<StateId> terminals,
                   const std::optional<Vector>& start, std::string name, std::vector<std::string> actionNames,
                   std::vector<std::string> featureNames) {
   if (transitions.ndim() != 3)
@@ -220,7 +218,7 @@ Actions within tie_tolerance of the best are optimal (ties).)");
 
   m.def(
       "evaluate_policy",
-      [](const Mdp& mdp, const DenseMatrixArray& policy, const Vector& w) {
+      [](const Mdp& mdp, const DenseArray& policy, const Vector& w) {
         return evaluatePolicy(mdp, Policy(mdp, matrixArgument(policy, "evaluate_policy: policy")), w);
       },
       py::arg("mdp"), py::arg("policy"), py::arg("w"), ReleaseGil(),
@@ -236,7 +234,7 @@ Actions within tie_tolerance of the best are optimal (ties).)");
 
   m.def(
       "successor_features",
-      [](const Mdp& mdp, const DenseMatrixArray& policy) {
+      [](const Mdp& mdp, const DenseArray& policy) {
         return computeSuccessorFeatures(mdp, Policy(mdp, matrixArgument(policy, "successor_features: policy")));
       },
       py::arg("mdp"), py::arg("policy"), ReleaseGil(), "psi^pi for an (S, A) policy array.");

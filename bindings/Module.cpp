@@ -50,7 +50,7 @@ int candidateRowDimension(const CandidateAtoms& candidates) {
   return 0;
 }
 
-Matrix matrixArgument(const DenseMatrixArray& array, std::string_view what) {
+Matrix matrixArgument(const DenseArray& array, std::string_view what) {
   if (array.ndim() != 2) {
     std::string shape;
     for (py::ssize_t k = 0; k < array.ndim(); ++k) shape += fmt::format("{}{}", k ? ", " : "", array.shape(k));

@@ -7,6 +7,7 @@ set(HSCOT_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz.<Target> test fuzzes (
 
 if(NOT HSCOT_BUILD_FUZZERS)
   add_library(hscot_fuzz_replay_main OBJECT ReplayMain.cpp)
+  target_link_libraries(hscot_fuzz_replay_main PRIVATE hscot::hscot)
   hscot_set_warnings(hscot_fuzz_replay_main)
 endif()
 

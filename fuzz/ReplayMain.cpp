@@ -3,12 +3,13 @@
 // order), as libFuzzer does with file arguments. A finding (a crash, an abort, an exception that escapes the target)
 // ends the process with the input's name as the last line printed. Arguments starting with '-' (libFuzzer's flags)
 // are ignored.
+#include "hscot/core/AtomicFile.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
+#include <stdexcept>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -36,10 +37,11 @@ int main(int argc, char** argv) {
     }
   }
   for (const std::filesystem::path& path : inputs) {
-    std::ifstream in(path, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) {
-      std::fprintf(stderr, "replay: %s: cannot read\n", path.c_str());
+    std::string bytes;
+    try {
+      bytes = hscot::readTextFile(path);
+    } catch (const std::invalid_argument& error) {
+      std::fprintf(stderr, "replay: %s\n", error.what());
       return 1;
     }
     std::printf("Running: %s\n", path.c_str());

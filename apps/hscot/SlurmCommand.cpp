@@ -5,7 +5,6 @@
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
-#include "hscot/core/Parallel.hpp"
 #include "hscot/sweep/Sweep.hpp"
 #include "hscot/sweep/SweepShard.hpp"
 #include "hscot/sweep/SweepSlurmScript.hpp"
@@ -123,9 +122,7 @@ std::string submit(const std::filesystem::path& script) {
 }
 
 void runSlurmCommand(const SlurmOptions& options) {
-  if (options.array && *options.array < 1) throwInvalid("--array {} must be at least 1", *options.array);
-  if (options.cpus < 1 || options.cpus > static_cast<long long>(kMaxThreads))
-    throwInvalid("--cpus {} is out of range [1, {}]", options.cpus, kMaxThreads);
+  // --array and --cpus are range-checked on their text (OptionChecks.hpp); here, --array against the selection.
   (void)parseSlurmTime(options.time);
 
   const SweepConfig sweep = readSweepConfig(options.config);

@@ -38,7 +38,7 @@ class Section {
       if (!known.count(k)) {
         std::string list;
         for (const auto& knownKey : known) list += (list.empty() ? "" : ", ") + knownKey;
-        throwInvalid("{}: unknown key '{}' (known: {})", source_, printableText(qualified(k)), list);
+        throwInvalid("{}: unknown key '{}' (known: {})", source_, qualified(k), list);
       }
     }
   }

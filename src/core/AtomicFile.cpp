@@ -9,9 +9,8 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
-#include <mutex>
-#include <shared_mutex>
 #include <fstream>
+#include <shared_mutex>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -72,14 +71,11 @@ void writeFilesAtomically(const std::vector<std::pair<std::filesystem::path, std
         throw std::runtime_error(fmt::format("{}: cannot create folder: {}", parent.string(), error.message()));
       }
     }
-    const fs::path temporary = path.string() + temporarySuffix();
-    const std::string problem = writeWholeFile(temporary, content);
-    if (!problem.empty()) {
-      temporaries.push_back(temporary);
+    temporaries.push_back(path.string() + temporarySuffix());
+    if (const std::string problem = writeWholeFile(temporaries.back(), content); !problem.empty()) {
       removeTemporaries();
       throw std::runtime_error(fmt::format("{}: {}", path.string(), problem));
     }
-    temporaries.push_back(temporary);
   }
   for (std::size_t i = 0; i < files.size(); ++i) {
     std::error_code error;

@@ -1,7 +1,6 @@
 #include "hscot/core/JsonInput.hpp"
 
 #include "hscot/core/Error.hpp"
-#include "hscot/core/PrintableText.hpp"
 
 #include <fmt/format.h>
 
@@ -79,7 +78,7 @@ nlohmann::json parseJsonDocument(std::string_view text, std::string_view source)
         OpenContainer& object = open.back();
         object.key = parsed.get<std::string>();
         if (!object.keys.insert(object.key).second)
-          throwInvalid("{}{}: duplicate key \"{}\"", prefixOf(source), pathOf(open), printableText(object.key));
+          throwInvalid("{}{}: duplicate key \"{}\"", prefixOf(source), pathOf(open), object.key);
         break;
       }
       case Event::object_end:
@@ -98,8 +97,7 @@ nlohmann::json parseJsonDocument(std::string_view text, std::string_view source)
                  reasonOf(error.what()));
   } catch (const nlohmann::json::out_of_range& error) {  // 406: a number outside double's range
     throwInvalid("{}invalid JSON in {}: {} (numbers must fit a double, |x| < 1.8e308)", prefixOf(source),
-                 pathOf(open, /*value=*/true),
-                 reasonOf(error.what()));
+                 pathOf(open, /*value=*/true), reasonOf(error.what()));
   } catch (const nlohmann::json::exception& error) {
     throwInvalid("{}invalid JSON in {}: {}", prefixOf(source), pathOf(open), reasonOf(error.what()));
   }
@@ -114,7 +112,7 @@ void requireKnownKeys(const nlohmann::json& object, std::initializer_list<std::s
     if (found) continue;
     std::string expected;
     for (const std::string_view name : known) expected += (expected.empty() ? "" : ", ") + std::string(name);
-    throwInvalid("{}: unknown key \"{}\" (expected one of {})", path, printableText(key), expected);
+    throwInvalid("{}: unknown key \"{}\" (expected one of {})", path, key, expected);
   }
 }
 

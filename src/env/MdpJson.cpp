@@ -41,12 +41,11 @@ std::int64_t asInteger(const MdpJsonValue& value, const std::string& path) {
 
 int asIndex(const MdpJsonValue& value, const std::string& path, std::int64_t bound, const char* what) {
   if (!value.is_number_integer()) throwInvalid("{}: expected an integer, got {}", path, value.type_name());
-  const bool huge = value.is_number_unsigned() &&
-                    value.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
-  const std::int64_t v = huge ? std::numeric_limits<std::int64_t>::max() : value.get<std::int64_t>();
-  if (huge || v < 0 || v >= bound)
-    throwInvalid("{}: {} {} is out of range [0, {})", path, what, value.dump(), bound);
-  return static_cast<int>(v);
+  // Compared in the type the JSON holds, so that an unsigned value above INT64_MAX cannot wrap into range.
+  const bool inRange = value.is_number_unsigned() ? value.get<std::uint64_t>() < static_cast<std::uint64_t>(bound)
+                                                  : value.get<std::int64_t>() >= 0 && value.get<std::int64_t>() < bound;
+  if (!inRange) throwInvalid("{}: {} {} is out of range [0, {})", path, what, value.dump(), bound);
+  return static_cast<int>(value.get<std::int64_t>());
 }
 
 std::string asString(const MdpJsonValue& value, const std::string& path) {

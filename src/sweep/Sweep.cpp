@@ -20,7 +20,6 @@
 #include <fstream>
 #include <mutex>
 #include <numeric>
-#include <optional>
 #include <set>
 #include <sstream>
 
@@ -37,6 +36,25 @@ void writeManifest(const std::filesystem::path& file, const std::string& text) {
   std::error_code error;
   if (std::filesystem::is_regular_file(file, error) && readTextFile(file) == text) return;
   writeFileAtomically(file, text);
+}
+
+/// The manifest of expected cells (every selected cell of every shard, plus those already listed), so that
+/// `hscot report` can say which are missing. Read, merged and written under the manifest lock, so that concurrent
+/// shards never lose each other's entries.
+void addToManifest(const std::filesystem::path& out, const std::vector<CellConfig>& selected) {
+  const FolderLock lock(out, kManifestLockFile, FolderLockMode::Exclusive, /*wait=*/true, "the manifest");
+  std::set<std::pair<std::string, std::uint64_t>> manifest;
+  const std::filesystem::path manifestFile = out / kSweepManifest;
+  if (std::error_code error; std::filesystem::is_regular_file(manifestFile, error)) {
+    std::istringstream in(readTextFile(manifestFile));
+    std::string name;
+    std::uint64_t seed = 0;
+    while (in >> name >> seed) manifest.emplace(name, seed);
+  }
+  for (const CellConfig& cell : selected) manifest.emplace(cellName(cell), cell.base.seed);
+  std::string manifestText;
+  for (const auto& [name, seed] : manifest) manifestText += fmt::format("{} {}\n", name, seed);
+  writeManifest(manifestFile, manifestText);
 }
 
 }  // namespace
@@ -99,24 +117,7 @@ SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
     throwInvalid("run: no cell of the sweep matches the selection (--only '{}', --seeds)", options.only);
   const std::vector<CellConfig> cells = shardCells(selected, options.shard);
 
-  // The manifest of expected cells (every selected cell of every shard, plus those already listed), so that
-  // `hscot report` can say which are missing.
-  std::filesystem::create_directories(options.out);
-  std::optional<FolderLock> manifestLock;  // concurrent shards merge their entries one at a time
-  manifestLock.emplace(options.out, kManifestLockFile, FolderLockMode::Exclusive, /*wait=*/true, "the manifest");
-  std::set<std::pair<std::string, std::uint64_t>> manifest;
-  const std::filesystem::path manifestFile = options.out / kSweepManifest;
-  if (std::error_code error; std::filesystem::is_regular_file(manifestFile, error)) {
-    std::istringstream in(readTextFile(manifestFile));
-    std::string name;
-    std::uint64_t seed = 0;
-    while (in >> name >> seed) manifest.emplace(name, seed);
-  }
-  for (const CellConfig& cell : selected) manifest.emplace(cellName(cell), cell.base.seed);
-  std::string manifestText;
-  for (const auto& [name, seed] : manifest) manifestText += fmt::format("{} {}\n", name, seed);
-  writeManifest(manifestFile, manifestText);
-  manifestLock.reset();
+  addToManifest(options.out, selected);
 
   SweepResult result;
   result.selected = selected.size();

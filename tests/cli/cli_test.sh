@@ -6,26 +6,6 @@ case_name=$2
 test_name=$case_name
 source "$(dirname "$0")/cli_common.sh"
 
-# write_small_sweep FILE TEACHING: a 6-cell sweep (3 modalities × seeds 1, 2) of 8 small GridWorld layouts, with the
-# lines TEACHING as its [teaching] table.
-write_small_sweep() {
-  cat >"$1" <<TOML
-[environment]
-family = "gridworld"
-count = 8
-heldout_fraction = 0.25
-[feedback]
-trajs_per_state = 6
-max_horizon = 30
-total_budget = 60
-[teaching]
-$2
-[sweep]
-modalities = [["demonstration"], ["comparison"], ["estop"]]
-seeds = [1, 2]
-TOML
-}
-
 case $case_name in
   help)
     "$hscot" --help | grep -q "demo" || fail "--help does not list demo"

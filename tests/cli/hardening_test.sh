@@ -28,20 +28,11 @@ mdp_json() {
 JSON
 }
 
-small_sweep='[environment]
-family = "gridworld"
-count = 8
-heldout_fraction = 0.25
-[feedback]
-trajs_per_state = 6
-max_horizon = 30
-total_budget = 60
-[teaching]
-methods = ["hscot", "uniform"]
-uniform_trials = 2
-[sweep]
-modalities = [["demonstration"], ["comparison"], ["estop"], ["correction"]]
-seeds = [1, 2, 3]'
+# small_sweep FILE: 12 cells (4 modalities × 3 seeds), HSCOT and uniform.
+small_sweep() {
+  write_small_sweep "$1" $'methods = ["hscot", "uniform"]\nuniform_trials = 2' \
+    '[["demonstration"], ["comparison"], ["estop"], ["correction"]]' '[1, 2, 3]'
+}
 
 case $class in
   overflow)
@@ -52,9 +43,12 @@ case $class in
  "transitions": [[[[1, 1.0]]], [[[1, 1.0]]]]}
 JSON
     expect_error "the reward Φw of state 0 is inf" solve "$work/huge.json"
-    # Finite rewards whose values overflow.
-    sed 's/"true_reward": \[10.0\]/"true_reward": [1.0]/; s/\[\[1, 1.0\]\]\], \[\[\[1, 1.0\]\]\]\]/[[0, 1.0]]], [[[1, 1.0]]]]/; s/"gamma": 0.9/"gamma": 0.999/; s/"terminals": \[1\]/"terminals": [1], "start_distribution": [1.0, 0.0]/' \
-      "$work/huge.json" >"$work/values.json"
+    # Finite rewards whose values overflow: state 0 loops on itself at r = 1.5e308 with γ = 0.999.
+    cat >"$work/values.json" <<'JSON'
+{"format": "hscot-mdp", "version": 1, "num_states": 2, "num_actions": 1, "gamma": 0.999,
+ "features": [[1.5e308], [1.0]], "terminals": [1], "true_reward": [1.0], "start_distribution": [1.0, 0.0],
+ "transitions": [[[[0, 1.0]]], [[[1, 1.0]]]]}
+JSON
     expect_error "overflow a double" solve "$work/values.json"
     # A finite β too large to compute with is refused where the config is read.
     printf '[feedback]\nmodalities = ["estop"]\n[feedback.beta]\nestop = 1e308\n' >"$work/beta.toml"
@@ -81,7 +75,7 @@ JSON
     expect_error "nested.json: x: duplicate key \"a\"" env import "$work/nested.json"
     ;;
   output-after-error)
-    printf '%s\n' "$small_sweep" >"$work/sweep.toml"
+    small_sweep "$work/sweep.toml"
     expect_error "--array 1000000: more array tasks than the 12 selected cells" \
       slurm "$work/sweep.toml" --out "$work/cluster" --array 1000000
     expect_nothing_at "$work/cluster/slurm/sweep.sbatch"
@@ -105,7 +99,7 @@ JSON
       rss=$(peak_rss_mb env import "$work/$file.json")
       [ "$rss" -lt 400 ] || fail "env import $file.json peaked at $rss MB"
     done
-    printf '%s\n' "$small_sweep" >"$work/sweep.toml"
+    small_sweep "$work/sweep.toml"
     out=$("$hscot" run "$work/sweep.toml" --shard 0/100000000 --only 'gridworld-estop' --seeds 1 --out "$work/s") ||
       fail "a shard of a huge shard count"
     grep -q "shard 0/100000000: 1 of 1 selected cells" <<<"$out" || fail "shard 0/100000000: $out"
@@ -126,7 +120,7 @@ JSON
     expect_nothing_at "$work/r"
     ;;
   concurrency)
-    printf '%s\n' "$small_sweep" >"$work/sweep.toml"
+    small_sweep "$work/sweep.toml"
     mkdir -p "$work/busy"
     # The folder's run lock held by another process (as a running sweep holds it): a second sweep refuses at once.
     exec 9>"$work/busy/.hscot-lock"
@@ -155,7 +149,7 @@ JSON
     ! grep -q "missing" <<<"$out" || fail "report lists missing cells: $out"
     ;;
   signals)
-    printf '%s\n' "$small_sweep" >"$work/sweep.toml"
+    small_sweep "$work/sweep.toml"
     for signal in TERM INT; do
       out="$work/run-$signal"
       # setsid: a background job of a script ignores SIGINT; its own session does not.
