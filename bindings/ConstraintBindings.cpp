@@ -4,11 +4,13 @@
 
 #include "hscot/analysis/ConeVolume.hpp"
 #include "hscot/analysis/Gbec.hpp"
+#include "hscot/constraints/BlindSpots.hpp"
 #include "hscot/constraints/ConstraintSet.hpp"
 #include "hscot/constraints/Redundancy.hpp"
 #include "hscot/constraints/Universe.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Rng.hpp"
+#include "hscot/results/BlindSpotJson.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/lp/LpBackends.hpp"
 #include "hscot/results/ResultJson.hpp"
@@ -136,6 +138,26 @@ U = the non-redundant rows of every candidate atom's rows; U_k = the elements en
       py::arg("rows"), ReleaseGil(),
       "The rows of an (n, d) array that describe the same cone with none implied by the others. A row whose LP "
       "fails is kept and reported, never dropped.");
+
+  m.def(
+      "blind_spots",
+      [](const DenseArray& rowsArray, std::optional<Vector> trueReward) {
+        const Matrix rows = matrixArgument(rowsArray, "blind_spots: rows");
+        nlohmann::ordered_json json;
+        {
+          const py::gil_scoped_release release;
+          const auto solver = makeDefaultLpSolver();
+          json = blindSpotsJson(findBlindSpots(rows, *solver, trueReward ? &*trueReward : nullptr));
+        }
+        return toPython(json);
+      },
+      py::arg("rows"), py::arg("true_reward") = std::nullopt,
+      R"(The directions of w that the rows of an (n, d) array cannot see (docs/analysis.md "Blind spots").
+
+A dict: rows, cone_dimension (dim of {w : V w >= 0}), blind_directions and lineality_basis (the u with v.u = 0 for
+every row), constant_shift_invisible, and with true_reward: true_reward_consistent, pinned (the rows fix w* up to
+scale) and extremes, the most different consistent rewards [{weights, direction, angle_degrees, capped}], with
+largest the index of the one at the largest angle from w*.)");
 
   py::class_<VolumeEstimate>(m, "VolumeEstimate", "G(D): the fraction of the unit ball where every row holds.")
       .def_readonly("value", &VolumeEstimate::value)

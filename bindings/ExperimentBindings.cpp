@@ -7,6 +7,8 @@
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/FolderLock.hpp"
 #include "hscot/report/Report.hpp"
+#include "hscot/results/BlindSpotInputs.hpp"
+#include "hscot/results/BlindSpotJson.hpp"
 #include "hscot/results/CellResultJson.hpp"
 #include "hscot/run/CellRun.hpp"
 #include "hscot/sweep/Sweep.hpp"
@@ -102,6 +104,26 @@ override the config's; the result does not depend on threads. timings=True retur
       py::arg("path"), py::arg("seed") = std::nullopt, py::arg("threads") = std::nullopt,
       py::arg("timings") = false, py::arg("out") = std::nullopt, "run_toml for a config file (one cell; a sweep is run with run_sweep).");
 
+  m.def(
+      "blind_spot_analysis",
+      [](const std::string& input, const std::string& cell, const std::vector<std::uint64_t>& seeds, bool candidates,
+         unsigned threads) {
+        BlindSpotRequest request{input, cell, seeds, candidates, threads};
+        nlohmann::ordered_json json = nlohmann::ordered_json::array();
+        {
+          const py::gil_scoped_release release;
+          for (const BlindSpotAnalysis& analysis : analyzeBlindSpots(request)) json.push_back(toJson(analysis));
+        }
+        return toPython(json);
+      },
+      py::arg("path"), py::arg("cell") = "", py::arg("seeds") = std::vector<std::uint64_t>{},
+      py::arg("candidates") = true, py::arg("threads") = 0,
+      R"(The blind spots of every constraint set of experiment cells, as `hscot analyze blind-spots` writes them.
+
+path: a result file (<cell>/seed_<S>.json; its cell is run again and must teach the recorded atoms) or a config
+(.toml; cell and seeds select among its cells). One dict per cell: {cell, seed, true_reward, sets: [...]}, each set
+with its kind (candidates, U_k, U, teaching), modality, environment, method, its blind spots (blind_spots) and the
+held-out regret of its most ambiguous consistent rewards (largest_regret, worst_regret, worst_reward).)");
   m.def(
       "read_sweep",
       [](const std::filesystem::path& path) {

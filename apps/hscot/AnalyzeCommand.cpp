@@ -1,10 +1,12 @@
 // hscot analyze NAME: the reward-ambiguity analyses (analysis/*.hpp). Each prints its key numbers, writes
 // DIR/NAME.json and DIR/NAME.csv atomically and draws DIR/NAME*.png with python/hscot/plots/analysis.py.
+#include "BlindSpotsAnalysis.hpp"
 #include "Commands.hpp"
 #include "OptionChecks.hpp"
 
 #include "Format.hpp"
 #include "hscot/analysis/BudgetSweep.hpp"
+#include "hscot/config/SweepConfig.hpp"
 #include "hscot/analysis/FeasibilityHeatmap.hpp"
 #include "hscot/analysis/Identifiability.hpp"
 #include "hscot/analysis/LayoutSweep.hpp"
@@ -32,6 +34,10 @@ const std::vector<std::string> kAnalyses = {"volume",       "two-mdp", "identifi
 
 struct AnalyzeOptions {
   std::string name;
+  std::string input;  ///< blind-spots: the result file or config
+  std::string cell;
+  std::string seeds;
+  bool noCandidates = false;
   std::string out = "results/analysis";
   std::uint64_t seed = kDefaultSeed;
   unsigned threads = 0;
@@ -256,9 +262,21 @@ void runIdentifiabilityCommand(const AnalyzeOptions& o) {
 }
 
 void runAnalyze(const AnalyzeOptions& options) {
+  if (options.name == "blind-spots") {
+    BlindSpotRequest request;
+    request.input = options.input;
+    request.cell = options.cell;
+    if (!options.seeds.empty()) request.seeds = parseSeedList(options.seeds);
+    request.candidates = !options.noCandidates;
+    request.threads = options.threads == 0 ? defaultThreadCount() : options.threads;
+    runBlindSpots(request, options.out);
+    return;
+  }
+  if (!options.input.empty() || !options.cell.empty() || !options.seeds.empty() || options.noCandidates)
+    throwInvalid("analyze {}: INPUT, --cell, --seeds and --no-candidates belong to analyze blind-spots", options.name);
   const bool all = options.name == "all";
   if (!all && std::find(kAnalyses.begin(), kAnalyses.end(), options.name) == kAnalyses.end())
-    throwInvalid("unknown analysis '{}' (known: {}, all)", options.name, join(kAnalyses));
+    throwInvalid("unknown analysis '{}' (known: {}, blind-spots, all)", options.name, join(kAnalyses));
   if (options.repetitions && *options.repetitions < 1)
     throwInvalid("--repetitions {} must be at least 1", *options.repetitions);
   if (options.horizon && *options.horizon < 1) throwInvalid("--horizon {} must be at least 1", *options.horizon);
@@ -293,8 +311,15 @@ void addAnalyzeCommand(CLI::App& app) {
   auto options = std::make_shared<AnalyzeOptions>();
   CLI::App* analyze = app.add_subcommand(
       "analyze", "reward-ambiguity analyses: volume, two-mdp, identifiability, budget-sweep, heatmap, unlimited, "
-                 "layout-sweep, or all");
+                 "layout-sweep, or all; blind-spots RESULT_OR_CONFIG");
   analyze->add_option("NAME", options->name, "which analysis (or all)")->required();
+  analyze->add_option("INPUT", options->input,
+                      "blind-spots: a result file (<cell>/seed_<S>.json) or a config (.toml) to analyse")
+      ->check(kNonEmptyPath);
+  analyze->add_option("--cell", options->cell, "blind-spots of a config: only this cell");
+  analyze->add_option("--seeds", options->seeds, "blind-spots of a config: only these seeds (1337-1339,1345)");
+  analyze->add_flag("--no-candidates", options->noCandidates,
+                    "blind-spots: skip the per-environment candidate sets (U_k, U and the teaching sets only)");
   analyze->add_option("--out", options->out, "output folder for NAME.json, NAME.csv and figures (default results/analysis)")
       ->check(kNonEmptyPath);
   analyze->add_option("--seed", options->seed, "root seed (default 1337)")->check(seedValue());

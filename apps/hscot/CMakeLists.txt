@@ -3,6 +3,7 @@ add_executable(hscot_cli
   DemoCommand.cpp
   EnvCommands.cpp
   AnalyzeCommand.cpp
+  BlindSpotsAnalysis.cpp
   FeedbackCommand.cpp
   Interrupt.cpp
   MdpSource.cpp

@@ -38,13 +38,15 @@ nlohmann::ordered_json cellTablesJson(const CellConfig& config) {
   learner["zero_on_failure"] = config.learner.referenceZeroOnFailure;
   tables["evaluation"]["start"] = nameOf(kRegretStartNames, config.evaluation.start);
   tables["evaluation"]["worst_case_ties"] = config.evaluation.worstCaseTies;
+  tables["constraints"]["merge_opposite_rows"] = config.mergeOppositeRows;
   return tables;
 }
 
 CellConfig parseCellConfigTable(const toml::table& root, const std::string& src, bool allowSweep,
                                 const std::filesystem::path& folder) {
   CellConfig config;
-  std::set<std::string> topKeys{"cell", "environment", "feedback", "teaching", "learner", "evaluation", "run"};
+  std::set<std::string> topKeys{"cell",    "environment", "feedback", "teaching", "learner",
+                                "evaluation", "constraints", "run"};
   if (allowSweep) topKeys.insert("sweep");
   const Section top(&root, "", src, topKeys);
 
@@ -102,6 +104,9 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
   const Section evaluation(top.table("evaluation"), "evaluation", src, {"start", "worst_case_ties"});
   evaluation.readChoice("start", config.evaluation.start, kRegretStartNames);
   evaluation.read("worst_case_ties", config.evaluation.worstCaseTies);
+
+  const Section constraints(top.table("constraints"), "constraints", src, {"merge_opposite_rows"});
+  constraints.read("merge_opposite_rows", config.mergeOppositeRows);
   return config;
 }
 

@@ -3,6 +3,7 @@
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_set>
 
@@ -20,7 +21,7 @@ std::size_t CanonicalKeyHash::operator()(const CanonicalKey& key) const noexcept
   return static_cast<std::size_t>(h);
 }
 
-CanonicalKey canonicalKey(const Eigen::Ref<const Vector>& v) {
+CanonicalKey canonicalKey(const Eigen::Ref<const Vector>& v, KeySign sign) {
   if (!v.allFinite()) throwInvalid("canonicalKey: the row has a non-finite entry");
   const double norm = v.norm();
   if (norm < tolerance::kZeroRow)
@@ -29,29 +30,34 @@ CanonicalKey canonicalKey(const Eigen::Ref<const Vector>& v) {
   CanonicalKey key;
   key.components.resize(static_cast<std::size_t>(v.size()));
   for (Eigen::Index k = 0; k < v.size(); ++k) key.components[static_cast<std::size_t>(k)] = std::llround(v(k) * scale);
+  if (sign == KeySign::MergeOpposite) {
+    const auto first = std::find_if(key.components.begin(), key.components.end(), [](std::int64_t c) { return c != 0; });
+    if (first != key.components.end() && *first < 0)
+      for (std::int64_t& c : key.components) c = -c;
+  }
   return key;
 }
 
 namespace {
 
 template <typename RowAt>
-std::vector<std::size_t> firstOfEachKey(std::size_t n, RowAt rowAt) {
+std::vector<std::size_t> firstOfEachKey(std::size_t n, KeySign sign, RowAt rowAt) {
   std::unordered_set<CanonicalKey, CanonicalKeyHash> seen;
   seen.reserve(n);
   std::vector<std::size_t> kept;
   for (std::size_t i = 0; i < n; ++i)
-    if (seen.insert(canonicalKey(rowAt(i))).second) kept.push_back(i);
+    if (seen.insert(canonicalKey(rowAt(i), sign)).second) kept.push_back(i);
   return kept;
 }
 
 }  // namespace
 
-std::vector<std::size_t> deduplicate(const ConstraintSet& constraints) {
-  return firstOfEachKey(constraints.size(), [&](std::size_t i) { return Vector(constraints.row(i)); });
+std::vector<std::size_t> deduplicate(const ConstraintSet& constraints, KeySign sign) {
+  return firstOfEachKey(constraints.size(), sign, [&](std::size_t i) { return Vector(constraints.row(i)); });
 }
 
-std::vector<std::size_t> deduplicateRows(const Matrix& rows) {
-  return firstOfEachKey(static_cast<std::size_t>(rows.rows()),
+std::vector<std::size_t> deduplicateRows(const Matrix& rows, KeySign sign) {
+  return firstOfEachKey(static_cast<std::size_t>(rows.rows()), sign,
                         [&](std::size_t i) { return Vector(rows.row(static_cast<Eigen::Index>(i)).transpose()); });
 }
 

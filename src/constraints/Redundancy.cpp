@@ -760,44 +760,77 @@ SequentialPart sequentialReduce(const Matrix& U, const std::vector<Index>& rows,
   return part;
 }
 
-}  // namespace
-
-RedundancyResult removeRedundantRows(const Matrix& V, LpSolver& solver, const RedundancyOptions& options) {
-  const Index n = V.rows(), d = V.cols();
-  if (d < 1) throwInvalid("removeRedundantRows: V ({} × {}) has no columns", n, d);
-  if (!V.allFinite()) throwInvalid("removeRedundantRows: V ({} × {}) has a non-finite entry", n, d);
-
-  RedundancyResult result;
-  result.inputRows = static_cast<std::size_t>(n);
-
-  // Phase 0: unit rows, zero rows and duplicates.
+/// Phase 0: the unit rows of V without zero rows and duplicates, and the source row of each.
+struct PhaseZero {
+  Matrix unit;
   std::vector<std::size_t> original;
-  Matrix unit(n, d);
+  std::size_t zeroRows = 0, duplicateRows = 0;
+};
+
+PhaseZero phaseZero(const Matrix& V, const RedundancyOptions& options, const char* caller) {
+  const Index n = V.rows(), d = V.cols();
+  if (d < 1) throwInvalid("{}: V ({} × {}) has no columns", caller, n, d);
+  if (!V.allFinite()) throwInvalid("{}: V ({} × {}) has a non-finite entry", caller, n, d);
+  PhaseZero out;
+  out.unit.resize(n, d);
   for (Index i = 0; i < n; ++i) {
     const double norm = V.row(i).norm();
     if (norm < tolerance::kZeroRow) {
-      ++result.zeroRows;
+      ++out.zeroRows;
       continue;
     }
-    unit.row(static_cast<Index>(original.size())) = V.row(i) / norm;
-    original.push_back(static_cast<std::size_t>(i));
+    out.unit.row(static_cast<Index>(out.original.size())) = V.row(i) / norm;
+    out.original.push_back(static_cast<std::size_t>(i));
   }
-  unit.conservativeResize(static_cast<Index>(original.size()), d);
-  {
-    const std::vector<bool> duplicate = duplicateFlags(unit, options.implicationTolerance);
-    std::vector<Index> stay;
-    std::vector<std::size_t> stayOriginal;
-    for (std::size_t k = 0; k < duplicate.size(); ++k) {
-      if (duplicate[k]) {
-        ++result.duplicateRows;
-      } else {
-        stay.push_back(static_cast<Index>(k));
-        stayOriginal.push_back(original[k]);
-      }
+  out.unit.conservativeResize(static_cast<Index>(out.original.size()), d);
+  const std::vector<bool> duplicate = duplicateFlags(out.unit, options.implicationTolerance);
+  std::vector<Index> stay;
+  std::vector<std::size_t> stayOriginal;
+  for (std::size_t k = 0; k < duplicate.size(); ++k) {
+    if (duplicate[k]) {
+      ++out.duplicateRows;
+    } else {
+      stay.push_back(static_cast<Index>(k));
+      stayOriginal.push_back(out.original[k]);
     }
-    unit = selectRows(unit, stay);
-    original = std::move(stayOriginal);
   }
+  out.unit = selectRows(out.unit, stay);
+  out.original = std::move(stayOriginal);
+  return out;
+}
+
+}  // namespace
+
+ConeShape coneShape(const Matrix& V, LpSolver& solver, const RedundancyOptions& options) {
+  PhaseZero zero = phaseZero(V, options, "coneShape");
+  const auto d = static_cast<int>(V.cols());
+  ConeShape shape;
+  if (zero.unit.rows() == 0) {  // no constraint at all: C = R^d
+    shape.ok = true;
+    shape.coneDimension = shape.linealityDimension = d;
+    return shape;
+  }
+  CountingLpSolver counting(solver);
+  const Face face = findFace(zero.unit, counting, options);
+  shape.lpsSolved = counting.count();
+  if (!face.ok) return shape;
+  shape.ok = true;
+  shape.coneDimension = static_cast<int>(face.hullDimension);
+  shape.linealityDimension = static_cast<int>(face.hullDimension - face.coordinates);
+  for (const Index e : face.equality) shape.equalities.push_back(zero.original[static_cast<std::size_t>(e)]);
+  std::sort(shape.equalities.begin(), shape.equalities.end());
+  return shape;
+}
+
+RedundancyResult removeRedundantRows(const Matrix& V, LpSolver& solver, const RedundancyOptions& options) {
+  const Index d = V.cols();
+  PhaseZero zero = phaseZero(V, options, "removeRedundantRows");
+  RedundancyResult result;
+  result.inputRows = static_cast<std::size_t>(V.rows());
+  result.zeroRows = zero.zeroRows;
+  result.duplicateRows = zero.duplicateRows;
+  Matrix unit = std::move(zero.unit);
+  std::vector<std::size_t> original = std::move(zero.original);
 
   const auto finish = [&](std::vector<std::size_t> kept, std::vector<std::size_t> failed, std::size_t lps) {
     std::sort(kept.begin(), kept.end());

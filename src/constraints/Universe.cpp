@@ -25,7 +25,8 @@ void sortUnique(std::vector<int>& values) {
 
 Matrix ConstraintUniverse::elementRows() const { return rowsAt(rows, elements); }
 
-ConstraintUniverse buildConstraintUniverse(const CandidateAtoms& candidates, int dimension, LpSolver& solver) {
+ConstraintUniverse buildConstraintUniverse(const CandidateAtoms& candidates, int dimension, LpSolver& solver,
+                                           KeySign sign) {
   ConstraintUniverse universe(dimension);
 
   // 1. Every row, with provenance.
@@ -44,7 +45,7 @@ ConstraintUniverse buildConstraintUniverse(const CandidateAtoms& candidates, int
   }
 
   // 2–3. Distinct directions, then the non-redundant ones: the elements of U.
-  const std::vector<std::size_t> distinct = deduplicate(universe.rows);
+  const std::vector<std::size_t> distinct = deduplicate(universe.rows, sign);
   universe.redundancy = removeRedundantRows(rowsAt(universe.rows, distinct), solver);
   for (const std::size_t kept : universe.redundancy.kept) universe.elements.push_back(distinct[kept]);
   for (const std::size_t failed : universe.redundancy.keptBecauseLpFailed) {
@@ -55,10 +56,10 @@ ConstraintUniverse buildConstraintUniverse(const CandidateAtoms& candidates, int
   // 4. Which element each row produces: exact canonical-key match.
   std::unordered_map<CanonicalKey, int, CanonicalKeyHash> elementOfKey;
   for (std::size_t e = 0; e < universe.elements.size(); ++e)
-    elementOfKey.emplace(canonicalKey(universe.rows.row(universe.elements[e])), static_cast<int>(e));
+    elementOfKey.emplace(canonicalKey(universe.rows.row(universe.elements[e]), sign), static_cast<int>(e));
   universe.elementOfRow.assign(universe.rows.size(), -1);
   for (std::size_t r = 0; r < universe.rows.size(); ++r)
-    if (const auto it = elementOfKey.find(canonicalKey(universe.rows.row(r))); it != elementOfKey.end())
+    if (const auto it = elementOfKey.find(canonicalKey(universe.rows.row(r), sign)); it != elementOfKey.end())
       universe.elementOfRow[r] = it->second;
 
   universe.environmentElements.assign(candidates.environments.size(), {});
@@ -87,7 +88,7 @@ ConstraintUniverse buildConstraintUniverse(const CandidateAtoms& candidates, int
     const std::vector<std::size_t>& own = rowsOfModality[m];
     if (!own.empty()) {
       const ConstraintSet ownSet = universe.rows.subset(own);
-      const std::vector<std::size_t> ownDistinct = deduplicate(ownSet);
+      const std::vector<std::size_t> ownDistinct = deduplicate(ownSet, sign);
       counts.distinctRows = ownDistinct.size();
       counts.nonRedundantRows = removeRedundantRows(rowsAt(ownSet, ownDistinct), solver).kept.size();
     }

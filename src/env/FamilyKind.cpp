@@ -1,7 +1,9 @@
 #include "hscot/env/FamilyKind.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/env/BlockedGridWorld.hpp"
 #include "hscot/env/FamilyFiles.hpp"
+#include "hscot/env/FeatureSparseGridWorld.hpp"
 #include "hscot/env/GridWorld.hpp"
 #include "hscot/env/LavaWorld.hpp"
 #include "hscot/env/MdpJson.hpp"
@@ -16,7 +18,8 @@ namespace hscot {
 
 const std::vector<FamilyKind>& familyKinds() {
   static const std::vector<FamilyKind> kinds{gridWorldFamilyKind(), lavaWorldFamilyKind(), minigridLavaFamilyKind(),
-                                             twoMdpFamilyKind(), filesFamilyKind()};
+                                             twoMdpFamilyKind(), featureSparseGridWorldFamilyKind(),
+                                             blockedGridWorldFamilyKind(), filesFamilyKind()};
   return kinds;
 }
 

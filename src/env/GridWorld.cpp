@@ -56,6 +56,7 @@ Mdp buildGridWorldMdp(const GridLayout& layout, const GridWorldParams& params, s
                  layout.cells.size());
   Matrix cellFeatures = Matrix::Zero(static_cast<Eigen::Index>(layout.cells.size()), params.numColors);
   for (std::size_t cell = 0; cell < layout.cells.size(); ++cell) {
+    if (layout.cells[cell] == Cell::Wall) continue;  // not a state (env/FourMoveGrid.hpp): it has no colour
     const int color = layout.colors[cell];
     if (color < 0 || color >= params.numColors)
       throwInvalid("GridWorld: cell {} has colour {}, expected 0..{}", cell, color, params.numColors - 1);

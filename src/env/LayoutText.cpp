@@ -72,7 +72,13 @@ GridLayout parseAsciiLayout(std::string_view text) {
       anyColor = anyColor || color >= 0;
     }
   }
-  if (anyColor) layout.colors = std::move(colors);
+  if (anyColor) {
+    // In a coloured layout the terminal is the letter of its colour, and colour 6's letter is 'G': a goal read as
+    // 'G' there is the terminal of colour 6 (a goal without a colour belongs to layouts without colours).
+    for (std::size_t i = 0; i < colors.size(); ++i)
+      if (layout.cells[i] == Cell::Goal && colors[i] < 0) colors[i] = 6;
+    layout.colors = std::move(colors);
+  }
   return layout;
 }
 

@@ -37,6 +37,13 @@ std::vector<RegistryEntry> buildRegistry() {
   for (const int crossings : {1, 2, 3}) entries.push_back(lavaCrossingEntry(9, crossings));
   entries.push_back(lavaCrossingEntry(11, 5));
   entries.push_back({"two-mdp", "the paper's Fig. 4 example: two 2×3 GridWorlds with red and blue cells", "two-mdp", {}});
+  entries.push_back({"gridworld-sparse", "feature-sparse GridWorld: 50 layouts, 6×6, 8 colours, 2–4 per layout",
+                     "feature-sparse-gridworld",
+                     {}});
+  entries.push_back({"gridworld-blocked",
+                     "blocked GridWorld: 50 layouts, 6×6, 6 colours, the cells of 1–2 of them walls in each layout",
+                     "blocked-gridworld",
+                     {}});
   return entries;
 }
 

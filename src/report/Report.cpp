@@ -141,8 +141,10 @@ std::vector<ResultRecord> readResults(const std::filesystem::path& folder) {
         record.seed = json.at("seed").get<std::uint64_t>();
         record.method = method;
         const ParsedJson& summary = entry.at("summary");
-        for (const char* metric : kReportMetrics)  // the cell file's summary key is "mean_<metric>"
-          record.values.push_back(numberOrNan(summary.at(std::string("mean_") + metric)));
+        for (const char* metric : kReportMetrics) {  // the cell file's summary key is "mean_<metric>"
+          const std::string key = std::string("mean_") + metric;  // absent from files of older versions: NaN
+          record.values.push_back(summary.contains(key) ? numberOrNan(summary.at(key)) : std::nan(""));
+        }
         records.push_back(std::move(record));
       }
     } catch (const std::exception& e) {
@@ -275,6 +277,8 @@ ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) 
   metricTable(md, result.rows, index, "implied_coverage", true, 3);
   md << "\n## Atoms chosen |D| (mean ± standard error)\n";
   metricTable(md, result.rows, index, "atoms", true, 1);
+  md << "\n## Blind directions of the taught cone: dim of its lineality space (mean ± standard error)\n";
+  metricTable(md, result.rows, index, "blind_directions", true, 2);
   if (drawFigures) {
     const std::filesystem::path figures = folder / "figures";
     std::string labels;  // the teachers' display names, from their registry

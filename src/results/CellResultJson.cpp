@@ -33,6 +33,20 @@ Json regretJson(const RegretSummary& summary) {
   return out;
 }
 
+/// The taught cone's blind spots, summarised (docs/analysis.md "Blind spots"; `hscot analyze blind-spots` has more).
+Json blindSpotSummaryJson(const BlindSpots& spots) {
+  Json out;
+  out["blind_directions"] = spots.linealityDimension;
+  out["cone_dimension"] = spots.coneDimension;
+  out["pinned"] = spots.pinned;
+  out["true_reward_consistent"] = spots.truthFeasible;
+  out["constant_shift_invisible"] = spots.constantShiftInvisible;
+  out["largest_ambiguity_degrees"] =
+      spots.largest < 0 ? Json(0.0) : Json(spots.extremes[static_cast<std::size_t>(spots.largest)].angleDegrees);
+  out["complete"] = spots.complete;
+  return out;
+}
+
 Json runJson(const MethodRun& run, const CellResult& cell) {
   Json out;
   const std::vector<int> used = environmentsUsed(run.teaching);
@@ -62,6 +76,7 @@ Json runJson(const MethodRun& run, const CellResult& cell) {
   learner["rows"] = run.learnerRows;
   learner["violated_rows"] = run.learned.violatedRows;
   out["learner"] = learner;
+  out["blind_spots"] = blindSpotSummaryJson(run.blindSpots);
   out["train"] = regretJson(run.train);
   out["heldout"] = regretJson(run.heldOut);
 
@@ -105,6 +120,7 @@ Json summaryJson(const MethodSummary& s) {
   out["mean_implied_coverage"] = s.impliedCoverage;
   out["mean_environments"] = s.environmentsUsed;
   out["mean_atoms"] = s.atoms;
+  out["mean_blind_directions"] = s.blindDirections;
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "hscot/run/CellRun.hpp"
 
+#include "hscot/constraints/BlindSpots.hpp"
 #include "hscot/constraints/CanonicalKey.hpp"
 #include "hscot/constraints/Redundancy.hpp"
 #include "hscot/core/Error.hpp"
@@ -29,12 +30,13 @@ struct CellContext {
   const ConstraintUniverse& universe;
   int dimension;
   const LearnerEntry& learner;
+  KeySign keySign;  ///< constraints.merge_opposite_rows
 };
 
 /// The rows the learner sees: D's rows deduplicated, and for a learner that asks for it their non-redundant subset.
-Matrix learnerRows(const Matrix& rows, const LearnerEntry& learner, LpSolver& solver) {
+Matrix learnerRows(const Matrix& rows, const LearnerEntry& learner, KeySign sign, LpSolver& solver) {
   if (rows.rows() == 0) return rows;
-  const std::vector<std::size_t> distinct = deduplicateRows(rows);
+  const std::vector<std::size_t> distinct = deduplicateRows(rows, sign);
   Matrix out(static_cast<Eigen::Index>(distinct.size()), rows.cols());
   for (std::size_t i = 0; i < distinct.size(); ++i)
     out.row(static_cast<Eigen::Index>(i)) = rows.row(static_cast<Eigen::Index>(distinct[i]));
@@ -52,12 +54,13 @@ void learnAndEvaluate(MethodRun& run, const CellContext& cell, const LearnerOpti
   auto start = StopwatchClock::now();
   const Matrix rows = teachingRows(run.teaching, cell.candidates, cell.dimension);
   run.teachingRows = static_cast<std::size_t>(rows.rows());
-  const Matrix seen = learnerRows(rows, cell.learner, solver);
+  const Matrix seen = learnerRows(rows, cell.learner, cell.keySign, solver);
   run.learnerRows = static_cast<std::size_t>(seen.rows());
   run.learned = cell.learner.learn(seen, solver, options);
   run.seconds.learn = secondsSince(start);
 
   start = StopwatchClock::now();
+  run.blindSpots = findBlindSpots(rows, solver, &cell.family.trueReward);
   run.coverage = measureCoverage(run.teaching, rows, cell.universe, solver);
   run.train = evaluateRegrets(cell.family, cell.solved, cell.split.training, run.learned.weights,
                               cell.config.evaluation, threads);
@@ -71,8 +74,17 @@ MethodRun runTeacher(const TeacherEntry& teacher, const CellContext& cell, std::
                      const LearnerOptions& learner, LpSolver& solver, unsigned threads) {
   MethodRun run;
   const auto start = StopwatchClock::now();
-  TeacherOutput taught = teacher.teach(
-      TeacherInput{cell.candidates, cell.universe, solver, cell.config.base.seed, trial, atomCount});
+  // An oracle baseline's view of the held-out environments: learn from a teaching set as every method does, and
+  // evaluate on the held-out environments.
+  const HeldOutRegretOracle heldOutRegret = [&](const TeachingSet& teaching, LpSolver& oracleSolver) {
+    const Matrix rows = learnerRows(teachingRows(teaching, cell.candidates, cell.dimension), cell.learner, cell.keySign,
+                                  oracleSolver);
+    const LearnerResult learned = cell.learner.learn(rows, oracleSolver, learner);
+    return evaluateRegrets(cell.family, cell.solved, cell.split.heldOut, learned.weights, cell.config.evaluation, threads)
+        .meanRegret;
+  };
+  TeacherOutput taught = teacher.teach(TeacherInput{cell.candidates, cell.universe, solver, cell.config.base.seed, trial,
+                                                    atomCount, teacher.oracle ? &heldOutRegret : nullptr});
   run.teaching = std::move(taught.teaching);
   run.teacherFacts = std::move(taught.facts);
   run.teacherLps = taught.lpsSolved;
@@ -128,11 +140,12 @@ CellResult runCell(const CellConfig& config) {
   const int d = static_cast<int>(result.family.trueReward.size());
   const auto solver = makeDefaultLpSolver();
   start = StopwatchClock::now();
-  result.universe = buildConstraintUniverse(result.candidates, d, *solver);
+  const KeySign keySign = config.mergeOppositeRows ? KeySign::MergeOpposite : KeySign::Signed;
+  result.universe = buildConstraintUniverse(result.candidates, d, *solver, keySign);
   result.seconds.universe = secondsSince(start);
 
   const CellContext cell{config,           result.family,   solved, result.split, result.candidates,
-                         result.universe,  d,               learnerNamed(config.learnerName)};
+                         result.universe,  d,               learnerNamed(config.learnerName), keySign};
   // A teacher sized by another (uniform draws as many atoms as HSCOT chose) needs that one's runs: a listed size
   // reference runs first, whatever its place in the list (the LP solver's warm starts make the order part of the
   // result); each teacher runs once.
@@ -168,7 +181,7 @@ CellResult runCell(const CellConfig& config) {
 MethodSummary summarize(const MethodResult& method) {
   MethodSummary s;
   s.runs = method.runs.size();
-  std::vector<double> heldOut, heldOutWorst, train, exact, implied, envs, atoms;
+  std::vector<double> heldOut, heldOutWorst, train, exact, implied, envs, atoms, blind;
   for (const MethodRun& run : method.runs) {
     heldOut.push_back(run.heldOut.meanRegret);
     heldOutWorst.push_back(run.heldOut.meanWorstTieRegret);
@@ -177,6 +190,7 @@ MethodSummary summarize(const MethodResult& method) {
     implied.push_back(run.coverage.impliedFraction);
     envs.push_back(static_cast<double>(environmentsUsed(run.teaching).size()));
     atoms.push_back(static_cast<double>(run.teaching.size()));
+    blind.push_back(static_cast<double>(run.blindSpots.linealityDimension));
   }
   s.heldOutRegret = mean(heldOut);
   s.heldOutWorstTieRegret = mean(heldOutWorst);
@@ -185,6 +199,7 @@ MethodSummary summarize(const MethodResult& method) {
   s.impliedCoverage = mean(implied);
   s.environmentsUsed = mean(envs);
   s.atoms = mean(atoms);
+  s.blindDirections = mean(blind);
   return s;
 }
 

@@ -5,7 +5,10 @@
 #include "hscot/core/Error.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <numeric>
+#include <optional>
 #include <unordered_map>
 
 namespace hscot {
@@ -89,7 +92,38 @@ TeacherOutput scotIn(const TeacherInput& in, int environment) {
   return out;
 }
 
+/// The oracle: SCOT in every training environment with an atom, the lowest held-out regret kept.
+TeacherOutput scotBest(const TeacherInput& in) {
+  if (in.heldOutRegret == nullptr) throwInvalid("scot-best: needs the held-out regret oracle of the cell runner");
+  std::optional<ScotResult> best;
+  double bestRegret = 0.0;
+  nlohmann::ordered_json regrets = nlohmann::ordered_json::object();
+  for (std::size_t k = 0; k < in.candidates.environments.size(); ++k) {
+    if (in.candidates.environments[k].atoms.empty()) continue;
+    ScotResult result = teachScotInEnvironment(in.candidates, static_cast<int>(k), in.solver);
+    const double regret = (*in.heldOutRegret)(result.teaching, in.solver);
+    regrets[std::to_string(in.candidates.environments[k].familyIndex)] = regret;
+    if (!best || regret < bestRegret || (regret == bestRegret && result.teaching.size() < best->teaching.size())) {
+      bestRegret = regret;
+      best = std::move(result);
+    }
+  }
+  if (!best) throwInvalid("scot-best: no training environment has a candidate atom");
+  TeacherOutput out;
+  out.teaching = best->teaching;
+  out.facts["scot_environment"] = in.candidates.environments[static_cast<std::size_t>(best->environment)].familyIndex;
+  out.facts["scot_universe_size"] = best->ownUniverseSize;
+  out.facts["oracle_heldout_regret"] = std::move(regrets);
+  return out;
+}
+
 }  // namespace
+
+TeacherEntry scotBestTeacher() {
+  return {"scot-best", "Best single env. (oracle)",
+          "oracle: SCOT in every training environment, the one with the lowest held-out regret kept",
+          /*repeated=*/false, /*sizedBy=*/"", &scotBest, /*oracle=*/true};
+}
 
 TeacherEntry scotLargestTeacher() {
   return {"scot-largest", "SCOT (largest env.)",

@@ -16,7 +16,8 @@ namespace {
 
 /// The teachers, in report order (each entry is defined in its teacher's source file).
 constexpr std::array kTeachers{&hscotTeacher,       &implicationHscotTeacher, &uniformTeacher,
-                               &scotLargestTeacher, &scotRandomTeacher,       &largestFirstTeacher};
+                               &scotLargestTeacher, &scotRandomTeacher,       &scotBestTeacher,
+                               &largestFirstTeacher};
 
 }  // namespace
 

@@ -101,5 +101,21 @@ TEST(CanonicalKey, DeduplicateKeepsFirstOccurrencesInOrder) {
   EXPECT_THROW((void)deduplicateRows(withZero), std::invalid_argument);
 }
 
+TEST(CanonicalKey, MergeOppositeIdentifiesVWithMinusVAndKeepsTheFirst) {
+  // The authors' key (constraints.merge_opposite_rows, reproduction only): v and −v are one row.
+  Vector v(3);
+  v << -0.3, 0.5, 0.2;
+  EXPECT_NE(canonicalKey(v), canonicalKey(-v));
+  EXPECT_EQ(canonicalKey(v, KeySign::MergeOpposite), canonicalKey(-v, KeySign::MergeOpposite));
+  EXPECT_EQ(canonicalKey(v, KeySign::MergeOpposite), canonicalKey(-v));  // the leading component made positive
+  Matrix rows(4, 3);
+  rows.row(0) = v.transpose();
+  rows.row(1) = Vector::Unit(3, 1).transpose();
+  rows.row(2) = -2.0 * v.transpose();
+  rows.row(3) = -Vector::Unit(3, 1).transpose();
+  EXPECT_EQ(deduplicateRows(rows), (std::vector<std::size_t>{0, 1, 2, 3}));
+  EXPECT_EQ(deduplicateRows(rows, KeySign::MergeOpposite), (std::vector<std::size_t>{0, 1}));
+}
+
 }  // namespace
 }  // namespace hscot

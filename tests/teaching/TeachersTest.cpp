@@ -194,6 +194,28 @@ TEST_P(Teachers, LargestFirstTakesEnvironmentsByDecreasingUkUntilUIsCovered) {
   for (const int k : environmentsUsed(set)) EXPECT_TRUE(std::count(kept.begin(), kept.end(), k)) << k;
 }
 
+TEST_P(Teachers, TheBestSingleEnvironmentOracleKeepsTheLowestHeldOutRegret) {
+  const Cell& cell = smallCell(GetParam());
+  const auto solver = makeDefaultLpSolver();
+  const TeacherEntry& best = teacherNamed("scot-best");
+  EXPECT_TRUE(best.oracle);
+  // The stand-in regret is lowest in training environment 1, and ties everywhere else.
+  const HeldOutRegretOracle oracle = [](const TeachingSet& set, LpSolver&) {
+    return set.selectedEnvironments == std::vector<int>{1} ? 0.25 : 0.5;
+  };
+  const TeacherOutput out = best.teach(TeacherInput{cell.candidates, cell.universe, *solver, 1337, 0, 0, &oracle});
+  ASSERT_GE(cell.candidates.environments.size(), 2U);
+  EXPECT_EQ(out.facts.at("scot_environment"), cell.candidates.environments[1].familyIndex);
+  const ScotResult direct = teachScotInEnvironment(cell.candidates, 1, *solver);
+  EXPECT_EQ(out.teaching.atoms.size(), direct.teaching.atoms.size());
+  std::size_t withAtoms = 0;
+  for (const EnvironmentCandidates& env : cell.candidates.environments) withAtoms += env.atoms.empty() ? 0 : 1;
+  EXPECT_EQ(out.facts.at("oracle_heldout_regret").size(), withAtoms);
+  // Without the oracle it cannot run.
+  EXPECT_THROW((void)best.teach(TeacherInput{cell.candidates, cell.universe, *solver, 1337, 0, 0}),
+               std::invalid_argument);
+}
+
 TEST_P(Teachers, EveryRegisteredTeacherTeachesThroughTheRegistry) {
   const Cell& cell = smallCell(GetParam());
   const auto solver = makeDefaultLpSolver();
@@ -207,7 +229,12 @@ TEST_P(Teachers, EveryRegisteredTeacherTeachesThroughTheRegistry) {
     if (!teacher.sizedBy.empty()) {
       EXPECT_NE(findTeacher(teacher.sizedBy), nullptr);
     }
-    const TeacherOutput out = teacher.teach(TeacherInput{cell.candidates, cell.universe, *solver, 1337, 0, hscotSize});
+    // An oracle sees a held-out regret; here a stand-in that prefers the last training environment.
+    const HeldOutRegretOracle oracle = [](const TeachingSet& set, LpSolver&) {
+      return set.selectedEnvironments.empty() ? 1.0 : 1.0 / (1.0 + set.selectedEnvironments.front());
+    };
+    const TeacherOutput out = teacher.teach(
+        TeacherInput{cell.candidates, cell.universe, *solver, 1337, 0, hscotSize, teacher.oracle ? &oracle : nullptr});
     EXPECT_FALSE(out.teaching.atoms.empty());
     for (const ChosenAtom& chosen : out.teaching.atoms) EXPECT_NO_THROW((void)atomOf(cell.candidates, chosen));
     if (!teacher.sizedBy.empty()) {

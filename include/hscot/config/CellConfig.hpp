@@ -11,6 +11,7 @@
 //   [learner]     objective = "max-margin" (a learner's name), epsilon = 1e-6, uniform_epsilon (unset),
 //                 zero_on_failure = false
 //   [evaluation]  start = "non-terminal" | "all-states" | "mdp-start", worst_case_ties = true
+//   [constraints] merge_opposite_rows = false (true: the authors' canonical key, v and −v one row; reproduction only)
 //   [run]         threads = 0
 
 #include "hscot/config/FeedbackConfig.hpp"
@@ -38,10 +39,14 @@ struct CellConfig {
   /// (docs/reference-behaviour.md §8.2, §12.3; reference profile). Unset: the same learner as every other method.
   std::optional<double> uniformEpsilon;
   RegretOptions evaluation;
+  /// The authors' canonical key, which identifies v with −v, in the universe and the learner's deduplication
+  /// (constraints/CanonicalKey.hpp KeySign::MergeOpposite): a defect kept only so that the reference profile
+  /// reproduces the published demonstration bars (docs/reproduction.md).
+  bool mergeOppositeRows = false;
 };
 
-/// The [teaching], [learner] and [evaluation] tables as JSON, with the reader's key names (uniform_epsilon: null when
-/// unset): {"teaching": {...}, "learner": {...}, "evaluation": {...}}.
+/// The [teaching], [learner], [evaluation] and [constraints] tables as JSON, with the reader's key names
+/// (uniform_epsilon: null when unset): {"teaching": {...}, "learner": {...}, "evaluation": {...}, "constraints": {...}}.
 [[nodiscard]] nlohmann::ordered_json cellTablesJson(const CellConfig& config);
 
 /// The configured name, or "<family>-<modalities joined by '+'>" (e.g. "gridworld-demonstration").

@@ -16,7 +16,9 @@
 //
 // Sign. The key is not made sign-invariant: v and −v are different constraints (together they are the equality
 // v·w = 0, and one alone is half of it), so key(−v) = −key(v) ≠ key(v). The reference implementation flipped every
-// direction to a positive leading component, identifying v with −v (docs/reference-behaviour.md §12.8); this does not.
+// direction to a positive leading component, identifying v with −v (docs/reference-behaviour.md §12.8); this does not,
+// except when asked to (KeySign::MergeOpposite, the config key constraints.merge_opposite_rows: a defect kept only
+// to reproduce the authors' runs, where deduplication then keeps the first of v and −v and so drops an equality).
 //
 // Limits. Rounding is a partition of the line, so two rows that differ by noise can still straddle a grid boundary
 // (u_k within noise of (j + ½)·2^-30) and get different keys. That costs only a redundant row that deduplication
@@ -49,14 +51,18 @@ struct CanonicalKeyHash {
   [[nodiscard]] std::size_t operator()(const CanonicalKey& key) const noexcept;
 };
 
+/// Whether v and −v have different keys (Signed, the default) or one (MergeOpposite: the key is negated when its
+/// first non-zero component is negative; the authors' key, reproduction only).
+enum class KeySign { Signed, MergeOpposite };
+
 /// The key of v. Throws std::invalid_argument when v has a non-finite entry or ‖v‖₂ < tolerance::kZeroRow (a zero
 /// row has no direction).
-[[nodiscard]] CanonicalKey canonicalKey(const Eigen::Ref<const Vector>& v);
+[[nodiscard]] CanonicalKey canonicalKey(const Eigen::Ref<const Vector>& v, KeySign sign = KeySign::Signed);
 
 /// Indices of the first row of each key, in input order (ascending): the rows that survive deduplication.
-[[nodiscard]] std::vector<std::size_t> deduplicate(const ConstraintSet& constraints);
+[[nodiscard]] std::vector<std::size_t> deduplicate(const ConstraintSet& constraints, KeySign sign = KeySign::Signed);
 
 /// The same for the rows of a matrix (rows need not be unit; a zero or non-finite row throws).
-[[nodiscard]] std::vector<std::size_t> deduplicateRows(const Matrix& rows);
+[[nodiscard]] std::vector<std::size_t> deduplicateRows(const Matrix& rows, KeySign sign = KeySign::Signed);
 
 }  // namespace hscot

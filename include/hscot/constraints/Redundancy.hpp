@@ -62,6 +62,17 @@ struct RedundancyResult {
   [[nodiscard]] bool complete() const { return keptBecauseLpFailed.empty(); }
 };
 
+/// The shape of C = { w : V w ≥ 0 } without removing any row: phases 0 and A only (unit rows, duplicates, the
+/// implicit equalities and the linear hull). Dimensions are −1 and ok = false when an LP failed.
+struct ConeShape {
+  bool ok = false;
+  int coneDimension = -1;       ///< dim of the linear hull of C = d − rank(implicit-equality rows)
+  int linealityDimension = -1;  ///< dim of the largest linear subspace in C = d − rank(V)
+  std::vector<std::size_t> equalities;  ///< ascending rows of V that hold with equality on all of C
+  std::size_t lpsSolved = 0;
+};
+[[nodiscard]] ConeShape coneShape(const Matrix& V, LpSolver& solver, const RedundancyOptions& options = {});
+
 /// Removes redundant rows of V (see the header comment). Throws std::invalid_argument when V has no columns or a
 /// non-finite entry. An empty V gives an empty result.
 [[nodiscard]] RedundancyResult removeRedundantRows(const Matrix& V, LpSolver& solver,

@@ -6,13 +6,15 @@
 // Construction:
 //   1. every row of every atom goes into one ConstraintSet (unit length, provenance (k, modality, atom, row));
 //      zero rows are dropped and counted;
-//   2. rows are deduplicated by canonical direction key (CanonicalKey.hpp; v and −v stay apart);
+//   2. rows are deduplicated by canonical direction key (CanonicalKey.hpp; v and −v stay apart, unless `sign` is
+//      KeySign::MergeOpposite, the authors' key kept for reproduction: then the first of v and −v stands for both);
 //   3. the distinct rows go through redundancy removal (Redundancy.hpp); the kept rows are the elements of U,
 //      in ascending row order, each represented by the first row with its direction;
 //   4. a row produces element u when its canonical key equals u's key (exact coverage, as in the paper's SCOT
 //      coverage). A row can produce no element (it is redundant in the union).
 // A row that redundancy removal kept only because an LP failed is an element like the others, and is reported.
 
+#include "hscot/constraints/CanonicalKey.hpp"
 #include "hscot/constraints/ConstraintSet.hpp"
 #include "hscot/constraints/Redundancy.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"
@@ -52,6 +54,6 @@ struct ConstraintUniverse {
 /// Builds U from the candidates of every training environment. Throws std::invalid_argument when an atom's row has
 /// the wrong dimension or a non-finite entry.
 [[nodiscard]] ConstraintUniverse buildConstraintUniverse(const CandidateAtoms& candidates, int dimension,
-                                                         LpSolver& solver);
+                                                         LpSolver& solver, KeySign sign = KeySign::Signed);
 
 }  // namespace hscot

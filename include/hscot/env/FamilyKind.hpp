@@ -7,6 +7,8 @@
 //   lavaworld       the paper's LavaMiniGrid (env/LavaWorld.hpp)
 //   minigrid-lava   Minigrid's LavaGap and LavaCrossing (env/MinigridLava.hpp)
 //   two-mdp         the paper's Fig. 4 example (env/TwoMdpExample.hpp)
+//   feature-sparse-gridworld  GridWorld layouts that each draw a few of the d colours (env/FeatureSparseGridWorld.hpp)
+//   blocked-gridworld         GridWorld layouts whose blocked colours are walls (env/BlockedGridWorld.hpp)
 //   files           MDP JSON files, family files and layout texts (env/FamilyFiles.hpp)
 
 #include "hscot/env/EnvironmentFamily.hpp"

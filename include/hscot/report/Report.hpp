@@ -21,7 +21,7 @@ namespace hscot {
 /// The metrics aggregated, in report order, with the summary key they are read from.
 inline constexpr const char* kReportMetrics[] = {"heldout_regret",   "heldout_worst_tie_regret", "train_regret",
                                                  "exact_coverage",   "implied_coverage",         "environments",
-                                                 "atoms"};
+                                                 "atoms",            "blind_directions"};
 
 /// One cell × seed × method: the per-seed numbers (metric order as kReportMetrics; NaN when absent).
 struct ResultRecord {

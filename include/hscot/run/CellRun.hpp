@@ -15,6 +15,7 @@
 // code (docs/reference-behaviour.md §9.1), since their mean-margin objective depends on which rows are present.
 
 #include "hscot/config/CellConfig.hpp"
+#include "hscot/constraints/BlindSpots.hpp"
 #include "hscot/constraints/Universe.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
 #include "hscot/evaluation/Regret.hpp"
@@ -45,6 +46,7 @@ struct MethodRun {
   std::size_t learnerRows = 0;   ///< the rows the learner saw (after deduplication, and redundancy removal for the
                                  ///< reference objectives)
   CoverageResult coverage;
+  BlindSpots blindSpots;  ///< of D's rows, with the ambiguity around w* (constraints/BlindSpots.hpp)
   LearnerResult learned;
   RegretSummary train;
   RegretSummary heldOut;
@@ -85,6 +87,7 @@ struct MethodSummary {
   double impliedCoverage = 0.0;
   double environmentsUsed = 0.0;
   double atoms = 0.0;
+  double blindDirections = 0.0;  ///< dim of the taught cone's lineality space (constraints/BlindSpots.hpp)
   std::size_t runs = 0;
 };
 [[nodiscard]] MethodSummary summarize(const MethodResult& method);

@@ -8,7 +8,9 @@
 // uncovered (and what it costs in held-out regret) is what the comparison shows.
 //
 // Which environment: the one with the largest |U_k| (the most elements of U, ties to the lowest index) — SCOT's
-// best single-environment choice — or one drawn uniformly (Rng stream supplied by the caller).
+// best single-environment choice — or one drawn uniformly (Rng stream supplied by the caller), or (the oracle
+// "scot-best") the one whose teaching set gives the lowest held-out regret, chosen by looking at the held-out
+// environments, which no real teacher can do.
 
 #include "hscot/constraints/Universe.hpp"
 #include "hscot/core/Rng.hpp"
@@ -41,5 +43,10 @@ struct TeacherEntry;
 /// family index) and scot_universe_size (|U^(k)|).
 [[nodiscard]] TeacherEntry scotLargestTeacher();
 [[nodiscard]] TeacherEntry scotRandomTeacher();
+/// "scot-best", an oracle baseline: SCOT in every training environment that has an atom, each teaching set learned
+/// and evaluated on the held-out environments (TeacherInput::heldOutRegret), the lowest mean held-out regret kept
+/// (ties to fewer atoms, then the lower training index): the most any single-environment teacher could do. Facts:
+/// scot_environment, scot_universe_size, and oracle_heldout_regret {family index: mean held-out regret}.
+[[nodiscard]] TeacherEntry scotBestTeacher();
 
 }  // namespace hscot

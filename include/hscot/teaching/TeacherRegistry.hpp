@@ -6,6 +6,8 @@
 //   repeated   it is a random baseline: it runs `teaching.uniform_trials` times, trial t with its own stream, and the
 //              result file keeps every trial ("trials" instead of "result")
 //   sizedBy    it draws as many atoms as that teacher chose (the uniform baseline: "hscot"), which then runs first
+//   oracle     it is an upper baseline that consults the held-out regret of candidate teaching sets
+//              (TeacherInput::heldOutRegret), e.g. the best single environment
 //   teach      the teacher itself; `facts` are its own result fields, written into its run's JSON (after
 //              "uncovered_elements"), e.g. SCOT's environment
 // Adding a teacher is its own files (teaching/<Name>.hpp/.cpp, defining its entry) plus one line in kTeachers
@@ -20,11 +22,16 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
 
 namespace hscot {
+
+/// The mean held-out regret of the reward learned from a teaching set, as the cell would learn and evaluate it: what
+/// an oracle baseline may consult (it sees the held-out environments; a real teacher does not).
+using HeldOutRegretOracle = std::function<double(const TeachingSet& teaching, LpSolver& solver)>;
 
 /// What a teacher sees.
 struct TeacherInput {
@@ -34,6 +41,7 @@ struct TeacherInput {
   std::uint64_t seed = 0;       ///< the cell's root seed: a teacher's streams are children of Rng(seed)
   std::size_t trial = 0;        ///< repeated teachers: the trial, 0 ≤ trial < uniform_trials
   std::size_t atomCount = 0;    ///< teachers with sizedBy: |D| of that teacher
+  const HeldOutRegretOracle* heldOutRegret = nullptr;  ///< set for teachers with `oracle`
 };
 
 struct TeacherOutput {
@@ -49,6 +57,7 @@ struct TeacherEntry {
   bool repeated = false;
   std::string_view sizedBy;      ///< empty: none
   TeacherOutput (*teach)(const TeacherInput& input) = nullptr;
+  bool oracle = false;           ///< it consults TeacherInput::heldOutRegret (a baseline, not a teacher)
 };
 
 /// Every teacher, in the order of reports.
