@@ -24,6 +24,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <optional>
 
 namespace hscot::cli {
@@ -38,6 +39,7 @@ struct AnalyzeOptions {
   std::string cell;
   std::string seeds;
   bool noCandidates = false;
+  std::vector<std::string> families;  ///< identifiability: the named families (default: the paper's two)
   std::string out = "results/analysis";
   std::uint64_t seed = kDefaultSeed;
   unsigned threads = 0;
@@ -235,6 +237,7 @@ void runLayouts(const AnalyzeOptions& o) {
 
 void runIdentifiabilityCommand(const AnalyzeOptions& o) {
   IdentifiabilityOptions options;
+  if (!o.families.empty()) options.families = o.families;
   options.seed = o.seed;
   options.threads = o.threads;
   const IdentifiabilityResult r = runIdentifiability(options);
@@ -249,6 +252,12 @@ void runIdentifiabilityCommand(const AnalyzeOptions& o) {
                range(f.trajectoryRanks), range(f.demonstrationRanks), f.trajectoryPairs, f.demonstrationPairs,
                envs(f.trajectoryEnvsToFull),
                fmt::format("{} (greedy {})", envs(f.demonstrationEnvsToFull), envs(f.demonstrationGreedyToFull)));
+    std::map<int, int> histogram;  // rank of V_k → members
+    for (const int rank : f.trajectoryRanks) ++histogram[rank];
+    std::string ranks;
+    for (const auto& [rank, members] : histogram) ranks += fmt::format("{}rank {}: {}", ranks.empty() ? "" : ", ", rank, members);
+    fmt::print("  members of full rank {}: {} of {}; rank V_k: {}\n", f.dimension, histogram[f.dimension],
+               f.environments, ranks);
     for (const TheoremWitness* w : {&f.trajectoryWitness, &f.demonstrationWitness}) {
       if (!w->found) continue;
       fmt::print("  witness ({} span) M_1 = env {}, M_2 = env {}: eps {:.4g}, w~ = {}; |u·S_1| {:.1e}, min gBEC_1 margin "
@@ -272,6 +281,8 @@ void runAnalyze(const AnalyzeOptions& options) {
     runBlindSpots(request, options.out);
     return;
   }
+  if (!options.families.empty() && options.name != "identifiability")
+    throwInvalid("analyze {}: --families belongs to analyze identifiability", options.name);
   if (!options.input.empty() || !options.cell.empty() || !options.seeds.empty() || options.noCandidates)
     throwInvalid("analyze {}: INPUT, --cell, --seeds and --no-candidates belong to analyze blind-spots", options.name);
   const bool all = options.name == "all";
@@ -318,6 +329,9 @@ void addAnalyzeCommand(CLI::App& app) {
       ->check(kNonEmptyPath);
   analyze->add_option("--cell", options->cell, "blind-spots of a config: only this cell");
   analyze->add_option("--seeds", options->seeds, "blind-spots of a config: only these seeds (1337-1339,1345)");
+  analyze->add_option("--families", options->families,
+                      "identifiability: the named families to analyse (default: gridworld lavaworld)")
+      ->delimiter(',');
   analyze->add_flag("--no-candidates", options->noCandidates,
                     "blind-spots: skip the per-environment candidate sets (U_k, U and the teaching sets only)");
   analyze->add_option("--out", options->out, "output folder for NAME.json, NAME.csv and figures (default results/analysis)")

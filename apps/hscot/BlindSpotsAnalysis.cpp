@@ -21,14 +21,14 @@ std::string directionText(const BlindSpots& spots) {
 
 void printAnalysis(const BlindSpotAnalysis& analysis) {
   fmt::print("{} seed {}: w* = {}\n", analysis.cell, analysis.seed, formatVector(analysis.trueReward, 4));
-  fmt::print("{:<10} {:<13} {:>4} {:<12} {:>5} {:>5} {:>5} {:<6}  {:<28} {:>7} {:>9} {:>9}\n", "set", "modality", "env",
+  fmt::print("{:<10} {:<13} {:>4} {:<17} {:>5} {:>5} {:>5} {:<6}  {:<28} {:>7} {:>9} {:>9}\n", "set", "modality", "env",
              "method", "rows", "dim C", "blind", "pinned", "blind directions", "angle°", "regret", "worst");
   for (const BlindSpotRow& row : analysis.rows) {
     const BlindSpots& s = row.spots;
     const AmbiguousReward* largest = s.largest < 0 ? nullptr : &s.extremes[static_cast<std::size_t>(s.largest)];
     const std::string angle =
         largest == nullptr ? "0" : fmt::format("{}{:.2f}", largest->capped ? "≥" : "", largest->angleDegrees);
-    fmt::print("{:<10} {:<13} {:>4} {:<12} {:>5} {:>5} {:>5} {:<6}  {:<28} {:>7} {:>9.4f} {:>9.4f}{}\n", row.set,
+    fmt::print("{:<10} {:<13} {:>4} {:<17} {:>5} {:>5} {:>5} {:<6}  {:<28} {:>7} {:>9.4f} {:>9.4f}{}\n", row.set,
                row.modality, row.environment < 0 ? std::string("-") : std::to_string(row.environment),
                row.method.empty() ? "-" : row.method, s.rows, s.coneDimension, s.linealityDimension,
                !s.truthFeasible ? "w*out" : s.pinned ? "yes" : "no", directionText(s), angle, row.largestRegret,

@@ -5,6 +5,7 @@
 #include "hscot/core/Error.hpp"
 #include "hscot/core/ReferenceNumbers.hpp"
 #include "hscot/feedback/Modality.hpp"
+#include "hscot/report/OracleComparison.hpp"
 #include "hscot/report/PlotScript.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
 
@@ -83,19 +84,24 @@ void metricTable(std::ostringstream& md, const std::vector<AggregateRow>& rows, 
                  const std::string& metric, bool standardError, int decimals) {
   const std::vector<std::string> methods = methodsOf(rows);
   for (const std::string& domain : domainsOf(rows)) {
+    // The paper's columns only for a domain of the paper (one with a published value of this metric).
+    bool paperDomain = false;
+    for (const std::string& setting : settingsOf(rows, domain))
+      for (const char* m : {"hscot", "uniform"}) paperDomain = paperDomain || !published(domain, setting, m, metric).empty();
+    const auto withPaper = [&](const std::string& m) { return paperDomain && (m == "hscot" || m == "uniform"); };
     md << "\n**" << domain << "**\n\n| setting |";
     for (const std::string& m : methods) {
       md << " " << m << " |";
-      if (m == "hscot" || m == "uniform") md << " " << m << " (paper) |";
+      if (withPaper(m)) md << " " << m << " (paper) |";
     }
     md << "\n|---|";
-    for (const std::string& m : methods) md << (m == "hscot" || m == "uniform" ? "---|---|" : "---|");
+    for (const std::string& m : methods) md << (withPaper(m) ? "---|---|" : "---|");
     md << "\n";
     for (const std::string& setting : settingsOf(rows, domain)) {
       md << "| " << setting << " |";
       for (const std::string& m : methods) {
         md << " " << meanPlusMinus(index.find(domain, setting, m, metric), standardError, decimals) << " |";
-        if (m == "hscot" || m == "uniform") {
+        if (withPaper(m)) {
           const std::string paper = published(domain, setting, m, metric);
           md << " " << (paper.empty() ? "–" : paper) << " |";
         }
@@ -106,6 +112,8 @@ void metricTable(std::ostringstream& md, const std::vector<AggregateRow>& rows, 
 }
 
 }  // namespace
+
+std::size_t settingRank(const std::string& setting) { return rank(kSettingOrder, setting); }
 
 std::vector<ResultRecord> readResults(const std::filesystem::path& folder) {
   std::error_code error;
@@ -275,6 +283,7 @@ ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) 
   metricTable(md, result.rows, index, "exact_coverage", true, 3);
   md << "\n## Coverage of U, by implication (mean ± standard error)\n";
   metricTable(md, result.rows, index, "implied_coverage", true, 3);
+  md << oracleComparisonSection(result.records);
   md << "\n## Atoms chosen |D| (mean ± standard error)\n";
   metricTable(md, result.rows, index, "atoms", true, 1);
   md << "\n## Blind directions of the taught cone: dim of its lineality space (mean ± standard error)\n";

@@ -16,7 +16,8 @@ nlohmann::ordered_json rowJson(const BlindSpotRow& row) {
   out["modality"] = row.modality;
   out["environment"] = row.environment < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(row.environment);
   if (!row.method.empty()) out["method"] = row.method;
-  for (const auto& [key, value] : blindSpotsJson(row.spots).items()) out[key] = value;
+  const nlohmann::ordered_json spots = blindSpotsJson(row.spots);  // a named object: items() only refers to it
+  for (const auto& [key, value] : spots.items()) out[key] = value;
   out["largest_regret"] = row.largestRegret;
   out["worst_regret"] = row.worstRegret;
   out["worst_reward"] = row.worstReward.size() == 0 ? nlohmann::ordered_json(nullptr) : vectorJson(row.worstReward);

@@ -59,6 +59,10 @@ struct ReportResult {
   std::size_t files = 0;
 };
 
+/// A setting's place in the report's order (the paper's: demonstration, comparison, estop, correction, then
+/// demonstration with each of the others); unknown settings after them.
+[[nodiscard]] std::size_t settingRank(const std::string& setting);
+
 /// Reads every DIR/<cell>/seed_<S>.json. Throws std::invalid_argument naming a file that does not parse or lacks a
 /// field, or when DIR holds no result file.
 [[nodiscard]] std::vector<ResultRecord> readResults(const std::filesystem::path& folder);
