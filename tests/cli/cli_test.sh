@@ -496,6 +496,39 @@ colors = "eight"'
     [ ! -e "$work/bad" ] || fail "a failed analyze left output behind"
     expect_error "--repetitions: 0 is out of range [1, 65535]" analyze budget-sweep --repetitions 0 --out "$work/bad"
     ;;
+  blind-spots)
+    # The E-stop blind spot is named, the demonstrations close it, a result file gives the same table as its config,
+    # and an edited or foreign input is a one-line error with nothing written.
+    write_small_sweep "$work/s.toml" 'methods = ["hscot", "uniform", "scot-best"]
+uniform_trials = 2' '[["estop"], ["demonstration", "estop"]]' '[3]'
+    out=$("$hscot" analyze blind-spots "$work/s.toml" --cell gridworld-estop --out "$work/bs" --threads 2) ||
+      fail "analyze blind-spots on a config"
+    grep -E '^teaching +all +- +hscot .*1 \(constant shift\)' <<<"$out" >/dev/null || fail "E-stops: no constant shift: $out"
+    [ "$(grep -c '^candidates *estop .*1 (constant shift)' <<<"$out")" -eq "$(grep -c '^candidates *estop' <<<"$out")" ] ||
+      fail "some environment's E-stop candidates see the constant shift"
+    [ -s "$work/bs/blind-spots.json" ] && [ -s "$work/bs/blind-spots.csv" ] || fail "no blind-spots files"
+    out=$("$hscot" analyze blind-spots "$work/s.toml" --cell gridworld-demonstration+estop --no-candidates \
+      --out "$work/bs2" --threads 1) || fail "analyze blind-spots, demonstration + E-stop"
+    grep -E '^teaching +all +- +hscot +[0-9]+ +4 +0 ' <<<"$out" >/dev/null || fail "demonstration + E-stop leaves a blind direction: $out"
+    # A result file: rerun, checked against the file, the same rows.
+    "$hscot" run "$work/s.toml" --only gridworld-estop --out "$work/r" --threads 2 --quiet >/dev/null || fail "run"
+    result="$work/r/gridworld-estop/seed_3.json"
+    grep -q '"blind_spots"' "$result" || fail "the result file has no blind_spots summary"
+    grep -q '"oracle_heldout_regret"' "$result" || fail "scot-best recorded no per-environment regrets"
+    "$hscot" analyze blind-spots "$result" --out "$work/bs3" --threads 1 >"$work/from-result" || fail "from a result file"
+    cmp -s "$work/bs/blind-spots.csv" "$work/bs3/blind-spots.csv" || fail "a result file and its config differ"
+    sed 's/"heldout_fraction":0.25/"heldout_fraction":0.5/' "$result" >"$work/edited.json"
+    expect_error "is not the hash of its config" analyze blind-spots "$work/edited.json" --out "$work/bad"
+    [ ! -e "$work/bad" ] || fail "a failed analysis left output"
+    expect_error "not a result file of hscot run" analyze blind-spots "$work/bs/blind-spots.json" --out "$work/bad"
+    expect_error "has no cell \"nope\"" analyze blind-spots "$work/s.toml" --cell nope --out "$work/bad"
+    expect_error "name a result file" analyze blind-spots --out "$work/bad"
+    expect_error "belong to analyze blind-spots" analyze volume "$work/s.toml" --out "$work/bad"
+    [ ! -e "$work/bad" ] || fail "a failed analysis left output"
+    "$hscot" report "$work/r" >/dev/null || fail "report"
+    grep -q "HSCOT against the best single environment (oracle), seed by seed" "$work/r/report.md" ||
+      fail "the report has no oracle comparison"
+    ;;
   *)
     fail "unknown case"
     ;;

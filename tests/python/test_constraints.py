@@ -86,3 +86,46 @@ def test_gbec_contains_the_true_reward(gridworld, gridworld_solved):
     assert len(gbec.kept) == gbec.kept_rows.shape[0] > 0
     assert min(gbec.margins) >= -1e-9
     assert len(gbec.sources) == gbec.rows.shape[0]
+
+
+def test_blind_spots_name_the_null_space_and_the_ambiguity():
+    # Two rows in R^3 with 1 in their null space: the constant shift is invisible.
+    rows = np.array([[1.0, -1.0, 0.0], [0.0, 1.0, -1.0]])
+    truth = np.array([0.5, 0.3, 0.1])
+    spots = hscot.blind_spots(rows, true_reward=truth)
+    assert spots["blind_directions"] == 1 and spots["cone_dimension"] == 3
+    assert spots["constant_shift_invisible"] and spots["true_reward_consistent"] and not spots["pinned"]
+    basis = np.array(spots["lineality_basis"])
+    np.testing.assert_allclose(np.abs(basis[0]), np.ones(3) / math.sqrt(3), atol=1e-12)
+    unit = truth / np.linalg.norm(truth)
+    for extreme in spots["extremes"]:
+        w = np.array(extreme["weights"])
+        assert np.all(rows @ w >= -1e-9)  # a consistent reward
+        assert abs(unit @ w - 1.0) < 1e-9  # on the slice through w*
+    # Equalities pin w*: +-e1, +-e2 and e3 >= 0 leave the ray of e3.
+    pinned = hscot.blind_spots(np.array([[1.0, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1]]),
+                               true_reward=np.array([0.0, 0.0, 2.0]))
+    assert pinned["pinned"] and pinned["blind_directions"] == 0 and pinned["extremes"] == []
+    # Without w*: no ambiguity, and consistency is unknown.
+    assert hscot.blind_spots(rows)["true_reward_consistent"] is None
+    with pytest.raises(hscot.HscotError, match="w\\* needs 3 finite entries"):
+        hscot.blind_spots(rows, true_reward=np.array([1.0, 2.0]))
+    with pytest.raises(hscot.HscotError, match="2-D"):
+        hscot.blind_spots(np.array([1.0, 2.0]))
+
+
+def test_blind_spot_analysis_of_a_config(tmp_path):
+    config = tmp_path / "estop.toml"
+    config.write_text(
+        '[environment]\nfamily = "gridworld"\ncount = 6\nheldout_fraction = 0.34\nseed = 4\n'
+        '[feedback]\nmodalities = ["estop"]\ntrajs_per_state = 5\nmax_horizon = 25\ntotal_budget = 40\n'
+        '[teaching]\nmethods = ["hscot"]\n')
+    analyses = hscot.blind_spot_analysis(str(config), threads=1)
+    assert len(analyses) == 1 and analyses[0]["cell"] == "gridworld-estop"
+    sets = analyses[0]["sets"]
+    taught = [s for s in sets if s["set"] == "teaching"]
+    assert [s["method"] for s in taught] == ["hscot"]
+    assert all(s["constant_shift_invisible"] for s in sets if s["set"] == "candidates")
+    assert analyses == hscot.blind_spot_analysis(str(config), threads=2)  # the thread count changes nothing
+    with pytest.raises(hscot.HscotError, match="has no cell"):
+        hscot.blind_spot_analysis(str(config), cell="nope")
