@@ -47,13 +47,8 @@ void BlockedGridWorldParams::validate() const {
 
 BlockedLayout sampleBlockedLayout(const BlockedGridWorldParams& params, Rng& rng) {
   params.validate();
-  std::vector<double> shares(static_cast<std::size_t>(params.numColors));
-  double total = 0.0;
-  for (auto& share : shares) {
-    share = rng.uniform(params.shareMin, params.shareMax);
-    total += share;
-  }
-  for (auto& share : shares) share /= total;
+  const std::vector<double> shares =
+      sampleColourShares(static_cast<std::size_t>(params.numColors), params.shareMin, params.shareMax, rng);
 
   BlockedLayout out;
   out.layout = GridLayout::filled(params.size, params.size);
@@ -81,29 +76,21 @@ BlockedLayout sampleBlockedLayout(const BlockedGridWorldParams& params, Rng& rng
   return out;
 }
 
+GridWorldParams BlockedGridWorldParams::gridWorld() const {
+  return {.size = size, .numColors = numColors, .shareMin = shareMin, .shareMax = shareMax, .slip = slip,
+          .gamma = gamma, .numLayouts = numLayouts};
+}
+
 Mdp buildBlockedGridWorldMdp(const GridLayout& layout, const BlockedGridWorldParams& params, std::string name) {
   params.validate();
-  const GridWorldParams grid{.size = params.size, .numColors = params.numColors, .shareMin = params.shareMin,
-                             .shareMax = params.shareMax, .slip = params.slip, .gamma = params.gamma,
-                             .numLayouts = params.numLayouts};
-  return buildGridWorldMdp(layout, grid, std::move(name));  // walls are not states
+  return buildGridWorldMdp(layout, params.gridWorld(), std::move(name));  // walls are not states
 }
 
 EnvironmentFamily makeBlockedGridWorldFamily(const BlockedGridWorldParams& params, std::uint64_t seed,
                                              const std::string& name) {
   params.validate();
-  const Rng root(seed);
-  EnvironmentFamily family;
-  family.name = name;
-  family.seed = seed;
-  Rng rewardRng = root.child("true-reward");
-  family.trueReward = sampleUnitGaussianReward(params.numColors, rewardRng);
-  for (int i = 0; i < params.numLayouts; ++i) {
-    Rng layoutRng = root.child("layout", {static_cast<std::uint64_t>(i)});
-    family.layouts.push_back(sampleBlockedLayout(params, layoutRng).layout);
-    family.mdps.push_back(buildBlockedGridWorldMdp(family.layouts.back(), params, fmt::format("{}[{}]", name, i)));
-  }
-  return family;
+  return makeColourGridFamily(params.gridWorld(), seed, name,
+                              [&](Rng& rng) { return sampleBlockedLayout(params, rng).layout; });
 }
 
 FamilyKind blockedGridWorldFamilyKind() {

@@ -48,13 +48,7 @@ FeatureSparseLayout sampleFeatureSparseLayout(const FeatureSparseGridWorldParams
     out.palette.push_back(static_cast<int>(color));
   std::sort(out.palette.begin(), out.palette.end());
 
-  std::vector<double> shares(out.palette.size());
-  double total = 0.0;
-  for (auto& share : shares) {
-    share = rng.uniform(params.shareMin, params.shareMax);
-    total += share;
-  }
-  for (auto& share : shares) share /= total;
+  const std::vector<double> shares = sampleColourShares(out.palette.size(), params.shareMin, params.shareMax, rng);
 
   out.layout = GridLayout::filled(params.size, params.size);
   out.layout.colors.resize(out.layout.cells.size());
@@ -66,19 +60,8 @@ FeatureSparseLayout sampleFeatureSparseLayout(const FeatureSparseGridWorldParams
 EnvironmentFamily makeFeatureSparseGridWorldFamily(const FeatureSparseGridWorldParams& params, std::uint64_t seed,
                                                    const std::string& name) {
   params.validate();
-  const GridWorldParams grid = params.gridWorld();
-  const Rng root(seed);
-  EnvironmentFamily family;
-  family.name = name;
-  family.seed = seed;
-  Rng rewardRng = root.child("true-reward");
-  family.trueReward = sampleUnitGaussianReward(params.numColors, rewardRng);
-  for (int i = 0; i < params.numLayouts; ++i) {
-    Rng layoutRng = root.child("layout", {static_cast<std::uint64_t>(i)});
-    family.layouts.push_back(sampleFeatureSparseLayout(params, layoutRng).layout);
-    family.mdps.push_back(buildGridWorldMdp(family.layouts.back(), grid, fmt::format("{}[{}]", name, i)));
-  }
-  return family;
+  return makeColourGridFamily(params.gridWorld(), seed, name,
+                              [&](Rng& rng) { return sampleFeatureSparseLayout(params, rng).layout; });
 }
 
 FamilyKind featureSparseGridWorldFamilyKind() {

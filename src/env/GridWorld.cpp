@@ -31,15 +31,21 @@ void GridWorldParams::validate() const {
   if (numLayouts < 1) throwInvalid("GridWorld: layouts (numLayouts) must be at least 1, got {}", numLayouts);
 }
 
-GridLayout sampleGridWorldLayout(const GridWorldParams& params, Rng& rng) {
-  params.validate();
-  std::vector<double> shares(static_cast<std::size_t>(params.numColors));
+std::vector<double> sampleColourShares(std::size_t count, double shareMin, double shareMax, Rng& rng) {
+  std::vector<double> shares(count);
   double total = 0.0;
   for (auto& share : shares) {
-    share = rng.uniform(params.shareMin, params.shareMax);
+    share = rng.uniform(shareMin, shareMax);
     total += share;
   }
   for (auto& share : shares) share /= total;
+  return shares;
+}
+
+GridLayout sampleGridWorldLayout(const GridWorldParams& params, Rng& rng) {
+  params.validate();
+  const std::vector<double> shares =
+      sampleColourShares(static_cast<std::size_t>(params.numColors), params.shareMin, params.shareMax, rng);
 
   GridLayout layout = GridLayout::filled(params.size, params.size);
   layout.colors.resize(layout.cells.size());
@@ -79,7 +85,8 @@ Vector sampleUnitGaussianReward(int dimension, Rng& rng) {
   return w / w.norm();
 }
 
-EnvironmentFamily makeGridWorldFamily(const GridWorldParams& params, std::uint64_t seed, const std::string& name) {
+EnvironmentFamily makeColourGridFamily(const GridWorldParams& params, std::uint64_t seed, const std::string& name,
+                                       const std::function<GridLayout(Rng&)>& sampleLayout) {
   params.validate();
   const Rng root(seed);
   EnvironmentFamily family;
@@ -89,10 +96,14 @@ EnvironmentFamily makeGridWorldFamily(const GridWorldParams& params, std::uint64
   family.trueReward = sampleUnitGaussianReward(params.numColors, rewardRng);
   for (int i = 0; i < params.numLayouts; ++i) {
     Rng layoutRng = root.child("layout", {static_cast<std::uint64_t>(i)});
-    family.layouts.push_back(sampleGridWorldLayout(params, layoutRng));
+    family.layouts.push_back(sampleLayout(layoutRng));
     family.mdps.push_back(buildGridWorldMdp(family.layouts.back(), params, fmt::format("{}[{}]", name, i)));
   }
   return family;
+}
+
+EnvironmentFamily makeGridWorldFamily(const GridWorldParams& params, std::uint64_t seed, const std::string& name) {
+  return makeColourGridFamily(params, seed, name, [&](Rng& rng) { return sampleGridWorldLayout(params, rng); });
 }
 
 FamilyKind gridWorldFamilyKind() {

@@ -23,6 +23,7 @@
 #include "hscot/core/Rng.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
 #include "hscot/env/GridLayout.hpp"
+#include "hscot/env/GridWorld.hpp"
 #include "hscot/mdp/Mdp.hpp"
 
 #include <cstdint>
@@ -46,6 +47,8 @@ struct BlockedGridWorldParams {
 
   /// Throws std::invalid_argument whose message starts with the parameter's key ("blocked_max: 6 is not less ...").
   void validate() const;
+  /// The GridWorld parameters its MDPs are built with (d = numColors; walls are not states).
+  [[nodiscard]] GridWorldParams gridWorld() const;
 };
 
 struct BlockedLayout {

@@ -13,6 +13,9 @@
 #include "hscot/env/GridLayout.hpp"
 #include "hscot/mdp/Mdp.hpp"
 
+#include <functional>
+#include <vector>
+
 namespace hscot {
 
 struct FamilyKind;  // env/FamilyKind.hpp
@@ -29,6 +32,8 @@ struct GridWorldParams {
   void validate() const;
 };
 
+/// `count` colour shares u_c ~ U(shareMin, shareMax), in order, normalised to sum 1.
+[[nodiscard]] std::vector<double> sampleColourShares(std::size_t count, double shareMin, double shareMax, Rng& rng);
 /// One random layout (colours and the terminal cell).
 [[nodiscard]] GridLayout sampleGridWorldLayout(const GridWorldParams& params, Rng& rng);
 /// The MDP of a GridWorld layout (colours on every cell, one Goal cell as the terminal).
@@ -38,6 +43,11 @@ struct GridWorldParams {
 /// K layouts from streams ("layout", i) of `seed`, w* from stream "true-reward"; members "<name>[i]".
 [[nodiscard]] EnvironmentFamily makeGridWorldFamily(const GridWorldParams& params, std::uint64_t seed,
                                                     const std::string& name = "gridworld");
+/// The same family with another layout rule (the GridWorld variants): w* = sampleUnitGaussianReward(d) from stream
+/// "true-reward", layout i = sampleLayout(stream ("layout", i)), built by buildGridWorldMdp with `params`.
+[[nodiscard]] EnvironmentFamily makeColourGridFamily(const GridWorldParams& params, std::uint64_t seed,
+                                                     const std::string& name,
+                                                     const std::function<GridLayout(Rng&)>& sampleLayout);
 
 /// The family kind "gridworld": parameters size, colors, layouts, share_min, share_max, slip, gamma.
 [[nodiscard]] FamilyKind gridWorldFamilyKind();
