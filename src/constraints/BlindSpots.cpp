@@ -33,7 +33,7 @@ LpResult sliceLp(const Matrix& unit, const Vector& truth, const Vector& c, LpSol
 
 }  // namespace
 
-BlindSpots findBlindSpots(const Matrix& V, LpSolver& solver, const Vector* trueReward) {
+BlindSpots findBlindSpots(const Matrix& V, LpSolver& solver, const Vector* trueReward, bool ambiguity) {
   const Index d = V.cols();
   if (d < 1) throwInvalid("blind spots: the rows ({} × {}) have no columns", V.rows(), d);
   if (!V.allFinite()) throwInvalid("blind spots: the rows ({} × {}) have a non-finite entry", V.rows(), d);
@@ -67,7 +67,7 @@ BlindSpots findBlindSpots(const Matrix& V, LpSolver& solver, const Vector* trueR
   out.truthFeasible = unit.rows.rows() == 0 || (unit.rows * truth).minCoeff() >= -tolerance::kConeImplication;
   if (!out.truthFeasible) return out;
   out.pinned = shape.ok && out.coneDimension == 1 && out.linealityDimension == 0;
-  if (d == 1) return out;
+  if (d == 1 || !ambiguity) return out;
 
   // Orthonormal basis of w*^⊥, then the 2(d − 1) slice LPs.
   const Matrix orthogonal = splitSpace(truth.transpose(), d).nullSpace;

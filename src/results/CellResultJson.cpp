@@ -41,8 +41,6 @@ Json blindSpotSummaryJson(const BlindSpots& spots) {
   out["pinned"] = spots.pinned;
   out["true_reward_consistent"] = spots.truthFeasible;
   out["constant_shift_invisible"] = spots.constantShiftInvisible;
-  out["largest_ambiguity_degrees"] =
-      spots.largest < 0 ? Json(0.0) : Json(spots.extremes[static_cast<std::size_t>(spots.largest)].angleDegrees);
   out["complete"] = spots.complete;
   return out;
 }

@@ -60,7 +60,10 @@ void learnAndEvaluate(MethodRun& run, const CellContext& cell, const LearnerOpti
   run.seconds.learn = secondsSince(start);
 
   start = StopwatchClock::now();
-  run.blindSpots = findBlindSpots(rows, solver, &cell.family.trueReward);
+  // Its own solver: an LP solver keeps state between solves, and the cell's results must not depend on whether the
+  // summary was computed. No ambiguity LPs here (hscot analyze blind-spots has them).
+  const auto blindSpotSolver = makeDefaultLpSolver();
+  run.blindSpots = findBlindSpots(rows, *blindSpotSolver, &cell.family.trueReward, /*ambiguity=*/false);
   run.coverage = measureCoverage(run.teaching, rows, cell.universe, solver);
   run.train = evaluateRegrets(cell.family, cell.solved, cell.split.training, run.learned.weights,
                               cell.config.evaluation, threads);

@@ -60,9 +60,10 @@ struct BlindSpots {
 };
 
 /// Blind spots of the rows of V (n × d; n = 0 is allowed: nothing is seen). `trueReward` (d entries, not zero):
-/// also the ambiguity around it. Throws std::invalid_argument for no columns, a non-finite entry or a w* of the
-/// wrong size.
-[[nodiscard]] BlindSpots findBlindSpots(const Matrix& V, LpSolver& solver, const Vector* trueReward = nullptr);
+/// also whether it is consistent and pinned, and with `ambiguity` the extreme consistent rewards around it (the
+/// 2(d − 1) slice LPs). Throws std::invalid_argument for no columns, a non-finite entry or a w* of the wrong size.
+[[nodiscard]] BlindSpots findBlindSpots(const Matrix& V, LpSolver& solver, const Vector* trueReward = nullptr,
+                                        bool ambiguity = true);
 
 /// The lineality direction in its canonical form (‖·‖₁ = 1, first clear entry positive) when dim L = 1.
 [[nodiscard]] std::optional<Vector> singleBlindDirection(const BlindSpots& spots);

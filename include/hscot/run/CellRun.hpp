@@ -46,7 +46,7 @@ struct MethodRun {
   std::size_t learnerRows = 0;   ///< the rows the learner saw (after deduplication, and redundancy removal for the
                                  ///< reference objectives)
   CoverageResult coverage;
-  BlindSpots blindSpots;  ///< of D's rows, with the ambiguity around w* (constraints/BlindSpots.hpp)
+  BlindSpots blindSpots;  ///< of D's rows, without the ambiguity LPs (constraints/BlindSpots.hpp)
   LearnerResult learned;
   RegretSummary train;
   RegretSummary heldOut;
