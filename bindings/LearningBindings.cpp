@@ -7,6 +7,7 @@
 #include "hscot/env/EnvironmentFamily.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/evaluation/Regret.hpp"
+#include "hscot/evaluation/RewardDistance.hpp"
 #include "hscot/learning/MaxMarginLearner.hpp"
 #include "hscot/lp/LpBackends.hpp"
 
@@ -120,6 +121,14 @@ boundary or contradict each other fall back to the relative interior, then a sof
       py::arg("family"), py::arg("solved"), py::arg("environments"), py::arg("learned"),
       py::arg("start") = "non-terminal", py::arg("worst_case_ties") = true, py::arg("threads") = 0, ReleaseGil(),
       "evaluate_regret for each listed family index, with the family's true reward.");
+  m.def("cosine_similarity", &cosineSimilarity, py::arg("a"), py::arg("b"),
+        "a.b / (|a| |b|); NaN when either is zero.");
+  m.def("epic_distance", &epicDistance, py::arg("mdp"), py::arg("a"), py::arg("b"), ReleaseGil(),
+        R"(The EPIC distance between the rewards Phi a and Phi b on mdp, computed exactly (docs/evaluation.md).
+
+sqrt((1 - rho) / 2) with rho the Pearson correlation of the canonicalised rewards under the coverage distribution
+(a uniform non-terminal state, a uniform action, its successor): 0 for rewards equal up to potential shaping and
+positive scale, 1 for opposite ones; NaN when either reward is constant there.)");
 }
 
 }  // namespace hscot::python

@@ -286,6 +286,11 @@ ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) 
   md << oracleComparisonSection(result.records);
   md << "\n## Atoms chosen |D| (mean ± standard error)\n";
   metricTable(md, result.rows, index, "atoms", true, 1);
+  md << "\n## Reward distance: EPIC on the held-out environments (mean ± standard error; 0 = w* up to shaping and "
+        "scale)\n";
+  metricTable(md, result.rows, index, "heldout_epic", true, 4);
+  md << "\n## Reward distance: cosine similarity of ŵ and w* (mean ± standard error)\n";
+  metricTable(md, result.rows, index, "cosine_similarity", true, 4);
   md << "\n## Blind directions of the taught cone: dim of its lineality space (mean ± standard error)\n";
   metricTable(md, result.rows, index, "blind_directions", true, 2);
   if (drawFigures) {

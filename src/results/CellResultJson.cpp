@@ -77,6 +77,11 @@ Json runJson(const MethodRun& run, const CellResult& cell) {
   out["blind_spots"] = blindSpotSummaryJson(run.blindSpots);
   out["train"] = regretJson(run.train);
   out["heldout"] = regretJson(run.heldOut);
+  Json distance;
+  distance["cosine_similarity"] = run.heldOutDistance.cosine;
+  distance["heldout_epic"] = run.heldOutDistance.epic;
+  distance["mean_heldout_epic"] = run.heldOutDistance.meanEpic;
+  out["reward_distance"] = std::move(distance);
 
   Json atoms = Json::array();
   for (const ChosenAtom& chosen : run.teaching.atoms) {
@@ -119,6 +124,8 @@ Json summaryJson(const MethodSummary& s) {
   out["mean_environments"] = s.environmentsUsed;
   out["mean_atoms"] = s.atoms;
   out["mean_blind_directions"] = s.blindDirections;
+  out["mean_cosine_similarity"] = s.cosineSimilarity;
+  out["mean_heldout_epic"] = s.heldOutEpic;
   return out;
 }
 

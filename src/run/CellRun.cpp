@@ -69,6 +69,7 @@ void learnAndEvaluate(MethodRun& run, const CellContext& cell, const LearnerOpti
                               cell.config.evaluation, threads);
   run.heldOut = evaluateRegrets(cell.family, cell.solved, cell.split.heldOut, run.learned.weights,
                                 cell.config.evaluation, threads);
+  run.heldOutDistance = rewardDistances(cell.family, cell.split.heldOut, run.learned.weights);
   run.seconds.evaluate = secondsSince(start);
 }
 
@@ -116,6 +117,14 @@ double mean(const std::vector<double>& values) {
   double sum = 0.0;
   for (const double v : values) sum += v;
   return sum / static_cast<double>(values.size());
+}
+
+/// The mean of the values that are defined (a distance is NaN for ŵ = 0); NaN when none is.
+double meanOfDefined(const std::vector<double>& values) {
+  std::vector<double> defined;
+  for (const double v : values)
+    if (!std::isnan(v)) defined.push_back(v);
+  return mean(defined);
 }
 
 }  // namespace
@@ -184,7 +193,7 @@ CellResult runCell(const CellConfig& config) {
 MethodSummary summarize(const MethodResult& method) {
   MethodSummary s;
   s.runs = method.runs.size();
-  std::vector<double> heldOut, heldOutWorst, train, exact, implied, envs, atoms, blind;
+  std::vector<double> heldOut, heldOutWorst, train, exact, implied, envs, atoms, blind, cosine, epic;
   for (const MethodRun& run : method.runs) {
     heldOut.push_back(run.heldOut.meanRegret);
     heldOutWorst.push_back(run.heldOut.meanWorstTieRegret);
@@ -194,6 +203,8 @@ MethodSummary summarize(const MethodResult& method) {
     envs.push_back(static_cast<double>(environmentsUsed(run.teaching).size()));
     atoms.push_back(static_cast<double>(run.teaching.size()));
     blind.push_back(static_cast<double>(run.blindSpots.linealityDimension));
+    cosine.push_back(run.heldOutDistance.cosine);
+    epic.push_back(run.heldOutDistance.meanEpic);
   }
   s.heldOutRegret = mean(heldOut);
   s.heldOutWorstTieRegret = mean(heldOutWorst);
@@ -203,6 +214,8 @@ MethodSummary summarize(const MethodResult& method) {
   s.environmentsUsed = mean(envs);
   s.atoms = mean(atoms);
   s.blindDirections = mean(blind);
+  s.cosineSimilarity = meanOfDefined(cosine);
+  s.heldOutEpic = meanOfDefined(epic);
   return s;
 }
 

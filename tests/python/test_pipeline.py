@@ -126,3 +126,16 @@ def test_boltzmann_teacher(gridworld, gridworld_solved):
     assert len(wrong) == candidates.inconsistent_atoms["comparison"] > 0
     for atom in wrong:
         assert (atom.rows @ gridworld.true_reward < 0).any()
+
+
+def test_reward_distances():
+    family = hscot.make_family("gridworld", seed=1339)
+    w = np.array(family.true_reward)
+    mdp = family.mdps[0]
+    assert hscot.epic_distance(mdp, w, 2.0 * w) < 1e-7
+    assert abs(hscot.epic_distance(mdp, w, -w) - 1.0) < 1e-12
+    assert hscot.epic_distance(mdp, w, w + 0.5) < 1e-7  # a constant shift is potential shaping
+    assert np.isnan(hscot.epic_distance(mdp, np.zeros(4), w))
+    assert abs(hscot.cosine_similarity(w, 3.0 * w) - 1.0) < 1e-12
+    with pytest.raises(hscot.HscotError):
+        hscot.epic_distance(mdp, np.ones(3), w)

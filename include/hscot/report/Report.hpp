@@ -21,7 +21,8 @@ namespace hscot {
 /// The metrics aggregated, in report order, with the summary key they are read from.
 inline constexpr const char* kReportMetrics[] = {"heldout_regret",   "heldout_worst_tie_regret", "train_regret",
                                                  "exact_coverage",   "implied_coverage",         "environments",
-                                                 "atoms",            "blind_directions"};
+                                                 "atoms",            "blind_directions",
+                                                 "cosine_similarity", "heldout_epic"};
 
 /// One cell × seed × method: the per-seed numbers (metric order as kReportMetrics; NaN when absent).
 struct ResultRecord {

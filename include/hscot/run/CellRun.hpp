@@ -19,6 +19,7 @@
 #include "hscot/constraints/Universe.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
 #include "hscot/evaluation/Regret.hpp"
+#include "hscot/evaluation/RewardDistance.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"
 #include "hscot/learning/MaxMarginLearner.hpp"
 #include "hscot/run/TrainTestSplit.hpp"
@@ -50,6 +51,7 @@ struct MethodRun {
   LearnerResult learned;
   RegretSummary train;
   RegretSummary heldOut;
+  RewardDistances heldOutDistance;  ///< cosine to w* and EPIC on the held-out environments (evaluation/RewardDistance)
   nlohmann::ordered_json teacherFacts = nlohmann::ordered_json::object();  ///< the teacher's own result fields
   std::size_t teacherLps = 0;  ///< LPs the teacher itself solved
   MethodSeconds seconds;
@@ -88,6 +90,8 @@ struct MethodSummary {
   double environmentsUsed = 0.0;
   double atoms = 0.0;
   double blindDirections = 0.0;  ///< dim of the taught cone's lineality space (constraints/BlindSpots.hpp)
+  double cosineSimilarity = 0.0;  ///< cos(ŵ, w*), over the runs where it is defined (ŵ ≠ 0)
+  double heldOutEpic = 0.0;       ///< EPIC distance on the held-out environments, over the runs where defined
   std::size_t runs = 0;
 };
 [[nodiscard]] MethodSummary summarize(const MethodResult& method);
