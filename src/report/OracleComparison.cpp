@@ -20,19 +20,16 @@ std::size_t metricIndex(const char* name) {
   return 0;
 }
 
-std::string meanAndError(const std::vector<double>& values) {
-  double sum = 0.0;
-  for (const double v : values) sum += v;
-  const double mean = sum / static_cast<double>(values.size());
-  double squares = 0.0;
-  for (const double v : values) squares += (v - mean) * (v - mean);
-  const double se = std::sqrt(squares / static_cast<double>(values.size())) / std::sqrt(static_cast<double>(values.size()));
-  return fmt::format("{:.4f} ± {:.4f}", mean, se);
+/// "mean ± standard error" of the report's aggregate of a method's held-out regret.
+std::string meanAndError(const AggregateIndex& index, const std::string& domain, const std::string& setting,
+                         const char* method) {
+  const AggregateRow* row = index.find(domain, setting, method, "heldout_regret");
+  return row == nullptr || row->n == 0 ? "–" : fmt::format("{:.4f} ± {:.4f}", row->mean, row->se);
 }
 
 }  // namespace
 
-std::string oracleComparisonSection(const std::vector<ResultRecord>& records) {
+std::string oracleComparisonSection(const std::vector<ResultRecord>& records, const AggregateIndex& index) {
   const std::size_t heldOut = metricIndex("heldout_regret");
   // (domain, setting) → seed → (HSCOT, oracle).
   using Key = std::pair<std::string, std::string>;
@@ -72,7 +69,6 @@ std::string oracleComparisonSection(const std::vector<ResultRecord>& records) {
       md << "\n";
     }
     const auto& bySeed = pairs[{d, setting}];
-    std::vector<double> hscot, oracle;
     int wins = 0, ties = 0, losses = 0;
     std::ostringstream cells;
     for (const std::uint64_t seed : seeds) {
@@ -82,14 +78,13 @@ std::string oracleComparisonSection(const std::vector<ResultRecord>& records) {
         continue;
       }
       const auto [h, o] = it->second;
-      hscot.push_back(h);
-      oracle.push_back(o);
       if (h < o - kOracleTie) ++wins;
       else if (h > o + kOracleTie) ++losses;
       else ++ties;
       cells << fmt::format(" {:.4f} / {:.4f} |", h, o);
     }
-    md << "| " << setting << " | " << meanAndError(hscot) << " | " << meanAndError(oracle) << " | " << wins << " / "
+    md << "| " << setting << " | " << meanAndError(index, d, setting, "hscot") << " | "
+       << meanAndError(index, d, setting, "scot-best") << " | " << wins << " / "
        << ties << " / " << losses << " |" << cells.str() << "\n";
   }
   return md.str();

@@ -283,7 +283,7 @@ ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) 
   metricTable(md, result.rows, index, "exact_coverage", true, 3);
   md << "\n## Coverage of U, by implication (mean ± standard error)\n";
   metricTable(md, result.rows, index, "implied_coverage", true, 3);
-  md << oracleComparisonSection(result.records);
+  md << oracleComparisonSection(result.records, index);
   md << "\n## Atoms chosen |D| (mean ± standard error)\n";
   metricTable(md, result.rows, index, "atoms", true, 1);
   md << "\n## Reward distance: EPIC on the held-out environments (mean ± standard error; 0 = w* up to shaping and "

@@ -26,7 +26,7 @@ std::string tomlValue(const EchoJson& value, const std::string& key) {
     return value.dump();
   if (value.is_number_float()) {
     const std::string text = fmt::format("{}", value.get<double>());
-    return text.find_first_of(".einf") == std::string::npos ? text + ".0" : text;
+    return text.find_first_of(".e") == std::string::npos ? text + ".0" : text;  // a TOML float (JSON has no inf)
   }
   throwInvalid("{}: cannot be written as TOML", key);
 }

@@ -48,15 +48,21 @@ Matrix learnerRows(const Matrix& rows, const LearnerEntry& learner, KeySign sign
   return kept;
 }
 
+/// ŵ from D's rows, as every method (and the oracle's candidates) learns it; `seenRows`: the rows the learner saw.
+LearnerResult learnFromRows(const Matrix& rows, const CellContext& cell, const LearnerOptions& options,
+                            LpSolver& solver, std::size_t& seenRows) {
+  const Matrix seen = learnerRows(rows, cell.learner, cell.keySign, solver);
+  seenRows = static_cast<std::size_t>(seen.rows());
+  return cell.learner.learn(seen, solver, options);
+}
+
 /// Learn from `run.teaching` and evaluate; `threads` for the regret evaluations.
 void learnAndEvaluate(MethodRun& run, const CellContext& cell, const LearnerOptions& options, LpSolver& solver,
                       unsigned threads) {
   auto start = StopwatchClock::now();
   const Matrix rows = teachingRows(run.teaching, cell.candidates, cell.dimension);
   run.teachingRows = static_cast<std::size_t>(rows.rows());
-  const Matrix seen = learnerRows(rows, cell.learner, cell.keySign, solver);
-  run.learnerRows = static_cast<std::size_t>(seen.rows());
-  run.learned = cell.learner.learn(seen, solver, options);
+  run.learned = learnFromRows(rows, cell, options, solver, run.learnerRows);
   run.seconds.learn = secondsSince(start);
 
   start = StopwatchClock::now();
@@ -81,9 +87,9 @@ MethodRun runTeacher(const TeacherEntry& teacher, const CellContext& cell, std::
   // An oracle baseline's view of the held-out environments: learn from a teaching set as every method does, and
   // evaluate on the held-out environments.
   const HeldOutRegretOracle heldOutRegret = [&](const TeachingSet& teaching, LpSolver& oracleSolver) {
-    const Matrix rows = learnerRows(teachingRows(teaching, cell.candidates, cell.dimension), cell.learner, cell.keySign,
-                                  oracleSolver);
-    const LearnerResult learned = cell.learner.learn(rows, oracleSolver, learner);
+    std::size_t seenRows = 0;
+    const LearnerResult learned =
+        learnFromRows(teachingRows(teaching, cell.candidates, cell.dimension), cell, learner, oracleSolver, seenRows);
     return evaluateRegrets(cell.family, cell.solved, cell.split.heldOut, learned.weights, cell.config.evaluation, threads)
         .meanRegret;
   };

@@ -47,6 +47,13 @@ std::vector<Matrix> rowsPerEnvironment(const CandidateAtoms& candidates, Modalit
   return out;
 }
 
+/// Four paper GridWorld layouts (d = 4) of `seed`.
+EnvironmentFamily fourLayouts(std::uint64_t seed) {
+  GridWorldParams params;
+  params.numLayouts = 4;
+  return makeGridWorldFamily(params, seed);
+}
+
 CandidateAtoms smallCandidates(const EnvironmentFamily& family, Modality modality, std::uint64_t seed) {
   FeedbackSettings settings;
   settings.modalities = {modality};
@@ -153,14 +160,13 @@ TEST(BlindSpots, EStopRowsWithOneHotFeaturesNeverSeeAConstantShift) {
   const auto solver = makeDefaultLpSolver();
   for (const std::uint64_t seed : testSeeds(3)) {
     SCOPED_TRACE(seedTrace(seed));
-    GridWorldParams params;
-    params.numLayouts = 4;
-    const EnvironmentFamily family = makeGridWorldFamily(params, seed);
+    const EnvironmentFamily family = fourLayouts(seed);
+    const int d = static_cast<int>(family.trueReward.size());
     const CandidateAtoms candidates = smallCandidates(family, Modality::EStop, seed);
     int checked = 0;
-    for (const Matrix& rows : rowsPerEnvironment(candidates, Modality::EStop, params.numColors)) {
+    for (const Matrix& rows : rowsPerEnvironment(candidates, Modality::EStop, d)) {
       if (rows.rows() == 0) continue;
-      EXPECT_LT((rows * Vector::Ones(params.numColors)).cwiseAbs().maxCoeff(), 1e-9);
+      EXPECT_LT((rows * Vector::Ones(d)).cwiseAbs().maxCoeff(), 1e-9);
       const BlindSpots spots = findBlindSpots(rows, *solver, &family.trueReward);
       EXPECT_TRUE(spots.constantShiftInvisible);
       EXPECT_GE(spots.linealityDimension, 1);
@@ -175,11 +181,10 @@ TEST(BlindSpots, DemonstrationsOfAFullRankEnvironmentLeaveNoBlindDirection) {
   const auto solver = makeDefaultLpSolver();
   for (const std::uint64_t seed : testSeeds(3)) {
     SCOPED_TRACE(seedTrace(seed));
-    GridWorldParams params;
-    params.numLayouts = 4;
-    const EnvironmentFamily family = makeGridWorldFamily(params, seed);
+    const EnvironmentFamily family = fourLayouts(seed);
+    const int d = static_cast<int>(family.trueReward.size());
     const CandidateAtoms candidates = smallCandidates(family, Modality::Demonstration, seed);
-    const std::vector<Matrix> rows = rowsPerEnvironment(candidates, Modality::Demonstration, params.numColors);
+    const std::vector<Matrix> rows = rowsPerEnvironment(candidates, Modality::Demonstration, d);
     for (std::size_t k = 0; k < rows.size(); ++k) {
       // Full rank: every colour appears on a non-terminal cell of the layout.
       const Matrix& features = family.mdps[k].features();

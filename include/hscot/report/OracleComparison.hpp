@@ -17,6 +17,7 @@ namespace hscot {
 inline constexpr double kOracleTie = 1e-3;
 
 /// The report section (Markdown), or "" when the records hold no cell with both "hscot" and "scot-best".
-[[nodiscard]] std::string oracleComparisonSection(const std::vector<ResultRecord>& records);
+/// `index` holds the report's aggregates (their means ± standard errors head each row).
+[[nodiscard]] std::string oracleComparisonSection(const std::vector<ResultRecord>& records, const AggregateIndex& index);
 
 }  // namespace hscot
