@@ -66,6 +66,12 @@ Every row v means w . v >= 0 (what the teacher preferred minus the alternative).
       .def_property_readonly("modality", [](const Atom& a) { return std::string(toString(a.modality())); })
       .def_property_readonly("rows", &atomRows, "(n, d) array of the atom's rows (not normalised).")
       .def_property_readonly("beta", [](const Atom& a) { return a.beta; }, "Rationality of the teacher (inf: rational).")
+      .def_property_readonly(
+          "teacher", [](const Atom& a) { return toString(a.teacher); },
+          "The teacher model that answered, e.g. 'rational', 'mistake:0.1' (docs/feedback.md).")
+      .def_property_readonly(
+          "answer", [](const Atom& a) { return std::string(toString(a.answer)); },
+          "'rational' (the rational teacher's answer), 'changed' (another one) or 'equal' (can't tell).")
       .def_readonly("consistent_with_truth", &Atom::consistentWithTruth)
       .def_property_readonly(
           "payload",

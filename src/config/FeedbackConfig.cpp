@@ -142,7 +142,7 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config, const std:
   FeedbackSettings& fb = config.feedback;
   const Section feedback(top.table("feedback"), "feedback", src,
                          {"modalities", "always_add_demonstrations", "trajs_per_state", "max_horizon", "total_budget",
-                          "correction_trials", "demonstration", "estop", "beta"});
+                          "correction_trials", "equal_answers", "demonstration", "estop", "beta", "teacher"});
   if (const toml::node* node = feedback.find("modalities")) {
     const toml::array* list = node->as_array();
     if (list == nullptr) feedback.fail("modalities", "expected an array of modality names");
@@ -172,6 +172,7 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config, const std:
                                              fb.trajsPerState, fb.maxHorizon, kMaxPoolStepsPerState));
   feedback.read("total_budget", fb.totalBudget, 0, kMaxCount);
   feedback.read("correction_trials", fb.correctionTrials, 0, kMaxCount);
+  feedback.readChoice("equal_answers", fb.equalAnswers, kEqualAnswersNames);
 
   const Section demo(feedback.table("demonstration"), "feedback.demonstration", src,
                      {"candidates", "count", "length", "tie_rows"});
@@ -190,15 +191,40 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config, const std:
 
   std::set<std::string> modalityNames;
   for (const Modality m : kAllModalities) modalityNames.insert(std::string(toString(m)));
+  // [feedback.beta] sets Boltzmann teachers (the shorthand kept from before teacher models); [feedback.teacher]
+  // names any model. Both may name a modality's teacher only when they agree (a result file's echo writes both).
   const Section beta(feedback.table("beta"), "feedback.beta", src, modalityNames);
+  const Section teacher(feedback.table("teacher"), "feedback.teacher", src, modalityNames);
   for (const Modality m : kAllModalities) {
     const std::string key(toString(m));
-    double& value = fb.beta[m];
-    beta.read(key, value);
-    if (!(value > 0.0) || (std::isfinite(value) && value > FeedbackSettings::kMaxFiniteBeta))
-      beta.fail(key, fmt::format("β must be in (0, {:g}], or inf for the rational teacher; got {:.6g}",
-                                 FeedbackSettings::kMaxFiniteBeta, value));
+    std::optional<TeacherModel> fromBeta;
+    if (beta.find(key) != nullptr) {
+      double value = 0.0;
+      beta.read(key, value);
+      if (!(value > 0.0) || (std::isfinite(value) && value > FeedbackSettings::kMaxFiniteBeta))
+        beta.fail(key, fmt::format("β must be in (0, {:g}], or inf for the rational teacher; got {:.6g}",
+                                   FeedbackSettings::kMaxFiniteBeta, value));
+      fromBeta = TeacherModel::boltzmann(value);
+      fb.teacher[m] = *fromBeta;
+    }
+    if (teacher.find(key) != nullptr) {
+      std::string text;
+      teacher.read(key, text);
+      try {
+        fb.teacher[m] = parseTeacherModel(text);
+      } catch (const std::invalid_argument& error) {
+        teacher.fail(key, error.what());
+      }
+      if (fromBeta && !(*fromBeta == fb.teacher[m]))
+        teacher.fail(key, fmt::format("\"{}\" contradicts feedback.beta.{} = {}: name the teacher once", text, key,
+                                      toString(*fromBeta)));
+    }
   }
+  if (fb.estopRule == EStopRule::Reference && fb.teacher[Modality::EStop].kind != TeacherModelKind::Rational &&
+      fb.teacher[Modality::EStop].kind != TeacherModelKind::Boltzmann)
+    teacher.fail("estop", fmt::format("\"{}\" cannot answer under feedback.estop.rule = \"reference\" (the authors' "
+                                      "rule has its own β, reference_beta)",
+                                      toString(fb.teacher[Modality::EStop])));
 
   const Section run(top.table("run"), "run", src, {"threads"});
   int threads = 0;
@@ -223,6 +249,7 @@ nlohmann::ordered_json feedbackTableJson(const FeedbackSettings& fb) {
   table["max_horizon"] = fb.maxHorizon;
   table["total_budget"] = fb.totalBudget;
   table["correction_trials"] = fb.correctionTrials;
+  table["equal_answers"] = nameOf(kEqualAnswersNames, fb.equalAnswers);
   OrderedJson demonstration;
   demonstration["candidates"] = nameOf(kDemonstrationCandidatesNames, fb.demoCandidates);
   demonstration["count"] = fb.demoCount;
@@ -238,6 +265,9 @@ nlohmann::ordered_json feedbackTableJson(const FeedbackSettings& fb) {
   for (const Modality m : kAllModalities)
     beta[std::string(toString(m))] = std::isinf(fb.betaOf(m)) ? OrderedJson(nullptr) : OrderedJson(fb.betaOf(m));
   table["beta"] = beta;
+  OrderedJson teacher;
+  for (const Modality m : kAllModalities) teacher[std::string(toString(m))] = toString(fb.teacher[m]);
+  table["teacher"] = teacher;
   return table;
 }
 

@@ -1,5 +1,6 @@
 #include "hscot/feedback/Comparison.hpp"
 
+#include "JudgedReturn.hpp"
 #include "PayloadJson.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
@@ -9,31 +10,41 @@
 namespace hscot {
 
 std::vector<Atom> generateComparisonAtoms(const TrajectoryPool& pool, const Vector& trueReward, int environment,
-                                          int queries, double beta, Rng& rng) {
+                                          int queries, const TeacherModel& teacher, EqualAnswers equalAnswers,
+                                          Rng& rng) {
   if (queries < 0) throwInvalid("generateComparisonAtoms: queries is {}, expected ≥ 0", queries);
+  validateTeacherModel(teacher);
   if (!pool.empty())
     requireEqual(trueReward.size(), static_cast<Eigen::Index>(pool.featureDim()),
                  "generateComparisonAtoms: true reward entries");
   std::vector<Atom> atoms;
   const auto n = static_cast<std::uint64_t>(pool.size());
   if (n < 2) return atoms;
+  const bool myopic = teacher.kind == TeacherModelKind::Myopic;
   for (int q = 0; q < queries; ++q) {
     // i uniform on [0, n); j uniform on the other n − 1 indices.
     const auto i = static_cast<int>(rng.below(n));
     auto j = static_cast<int>(rng.below(n - 1));
     if (j >= i) ++j;
     const double gain = pool.returnOf(i) - pool.returnOf(j);
-    if (gain == 0.0) continue;  // an exact tie: no preference, the query is consumed
-    const BinaryChoice choice = sampleBinaryChoice(beta, gain, rng);
-    const int preferred = choice == BinaryChoice::First ? i : j;
-    const int other = choice == BinaryChoice::First ? j : i;
+    const double judged =
+        myopic ? detail::discountedReturn(pool.mdp(), pool.states(i), trueReward, teacher.parameter) -
+                     detail::discountedReturn(pool.mdp(), pool.states(j), trueReward, teacher.parameter)
+               : gain;
+    const BinaryDecision decision = decideBinary(teacher, gain, judged, rng);
+    if (decision.answer == BinaryAnswer::None) continue;  // no preference (an exact tie, a skip): the query is used
+    if (decision.answer == BinaryAnswer::Equal && equalAnswers == EqualAnswers::None) continue;
+    const bool first = decision.answer != BinaryAnswer::Second;  // Equal: rows ±(Φ_i − Φ_j)
+    const int preferred = first ? i : j;
+    const int other = first ? j : i;
     Vector v = (pool.feature(preferred) - pool.feature(other)).transpose();
     if (v.norm() < tolerance::kZeroRow) continue;
     Atom atom;
     atom.environment = environment;
     atom.payload = ComparisonAtom{preferred, other};
-    atom.rows.push_back(std::move(v));
-    atom.beta = beta;
+    if (decision.answer == BinaryAnswer::Equal) atom.rows.push_back(-v);
+    atom.rows.insert(atom.rows.begin(), std::move(v));
+    detail::stampTeacher(atom, teacher, decision.provenance);
     atom.consistentWithTruth = rowsConsistentWith(atom.rows, trueReward);
     atoms.push_back(std::move(atom));
   }
@@ -44,7 +55,7 @@ namespace {
 
 std::vector<Atom> comparisonAtomsFromTable(const ModalityInput& in, Rng& rng) {
   return generateComparisonAtoms(in.pool, in.trueReward, in.environment, in.queries,
-                                 in.settings.betaOf(Modality::Comparison), rng);
+                                 in.settings.teacher[Modality::Comparison], in.settings.equalAnswers, rng);
 }
 
 nlohmann::ordered_json comparisonToJson(const AtomPayload& payload, std::set<int>& referenced) {

@@ -2,6 +2,7 @@
 
 #include "DistinctDraws.hpp"
 #include "FeatureSum.hpp"
+#include "JudgedReturn.hpp"
 #include "PayloadJson.hpp"
 #include "RolloutKernel.hpp"
 #include "hscot/core/Error.hpp"
@@ -53,54 +54,114 @@ std::vector<Atom> generateCorrectionAtoms(const Mdp& mdp, const TrajectoryPool& 
   if (!(pool.mdp() == mdp))
     throwInvalid("generateCorrectionAtoms: the pool was drawn in Mdp '{}', not in the given Mdp '{}'",
                  pool.mdp().name(), mdp.name());
-  const double beta = settings.betaOf(Modality::Correction);
+  const TeacherModel& teacher = settings.teacher[Modality::Correction];
+  const bool myopic = teacher.kind == TeacherModelKind::Myopic;
+  const bool mistakes = teacher.kind == TeacherModelKind::Mistake;
 
   std::vector<GroupLeaders> leaders(static_cast<std::size_t>(mdp.numStates()));
   for (const StateId s : pool.startStates()) leaders[static_cast<std::size_t>(s)] = leadersOf(pool, pool.byStart(s));
 
   const detail::RolloutKernel kernel(mdp);
   Vector phi(mdp.featureDim());
-  Vector bestFeatures(mdp.featureDim());
+  // The return a teacher judges a trajectory by: its return under w* (stored for pool trajectories), or for a myopic
+  // teacher the return with γ'.
+  const auto judgedReturn = [&](const std::vector<StateId>& states, double exact) {
+    return myopic ? detail::discountedReturn(mdp, states, trueReward, teacher.parameter) : exact;
+  };
   const auto count = std::min(static_cast<std::size_t>(queries), static_cast<std::size_t>(pool.size()));
   detail::DistinctDraws draws(static_cast<std::size_t>(pool.size()));
   for (std::size_t query = 0; query < count; ++query) {
     const int i = static_cast<int>(draws.next(rng));
     const StateId start = pool.start(i);
+    const int length = pool.length(i);
     const GroupLeaders& group = leaders[static_cast<std::size_t>(start)];
     const int poolBest = group.best == i ? group.second : group.best;
 
-    // The best alternative so far: a pool index, or a fresh rollout (its Φ, and the stream state it was drawn
-    // from, so that only the winner is materialised).
-    int bestIndex = poolBest;
-    std::optional<Rng> bestFreshStream;
-    double bestReturn = poolBest >= 0 ? pool.returnOf(poolBest) : -std::numeric_limits<double>::infinity();
-    bool haveBest = poolBest >= 0;
+    // The alternatives offered, numbered 0..K−1: the pool's best other trajectory from the same start (when there is
+    // one), then the correctionTrials fresh rollouts. The best by return under w* and the best as the teacher judges
+    // (the same unless myopic), first among equals; a fresh one is kept as the stream state it was drawn from and
+    // its Φ, so that only the answer is materialised.
+    const int offered = (poolBest >= 0 ? 1 : 0) + settings.correctionTrials;
+    if (offered == 0) continue;
+    struct Best {
+      int alternative = -1;
+      double value = -std::numeric_limits<double>::infinity();
+      std::optional<Rng> stream;
+      Vector features;
+    };
+    Best best;
+    Best judged;
+    if (poolBest >= 0) {
+      best = {0, pool.returnOf(poolBest), std::nullopt, pool.feature(poolBest).transpose()};
+      judged = best;
+      if (myopic) judged.value = judgedReturn(pool.states(poolBest), 0.0);
+    }
+    const Rng trialsStart = rng;
     for (int trial = 0; trial < settings.correctionTrials; ++trial) {
       const Rng before = rng;
-      kernel.run(start, pool.length(i), rng, phi.data());
+      kernel.run(start, length, rng, phi.data());
+      const int alternative = (poolBest >= 0 ? 1 : 0) + trial;
       const double r = detail::orderedDot(trueReward, phi.data());
-      if (!haveBest || r > bestReturn) {  // strictly better replaces
-        haveBest = true;
-        bestReturn = r;
-        bestIndex = -1;
-        bestFreshStream = before;
-        bestFeatures = phi;
+      if (best.alternative < 0 || r > best.value) best = {alternative, r, before, phi};  // strictly better replaces
+      if (myopic) {
+        Rng replay = before;
+        const double j = judgedReturn(randomRollout(mdp, start, length, replay).states(), 0.0);
+        if (judged.alternative < 0 || j > judged.value) judged = {alternative, j, before, phi};
       }
     }
-    if (!haveBest) continue;
-    const double gain = bestReturn - pool.returnOf(i);
-    if (gain == 0.0) continue;                                                 // nothing to prefer
-    if (sampleBinaryChoice(beta, gain, rng) != BinaryChoice::First) continue;  // the teacher keeps ξ_R
-    if (bestIndex >= 0) bestFeatures = pool.feature(bestIndex).transpose();
-    Vector v = bestFeatures - pool.feature(i).transpose();
+    if (!myopic) judged = best;
+    const double gain = best.value - pool.returnOf(i);
+    const double judgedGain = judged.value - judgedReturn(pool.states(i), pool.returnOf(i));
+    // A mistake replaces the rational answer below; every other model decides correct-versus-keep itself.
+    const BinaryDecision decision =
+        decideBinary(mistakes ? TeacherModel::rational() : teacher, gain, judgedGain, rng);
+    const int rationalAnswer = gain > 0.0 ? best.alternative : -1;  // −1: keep ξ_R
+    const bool corrects = decision.answer == BinaryAnswer::First || decision.answer == BinaryAnswer::Equal;
+    int answer = corrects ? judged.alternative : -1;
+    if (mistakes && mistakeStrikes(teacher, rng)) {
+      // Another of the K + 1 answers, uniformly: k ∈ [0, K) over {−1, 0, …, K−1} without the rational one.
+      int k = static_cast<int>(rng.below(static_cast<std::uint64_t>(offered))) - 1;
+      if (k >= rationalAnswer) ++k;
+      answer = k;
+    }
+    if (answer < 0) continue;  // the teacher keeps ξ_R
+    if (decision.answer == BinaryAnswer::Equal && settings.equalAnswers == EqualAnswers::None) continue;
+
+    // Materialise alternative `answer`: the pool's, or fresh trial t replayed from the trials' first stream state.
+    int poolIndex = -1;
+    Vector features;
+    std::optional<Rng> stream;
+    if (answer == best.alternative || answer == judged.alternative) {
+      const Best& chosen = answer == best.alternative ? best : judged;
+      features = chosen.features;
+      stream = chosen.stream;
+      if (!stream) poolIndex = poolBest;
+    } else if (poolBest >= 0 && answer == 0) {
+      poolIndex = poolBest;
+      features = pool.feature(poolBest).transpose();
+    } else {
+      Rng replay = trialsStart;
+      for (int t = 0; t < answer - (poolBest >= 0 ? 1 : 0); ++t) kernel.run(start, length, replay, phi.data());
+      stream = replay;
+      kernel.run(start, length, replay, phi.data());
+      features = phi;
+    }
+    Vector v = features - pool.feature(i).transpose();
     if (v.norm() < tolerance::kZeroRow) continue;
     Atom atom;
     atom.environment = environment;
-    atom.payload = CorrectionAtom{
-        i, bestIndex >= 0 ? pool.trajectory(bestIndex) : randomRollout(mdp, start, pool.length(i), *bestFreshStream),
-        bestIndex};
-    atom.rows.push_back(std::move(v));
-    atom.beta = beta;
+    if (poolIndex >= 0) {
+      atom.payload = CorrectionAtom{i, pool.trajectory(poolIndex), poolIndex};
+    } else {
+      Rng replay = *stream;
+      atom.payload = CorrectionAtom{i, randomRollout(mdp, start, length, replay), -1};
+    }
+    atom.rows.push_back(v);
+    if (decision.answer == BinaryAnswer::Equal) atom.rows.push_back(-v);
+    detail::stampTeacher(atom, teacher,
+                         decision.answer == BinaryAnswer::Equal ? TeacherAnswer::Equal
+                         : answer == rationalAnswer             ? TeacherAnswer::AsRational
+                                                                : TeacherAnswer::Changed);
     atom.consistentWithTruth = rowsConsistentWith(atom.rows, trueReward);
     atoms.push_back(std::move(atom));
   }

@@ -1,18 +1,23 @@
 #include "hscot/feedback/Demonstration.hpp"
 
+#include "JudgedReturn.hpp"
 #include "PayloadJson.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
 #include "hscot/feedback/ModalityTable.hpp"
 #include "hscot/feedback/Rollout.hpp"
 #include "hscot/feedback/Teacher.hpp"
+#include "hscot/mdp/ValueIteration.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace hscot {
 namespace {
+
+constexpr double kRationalBeta = std::numeric_limits<double>::infinity();
 
 bool isOptimal(const SolvedEnvironment& solved, StateId s, ActionId a) {
   const auto& optimal = solved.optimal.optimalActions[static_cast<std::size_t>(s)];
@@ -37,17 +42,62 @@ void requireSolvedFor(const Mdp& mdp, const SolvedEnvironment& solved) {
   requireEqual(solved.successorFeatures.numActions, mdp.numActions(), where + ": ψ action count");
 }
 
-// One atom from the demonstrated (state, action) pairs; nothing when they give no row.
+/// What the teacher model says at one state: the action shown, whether the state is skipped (skip:δ), and how the
+/// answer relates to the rational teacher's.
+struct StateAnswer {
+  ActionId action = 0;
+  bool skipped = false;
+  TeacherAnswer provenance = TeacherAnswer::AsRational;
+};
+
+/// The gap between the best action value and the best value of an action that is not optimal; +∞ when every action
+/// is optimal.
+double optimalityGap(const SolvedEnvironment& solved, StateId s) {
+  const std::span<const double> q = qRow(solved, s);
+  double best = -std::numeric_limits<double>::infinity();
+  double second = -std::numeric_limits<double>::infinity();
+  for (ActionId a = 0; a < static_cast<ActionId>(q.size()); ++a) {
+    const double value = q[static_cast<std::size_t>(a)];
+    if (isOptimal(solved, s, a)) best = std::max(best, value);
+    else second = std::max(second, value);
+  }
+  return best - second;
+}
+
+// One atom from the demonstrated (state, action) pairs; nothing when they give no row. An equal:δ teacher calls the
+// actions b with Q*(s,b) ≥ max Q*(s,·) − δ (not tied) "as good" as the one shown: their rows come as the pair
+// ±(ψ(s,a) − ψ(s,b)) (EqualAnswers::Pair) or not at all (None).
 void emitAtom(std::vector<Atom>& atoms, const Mdp& mdp, const SolvedEnvironment& solved, const Vector& trueReward,
-              int environment, const FeedbackSettings& settings, DemonstrationAtom demo) {
+              int environment, const FeedbackSettings& settings, DemonstrationAtom demo, TeacherAnswer provenance) {
+  const TeacherModel& teacher = settings.teacher[Modality::Demonstration];
+  const bool equal = teacher.kind == TeacherModelKind::Equal;
   Atom atom;
   atom.environment = environment;
-  atom.beta = settings.betaOf(Modality::Demonstration);
   for (std::size_t k = 0; k < demo.states.size(); ++k) {
-    std::vector<Vector> rows = demonstrationRows(mdp, solved, demo.states[k], demo.actions[k], settings.demoTieRows);
-    for (Vector& row : rows) atom.rows.push_back(std::move(row));
+    const StateId s = demo.states[k];
+    const ActionId a = demo.actions[k];
+    if (!equal) {
+      for (Vector& row : demonstrationRows(mdp, solved, s, a, settings.demoTieRows)) atom.rows.push_back(std::move(row));
+      continue;
+    }
+    // demonstrationRows' loop, with the actions within δ of the best paired.
+    const std::span<const double> q = qRow(solved, s);
+    const double best = *std::max_element(q.begin(), q.end());
+    const SuccessorFeatures& psi = solved.successorFeatures;
+    for (ActionId b = 0; b < mdp.numActions(); ++b) {
+      if (b == a || (!settings.demoTieRows && demonstrationTied(solved, s, a, b))) continue;
+      Vector v = (psi.at(s, a) - psi.at(s, b)).transpose();
+      if (v.norm() < tolerance::kZeroRow) continue;
+      if (q[static_cast<std::size_t>(b)] >= best - teacher.parameter) {
+        provenance = TeacherAnswer::Equal;
+        if (settings.equalAnswers == EqualAnswers::None) continue;
+        atom.rows.push_back(-v);
+      }
+      atom.rows.push_back(std::move(v));
+    }
   }
   if (atom.rows.empty()) return;
+  detail::stampTeacher(atom, teacher, provenance);
   atom.consistentWithTruth = rowsConsistentWith(atom.rows, trueReward);
   atom.payload = std::move(demo);
   atoms.push_back(std::move(atom));
@@ -84,20 +134,51 @@ std::vector<Atom> generateDemonstrationAtoms(const Mdp& mdp, const SolvedEnviron
                                              int environment, const FeedbackSettings& settings, Rng& rng) {
   requireSolvedFor(mdp, solved);
   requireRewardWeights(mdp, trueReward, "demonstrations (true reward)");
-  const double beta = settings.betaOf(Modality::Demonstration);
+  const TeacherModel& teacher = settings.teacher[Modality::Demonstration];
   std::vector<StateId> nonTerminal;
   for (StateId s = 0; s < mdp.numStates(); ++s)
     if (!mdp.isTerminal(s)) nonTerminal.push_back(s);
   std::vector<Atom> atoms;
   if (nonTerminal.empty()) return atoms;
 
-  auto chooseAction = [&](StateId s, Rng& r) {
-    return sampleDemonstratorAction(beta, qRow(solved, s), solved.optimal.optimalActions[static_cast<std::size_t>(s)],
-                                    r);
+  // A myopic teacher acts optimally in the same MDP solved with its own discount γ'.
+  std::vector<std::vector<ActionId>> myopicOptimal;
+  if (teacher.kind == TeacherModelKind::Myopic)
+    myopicOptimal = solveValueIteration(withDiscount(mdp, teacher.parameter), trueReward).optimalActions;
+
+  const auto answerAt = [&](StateId s, Rng& r) {
+    const auto& optimal = solved.optimal.optimalActions[static_cast<std::size_t>(s)];
+    StateAnswer answer;
+    switch (teacher.kind) {
+      case TeacherModelKind::Boltzmann:
+        answer.action = sampleDemonstratorAction(teacher.parameter, qRow(solved, s), optimal, r);
+        break;
+      case TeacherModelKind::Myopic:
+        answer.action = sampleDemonstratorAction(kRationalBeta, qRow(solved, s),
+                                                 myopicOptimal[static_cast<std::size_t>(s)], r);
+        break;
+      case TeacherModelKind::Skip:
+        answer.skipped = optimalityGap(solved, s) < teacher.parameter;
+        answer.action = sampleDemonstratorAction(kRationalBeta, qRow(solved, s), optimal, r);
+        break;
+      default:
+        answer.action = sampleDemonstratorAction(kRationalBeta, qRow(solved, s), optimal, r);
+        if (mdp.numActions() > 1 && mistakeStrikes(teacher, r)) {  // another action, uniformly
+          auto other = static_cast<ActionId>(r.below(static_cast<std::uint64_t>(mdp.numActions() - 1)));
+          if (other >= answer.action) ++other;
+          answer.action = other;
+        }
+        break;
+    }
+    if (!isOptimal(solved, s, answer.action)) answer.provenance = TeacherAnswer::Changed;
+    return answer;
   };
+  auto chooseAction = [&](StateId s, Rng& r) { return answerAt(s, r).action; };
   auto demonstrateState = [&](StateId s) {
-    const ActionId a = chooseAction(s, rng);
-    emitAtom(atoms, mdp, solved, trueReward, environment, settings, DemonstrationAtom{{s}, {a}});
+    const StateAnswer answer = answerAt(s, rng);
+    if (answer.skipped) return;
+    emitAtom(atoms, mdp, solved, trueReward, environment, settings, DemonstrationAtom{{s}, {answer.action}},
+             answer.provenance);
   };
 
   switch (settings.demoCandidates) {
@@ -115,9 +196,13 @@ std::vector<Atom> generateDemonstrationAtoms(const Mdp& mdp, const SolvedEnviron
         const StateId start = nonTerminal[static_cast<std::size_t>(rng.below(nonTerminal.size()))];
         const Trajectory shown = policyRollout(mdp, start, settings.demoLength, rng, chooseAction);
         DemonstrationAtom demo;
+        TeacherAnswer provenance = TeacherAnswer::AsRational;
         for (int t = 0; t < shown.length(); ++t) {
           const StateId s = shown.states()[static_cast<std::size_t>(t)];
           const ActionId a = shown.actions()[static_cast<std::size_t>(t)];
+          // skip:δ leaves out the steps it would not answer; the walk goes on with the action shown.
+          if (teacher.kind == TeacherModelKind::Skip && optimalityGap(solved, s) < teacher.parameter) continue;
+          if (!isOptimal(solved, s, a)) provenance = TeacherAnswer::Changed;
           bool seen = false;
           for (std::size_t j = 0; j < demo.states.size() && !seen; ++j)
             seen = demo.states[j] == s && demo.actions[j] == a;
@@ -125,7 +210,8 @@ std::vector<Atom> generateDemonstrationAtoms(const Mdp& mdp, const SolvedEnviron
           demo.states.push_back(s);
           demo.actions.push_back(a);
         }
-        emitAtom(atoms, mdp, solved, trueReward, environment, settings, std::move(demo));
+        if (demo.states.empty()) continue;
+        emitAtom(atoms, mdp, solved, trueReward, environment, settings, std::move(demo), provenance);
       }
       break;
   }

@@ -2,6 +2,7 @@
 
 #include "DistinctDraws.hpp"
 #include "FeatureSum.hpp"
+#include "JudgedReturn.hpp"
 #include "PayloadJson.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
@@ -9,6 +10,7 @@
 #include "hscot/feedback/Teacher.hpp"
 
 #include <cmath>
+#include <optional>
 
 namespace hscot {
 namespace {
@@ -112,7 +114,10 @@ std::vector<Atom> generateEStopAtoms(const Mdp& mdp, const TrajectoryPool& pool,
     throwInvalid("generateEStopAtoms: the pool was drawn in Mdp '{}', not in the given Mdp '{}'", pool.mdp().name(),
                  mdp.name());
   const bool reference = settings.estopRule == EStopRule::Reference;
-  const double beta = reference ? settings.estopReferenceBeta : settings.betaOf(Modality::EStop);
+  const TeacherModel& teacher = settings.teacher[Modality::EStop];
+  // A myopic teacher judges halting on the same MDP with its own discount.
+  const std::optional<Mdp> judging =
+      teacher.kind == TeacherModelKind::Myopic ? std::optional<Mdp>(withDiscount(mdp, teacher.parameter)) : std::nullopt;
   const auto count = std::min(static_cast<std::size_t>(queries), static_cast<std::size_t>(pool.size()));
   std::vector<double> stepRewards;
   detail::DistinctDraws draws(static_cast<std::size_t>(pool.size()));
@@ -121,29 +126,53 @@ std::vector<Atom> generateEStopAtoms(const Mdp& mdp, const TrajectoryPool& pool,
     if (pool.length(i) < 1) continue;
     const Trajectory rollout = pool.trajectory(i);
     const std::span<const StateId> states(rollout.states());
-    int haltTime = 0;
-    Vector v;
+    const int length = pool.length(i);
+    Atom atom;
+    atom.environment = environment;
     if (reference) {
       stepRewards.clear();
       for (std::size_t k = 1; k < states.size(); ++k)
         stepRewards.push_back(detail::orderedDot(
             trueReward, mdp.features().data() + static_cast<std::size_t>(states[k]) * trueReward.size()));
-      haltTime = referenceHaltTime(stepRewards, beta);
-      if (haltTime >= pool.length(i)) continue;  // the authors' "no constraint"
-      v = estopRow(mdp, states, haltTime, settings.estopHalt);
+      const int haltTime = referenceHaltTime(stepRewards, settings.estopReferenceBeta);
+      if (haltTime >= length) continue;  // the authors' "no constraint"
+      const HaltChoice rational = bestHalt(mdp, states, trueReward, settings.estopHalt);
+      atom.payload = EStopAtom{i, haltTime, settings.estopHalt};
+      atom.rows.push_back(estopRow(mdp, states, haltTime, settings.estopHalt));
+      detail::stampTeacher(atom, TeacherModel::boltzmann(settings.estopReferenceBeta),
+                           rational.gain > 0.0 && rational.haltTime == haltTime ? TeacherAnswer::AsRational
+                                                                                : TeacherAnswer::Changed);
     } else {
-      const HaltChoice choice = bestHalt(mdp, states, trueReward, settings.estopHalt);
-      if (choice.gain == 0.0) continue;  // no preference between halting and continuing
-      if (sampleBinaryChoice(beta, choice.gain, rng) != BinaryChoice::First) continue;  // the teacher lets it run
-      haltTime = choice.haltTime;
-      v = estopRow(mdp, states, haltTime, settings.estopHalt);
+      // The answers: "never" (−1) or a halt time t ∈ [0, L). The rational one halts at the best t iff that gains.
+      const HaltChoice best = bestHalt(mdp, states, trueReward, settings.estopHalt);
+      const int rationalAnswer = best.gain > 0.0 ? best.haltTime : -1;
+      HaltChoice judged = best;
+      if (judging) {
+        judged = bestHalt(*judging, states, trueReward, settings.estopHalt);
+        judged.gain = detail::orderedDot(trueReward, estopRow(*judging, states, judged.haltTime, settings.estopHalt).data());
+      }
+      // A mistake replaces the rational answer below; every other model decides halt-versus-continue itself.
+      const bool mistakes = teacher.kind == TeacherModelKind::Mistake;
+      const BinaryDecision decision =
+          decideBinary(mistakes ? TeacherModel::rational() : teacher, best.gain, judged.gain, rng);
+      int answer = decision.answer == BinaryAnswer::First || decision.answer == BinaryAnswer::Equal ? judged.haltTime : -1;
+      if (mistakes && mistakeStrikes(teacher, rng)) {
+        // Another of the L + 1 answers, uniformly: k ∈ [0, L) over {−1, 0, …, L−1} without the rational one.
+        int k = static_cast<int>(rng.below(static_cast<std::uint64_t>(length))) - 1;
+        if (k >= rationalAnswer) ++k;
+        answer = k;
+      }
+      if (answer < 0) continue;  // the teacher lets it run: no atom
+      if (decision.answer == BinaryAnswer::Equal && settings.equalAnswers == EqualAnswers::None) continue;
+      atom.payload = EStopAtom{i, answer, settings.estopHalt};
+      atom.rows.push_back(estopRow(mdp, states, answer, settings.estopHalt));
+      if (decision.answer == BinaryAnswer::Equal) atom.rows.push_back(-atom.rows.front());
+      detail::stampTeacher(atom, teacher,
+                           decision.answer == BinaryAnswer::Equal ? TeacherAnswer::Equal
+                           : answer == rationalAnswer             ? TeacherAnswer::AsRational
+                                                                  : TeacherAnswer::Changed);
     }
-    if (v.norm() < tolerance::kZeroRow) continue;
-    Atom atom;
-    atom.environment = environment;
-    atom.payload = EStopAtom{i, haltTime, settings.estopHalt};
-    atom.rows.push_back(std::move(v));
-    atom.beta = beta;
+    if (atom.rows.front().norm() < tolerance::kZeroRow) continue;
     atom.consistentWithTruth = rowsConsistentWith(atom.rows, trueReward);
     atoms.push_back(std::move(atom));
   }

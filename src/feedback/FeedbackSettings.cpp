@@ -47,11 +47,15 @@ void FeedbackSettings::validate() const {
   if (estopRule != EStopRule::BestHaltedReturn && estopRule != EStopRule::Reference)
     throwInvalid("FeedbackSettings.estopRule: value {} is not a choice, expected 0..1", static_cast<int>(estopRule));
   for (const Modality m : kAllModalities) {
-    const double b = betaOf(m);
-    if (!(b > 0.0) || (std::isfinite(b) && b > kMaxFiniteBeta))
-      throwInvalid("FeedbackSettings.beta[{}]: got {:.6g}, expected 0 < β ≤ {:g}, or inf for the rational teacher",
-                   toString(m), b, kMaxFiniteBeta);
+    try {
+      validateTeacherModel(teacher[m]);
+    } catch (const std::invalid_argument& error) {
+      throwInvalid("FeedbackSettings.teacher[{}]: {}", toString(m), error.what());
+    }
   }
+  if (equalAnswers != EqualAnswers::Pair && equalAnswers != EqualAnswers::None)
+    throwInvalid("FeedbackSettings.equalAnswers: value {} is not a choice, expected 0..1",
+                 static_cast<int>(equalAnswers));
   if (!(estopReferenceBeta > 0.0) || !(estopReferenceBeta <= kMaxFiniteBeta))
     throwInvalid("FeedbackSettings.estopReferenceBeta: got {:.6g}, expected 0 < β ≤ {:g}", estopReferenceBeta,
                  kMaxFiniteBeta);

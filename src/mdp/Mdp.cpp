@@ -145,4 +145,10 @@ void requireRewardWeights(const Mdp& mdp, const Vector& w, std::string_view what
     if (!std::isfinite(w(k))) throwInvalid("{}: reward weight {} is {}, expected a finite number", what, k, w(k));
 }
 
+Mdp withDiscount(const Mdp& mdp, double gamma) {
+  MdpSpec spec = mdp.spec();
+  spec.gamma = gamma;
+  return Mdp(std::move(spec));
+}
+
 }  // namespace hscot

@@ -106,6 +106,8 @@ Json runJson(const MethodRun& run, const CellResult& cell) {
     a["rows"] = rows;
     a["universe_elements"] =
         cell.universe.atomElements[static_cast<std::size_t>(chosen.environment)][static_cast<std::size_t>(chosen.atom)];
+    a["teacher"] = toString(atom.teacher);
+    a["answer"] = std::string(toString(atom.answer));
     a["consistent_with_truth"] = atom.consistentWithTruth;
     atoms.push_back(std::move(a));
   }

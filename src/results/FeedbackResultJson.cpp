@@ -36,6 +36,8 @@ Json toJson(const FeedbackRunResult& result) {
       Json a;
       a["modality"] = std::string(toString(atom.modality()));
       a["beta"] = betaJson(atom.beta);
+      a["teacher"] = toString(atom.teacher);
+      a["answer"] = std::string(toString(atom.answer));
       a["consistent_with_truth"] = atom.consistentWithTruth;
       a["payload"] = payloadJson(atom.payload, referenced);
       Json rows = Json::array();

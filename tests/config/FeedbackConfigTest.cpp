@@ -4,6 +4,7 @@
 
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -90,7 +91,44 @@ TEST(FeedbackConfig, InfinityIsTheRationalTeacher) {
   EXPECT_TRUE(std::isinf(config.feedback.betaOf(Modality::Demonstration)));
 }
 
+TEST(FeedbackConfig, TeacherModelsPerModality) {
+  const FeedbackConfig config = parseFeedbackConfig(
+      "[feedback]\nequal_answers = \"none\"\n[feedback.teacher]\ncomparison = \"mistake:0.1\"\nestop = \"equal:0.5\"\n"
+      "[feedback.beta]\ndemonstration = 2\n",
+      "t.toml");
+  EXPECT_EQ(config.feedback.teacher[Modality::Comparison], TeacherModel::mistake(0.1));
+  EXPECT_EQ(config.feedback.teacher[Modality::EStop], TeacherModel::equal(0.5));
+  EXPECT_EQ(config.feedback.teacher[Modality::Demonstration], TeacherModel::boltzmann(2.0));
+  EXPECT_EQ(config.feedback.teacher[Modality::Correction], TeacherModel::rational());
+  EXPECT_EQ(config.feedback.equalAnswers, EqualAnswers::None);
+  // The table as result files record it reads back to the same settings (β and teacher both written).
+  const nlohmann::ordered_json table = feedbackTableJson(config.feedback);
+  EXPECT_EQ(table["teacher"]["comparison"], "mistake:0.1");
+  EXPECT_EQ(table["beta"]["demonstration"], 2.0);
+  const FeedbackConfig again = parseFeedbackConfig(
+      "[feedback]\nequal_answers = \"none\"\n[feedback.teacher]\ndemonstration = \"boltzmann:2\"\n"
+      "comparison = \"mistake:0.1\"\nestop = \"equal:0.5\"\ncorrection = \"rational\"\n[feedback.beta]\n"
+      "demonstration = 2\n",
+      "t.toml");
+  EXPECT_EQ(again.feedback.teacher, config.feedback.teacher);
+}
+
 TEST(FeedbackConfig, ErrorsNameTheFileAndTheKey) {
+  EXPECT_NE(feedbackConfigError("[feedback.teacher]\ncomparison = \"mistake:2\"\n")
+                .find("test.toml: feedback.teacher.comparison: mistake: p must be in [0, 1); got 2"),
+            std::string::npos);
+  EXPECT_NE(feedbackConfigError("[feedback.teacher]\ncomparison = \"sloppy\"\n").find("unknown teacher model"),
+            std::string::npos);
+  EXPECT_NE(feedbackConfigError("[feedback.teacher]\ncomparison = 3\n").find("feedback.teacher.comparison: expected"),
+            std::string::npos);
+  EXPECT_NE(feedbackConfigError("[feedback.teacher]\ncomparison = \"mistake:0.1\"\n[feedback.beta]\ncomparison = 2\n")
+                .find("contradicts feedback.beta.comparison = boltzmann:2"),
+            std::string::npos);
+  EXPECT_NE(feedbackConfigError("[feedback.estop]\nrule = \"reference\"\n[feedback.teacher]\nestop = \"skip:1\"\n")
+                .find("cannot answer under feedback.estop.rule"),
+            std::string::npos);
+  EXPECT_NE(feedbackConfigError("[feedback]\nequal_answers = \"both\"\n").find("feedback.equal_answers"),
+            std::string::npos);
   EXPECT_NE(feedbackConfigError("[feedback]\ntrajs_per_stat = 3\n").find("test.toml: unknown key 'feedback.trajs_per_stat'"),
             std::string::npos);
   EXPECT_NE(feedbackConfigError("[feedbak]\n").find("unknown key 'feedbak'"), std::string::npos);

@@ -124,7 +124,9 @@ void expectSameAtoms(std::span<const Atom> a, std::span<const Atom> b) {
 TEST(CandidateGenerator, SameSeedSameAtomsWithOneOrTwoThreads) {
   const auto& fixture = testing::registryFixture("gridworld");
   FeedbackSettings settings = testing::smallSettings(300);
-  settings.beta = {2.0, 1.0, 1.0, 1.0};  // Boltzmann teachers draw more numbers: a stricter check
+  // Boltzmann teachers draw more numbers: a stricter check.
+  settings.teacher = {TeacherModel::boltzmann(2.0), TeacherModel::boltzmann(1.0), TeacherModel::boltzmann(1.0),
+                      TeacherModel::boltzmann(1.0)};
   const std::vector<int> training{0, 1, 2, 3, 4, 5};
   for (const std::uint64_t seed : testSeeds(2)) {
     SCOPED_TRACE(seedTrace(seed));
@@ -149,7 +151,7 @@ TEST(CandidateGenerator, SameSeedSameAtomsWithOneOrTwoThreads) {
 TEST(CandidateGenerator, RequestingAnotherModalityChangesNoOtherModalitysAtoms) {
   const auto& fixture = testing::registryFixture("lavaworld");
   FeedbackSettings all = testing::smallSettings(200);
-  all.beta = {1.0, 1.0, 1.0, 1.0};
+  all.teacher = PerModality<TeacherModel>::filled(TeacherModel::boltzmann(1.0));
   const std::vector<int> training{5, 30, 44};
   const CandidateAtoms full = generateCandidateAtoms(fixture.family, fixture.solved, training, all, 9, 2);
   for (const Modality m : kAllModalities) {
@@ -189,7 +191,7 @@ TEST(CandidateGenerator, UsesTheDocumentedStreams) {
   // Pool: Rng(seed).child("pool", {k}); modality m: Rng(seed).child("feedback", {k, m}) — rebuilt by hand here.
   const auto& fixture = testing::registryFixture("gridworld");
   FeedbackSettings settings = testing::smallSettings(40);
-  settings.beta = {1.0, 1.0, 1.0, 1.0};
+  settings.teacher = PerModality<TeacherModel>::filled(TeacherModel::boltzmann(1.0));
   const std::uint64_t seed = 77;
   const int k = 6;
   const CandidateAtoms candidates = generateCandidateAtoms(fixture.family, fixture.solved, {k}, settings, seed, 1);
@@ -205,7 +207,8 @@ TEST(CandidateGenerator, UsesTheDocumentedStreams) {
   expectSameAtoms(env.atomsOf(Modality::Demonstration),
                   generateDemonstrationAtoms(mdp, fixture.solved[k], w, 0, settings, demo));
   Rng comparison = stream(Modality::Comparison);
-  expectSameAtoms(env.atomsOf(Modality::Comparison), generateComparisonAtoms(pool, w, 0, 40, 1.0, comparison));
+  expectSameAtoms(env.atomsOf(Modality::Comparison),
+                  generateComparisonAtoms(pool, w, 0, 40, TeacherModel::boltzmann(1.0), EqualAnswers::Pair, comparison));
   Rng estop = stream(Modality::EStop);
   expectSameAtoms(env.atomsOf(Modality::EStop), generateEStopAtoms(mdp, pool, w, 0, 40, settings, estop));
   Rng correction = stream(Modality::Correction);

@@ -25,7 +25,7 @@ TEST(Comparison, RationalTeacherPrefersTheHigherReturn) {
     SCOPED_TRACE(seedTrace(seed));
     Rng rng(seed);
     const std::vector<Atom> atoms =
-        generateComparisonAtoms(pool, w, 5, 300, std::numeric_limits<double>::infinity(), rng);
+        generateComparisonAtoms(pool, w, 5, 300, TeacherModel::rational(), EqualAnswers::Pair, rng);
     EXPECT_LE(atoms.size(), 300U);
     EXPECT_GT(atoms.size(), 200U);  // exact ties are rare but possible (equal colour sequences)
     for (const Atom& atom : atoms) {
@@ -47,9 +47,11 @@ TEST(Comparison, ExactTiesGiveNoAtomAndConsumeTheQuery) {
   const Vector zero = Vector::Zero(mdp.featureDim());  // every return is 0: every pair is a tie
   const TrajectoryPool pool = TrajectoryPool::build(mdp, zero, {3, 20}, Rng(1).child("pool", {0}));
   Rng rng(8);
-  EXPECT_TRUE(generateComparisonAtoms(pool, zero, 0, 50, 1.0, rng).empty());
-  EXPECT_TRUE(generateComparisonAtoms(TrajectoryPool(), zero, 0, 50, 1.0, rng).empty());
-  EXPECT_THROW((void)generateComparisonAtoms(pool, zero, 0, -1, 1.0, rng), std::invalid_argument);
+  const TeacherModel boltzmann = TeacherModel::boltzmann(1.0);
+  EXPECT_TRUE(generateComparisonAtoms(pool, zero, 0, 50, boltzmann, EqualAnswers::Pair, rng).empty());
+  EXPECT_TRUE(generateComparisonAtoms(TrajectoryPool(), zero, 0, 50, boltzmann, EqualAnswers::Pair, rng).empty());
+  EXPECT_THROW((void)generateComparisonAtoms(pool, zero, 0, -1, boltzmann, EqualAnswers::Pair, rng),
+               std::invalid_argument);
 }
 
 TEST(Comparison, BoltzmannMistakesOccurAtTheBradleyTerryRate) {
@@ -67,7 +69,8 @@ TEST(Comparison, BoltzmannMistakesOccurAtTheBradleyTerryRate) {
       const TrajectoryPool pool =
           TrajectoryPool::build(fixture.family.mdps[k], w, {10, 60}, Rng(seed).child("pool", {k}));
       Rng rng = Rng(seed).child("comparison", {k});
-      for (const Atom& atom : generateComparisonAtoms(pool, w, 0, 300, beta, rng)) {
+      for (const Atom& atom :
+           generateComparisonAtoms(pool, w, 0, 300, TeacherModel::boltzmann(beta), EqualAnswers::Pair, rng)) {
         const auto& c = std::get<ComparisonAtom>(atom.payload);
         const double gap = std::abs(pool.returnOf(c.preferred) - pool.returnOf(c.other));
         bound.add(logistic(-beta * gap));

@@ -102,7 +102,7 @@ TEST(Correction, BoltzmannAcceptsAtTheBradleyTerryRate) {
   const double beta = 1.0;
   FeedbackSettings settings;
   settings.correctionTrials = 0;
-  settings.beta[Modality::Correction] = beta;
+  settings.teacher[Modality::Correction] = TeacherModel::boltzmann(beta);
   for (const std::uint64_t seed : testSeeds(3)) {
     SCOPED_TRACE(seedTrace(seed));
     testing::CountBound wrongBound;

@@ -157,7 +157,7 @@ TEST(Demonstration, CandidateModes) {
 TEST(Demonstration, NoisyDemonstratorClaimsItsActionIsOptimal) {
   const auto& fixture = testing::registryFixture("gridworld");
   FeedbackSettings settings;
-  settings.beta[Modality::Demonstration] = 1.0;
+  settings.teacher[Modality::Demonstration] = TeacherModel::boltzmann(1.0);
   std::size_t wrong = 0;
   std::size_t total = 0;
   for (std::size_t k = 0; k < 10; ++k) {

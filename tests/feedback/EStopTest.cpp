@@ -195,7 +195,7 @@ TEST(EStop, BoltzmannHaltsAtTheHaltVersusContinueRate) {
   const Vector& w = fixture.family.trueReward;
   const double beta = 1.0;
   FeedbackSettings settings;
-  settings.beta[Modality::EStop] = beta;
+  settings.teacher[Modality::EStop] = TeacherModel::boltzmann(beta);
   for (const std::uint64_t seed : testSeeds(3)) {
     SCOPED_TRACE(seedTrace(seed));
     testing::CountBound wrongBound;

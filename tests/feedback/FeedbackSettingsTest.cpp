@@ -48,8 +48,8 @@ TEST(FeedbackSettings, ValidateNamesTheBadSetting) {
       {[](FeedbackSettings& s) { s.demoCandidates = static_cast<DemonstrationCandidates>(9); }, "demoCandidates"},
       {[](FeedbackSettings& s) { s.estopHalt = static_cast<EStopHalt>(9); }, "estopHalt"},
       {[](FeedbackSettings& s) { s.estopRule = static_cast<EStopRule>(9); }, "estopRule"},
-      {[](FeedbackSettings& s) { s.beta[Modality::EStop] = 0.0; }, "beta[estop]: got 0"},
-      {[](FeedbackSettings& s) { s.beta[Modality::Comparison] = std::nan(""); }, "beta[comparison]"},
+      {[](FeedbackSettings& s) { s.teacher[Modality::EStop] = {TeacherModelKind::Boltzmann, 0.0}; }, "teacher[estop]: boltzmann: β must be in"},
+      {[](FeedbackSettings& s) { s.teacher[Modality::Comparison] = TeacherModel::mistake(std::nan("")); }, "teacher[comparison]: mistake: p must be in [0, 1)"},
       {[](FeedbackSettings& s) { s.estopReferenceBeta = std::numeric_limits<double>::infinity(); },
        "estopReferenceBeta"},
   };

@@ -6,10 +6,13 @@
 //   [environment]  family = "gridworld" (a named configuration or a family kind), seed = 1337, count = 0 (all
 //                  members), heldout_fraction = 0.2, name (the family's; default: family), true_reward = [...], and
 //                  any parameter of the family's kind (env/FamilyKind.hpp; `hscot env list`)
-//   [feedback]     modalities = [...], trajs_per_state, max_horizon, total_budget, correction_trials
+//   [feedback]     modalities = [...], trajs_per_state, max_horizon, total_budget, correction_trials,
+//                  equal_answers = "pair" | "none"
 //   [feedback.demonstration]  candidates = "every-state" | "sampled-states" | "trajectories", count, length, tie_rows
 //   [feedback.estop]          halt = "stay" | "truncate", rule = "best-halted-return" | "reference"
-//   [feedback.beta]           demonstration, comparison, estop, correction  (inf = the rational teacher)
+//   [feedback.teacher]        demonstration, comparison, estop, correction = "rational" | "boltzmann:β" |
+//                             "mistake:p" | "skip:δ" | "equal:δ" | "myopic:γ'"  (feedback/TeacherModel.hpp)
+//   [feedback.beta]           the same four: a Boltzmann teacher's β (inf = the rational teacher)
 //   [run]          threads = 0 (every core)
 
 #include "hscot/env/EnvironmentFamily.hpp"
@@ -53,8 +56,8 @@ struct FeedbackConfig {
 /// Reads and parses a file. Throws std::invalid_argument naming the file.
 [[nodiscard]] FeedbackConfig readFeedbackConfig(const std::filesystem::path& path);
 
-/// The [feedback] table as JSON, with the reader's key names and sub-tables (demonstration, estop, beta; β null for
-/// the rational teacher, an absent key in TOML): parseFeedbackConfig reads the same keys back to the same settings.
+/// The [feedback] table as JSON, with the reader's key names and sub-tables (demonstration, estop, beta, teacher; β
+/// null for every teacher but a Boltzmann one, an absent key in TOML): parseFeedbackConfig reads the same keys back to the same settings.
 [[nodiscard]] nlohmann::ordered_json feedbackTableJson(const FeedbackSettings& settings);
 
 /// The settings a result file records (its "settings" object): {"environment": {"count", "heldout_fraction"},

@@ -87,9 +87,13 @@ struct Atom {
   AtomPayload payload;  ///< what the teacher said; its alternative is the atom's modality
   std::vector<Vector> rows;  ///< each v means w·v ≥ 0 (preferred minus other), not normalised, never zero
   double beta = 0.0;  ///< the rationality of the teacher who gave it (+∞ = rational; EStopRule::Reference: its β)
+  TeacherModel teacher;  ///< the model of the teacher who gave it (feedback/TeacherModel.hpp)
+  /// How the answer relates to the rational teacher's: as rational, changed (a Boltzmann sample, a mistake, a myopic
+  /// judgement that differs), or "can't tell" (an equal:δ teacher's ± pair of rows).
+  TeacherAnswer answer = TeacherAnswer::AsRational;
   /// Every row satisfies w*·v ≥ −slack (rowsConsistentWith). Always true for the rational teacher's comparisons,
-  /// corrections, demonstrations and best-halted-return E-stops; a Boltzmann teacher's atom may be false (the
-  /// teacher made a mistake), as may an E-stop of the authors' rule (EStopRule::Reference).
+  /// corrections, demonstrations and best-halted-return E-stops; a noisy teacher's atom may be false (the teacher
+  /// made a mistake, or said "equal" to options that differ), as may an E-stop of the authors' rule.
   bool consistentWithTruth = true;
 
   [[nodiscard]] Modality modality() const { return modalityOf(payload); }

@@ -14,6 +14,11 @@
 // Bradley–Terry probability σ(β g) (rational: iff g > 0, i.e. no atom when nothing strictly beats ξ_R). A preferred
 // correction is an atom with the single row
 //   v = Φ(ξ_c) − Φ(ξ_R).
+// Other teacher models (feedback/TeacherModel.hpp), with the answers "keep ξ_R" and each of the K alternatives
+// offered (the pool's, then the trials in order): mistake:p replaces the rational answer with probability p by one of
+// the K others, uniformly (a trial is replayed from its stream); skip:δ gives none when |g| < δ; equal:δ offers ξ_c
+// with the rows ±v when |g| < δ; myopic:γ' picks the alternative with the highest return under γ' and decides by
+// that gap (the row stays in γ).
 
 #include "hscot/core/Rng.hpp"
 #include "hscot/feedback/Atom.hpp"

@@ -16,7 +16,10 @@
 // The teacher's action: rational (β = +∞) uniform among the tied optimal actions (as the authors' GridWorld code);
 // Boltzmann a* ~ softmax(β Q*(s,·)). A noisy demonstrator's choice is read the way a learner reads any demonstration:
 // as a claim that a* is optimal, hence the same rows; when a* is not optimal the rows for the better actions b are
-// violated by w* (the atom's consistentWithTruth is false).
+// violated by w* (the atom's consistentWithTruth is false). Other teacher models (feedback/TeacherModel.hpp):
+// mistake:p shows, with probability p, another action drawn uniformly; skip:δ shows nothing at a state where the best
+// action leads the best non-optimal one by less than δ; equal:δ says the actions within δ of the best are "as good"
+// (their rows as ± pairs, or none); myopic:γ' acts optimally in the MDP solved at γ' (the rows use ψ at γ).
 //
 // Candidates (FeedbackSettings::demoCandidates):
 //   EveryState     one atom per non-terminal state, in state order (the paper's setting);

@@ -18,7 +18,10 @@
 //   BestHaltedReturn: the teacher considers t* = the first t maximising R(ξ_halted,t) (returns under w*, the
 //     halt semantics above), with gain g = w*·v(t*) = R(ξ_halted,t*) − R(ξ_R). It halts with probability σ(β g)
 //     (rational: iff g > 0; "continuing is at least as good" gives no atom); g == 0 exactly gives no atom for any
-//     teacher. A halt is an atom; not halting gives none.
+//     teacher. A halt is an atom; not halting gives none. Other teacher models (feedback/TeacherModel.hpp), with the
+//     answers "never" and "halt at t" for t ∈ [0, L): mistake:p replaces the rational answer with probability p by
+//     one of the L others, uniformly; skip:δ gives none when |g| < δ; equal:δ halts at t* with the rows ±v(t*)
+//     when |g| < δ; myopic:γ' picks t* and decides by the returns under γ' (the row stays in γ).
 //   Reference: the authors' rule (docs/reference-behaviour.md §4.6), deterministic with its own β = estopReferenceBeta:
 //     with undiscounted prefix returns c_u = Σ_{k≤u} r(s_{k+1}) and F = c_{L−1},
 //       u* = the first argmax over u ∈ [0, L−1] of  ℓ_u = β c_u − logsumexp(β F, β c_u),

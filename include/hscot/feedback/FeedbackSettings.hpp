@@ -4,6 +4,7 @@
 
 #include "hscot/core/EnumNames.hpp"
 #include "hscot/feedback/Modality.hpp"
+#include "hscot/feedback/TeacherModel.hpp"
 
 #include <cstdint>
 #include <limits>
@@ -32,6 +33,16 @@ enum class EStopRule {
                      ///< returns c_t, full return F, evaluated in double precision (it saturates)
 };
 
+/// What an "equal" answer (TeacherModelKind::Equal, "can't tell") becomes.
+enum class EqualAnswers {
+  Pair,  ///< an atom with both rows v and −v: the learner reads w·v = 0 (a pair of weak rows)
+  None,  ///< no atom: the answer is recorded nowhere, like a skipped query
+};
+
+inline constexpr std::array kEqualAnswersNames{
+    EnumName<EqualAnswers>{EqualAnswers::Pair, "pair"},
+    EnumName<EqualAnswers>{EqualAnswers::None, "none"},
+};
 inline constexpr std::array kDemonstrationCandidatesNames{
     EnumName<DemonstrationCandidates>{DemonstrationCandidates::EveryState, "every-state"},
     EnumName<DemonstrationCandidates>{DemonstrationCandidates::SampledStates, "sampled-states"},
@@ -80,10 +91,13 @@ struct FeedbackSettings {
   /// The largest finite β accepted (a Boltzmann teacher's β, the E-stop rule's β). Beyond it β·value can overflow
   /// a double; such a teacher is the rational one: β = +∞.
   static constexpr double kMaxFiniteBeta = 1e9;
-  /// Teacher rationality β per modality; +∞ = the rational teacher.
-  PerModality<double> beta = PerModality<double>::filled(std::numeric_limits<double>::infinity());
+  /// The teacher model per modality (feedback/TeacherModel.hpp); rational by default.
+  PerModality<TeacherModel> teacher = PerModality<TeacherModel>::filled(TeacherModel::rational());
+  /// What "can't tell" answers of an equal:δ teacher become.
+  EqualAnswers equalAnswers = EqualAnswers::Pair;
 
-  [[nodiscard]] double betaOf(Modality m) const { return beta[m]; }
+  /// β of modality m's teacher: its Boltzmann β, +∞ for every other model.
+  [[nodiscard]] double betaOf(Modality m) const { return teacher[m].beta(); }
   [[nodiscard]] bool requested(Modality m) const;
   /// Throws std::invalid_argument naming the bad setting.
   void validate() const;

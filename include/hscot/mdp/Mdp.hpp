@@ -91,6 +91,9 @@ class Mdp {
   std::vector<unsigned char> terminal_;  ///< S flags
 };
 
+/// The same MDP with discount γ (e.g. the one a myopic teacher judges with). Throws for γ outside [0, 1).
+[[nodiscard]] Mdp withDiscount(const Mdp& mdp, double gamma);
+
 /// Throws unless w is a finite vector of the MDP's feature dimension; `what` names the caller.
 void requireRewardWeights(const Mdp& mdp, const Vector& w, std::string_view what);
 
