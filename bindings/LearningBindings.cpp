@@ -42,13 +42,30 @@ void bindLearning(py::module_& m) {
       .def_readonly("violated_rows", &LearnerResult::violatedRows)
       .def_readonly("equality_rows", &LearnerResult::equalityRows)
       .def_readonly("lps_solved", &LearnerResult::lpsSolved)
+      .def_readonly("centred", &LearnerResult::centred, "w-hat is the centre of the max-margin optimal face.")
+      .def_property_readonly(
+          "posterior",
+          [](const LearnerResult& r) -> py::object {
+            if (!r.posterior) return py::none();
+            py::dict p;
+            p["mean"] = r.posterior->mean;
+            p["map"] = r.posterior->map;
+            p["mean_resultant_length"] = r.posterior->meanResultantLength;
+            p["credible_angle_degrees"] = r.posterior->credibleAngleDegrees;
+            p["acceptance_rate"] = r.posterior->acceptanceRate;
+            p["samples"] = r.posterior->samples;
+            p["seed"] = r.posterior->seed;
+            return p;
+          },
+          "The Bayesian learner's posterior summary (a dict), None for the LP learners.")
       .def_property_readonly("consistent", &LearnerResult::consistent, "w-hat satisfies every row.")
       .def("__repr__", [](const LearnerResult& r) {
         return fmt::format("<hscot.LearnerResult {} margin={:.6g}>", toString(r.status), r.margin);
       });
   m.def(
       "learn_reward",
-      [](const DenseArray& rowsArray, const std::string& objective, double epsilon, bool zeroOnFailure) {
+      [](const DenseArray& rowsArray, const std::string& objective, double epsilon, bool zeroOnFailure, bool unique,
+         double penalty, double beta, int samples, int burnIn, int chains, std::uint64_t seed, unsigned threads) {
         const Matrix rows = matrixArgument(rowsArray, "learn_reward: rows");
         const LearnerEntry* learner = findLearner(objective);
         if (learner == nullptr)
@@ -56,15 +73,28 @@ void bindLearning(py::module_& m) {
         LearnerOptions options;
         options.referenceEpsilon = epsilon;
         options.referenceZeroOnFailure = zeroOnFailure;
+        options.uniqueOptimum = unique;
+        options.softMarginPenalty = penalty;
+        options.bayesBeta = beta;
+        options.bayesSamples = samples;
+        options.bayesBurnIn = burnIn;
+        options.bayesChains = chains;
         const auto solver = makeDefaultLpSolver();
-        return learner->learn(rows, *solver, options);
+        return learner->learn(LearnerInput{rows, {}, seed, std::max(1U, threads)}, *solver, options);
       },
       py::arg("rows"), py::arg("objective") = "max-margin", py::arg("epsilon") = kReferenceEpsilon,
-      py::arg("zero_on_failure") = false, ReleaseGil(),
-      R"(Learns w-hat from an (n, d) array of rows (w . v >= 0 each) by a linear program.
+      py::arg("zero_on_failure") = false, py::arg("unique") = true, py::arg("penalty") = LearnerOptions{}.softMarginPenalty,
+      py::arg("beta") = LearnerOptions{}.bayesBeta, py::arg("samples") = LearnerOptions{}.bayesSamples,
+      py::arg("burn_in") = LearnerOptions{}.bayesBurnIn, py::arg("chains") = LearnerOptions{}.bayesChains,
+      py::arg("seed") = 0, py::arg("threads") = 1, ReleaseGil(),
+      R"(Learns w-hat from an (n, d) array of rows (w . v >= 0 each).
 
-objective "max-margin" (the paper's): maximise t s.t. v_i . w >= t, |w|_1 <= 1; rows that only admit w on the
-boundary or contradict each other fall back to the relative interior, then a soft margin (see status).)");
+objective "max-margin" (the paper's): maximise t s.t. v_i . w >= t, |w|_1 <= 1, w-hat the centre of the optimal face
+(unique=True); rows that only admit w on the boundary or contradict each other fall back to the relative interior,
+then a soft margin (see status). "soft-margin": at most a fraction 1/penalty of the rows inside the margin.
+"bayesian": the posterior mean direction with every row a Bradley-Terry answer at rationality beta, by seeded
+Metropolis chains (samples, burn_in, chains, seed; the same samples at any thread count); see .posterior.
+docs/learning.md has the definitions.)");
 
   py::class_<RegretResult>(m, "RegretResult", "Regret of a learned reward in one environment.")
       .def_readonly("regret", &RegretResult::regret, "First-index tie-breaking among w-hat's tied actions.")

@@ -4,12 +4,14 @@
 #include "FeedbackSections.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/FolderName.hpp"
+#include "hscot/learning/BayesianLearner.hpp"
 #include "hscot/learning/LearnerRegistry.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace hscot {
 namespace {
@@ -36,6 +38,12 @@ nlohmann::ordered_json cellTablesJson(const CellConfig& config) {
   learner["epsilon"] = config.learner.referenceEpsilon;
   learner["uniform_epsilon"] = config.uniformEpsilon ? OrderedJson(*config.uniformEpsilon) : OrderedJson(nullptr);
   learner["zero_on_failure"] = config.learner.referenceZeroOnFailure;
+  learner["unique"] = config.learner.uniqueOptimum;
+  learner["penalty"] = config.learner.softMarginPenalty;
+  learner["beta"] = config.learner.bayesBeta;
+  learner["samples"] = config.learner.bayesSamples;
+  learner["burn_in"] = config.learner.bayesBurnIn;
+  learner["chains"] = config.learner.bayesChains;
   tables["evaluation"]["start"] = nameOf(kRegretStartNames, config.evaluation.start);
   tables["evaluation"]["worst_case_ties"] = config.evaluation.worstCaseTies;
   tables["constraints"]["merge_opposite_rows"] = config.mergeOppositeRows;
@@ -86,7 +94,8 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
   }
 
   const Section learner(top.table("learner"), "learner", src,
-                        {"objective", "epsilon", "uniform_epsilon", "zero_on_failure"});
+                        {"objective", "epsilon", "uniform_epsilon", "zero_on_failure", "unique", "penalty", "beta",
+                         "samples", "burn_in", "chains"});
   learner.read("objective", config.learnerName);
   if (findLearner(config.learnerName) == nullptr)
     learner.fail("objective", fmt::format("unknown learner \"{}\" (known: {})", config.learnerName, learnerNames()));
@@ -94,6 +103,23 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
   if (!(config.learner.referenceEpsilon > 0.0 && config.learner.referenceEpsilon < 1.0))
     learner.fail("epsilon", fmt::format("{} is not in (0, 1)", config.learner.referenceEpsilon));
   learner.read("zero_on_failure", config.learner.referenceZeroOnFailure);
+  LearnerOptions& options = config.learner;
+  learner.read("unique", options.uniqueOptimum);
+  learner.read("penalty", options.softMarginPenalty);
+  if (!(std::isfinite(options.softMarginPenalty) && options.softMarginPenalty >= 1.0 &&
+        options.softMarginPenalty <= 1e12))
+    learner.fail("penalty", fmt::format("{} is not a number in [1, 1e12] (at most a fraction 1/penalty of the rows "
+                                        "lies inside the margin)",
+                                        options.softMarginPenalty));
+  learner.read("beta", options.bayesBeta);
+  if (!(options.bayesBeta > 0.0 && options.bayesBeta <= kMaxBayesBeta))
+    learner.fail("beta", fmt::format("{} is not in (0, {:g}]", options.bayesBeta, kMaxBayesBeta));
+  learner.read("chains", options.bayesChains, 1, kMaxBayesChains);
+  learner.read("samples", options.bayesSamples, 1, static_cast<int>(kMaxBayesDraws));
+  learner.read("burn_in", options.bayesBurnIn, 0, static_cast<int>(kMaxBayesDraws));
+  if (static_cast<long long>(options.bayesSamples) * options.bayesChains > kMaxBayesDraws)
+    learner.fail("samples", fmt::format("samples × chains = {} × {} exceeds {} kept draws", options.bayesSamples,
+                                        options.bayesChains, kMaxBayesDraws));
   if (learner.find("uniform_epsilon") != nullptr) {
     double epsilon = 0.0;
     learner.read("uniform_epsilon", epsilon);

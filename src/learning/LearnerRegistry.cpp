@@ -2,6 +2,8 @@
 
 #include "hscot/core/Error.hpp"
 #include "hscot/core/NamedEntries.hpp"
+#include "hscot/learning/BayesianLearner.hpp"
+#include "hscot/learning/SoftMarginLearner.hpp"
 
 #include <array>
 #include <vector>
@@ -10,7 +12,8 @@ namespace hscot {
 namespace {
 
 /// The learners, the default first (each entry is defined in its learner's source file).
-constexpr std::array kLearners{&maxMarginLearner, &referenceMeanMarginLearner, &referenceMaximinLearner};
+constexpr std::array kLearners{&maxMarginLearner, &softMarginLearner, &bayesianLearner, &referenceMeanMarginLearner,
+                               &referenceMaximinLearner};
 
 }  // namespace
 

@@ -8,6 +8,8 @@
 
 #include "hscot/learning/MaxMarginLearner.hpp"
 
+#include "WeightLp.hpp"
+
 #include "hscot/learning/LearnerRegistry.hpp"
 
 #include "hscot/constraints/ConeGeometry.hpp"
@@ -15,6 +17,7 @@
 #include "hscot/lp/CountingLpSolver.hpp"
 
 #include <array>
+#include <optional>
 
 #include <algorithm>
 #include <cmath>
@@ -25,30 +28,9 @@ namespace hscot {
 namespace {
 
 using Index = Eigen::Index;
-
-/// Appends the L1-ball rows for w = x[0..d), u = x[d..2d).
-void addL1Ball(LpProblem& lp, Index d) {
-  const Index n = lp.numVariables();
-  Vector row = Vector::Zero(n);
-  for (Index j = 0; j < d; ++j) {
-    row.setZero();
-    row(d + j) = 1.0;
-    row(j) = -1.0;
-    lp.addRow(row, 0.0, kLpInfinity);  // u_j − w_j ≥ 0
-    row(j) = 1.0;
-    lp.addRow(row, 0.0, kLpInfinity);  // u_j + w_j ≥ 0
-  }
-  row.setZero();
-  row.segment(d, d).setOnes();
-  lp.addRow(row, -kLpInfinity, 1.0);  // Σ u_j ≤ 1
-}
-
-/// [w free | u ≥ 0 | `extras` free] with zero objective and no rows.
-LpProblem weightProblem(Index d, Index extras) {
-  LpProblem lp = LpProblem::withVariables(2 * d + extras);
-  lp.columnLower.segment(d, d).setZero();
-  return lp;
-}
+using detail::addL1Ball;
+using detail::softMarginLp;
+using detail::weightProblem;
 
 /// max { t : v̂_i·w ≥ t (inequality[i]), v̂_i·w = 0 (otherwise), ‖w‖₁ ≤ 1 }, t = x[2d].
 LpResult marginLp(const Matrix& unit, const std::vector<char>& inequality, LpSolver& solve) {
@@ -66,28 +48,6 @@ LpResult marginLp(const Matrix& unit, const std::vector<char>& inequality, LpSol
       row(2 * d) = 0.0;
       lp.addRow(row, 0.0, 0.0);  // v̂_e·w = 0
     }
-  }
-  addL1Ball(lp, d);
-  return solve.solve(lp);
-}
-
-/// Soft margin: maximise t − Σ ξ_i s.t. v̂_i·w − t + ξ_i ≥ 0, ξ ≥ 0, t ≥ τ, ‖w‖₁ ≤ 1.  x = [w | u | t | ξ].
-LpResult softMarginLp(const Matrix& unit, double target, LpSolver& solve) {
-  const Index n = unit.rows();
-  const Index d = unit.cols();
-  LpProblem lp = weightProblem(d, 1 + n);
-  lp.sense = LpSense::Maximise;
-  lp.objective(2 * d) = 1.0;
-  lp.columnLower(2 * d) = target;
-  lp.objective.tail(n).setConstant(-1.0);
-  lp.columnLower.tail(n).setZero();
-  Vector row = Vector::Zero(lp.numVariables());
-  for (Index i = 0; i < n; ++i) {
-    row.setZero();
-    row.head(d) = unit.row(i).transpose();
-    row(2 * d) = -1.0;
-    row(2 * d + 1 + i) = 1.0;
-    lp.addRow(row, 0.0, kLpInfinity);
   }
   addL1Ball(lp, d);
   return solve.solve(lp);
@@ -124,6 +84,40 @@ LpResult referenceMaximinLp(const Matrix& unit, double epsilon, LpSolver& solve)
   }
   addL1Ball(lp, d);
   return solve.solve(lp);
+}
+
+/// The centre of the optimal face (header, "A unique ŵ"): with O = {w : v̂_i·w ≥ t* − slack (inequality[i]),
+/// v̂_e·w = 0 (otherwise), ‖w‖₁ ≤ 1}, fix c_j = (min + max of w_j over O ∩ {w_k = c_k, k < j}) / 2 for j = 0..d−1.
+/// Each slice is non-empty (O is convex and c_j lies between two of its points), so c ∈ O; the 2d optima are unique
+/// numbers, so c does not depend on which optimal vertex a backend returns. nullopt when an LP is not optimal.
+std::optional<Vector> optimalFaceCentre(const Matrix& unit, const std::vector<char>& inequality, double tStar,
+                                        LpSolver& solve) {
+  const Index d = unit.cols();
+  LpProblem lp = weightProblem(d, 0);
+  Vector row = Vector::Zero(lp.numVariables());
+  const double floor = tStar - tolerance::kOptimalFaceSlack;
+  for (Index i = 0; i < unit.rows(); ++i) {
+    row.head(d) = unit.row(i).transpose();
+    const bool inequalityRow = inequality[static_cast<std::size_t>(i)] != 0;
+    lp.addRow(row, inequalityRow ? floor : 0.0, inequalityRow ? kLpInfinity : 0.0);
+  }
+  addL1Ball(lp, d);
+  Vector centre(d);
+  for (Index j = 0; j < d; ++j) {
+    std::array<double, 2> ends{};
+    for (const LpSense sense : {LpSense::Minimise, LpSense::Maximise}) {
+      lp.sense = sense;
+      lp.objective.setZero();
+      lp.objective(j) = 1.0;
+      const LpResult end = solve.solve(lp);
+      if (end.status != LpStatus::Optimal) return std::nullopt;
+      ends[sense == LpSense::Minimise ? 0 : 1] = end.objective;
+    }
+    centre(j) = 0.5 * (ends[0] + ends[1]);
+    lp.columnLower(j) = centre(j);  // later slices keep w_j = c_j
+    lp.columnUpper(j) = centre(j);
+  }
+  return centre;
 }
 
 /// Rank of the rows of `unit` marked as equalities, and (when it is below d) the canonical unit vector of their null
@@ -199,6 +193,14 @@ void maxMarginChain(LearnerResult& result, const Matrix& unit, const LearnerOpti
     if (margin.objective > options.marginTolerance) {
       result.weights = margin.x.head(d);
       result.status = round == 0 ? LearnerStatus::Separated : LearnerStatus::ZeroMarginOnly;
+      // A unique ŵ: the centre of the optimal face, when the optimum is clear of the face's slack (else the LP's w,
+      // whose margin the slack could otherwise eat).
+      if (options.uniqueOptimum && margin.objective > 10.0 * tolerance::kOptimalFaceSlack) {
+        if (const std::optional<Vector> centre = optimalFaceCentre(unit, inequality, margin.objective, solve)) {
+          result.weights = *centre;
+          result.centred = true;
+        }
+      }
       return;
     }
     const GordanCertificate gordan = gordanCertificate(unit, inequality, solve);
@@ -226,7 +228,7 @@ void maxMarginChain(LearnerResult& result, const Matrix& unit, const LearnerOpti
   }
 
   // Step 3: soft margin.
-  const LpResult soft = softMarginLp(unit, options.softMarginTarget, solve);
+  const LpResult soft = softMarginLp(unit, options.softMarginTarget, 1.0, solve);
   if (soft.status == LpStatus::Optimal) {
     const Vector w = soft.x.head(d);
     const double norm = w.lpNorm<1>();
@@ -288,17 +290,20 @@ namespace {
 constexpr std::array<std::string_view, 2> kReferenceKeys{"epsilon", "zero_on_failure"};
 
 template <LearnerObjective Objective>
-LearnerResult learnWith(const Matrix& rows, LpSolver& solver, const LearnerOptions& options) {
+LearnerResult learnWith(const LearnerInput& input, LpSolver& solver, const LearnerOptions& options) {
   LearnerOptions chosen = options;
   chosen.objective = Objective;
-  return learnReward(rows, solver, chosen);
+  return learnReward(input.rows, solver, chosen);
 }
+
+constexpr std::array<std::string_view, 1> kMaxMarginKeys{"unique"};
 
 }  // namespace
 
 LearnerEntry maxMarginLearner() {
-  return {toString(LearnerObjective::MaxMargin), "the paper's max-margin LP, with the zero-margin and soft-margin chain",
-          /*irredundantRows=*/false, {}, &learnWith<LearnerObjective::MaxMargin>};
+  return {toString(LearnerObjective::MaxMargin),
+          "the paper's max-margin LP (ŵ the centre of its optimal face), with the zero-margin and soft-margin chain",
+          /*irredundantRows=*/false, kMaxMarginKeys, &learnWith<LearnerObjective::MaxMargin>};
 }
 
 LearnerEntry referenceMeanMarginLearner() {

@@ -73,6 +73,18 @@ Json runJson(const MethodRun& run, const CellResult& cell) {
   learner["fell_back"] = run.learned.primaryFellBack;
   learner["rows"] = run.learnerRows;
   learner["violated_rows"] = run.learned.violatedRows;
+  learner["centred"] = run.learned.centred;
+  if (const auto& posterior = run.learned.posterior) {
+    Json p;
+    p["mean"] = vectorJson(posterior->mean);
+    p["map"] = vectorJson(posterior->map);
+    p["mean_resultant_length"] = posterior->meanResultantLength;
+    p["credible_angle_degrees"] = posterior->credibleAngleDegrees;
+    p["acceptance_rate"] = posterior->acceptanceRate;
+    p["samples"] = posterior->samples;
+    p["seed"] = posterior->seed;
+    learner["posterior"] = std::move(p);
+  }
   out["learner"] = learner;
   out["blind_spots"] = blindSpotSummaryJson(run.blindSpots);
   out["train"] = regretJson(run.train);

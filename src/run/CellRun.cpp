@@ -5,6 +5,7 @@
 #include "hscot/constraints/Redundancy.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
+#include "hscot/core/Rng.hpp"
 #include "hscot/core/Stopwatch.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/learning/LearnerRegistry.hpp"
@@ -48,21 +49,57 @@ Matrix learnerRows(const Matrix& rows, const LearnerEntry& learner, KeySign sign
   return kept;
 }
 
-/// ŵ from D's rows, as every method (and the oracle's candidates) learns it; `seenRows`: the rows the learner saw.
-LearnerResult learnFromRows(const Matrix& rows, const CellContext& cell, const LearnerOptions& options,
-                            LpSolver& solver, std::size_t& seenRows) {
-  const Matrix seen = learnerRows(rows, cell.learner, cell.keySign, solver);
+/// Every row of D's atoms as the teacher gave them (not normalised), with each row's source: what an atomRows learner
+/// sees (learning/LearnerRegistry.hpp).
+struct AtomRows {
+  Matrix rows;
+  std::vector<LearnerRowSource> sources;
+};
+
+AtomRows atomRowsOf(const TeachingSet& teaching, const CandidateAtoms& candidates, int dimension) {
+  AtomRows out;
+  std::size_t count = 0;
+  for (const ChosenAtom& chosen : teaching.atoms) count += atomOf(candidates, chosen).rows.size();
+  out.rows.resize(static_cast<Eigen::Index>(count), dimension);
+  Eigen::Index r = 0;
+  for (std::size_t a = 0; a < teaching.atoms.size(); ++a) {
+    const Atom& atom = atomOf(candidates, teaching.atoms[a]);
+    for (const Vector& v : atom.rows) {
+      out.rows.row(r++) = v.transpose();
+      out.sources.push_back({a, atom.modality()});
+    }
+  }
+  return out;
+}
+
+/// ŵ from D, as every method (and the oracle's candidates) learns it; `seenRows`: the rows the learner saw. A
+/// stochastic learner's streams come from `seed`.
+LearnerResult learnFromTeaching(const TeachingSet& teaching, const CellContext& cell, const LearnerOptions& options,
+                                LpSolver& solver, std::uint64_t seed, std::size_t& seenRows) {
+  if (cell.learner.atomRows) {
+    const AtomRows given = atomRowsOf(teaching, cell.candidates, cell.dimension);
+    seenRows = static_cast<std::size_t>(given.rows.rows());
+    return cell.learner.learn(LearnerInput{given.rows, given.sources, seed, 1}, solver, options);
+  }
+  const Matrix seen =
+      learnerRows(teachingRows(teaching, cell.candidates, cell.dimension), cell.learner, cell.keySign, solver);
   seenRows = static_cast<std::size_t>(seen.rows());
-  return cell.learner.learn(seen, solver, options);
+  return cell.learner.learn(LearnerInput{seen, {}, seed, 1}, solver, options);
+}
+
+/// The seed of a learner's streams in one run of a teacher: the first number of the stream
+/// Rng(cell seed).child("learner", {teacher's rank in the registry, trial}).
+std::uint64_t learnerSeed(const CellContext& cell, std::string_view teacher, std::size_t trial) {
+  return Rng(cell.config.base.seed).child("learner", {teacherRank(teacher), trial}).nextU64();
 }
 
 /// Learn from `run.teaching` and evaluate; `threads` for the regret evaluations.
 void learnAndEvaluate(MethodRun& run, const CellContext& cell, const LearnerOptions& options, LpSolver& solver,
-                      unsigned threads) {
+                      std::uint64_t seed, unsigned threads) {
   auto start = StopwatchClock::now();
   const Matrix rows = teachingRows(run.teaching, cell.candidates, cell.dimension);
   run.teachingRows = static_cast<std::size_t>(rows.rows());
-  run.learned = learnFromRows(rows, cell, options, solver, run.learnerRows);
+  run.learned = learnFromTeaching(run.teaching, cell, options, solver, seed, run.learnerRows);
   run.seconds.learn = secondsSince(start);
 
   start = StopwatchClock::now();
@@ -86,10 +123,10 @@ MethodRun runTeacher(const TeacherEntry& teacher, const CellContext& cell, std::
   const auto start = StopwatchClock::now();
   // An oracle baseline's view of the held-out environments: learn from a teaching set as every method does, and
   // evaluate on the held-out environments.
+  const std::uint64_t seed = learnerSeed(cell, teacher.name, trial);
   const HeldOutRegretOracle heldOutRegret = [&](const TeachingSet& teaching, LpSolver& oracleSolver) {
     std::size_t seenRows = 0;
-    const LearnerResult learned =
-        learnFromRows(teachingRows(teaching, cell.candidates, cell.dimension), cell, learner, oracleSolver, seenRows);
+    const LearnerResult learned = learnFromTeaching(teaching, cell, learner, oracleSolver, seed, seenRows);
     return evaluateRegrets(cell.family, cell.solved, cell.split.heldOut, learned.weights, cell.config.evaluation, threads)
         .meanRegret;
   };
@@ -99,7 +136,7 @@ MethodRun runTeacher(const TeacherEntry& teacher, const CellContext& cell, std::
   run.teacherFacts = std::move(taught.facts);
   run.teacherLps = taught.lpsSolved;
   run.seconds.teach = secondsSince(start);
-  learnAndEvaluate(run, cell, learner, solver, threads);
+  learnAndEvaluate(run, cell, learner, solver, seed, threads);
   return run;
 }
 

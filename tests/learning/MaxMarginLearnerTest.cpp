@@ -75,16 +75,20 @@ TEST(MaxMarginLearner, RandomConesAreSeparatedWithTheMaxMarginAndAgreeWithGlpk) 
       ASSERT_EQ(result.status, LearnerStatus::Separated);
       expectConsistentFit(result, rows);
       EXPECT_GT(result.margin, 0.0);
-      EXPECT_NEAR(result.margin, result.primaryObjective, kLpSlack);  // t* is attained by ŵ
-      EXPECT_NEAR(result.weights.lpNorm<1>(), 1.0, kLpSlack);         // the ball is tight when t* > 0
+      // ŵ is the centre of the optimal face: its margin is within the face's slack of t*, and the ball is tight
+      // (to the same slack) when t* > 0.
+      EXPECT_TRUE(result.centred);
+      EXPECT_NEAR(result.margin, result.primaryObjective, tolerance::kOptimalFaceSlack + kLpSlack);
+      EXPECT_NEAR(result.weights.lpNorm<1>(), 1.0, 1e-6);
       EXPECT_EQ(result.primaryLpStatus, LpStatus::Optimal);
-      EXPECT_EQ(result.lpsSolved, 1U);
+      EXPECT_EQ(result.lpsSolved, 1U + 2U * static_cast<std::size_t>(d));
       // w*/‖w*‖₁ is feasible, so the optimum is at least its margin.
       EXPECT_GE(result.margin, (unitRows(rows) * (wStar / wStar.lpNorm<1>())).minCoeff() - kLpSlack);
 
       const LearnerResult other = learnReward(rows, *glpk);
       ASSERT_EQ(other.status, LearnerStatus::Separated);
       EXPECT_NEAR(other.margin, result.margin, 1e-7);
+      EXPECT_LT((other.weights - result.weights).lpNorm<Eigen::Infinity>(), 1e-6);  // the same ŵ, not just t*
     }
   }
 }
@@ -127,9 +131,10 @@ TEST(MaxMarginLearner, HandComputedExampleForAllThreeObjectives) {
 
   const LearnerResult maxMargin = learnReward(rows, *clp);
   ASSERT_EQ(maxMargin.status, LearnerStatus::Separated);
-  EXPECT_NEAR(maxMargin.margin, 2.0 / 3.0, 1e-9);
-  EXPECT_NEAR(maxMargin.weights(0), 2.0 / 3.0, 1e-9);
-  EXPECT_NEAR(maxMargin.weights(1), 1.0 / 3.0, 1e-9);
+  // A unique optimum: the centre of the face {margin ≥ t* − s} is within a few s of it.
+  EXPECT_NEAR(maxMargin.margin, 2.0 / 3.0, 1e-8);
+  EXPECT_NEAR(maxMargin.weights(0), 2.0 / 3.0, 1e-8);
+  EXPECT_NEAR(maxMargin.weights(1), 1.0 / 3.0, 1e-8);
 
   LearnerOptions maximin;
   maximin.objective = LearnerObjective::ReferenceMaximin;
@@ -155,19 +160,22 @@ TEST(LearnerRegistry, EachEntryRunsItsObjectiveWhateverTheOptionsSay) {
   LearnerOptions misleading;
   misleading.objective = LearnerObjective::ReferenceMeanMargin;  // ignored: the entry decides
   ASSERT_EQ(learnerRegistry().front().name, "max-margin");
-  EXPECT_NEAR(learnerNamed("max-margin").learn(rows, *clp, misleading).weights(0), 2.0 / 3.0, 1e-9);
-  EXPECT_NEAR(learnerNamed("reference-maximin").learn(rows, *clp, misleading).weights(0), 2.0 / 3.0, 1e-9);
-  EXPECT_NEAR(learnerNamed("reference-mean-margin").learn(rows, *clp, {}).weights(0), 1.0, 1e-9);
+  const LearnerInput input{rows, {}, 0, 1};
+  EXPECT_NEAR(learnerNamed("max-margin").learn(input, *clp, misleading).weights(0), 2.0 / 3.0, 1e-8);
+  EXPECT_NEAR(learnerNamed("reference-maximin").learn(input, *clp, misleading).weights(0), 2.0 / 3.0, 1e-9);
+  EXPECT_NEAR(learnerNamed("reference-mean-margin").learn(input, *clp, {}).weights(0), 1.0, 1e-9);
   EXPECT_TRUE(learnerNamed("reference-mean-margin").irredundantRows);
   EXPECT_TRUE(learnerNamed("reference-maximin").irredundantRows);
   EXPECT_FALSE(learnerNamed("max-margin").irredundantRows);
-  EXPECT_TRUE(learnerNamed("max-margin").keys.empty());
-  EXPECT_EQ(findLearner("bayesian"), nullptr);
+  EXPECT_EQ(learnerNamed("max-margin").keys.size(), 1U);
+  EXPECT_TRUE(learnerNamed("bayesian").atomRows);
+  EXPECT_EQ(findLearner("birl"), nullptr);
   try {
-    (void)learnerNamed("bayesian");
+    (void)learnerNamed("birl");
     ADD_FAILURE() << "an unknown learner was found";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("known: max-margin, reference-mean-margin, reference-maximin"),
+    EXPECT_NE(std::string(e.what()).find("known: max-margin, soft-margin, bayesian, reference-mean-margin, "
+                                         "reference-maximin"),
               std::string::npos)
         << e.what();
   }
@@ -203,7 +211,7 @@ TEST(MaxMarginLearner, EqualityRowsGiveARelativeInteriorFit) {
   const LearnerResult pinned = learnReward(rowsOf({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}}), *clp);
   ASSERT_EQ(pinned.status, LearnerStatus::ZeroMarginOnly);
   EXPECT_NEAR(pinned.weights(0), 0.0, 1e-12);
-  EXPECT_NEAR(pinned.weights(1), 1.0, 1e-9);
+  EXPECT_NEAR(pinned.weights(1), 1.0, 1e-8);
   EXPECT_NEAR(pinned.margin, 0.0, 1e-12);
   EXPECT_EQ(pinned.equalityRows, 2U);
   EXPECT_EQ(pinned.violatedRows, 0U);
@@ -349,3 +357,36 @@ TEST(MaxMarginLearner, RowsBeyondTheSquareRootOfTheLargestDoubleKeepTheirDirecti
 }  // namespace
 }  // namespace hscot
 
+
+namespace hscot {
+namespace {
+
+TEST(MaxMarginLearner, AUniqueOptimumWhateverTheBackend) {
+  // One row (1, 1, 0): t = w1 + w2 is maximal (t* = 1) on the whole edge {w1 + w2 = 1, w ≥ 0, w3 = 0} of the L1
+  // ball. Its centre (½, ½, 0) is ŵ for CLP and GLPK alike; without centring each returns some point of the edge.
+  const Matrix rows = testing::rowsOf({{1.0, 1.0, 0.0}});
+  auto clp = makeDefaultLpSolver();
+  auto glpk = testing::makeGlpkSolver();
+  for (LpSolver* solver : {clp.get(), glpk.get()}) {
+    const LearnerResult centred = learnReward(rows, *solver);
+    ASSERT_EQ(centred.status, LearnerStatus::Separated);
+    EXPECT_TRUE(centred.centred);
+    EXPECT_NEAR(centred.weights(0), 0.5, 1e-8);
+    EXPECT_NEAR(centred.weights(1), 0.5, 1e-8);
+    EXPECT_NEAR(centred.weights(2), 0.0, 1e-8);
+    LearnerOptions vertex;
+    vertex.uniqueOptimum = false;
+    const LearnerResult plain = learnReward(rows, *solver, vertex);
+    EXPECT_FALSE(plain.centred);
+    EXPECT_NEAR(plain.weights(0) + plain.weights(1), 1.0, 1e-9);
+  }
+  // With an equality row the centre lies in the relative interior too: ±e3 pin w3 = 0, (1, 1, 0) as above.
+  const LearnerResult pinned = learnReward(testing::rowsOf({{0, 0, 1}, {0, 0, -1}, {1, 1, 0}}), *clp);
+  ASSERT_EQ(pinned.status, LearnerStatus::ZeroMarginOnly);
+  EXPECT_TRUE(pinned.centred);
+  EXPECT_NEAR(pinned.weights(0), 0.5, 1e-8);
+  EXPECT_NEAR(pinned.weights(1), 0.5, 1e-8);
+}
+
+}  // namespace
+}  // namespace hscot

@@ -64,6 +64,11 @@ inline constexpr double kLearnerViolation = 1e-8;
 /// (learning/MaxMarginLearner.hpp). Rows with margin below τ pay the hinge τ − v̂·w.
 inline constexpr double kSoftMarginTarget = 1e-3;
 
+/// The max-margin learner's optimal face is {w : every margin ≥ t* − kOptimalFaceSlack}: a little wider than the
+/// optimum, so that the rounding in t* cannot make it empty, and narrow enough that a unique optimum moves by about
+/// this much (when the face is empty to the backend, ŵ stays the backend's optimum).
+inline constexpr double kOptimalFaceSlack = 1e-9;
+
 /// Per-state regret V*(s) − V^π(s) in [−kRegretNegative, 0) is rounding (V* from value iteration is within
 /// kValueIteration of the optimum) and is clamped to 0; anything more negative means the solution passed in does
 /// not belong to the MDP and reward (the evaluation rejects it).

@@ -7,27 +7,48 @@
 //   irredundantRows  it sees D's rows deduplicated and then cut to their non-redundant subset (the authors' objectives,
 //                    as their code does: the mean margin depends on which rows are present); otherwise only
 //                    deduplicated (the max-margin optimum does not depend on duplicates)
+//   atomRows         it sees every row of every atom as the teacher gave it (not normalised, not deduplicated: a
+//                    likelihood counts a repeated answer twice and reads return gaps), with each row's source
+//                    (LearnerInput::sources); irredundantRows is then ignored
 //   keys             the [learner] keys besides "objective" it reads (a config that sets another is still valid: the
 //                    key is recorded, and documented as ignored by this learner)
 // Adding a learner is its own files (learning/<Name>.hpp/.cpp, defining its entry) plus one line in kLearners
 // (src/learning/LearnerRegistry.cpp).
 
 #include "hscot/core/Types.hpp"
+#include "hscot/feedback/Modality.hpp"
 #include "hscot/learning/MaxMarginLearner.hpp"
 #include "hscot/lp/LpSolver.hpp"
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
 
 namespace hscot {
 
+/// Where a row of D came from: its atom (0-based, in D's order) and the atom's modality.
+struct LearnerRowSource {
+  std::size_t atom = 0;
+  Modality modality = Modality::Demonstration;
+  bool operator==(const LearnerRowSource&) const = default;
+};
+
+/// What a learner is given.
+struct LearnerInput {
+  const Matrix& rows;                          ///< n × d, row v meaning w·v ≥ 0
+  std::span<const LearnerRowSource> sources;   ///< n entries for an atomRows learner, else empty
+  std::uint64_t seed = 0;                      ///< the root of a stochastic learner's streams
+  unsigned threads = 1;                        ///< a learner may use this many; its result must not depend on it
+};
+
 struct LearnerEntry {
   std::string_view name;         ///< e.g. "max-margin"
   std::string_view description;  ///< one line
   bool irredundantRows = false;
   std::span<const std::string_view> keys;
-  LearnerResult (*learn)(const Matrix& rows, LpSolver& solver, const LearnerOptions& options) = nullptr;
+  LearnerResult (*learn)(const LearnerInput& input, LpSolver& solver, const LearnerOptions& options) = nullptr;
+  bool atomRows = false;
 };
 
 /// Every learner, the default ("max-margin") first.

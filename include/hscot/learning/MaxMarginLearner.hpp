@@ -49,16 +49,26 @@
 // nothing learned"; callers decide what a zero reward means (with it every action ties). A matrix without columns,
 // or a non-finite entry, throws std::invalid_argument naming the place.
 //
-// Deterministic: the same V and options give the same ŵ. When the LP has many optimal w (a degenerate optimum, e.g.
-// a sparse vertex of the L1 ball tying with another), ŵ is the one the backend returns, which is deterministic for
-// a given backend and problem (CLP: dual simplex from the loaded model; a solver object warm-starts from its previous
-// problem only when the new one extends it, which the learner's first LP does not do for a different V).
+// A unique ŵ (LearnerOptions::uniqueOptimum, on by default). The max-margin optimum is often not a single point:
+// in about one run in six of the paper sweep the optimal set is a segment, and the regret can differ along it. So
+// after step 1 (or 2a) ŵ is not the backend's optimal vertex but the centre of the optimal face
+//     O = { w : v̂_i·w ≥ t* − s (i ∈ I),  v̂_e·w = 0 (e ∈ E),  ‖w‖₁ ≤ 1 },     s = tolerance::kOptimalFaceSlack,
+// found by 2d more LPs: for j = 1..d in turn, c_j = the midpoint of [min w_j, max w_j] over O with w_1..w_{j−1}
+// fixed at c_1..c_{j−1}. Every slice is non-empty (O is convex), so c ∈ O (its margin is within s of t*); every
+// min and max is a unique number, so c is the same whatever optimal vertex a backend returns (to its tolerance;
+// MaxMarginLearner.AUniqueOptimumWhateverTheBackend checks CLP against GLPK). For a segment, c is its midpoint.
+// When t* ≤ 10 s, or an LP of the centring fails, ŵ stays the backend's optimum (LearnerResult::centred false).
+//
+// Deterministic: the same V and options give the same ŵ. The reference objectives and the soft margin return the
+// backend's optimum, which is deterministic for a given backend and problem (CLP: dual simplex from the loaded model).
 
 #include "hscot/core/Tolerances.hpp"
 #include "hscot/core/Types.hpp"
 #include "hscot/lp/LpSolver.hpp"
 
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <limits>
 #include <string_view>
 
@@ -93,6 +103,17 @@ struct LearnerOptions {
   double marginTolerance = tolerance::kLearnerMargin;       ///< t* above this: strictly separable
   double violationTolerance = tolerance::kLearnerViolation;  ///< v̂·ŵ < −this·‖ŵ‖₁: row violated
   double softMarginTarget = tolerance::kSoftMarginTarget;    ///< τ of the soft-margin LP, in (0, 1)
+  /// Max-margin: ŵ is the centre of the optimal face (above), not the backend's optimal vertex.
+  bool uniqueOptimum = true;
+  /// The soft-margin learner's penalty C ≥ 1 (learning/SoftMarginLearner.hpp): at most a fraction 1/C of the rows
+  /// lies inside the margin.
+  double softMarginPenalty = 4.0;
+  /// The Bayesian learner (learning/BayesianLearner.hpp): the rationality β it assumes of a teacher whose reward
+  /// has ‖w‖₂ = 1, and its chain: samples kept per chain, burn-in steps per chain, chains.
+  double bayesBeta = 10.0;
+  int bayesSamples = 1'000;
+  int bayesBurnIn = 1'000;
+  int bayesChains = 4;
 };
 
 enum class LearnerStatus {
@@ -102,6 +123,7 @@ enum class LearnerStatus {
   ReferenceZero,   ///< referenceZeroOnFailure and the reference LP was not optimal: ŵ = 0, as the authors do
   Failed,          ///< no LP produced a non-zero w (LP failures, or contradictions balanced to Σ v̂_i = 0): ŵ = 0
   EmptyInput,      ///< no non-zero rows: nothing to learn, ŵ = 0
+  Posterior,       ///< a Bayesian learner's posterior mean direction (see LearnerResult::posterior)
 };
 
 [[nodiscard]] constexpr std::string_view toString(LearnerStatus status) {
@@ -112,9 +134,21 @@ enum class LearnerStatus {
     case LearnerStatus::ReferenceZero: return "reference-zero";
     case LearnerStatus::Failed: return "failed";
     case LearnerStatus::EmptyInput: return "empty-input";
+    case LearnerStatus::Posterior: return "posterior";
   }
   return "unknown";
 }
+
+/// What a Bayesian learner reports besides ŵ (learning/BayesianLearner.hpp).
+struct PosteriorSummary {
+  Vector mean;   ///< the mean of the samples on the unit sphere (‖mean‖₂ ≤ 1); ŵ is its direction
+  Vector map;    ///< the sample with the highest posterior density (‖map‖₂ = 1)
+  double meanResultantLength = 0.0;  ///< ‖mean‖₂: 1 when every sample points the same way, near 0 when spread out
+  double credibleAngleDegrees = 0.0;  ///< 90% of the samples lie within this angle of ŵ
+  double acceptanceRate = 0.0;        ///< of the Metropolis proposals after burn-in
+  std::size_t samples = 0;            ///< kept, over all chains
+  std::uint64_t seed = 0;             ///< the chains' root seed
+};
 
 struct LearnerResult {
   LearnerStatus status = LearnerStatus::EmptyInput;
@@ -135,6 +169,8 @@ struct LearnerResult {
   std::size_t violatedRows = 0;
   std::size_t equalityRows = 0;  ///< implicit equalities found in step 2 (ZeroMarginOnly, or before SoftMargin)
   std::size_t lpsSolved = 0;
+  bool centred = false;  ///< ŵ is the centre of the max-margin optimal face (LearnerOptions::uniqueOptimum)
+  std::optional<PosteriorSummary> posterior;  ///< set by a Bayesian learner
 
   /// True when ŵ satisfies every row (Separated or ZeroMarginOnly).
   [[nodiscard]] bool consistent() const {

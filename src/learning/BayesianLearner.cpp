@@ -1,0 +1,237 @@
+#include "hscot/learning/BayesianLearner.hpp"
+
+#include "hscot/core/Error.hpp"
+#include "hscot/core/Parallel.hpp"
+#include "hscot/core/Rng.hpp"
+#include "hscot/learning/LearnerRegistry.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace hscot {
+namespace {
+
+using Index = Eigen::Index;
+
+constexpr int kTuneEvery = 50;             // burn-in steps between step-size updates
+constexpr double kTargetAcceptance = 0.3;  // of the random-walk proposals
+constexpr double kMinStep = 1e-4;
+constexpr double kMaxStep = 2.0;
+constexpr double kInitialStep = 0.2;
+constexpr double kStartSpread = 0.5;       // of a chain's start around the rows' mean direction
+constexpr double kCredibleMass = 0.9;
+
+/// log σ(x), stable for every x.
+double logSigmoid(double x) { return x >= 0.0 ? -std::log1p(std::exp(-x)) : x - std::log1p(std::exp(x)); }
+
+/// One likelihood factor: the rows [begin, end) of `rows`, read as a softmax choice (demonstration) or as
+/// Bradley–Terry rows.
+struct Factor {
+  Index begin = 0;
+  Index end = 0;
+  bool softmax = false;
+};
+
+std::vector<Factor> factorsOf(const LearnerInput& input) {
+  std::vector<Factor> factors;
+  const Index n = input.rows.rows();
+  for (Index i = 0; i < n;) {
+    Index j = i + 1;
+    const bool grouped = !input.sources.empty();
+    if (grouped)
+      while (j < n && input.sources[static_cast<std::size_t>(j)].atom == input.sources[static_cast<std::size_t>(i)].atom)
+        ++j;
+    const bool softmax = grouped && input.sources[static_cast<std::size_t>(i)].modality == Modality::Demonstration;
+    factors.push_back({i, j, softmax});
+    i = j;
+  }
+  return factors;
+}
+
+/// ℓ(w) = Σ over factors of the log-likelihood (header comment), with x_i = β w·v_i precomputed in `scores`.
+double logLikelihood(const std::vector<Factor>& factors, const Vector& scores) {
+  double total = 0.0;
+  for (const Factor& f : factors) {
+    if (!f.softmax) {
+      for (Index i = f.begin; i < f.end; ++i) total += logSigmoid(scores(i));
+      continue;
+    }
+    // −log(1 + Σ_b e^{−x_b}) = −logsumexp(0, −x_1, …, −x_m), from the largest exponent.
+    double top = 0.0;
+    for (Index i = f.begin; i < f.end; ++i) top = std::max(top, -scores(i));
+    double sum = std::exp(-top);
+    for (Index i = f.begin; i < f.end; ++i) sum += std::exp(-scores(i) - top);
+    total -= top + std::log(sum);
+  }
+  return total;
+}
+
+Vector unitDirection(const Vector& v) {
+  const double norm = v.norm();
+  if (!(norm > 0.0) || !std::isfinite(norm)) {
+    Vector e = Vector::Zero(v.size());
+    e(0) = 1.0;
+    return e;
+  }
+  return v / norm;
+}
+
+Vector gaussian(Index d, Rng& rng) {
+  Vector e(d);
+  for (Index j = 0; j < d; ++j) e(j) = rng.normal();
+  return e;
+}
+
+struct Chain {
+  std::vector<Vector> samples;
+  std::vector<double> logLikelihoods;
+  std::size_t accepted = 0;
+};
+
+Chain runChain(const Matrix& scaledRows, const std::vector<Factor>& factors, const Vector& centre,
+               const LearnerOptions& options, Rng rng) {
+  const Index d = scaledRows.cols();
+  Vector w = unitDirection(centre + kStartSpread * gaussian(d, rng));
+  double current = logLikelihood(factors, scaledRows * w);
+  double step = kInitialStep;
+  Chain chain;
+  chain.samples.reserve(static_cast<std::size_t>(options.bayesSamples));
+  int tuneAccepted = 0;
+  const int total = options.bayesBurnIn + options.bayesSamples;
+  for (int k = 0; k < total; ++k) {
+    const Vector proposal = unitDirection(w + step * gaussian(d, rng));
+    const double proposed = logLikelihood(factors, scaledRows * proposal);
+    // Accept with probability min(1, e^{proposed − current}); one uniform per step.
+    const bool accept = std::log(rng.uniform()) < proposed - current;
+    if (accept) {
+      w = proposal;
+      current = proposed;
+    }
+    if (k < options.bayesBurnIn) {
+      tuneAccepted += accept ? 1 : 0;
+      if ((k + 1) % kTuneEvery == 0) {
+        const double rate = static_cast<double>(tuneAccepted) / kTuneEvery;
+        step = std::clamp(step * std::exp(rate - kTargetAcceptance), kMinStep, kMaxStep);
+        tuneAccepted = 0;
+      }
+      continue;
+    }
+    chain.accepted += accept ? 1 : 0;
+    chain.samples.push_back(w);
+    chain.logLikelihoods.push_back(current);
+  }
+  return chain;
+}
+
+void validate(const LearnerInput& input, const LearnerOptions& options) {
+  if (input.rows.cols() == 0) throwInvalid("learnBayesian: the rows have 0 columns, expected the feature dimension d ≥ 1");
+  if (!input.rows.allFinite()) throwInvalid("learnBayesian: the rows have a non-finite entry");
+  if (!input.sources.empty() && input.sources.size() != static_cast<std::size_t>(input.rows.rows()))
+    throwInvalid("learnBayesian: {} row sources for {} rows, expected one per row (or none)", input.sources.size(),
+                 input.rows.rows());
+  if (!(std::isfinite(options.bayesBeta) && options.bayesBeta > 0.0 && options.bayesBeta <= kMaxBayesBeta))
+    throwInvalid("learnBayesian: beta is {}, expected 0 < β ≤ {:g}", options.bayesBeta, kMaxBayesBeta);
+  if (options.bayesChains < 1 || options.bayesChains > kMaxBayesChains)
+    throwInvalid("learnBayesian: chains is {}, expected 1..{}", options.bayesChains, kMaxBayesChains);
+  if (options.bayesSamples < 1 || options.bayesBurnIn < 0 ||
+      static_cast<long long>(options.bayesSamples) * options.bayesChains > kMaxBayesDraws ||
+      options.bayesBurnIn > kMaxBayesDraws)
+    throwInvalid("learnBayesian: samples {} × chains {} and burn-in {}: expected samples ≥ 1, burn-in ≥ 0, and at most "
+                 "{} of each",
+                 options.bayesSamples, options.bayesChains, options.bayesBurnIn, kMaxBayesDraws);
+}
+
+}  // namespace
+
+LearnerResult learnBayesian(const LearnerInput& input, const LearnerOptions& options) {
+  validate(input, options);
+  const Matrix& rows = input.rows;
+  const Index d = rows.cols();
+  LearnerResult result;
+  result.inputRows = static_cast<std::size_t>(rows.rows());
+  result.weights = Vector::Zero(d);
+  // Zero rows constrain nothing (every factor of them is constant in w); unit rows for margin and violations.
+  Matrix unit(rows.rows(), d);
+  Index used = 0;
+  for (Index i = 0; i < rows.rows(); ++i) {
+    const double norm = rows.row(i).norm();
+    if (norm >= tolerance::kZeroRow) unit.row(used++) = rows.row(i) / norm;
+  }
+  unit.conservativeResize(used, d);
+  result.usedRows = static_cast<std::size_t>(used);
+  result.zeroRows = result.inputRows - result.usedRows;
+  if (used == 0) {
+    result.status = LearnerStatus::EmptyInput;
+    return result;
+  }
+
+  const std::vector<Factor> factors = factorsOf(input);
+  const Matrix scaledRows = options.bayesBeta * rows;
+  const Vector centre = unitDirection(unit.colwise().sum().transpose());
+  const Rng root(input.seed);
+  std::vector<Chain> chains(static_cast<std::size_t>(options.bayesChains));
+  parallelFor(chains.size(), std::max(1U, input.threads), [&](std::size_t c) {
+    chains[c] = runChain(scaledRows, factors, centre, options, root.child("chain", {c}));
+  });
+
+  PosteriorSummary posterior;
+  posterior.seed = input.seed;
+  posterior.mean = Vector::Zero(d);
+  double bestLikelihood = -std::numeric_limits<double>::infinity();
+  std::size_t accepted = 0;
+  for (const Chain& chain : chains) {
+    accepted += chain.accepted;
+    for (std::size_t k = 0; k < chain.samples.size(); ++k) {
+      posterior.mean += chain.samples[k];
+      if (chain.logLikelihoods[k] > bestLikelihood) {
+        bestLikelihood = chain.logLikelihoods[k];
+        posterior.map = chain.samples[k];
+      }
+    }
+    posterior.samples += chain.samples.size();
+  }
+  posterior.mean /= static_cast<double>(posterior.samples);
+  posterior.meanResultantLength = posterior.mean.norm();
+  posterior.acceptanceRate = static_cast<double>(accepted) / static_cast<double>(posterior.samples);
+  const Vector direction = posterior.meanResultantLength > tolerance::kZeroRow ? unitDirection(posterior.mean)
+                                                                             : posterior.map;
+  std::vector<double> angles;
+  angles.reserve(posterior.samples);
+  for (const Chain& chain : chains)
+    for (const Vector& w : chain.samples)
+      angles.push_back(std::acos(std::clamp(w.dot(direction), -1.0, 1.0)) * 180.0 / std::numbers::pi);
+  const auto q = static_cast<std::size_t>(std::ceil(kCredibleMass * static_cast<double>(angles.size()))) - 1;
+  std::nth_element(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(q), angles.end());
+  posterior.credibleAngleDegrees = angles[q];
+
+  result.weights = direction / direction.lpNorm<1>();
+  result.status = LearnerStatus::Posterior;
+  const Vector margins = unit * result.weights;
+  result.margin = margins.minCoeff();
+  for (Index i = 0; i < margins.size(); ++i)
+    if (margins(i) < -options.violationTolerance) ++result.violatedRows;
+  result.posterior = std::move(posterior);
+  return result;
+}
+
+namespace {
+
+constexpr std::array<std::string_view, 4> kBayesianKeys{"beta", "samples", "burn_in", "chains"};
+
+LearnerResult bayesianFromInput(const LearnerInput& input, LpSolver& /*solver*/, const LearnerOptions& options) {
+  return learnBayesian(input, options);
+}
+
+}  // namespace
+
+LearnerEntry bayesianLearner() {
+  LearnerEntry entry{"bayesian", "posterior mean direction under a Boltzmann teacher, by Metropolis on the sphere",
+                     /*irredundantRows=*/false, kBayesianKeys, &bayesianFromInput};
+  entry.atomRows = true;
+  return entry;
+}
+
+}  // namespace hscot

@@ -1,0 +1,69 @@
+#include "hscot/learning/SoftMarginLearner.hpp"
+
+#include "WeightLp.hpp"
+#include "hscot/constraints/ConeGeometry.hpp"
+#include "hscot/core/Error.hpp"
+#include "hscot/learning/LearnerRegistry.hpp"
+#include "hscot/lp/CountingLpSolver.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace hscot {
+
+LearnerResult learnSoftMargin(const Matrix& rows, LpSolver& solver, const LearnerOptions& options) {
+  if (rows.cols() == 0) throwInvalid("learnSoftMargin: the rows have 0 columns, expected the feature dimension d ≥ 1");
+  if (!rows.allFinite()) throwInvalid("learnSoftMargin: the rows have a non-finite entry");
+  if (!(std::isfinite(options.softMarginPenalty) && options.softMarginPenalty >= 1.0))
+    throwInvalid("learnSoftMargin: penalty is {}, expected a finite C ≥ 1", options.softMarginPenalty);
+  const Eigen::Index d = rows.cols();
+  LearnerResult result;
+  result.inputRows = static_cast<std::size_t>(rows.rows());
+  result.weights = Vector::Zero(d);
+  const UnitRows units = unitRows(rows);
+  const Matrix& unit = units.rows;
+  result.usedRows = units.kept.size();
+  result.zeroRows = result.inputRows - result.usedRows;
+  if (unit.rows() == 0) {
+    result.status = LearnerStatus::EmptyInput;
+    return result;
+  }
+  CountingLpSolver solve(solver);
+  const double perRow = options.softMarginPenalty / static_cast<double>(unit.rows());
+  const LpResult soft = detail::softMarginLp(unit, options.softMarginTarget, perRow, solve);
+  result.primaryLpStatus = soft.status;
+  result.lpsSolved = solve.count();
+  result.status = LearnerStatus::Failed;
+  if (soft.status == LpStatus::Optimal) {
+    result.primaryObjective = soft.objective;
+    const Vector w = soft.x.head(d);
+    const double norm = w.lpNorm<1>();
+    if (norm > tolerance::kZeroRow) result.weights = w / norm;
+  }
+  if (result.weights.lpNorm<1>() > 0.0) {
+    const Vector margins = unit * result.weights;
+    result.margin = margins.minCoeff();
+    const double slack = options.violationTolerance;  // ‖ŵ‖₁ = 1
+    for (Eigen::Index i = 0; i < margins.size(); ++i)
+      if (margins(i) < -slack) ++result.violatedRows;
+    result.status = result.margin > options.marginTolerance ? LearnerStatus::Separated : LearnerStatus::SoftMargin;
+  }
+  return result;
+}
+
+namespace {
+
+constexpr std::array<std::string_view, 1> kSoftMarginKeys{"penalty"};
+
+LearnerResult softMarginFromInput(const LearnerInput& input, LpSolver& solver, const LearnerOptions& options) {
+  return learnSoftMargin(input.rows, solver, options);
+}
+
+}  // namespace
+
+LearnerEntry softMarginLearner() {
+  return {"soft-margin", "an LP with slack: at most a fraction 1/penalty of the rows inside the margin",
+          /*irredundantRows=*/false, kSoftMarginKeys, &softMarginFromInput};
+}
+
+}  // namespace hscot
