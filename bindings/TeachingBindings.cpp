@@ -10,6 +10,7 @@
 #include "hscot/lp/LpBackends.hpp"
 #include "hscot/teaching/Coverage.hpp"
 #include "hscot/teaching/Hscot.hpp"
+#include "hscot/teaching/KFoldHscot.hpp"
 #include "hscot/teaching/ImplicationHscot.hpp"
 #include "hscot/teaching/Scot.hpp"
 #include "hscot/teaching/TeachingSet.hpp"
@@ -58,18 +59,21 @@ void bindTeaching(py::module_& m) {
   m.def(
       "teach",
       [](const std::string& name, const CandidateAtoms& candidates, const ConstraintUniverse& universe,
-         std::uint64_t seed, std::size_t trial, std::size_t atomCount) {
+         std::uint64_t seed, std::size_t trial, std::size_t atomCount, int coverMultiplicity) {
         const TeacherEntry& teacher = teacherNamed(name);
         if (!teacher.sizedBy.empty() && atomCount == 0)
           throwInvalid("teach: \"{}\" draws as many atoms as \"{}\" chose: pass atom_count", name, teacher.sizedBy);
+        if (coverMultiplicity < 1 || coverMultiplicity > kMaxCoverMultiplicity)
+          throwInvalid("teach: cover_multiplicity is {}, expected 1..{}", coverMultiplicity, kMaxCoverMultiplicity);
         const auto solver = makeDefaultLpSolver();
-        TeacherOutput out = teacher.teach(TeacherInput{candidates, universe, *solver, seed, trial, atomCount});
+        TeacherOutput out = teacher.teach(
+            TeacherInput{candidates, universe, *solver, seed, trial, atomCount, nullptr, coverMultiplicity});
         return py::make_tuple(out.teaching, toPython(out.facts));
       },
       py::arg("name"), py::arg("candidates"), py::arg("universe"), py::arg("seed") = 1337, py::arg("trial") = 0,
-      py::arg("atom_count") = 0,
+      py::arg("atom_count") = 0, py::arg("cover_multiplicity") = 3,
       "Runs the registry's teacher `name` as a cell does (seed: the cell's; trial: of a repeated teacher; atom_count: "
-      "for a teacher sized by another): (TeachingSet, its facts as a dict).");
+      "for a teacher sized by another; cover_multiplicity: k of hscot-kfold): (TeachingSet, its facts as a dict).");
   m.def(
       "teach_hscot",
       [](const CandidateAtoms& candidates, const ConstraintUniverse& universe) {

@@ -6,6 +6,7 @@
 #include "hscot/core/FolderName.hpp"
 #include "hscot/learning/BayesianLearner.hpp"
 #include "hscot/learning/LearnerRegistry.hpp"
+#include "hscot/teaching/KFoldHscot.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
 
 #include <nlohmann/json.hpp>
@@ -33,6 +34,9 @@ nlohmann::ordered_json cellTablesJson(const CellConfig& config) {
   OrderedJson tables;
   tables["teaching"]["methods"] = config.methods;
   tables["teaching"]["uniform_trials"] = config.uniformTrials;
+  tables["teaching"]["cover_multiplicity"] = config.coverMultiplicity;
+  tables["teaching"]["expected_mistake_rate"] =
+      config.expectedMistakeRate ? OrderedJson(*config.expectedMistakeRate) : OrderedJson(nullptr);
   OrderedJson& learner = tables["learner"];
   learner["objective"] = config.learnerName;
   learner["epsilon"] = config.learner.referenceEpsilon;
@@ -46,6 +50,7 @@ nlohmann::ordered_json cellTablesJson(const CellConfig& config) {
   learner["chains"] = config.learner.bayesChains;
   tables["evaluation"]["start"] = nameOf(kRegretStartNames, config.evaluation.start);
   tables["evaluation"]["worst_case_ties"] = config.evaluation.worstCaseTies;
+  tables["evaluation"]["single_flips"] = config.singleFlips;
   tables["constraints"]["merge_opposite_rows"] = config.mergeOppositeRows;
   return tables;
 }
@@ -68,7 +73,8 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
 
   readFeedbackSections(top, config.base, folder);
 
-  const Section teaching(top.table("teaching"), "teaching", src, {"methods", "uniform_trials"});
+  const Section teaching(top.table("teaching"), "teaching", src,
+                         {"methods", "uniform_trials", "cover_multiplicity", "expected_mistake_rate"});
   if (const toml::node* node = teaching.find("methods")) {
     const toml::array* list = node->as_array();
     if (list == nullptr) teaching.fail("methods", "expected an array of method names");
@@ -85,6 +91,16 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
     if (config.methods.empty()) teaching.fail("methods", "is empty: list at least one teaching method");
   }
   teaching.read("uniform_trials", config.uniformTrials, 1, 1'000'000);
+  teaching.read("cover_multiplicity", config.coverMultiplicity, 1, kMaxCoverMultiplicity);
+  if (teaching.find("expected_mistake_rate") != nullptr) {
+    if (teaching.find("cover_multiplicity") != nullptr)
+      teaching.fail("expected_mistake_rate", "and cover_multiplicity both choose k: set one of them");
+    double p = 0.0;
+    teaching.read("expected_mistake_rate", p);
+    if (!(p >= 0.0 && p < 0.5))
+      teaching.fail("expected_mistake_rate", fmt::format("{} is not in [0, 0.5) (a majority of answers right)", p));
+    config.expectedMistakeRate = p;
+  }
   for (const std::string& method : config.methods) {
     const TeacherEntry& teacher = teacherNamed(method);
     if (!teacher.sizedBy.empty() &&
@@ -127,9 +143,10 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
     config.uniformEpsilon = epsilon;
   }
 
-  const Section evaluation(top.table("evaluation"), "evaluation", src, {"start", "worst_case_ties"});
+  const Section evaluation(top.table("evaluation"), "evaluation", src, {"start", "worst_case_ties", "single_flips"});
   evaluation.readChoice("start", config.evaluation.start, kRegretStartNames);
   evaluation.read("worst_case_ties", config.evaluation.worstCaseTies);
+  evaluation.read("single_flips", config.singleFlips);
 
   const Section constraints(top.table("constraints"), "constraints", src, {"merge_opposite_rows"});
   constraints.read("merge_opposite_rows", config.mergeOppositeRows);

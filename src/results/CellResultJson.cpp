@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <set>
 
 namespace hscot {
@@ -94,6 +95,16 @@ Json runJson(const MethodRun& run, const CellResult& cell) {
   distance["heldout_epic"] = run.heldOutDistance.epic;
   distance["mean_heldout_epic"] = run.heldOutDistance.meanEpic;
   out["reward_distance"] = std::move(distance);
+  if (run.singleFlips.computed) {
+    Json flips;
+    flips["atoms"] = run.singleFlips.atoms;
+    flips["changes_reward"] = run.singleFlips.changesReward;
+    flips["raises_regret"] = run.singleFlips.raisesRegret;
+    flips["heldout_regret"] = run.singleFlips.heldOutRegret;
+    flips["mean_heldout_regret"] = run.singleFlips.meanHeldOutRegret;
+    flips["max_heldout_regret"] = run.singleFlips.maxHeldOutRegret;
+    out["single_flips"] = std::move(flips);
+  }
 
   Json atoms = Json::array();
   for (const ChosenAtom& chosen : run.teaching.atoms) {
@@ -140,6 +151,10 @@ Json summaryJson(const MethodSummary& s) {
   out["mean_blind_directions"] = s.blindDirections;
   out["mean_cosine_similarity"] = s.cosineSimilarity;
   out["mean_heldout_epic"] = s.heldOutEpic;
+  if (!std::isnan(s.flipDependentAtoms)) {
+    out["mean_flip_dependent_atoms"] = s.flipDependentAtoms;
+    out["mean_flip_max_heldout_regret"] = s.flipMaxHeldOutRegret;
+  }
   return out;
 }
 

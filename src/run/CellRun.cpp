@@ -11,14 +11,21 @@
 #include "hscot/learning/LearnerRegistry.hpp"
 #include "hscot/lp/LpBackends.hpp"
 #include "hscot/run/FeedbackRun.hpp"
+#include "hscot/teaching/KFoldHscot.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 namespace hscot {
 namespace {
+
+/// Two learned rewards point the same way when their cosine is within this of 1.
+constexpr double kSameDirectionSlack = 1e-9;
+/// A flip raises the held-out regret when it grows by more than this.
+constexpr double kRegretChangeSlack = 1e-9;
 
 
 /// What every teacher run needs from the cell.
@@ -32,6 +39,7 @@ struct CellContext {
   int dimension;
   const LearnerEntry& learner;
   KeySign keySign;  ///< constraints.merge_opposite_rows
+  int coverMultiplicity;  ///< k of hscot-kfold: teaching.cover_multiplicity, or the rule for expected_mistake_rate
 };
 
 /// The rows the learner sees: D's rows deduplicated, and for a learner that asks for it their non-redundant subset.
@@ -73,18 +81,59 @@ AtomRows atomRowsOf(const TeachingSet& teaching, const CandidateAtoms& candidate
 }
 
 /// ŵ from D, as every method (and the oracle's candidates) learns it; `seenRows`: the rows the learner saw. A
-/// stochastic learner's streams come from `seed`.
+/// stochastic learner's streams come from `seed`. `flipped`: the atom of D (by position) whose answer is flipped, all
+/// its rows negated (run/CellRun.hpp SingleFlips).
 LearnerResult learnFromTeaching(const TeachingSet& teaching, const CellContext& cell, const LearnerOptions& options,
-                                LpSolver& solver, std::uint64_t seed, std::size_t& seenRows) {
+                                LpSolver& solver, std::uint64_t seed, std::size_t& seenRows,
+                                std::optional<std::size_t> flipped = std::nullopt) {
   if (cell.learner.atomRows) {
-    const AtomRows given = atomRowsOf(teaching, cell.candidates, cell.dimension);
+    AtomRows given = atomRowsOf(teaching, cell.candidates, cell.dimension);
+    if (flipped)
+      for (std::size_t i = 0; i < given.sources.size(); ++i)
+        if (given.sources[i].atom == *flipped) given.rows.row(static_cast<Eigen::Index>(i)) *= -1.0;
     seenRows = static_cast<std::size_t>(given.rows.rows());
     return cell.learner.learn(LearnerInput{given.rows, given.sources, seed, 1}, solver, options);
   }
-  const Matrix seen =
-      learnerRows(teachingRows(teaching, cell.candidates, cell.dimension), cell.learner, cell.keySign, solver);
+  Matrix rows = teachingRows(teaching, cell.candidates, cell.dimension);
+  if (flipped) {
+    Eigen::Index begin = 0;
+    for (std::size_t a = 0; a < *flipped; ++a)
+      begin += static_cast<Eigen::Index>(atomOf(cell.candidates, teaching.atoms[a]).rows.size());
+    const auto count = static_cast<Eigen::Index>(atomOf(cell.candidates, teaching.atoms[*flipped]).rows.size());
+    rows.middleRows(begin, count) *= -1.0;
+  }
+  const Matrix seen = learnerRows(rows, cell.learner, cell.keySign, solver);
   seenRows = static_cast<std::size_t>(seen.rows());
   return cell.learner.learn(LearnerInput{seen, {}, seed, 1}, solver, options);
+}
+
+/// How far one wrong answer moves the learned reward: D relearned with each atom flipped in turn.
+SingleFlips singleFlipsOf(const MethodRun& run, const CellContext& cell, const LearnerOptions& options,
+                          LpSolver& solver, std::uint64_t seed, unsigned threads) {
+  SingleFlips flips;
+  flips.computed = true;
+  flips.atoms = run.teaching.size();
+  const Vector& base = run.learned.weights;
+  double total = 0.0;
+  for (std::size_t a = 0; a < run.teaching.size(); ++a) {
+    std::size_t seenRows = 0;
+    const LearnerResult flipped = learnFromTeaching(run.teaching, cell, options, solver, seed, seenRows, a);
+    const double regret = evaluateRegrets(cell.family, cell.solved, cell.split.heldOut, flipped.weights,
+                                          cell.config.evaluation, threads)
+                              .meanRegret;
+    const double baseNorm = base.norm();
+    const double flippedNorm = flipped.weights.norm();
+    const bool same = baseNorm > 0.0 && flippedNorm > 0.0
+                          ? base.dot(flipped.weights) / (baseNorm * flippedNorm) >= 1.0 - kSameDirectionSlack
+                          : baseNorm == flippedNorm;
+    if (!same) ++flips.changesReward;
+    if (regret > run.heldOut.meanRegret + kRegretChangeSlack) ++flips.raisesRegret;
+    flips.heldOutRegret.push_back(regret);
+    flips.maxHeldOutRegret = std::max(flips.maxHeldOutRegret, regret);
+    total += regret;
+  }
+  flips.meanHeldOutRegret = flips.atoms > 0 ? total / static_cast<double>(flips.atoms) : std::nan("");
+  return flips;
 }
 
 /// The seed of a learner's streams in one run of a teacher: the first number of the stream
@@ -113,6 +162,7 @@ void learnAndEvaluate(MethodRun& run, const CellContext& cell, const LearnerOpti
   run.heldOut = evaluateRegrets(cell.family, cell.solved, cell.split.heldOut, run.learned.weights,
                                 cell.config.evaluation, threads);
   run.heldOutDistance = rewardDistances(cell.family, cell.split.heldOut, run.learned.weights);
+  if (cell.config.singleFlips) run.singleFlips = singleFlipsOf(run, cell, options, solver, seed, threads);
   run.seconds.evaluate = secondsSince(start);
 }
 
@@ -131,7 +181,8 @@ MethodRun runTeacher(const TeacherEntry& teacher, const CellContext& cell, std::
         .meanRegret;
   };
   TeacherOutput taught = teacher.teach(TeacherInput{cell.candidates, cell.universe, solver, cell.config.base.seed, trial,
-                                                    atomCount, teacher.oracle ? &heldOutRegret : nullptr});
+                                                    atomCount, teacher.oracle ? &heldOutRegret : nullptr,
+                                                    cell.coverMultiplicity});
   run.teaching = std::move(taught.teaching);
   run.teacherFacts = std::move(taught.facts);
   run.teacherLps = taught.lpsSolved;
@@ -199,8 +250,11 @@ CellResult runCell(const CellConfig& config) {
   result.universe = buildConstraintUniverse(result.candidates, d, *solver, keySign);
   result.seconds.universe = secondsSince(start);
 
-  const CellContext cell{config,           result.family,   solved, result.split, result.candidates,
-                         result.universe,  d,               learnerNamed(config.learnerName), keySign};
+  const int multiplicity = config.expectedMistakeRate
+                               ? coverMultiplicityFor(*config.expectedMistakeRate, result.universe.size())
+                               : config.coverMultiplicity;
+  const CellContext cell{config,          result.family, solved,  result.split, result.candidates, result.universe,
+                         d,               learnerNamed(config.learnerName), keySign, multiplicity};
   // A teacher sized by another (uniform draws as many atoms as HSCOT chose) needs that one's runs: a listed size
   // reference runs first, whatever its place in the list (the LP solver's warm starts make the order part of the
   // result); each teacher runs once.
@@ -236,7 +290,8 @@ CellResult runCell(const CellConfig& config) {
 MethodSummary summarize(const MethodResult& method) {
   MethodSummary s;
   s.runs = method.runs.size();
-  std::vector<double> heldOut, heldOutWorst, train, exact, implied, envs, atoms, blind, cosine, epic;
+  std::vector<double> heldOut, heldOutWorst, train, exact, implied, envs, atoms, blind, cosine, epic, flipAtoms,
+      flipMax;
   for (const MethodRun& run : method.runs) {
     heldOut.push_back(run.heldOut.meanRegret);
     heldOutWorst.push_back(run.heldOut.meanWorstTieRegret);
@@ -248,6 +303,10 @@ MethodSummary summarize(const MethodResult& method) {
     blind.push_back(static_cast<double>(run.blindSpots.linealityDimension));
     cosine.push_back(run.heldOutDistance.cosine);
     epic.push_back(run.heldOutDistance.meanEpic);
+    if (run.singleFlips.computed) {
+      flipAtoms.push_back(static_cast<double>(run.singleFlips.raisesRegret));
+      flipMax.push_back(run.singleFlips.maxHeldOutRegret);
+    }
   }
   s.heldOutRegret = mean(heldOut);
   s.heldOutWorstTieRegret = mean(heldOutWorst);
@@ -259,6 +318,8 @@ MethodSummary summarize(const MethodResult& method) {
   s.blindDirections = mean(blind);
   s.cosineSimilarity = meanOfDefined(cosine);
   s.heldOutEpic = meanOfDefined(epic);
+  s.flipDependentAtoms = mean(flipAtoms);
+  s.flipMaxHeldOutRegret = mean(flipMax);
   return s;
 }
 

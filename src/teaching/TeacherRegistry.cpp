@@ -4,6 +4,7 @@
 #include "hscot/core/NamedEntries.hpp"
 #include "hscot/teaching/Hscot.hpp"
 #include "hscot/teaching/ImplicationHscot.hpp"
+#include "hscot/teaching/KFoldHscot.hpp"
 #include "hscot/teaching/LargestFirstTeacher.hpp"
 #include "hscot/teaching/Scot.hpp"
 #include "hscot/teaching/UniformTeacher.hpp"
@@ -15,9 +16,9 @@ namespace hscot {
 namespace {
 
 /// The teachers, in report order (each entry is defined in its teacher's source file).
-constexpr std::array kTeachers{&hscotTeacher,       &implicationHscotTeacher, &uniformTeacher,
-                               &scotLargestTeacher, &scotRandomTeacher,       &scotBestTeacher,
-                               &largestFirstTeacher};
+constexpr std::array kTeachers{&hscotTeacher,        &implicationHscotTeacher, &uniformTeacher,
+                               &kFoldHscotTeacher,   &uniformKFoldTeacher,     &scotLargestTeacher,
+                               &scotRandomTeacher,   &scotBestTeacher,         &largestFirstTeacher};
 
 }  // namespace
 

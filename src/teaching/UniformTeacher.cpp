@@ -34,4 +34,14 @@ TeacherEntry uniformTeacher() {
           }};
 }
 
+TeacherEntry uniformKFoldTeacher() {
+  return {"uniform-kfold", "Uniform (k-fold size)", "as many atoms as k-fold HSCOT chose, uniformly, R trials",
+          /*repeated=*/true, /*sizedBy=*/"hscot-kfold", [](const TeacherInput& in) {
+            Rng rng = Rng(in.seed).child("uniform-kfold", {static_cast<std::uint64_t>(in.trial)});
+            TeacherOutput out;
+            out.teaching = teachUniform(in.candidates, in.atomCount, rng);
+            return out;
+          }};
+}
+
 }  // namespace hscot

@@ -164,3 +164,19 @@ def test_overflowing_rewards_are_errors():
         hscot.value_iteration(mdp, np.array([10.0]))
     with pytest.raises(hscot.HscotError, match=r"β must be in \(0, 1e\+09\]"):
         hscot.feedback_settings({"modalities": ["comparison"], "beta": {"comparison": 1e308}})
+
+
+def test_noise_learners_from_python():
+    rows = np.array([[1.0, 0.3], [1.0, -0.3], [1.0, 0.1], [-0.2, 1.0]])
+    hard = hscot.learn_reward(rows)
+    assert hard.centred and hard.posterior is None
+    soft = hscot.learn_reward(rows, objective="soft-margin", penalty=2.0)
+    assert soft.status == "soft-margin"
+    a = hscot.learn_reward(rows, objective="bayesian", samples=200, burn_in=100, seed=3, threads=1)
+    b = hscot.learn_reward(rows, objective="bayesian", samples=200, burn_in=100, seed=3, threads=2)
+    assert a.status == "posterior" and a.posterior["samples"] == 800
+    assert list(a.weights) == list(b.weights) and a.posterior["seed"] == 3
+    with pytest.raises(hscot.HscotError, match="penalty is 0.5"):
+        hscot.learn_reward(rows, objective="soft-margin", penalty=0.5)
+    with pytest.raises(hscot.HscotError, match="chains is 0"):
+        hscot.learn_reward(rows, objective="bayesian", chains=0)

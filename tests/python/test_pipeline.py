@@ -79,7 +79,8 @@ def test_baselines(pipeline):
 def test_registries(pipeline):
     _, _, candidates, universe = pipeline
     names = [t["name"] for t in hscot.teachers()]
-    assert names[:5] == ["hscot", "hscot-implication", "uniform", "scot-largest", "scot-random"]
+    assert names[:7] == ["hscot", "hscot-implication", "uniform", "hscot-kfold", "uniform-kfold", "scot-largest",
+                         "scot-random"]
     assert "largest-first" in names
     assert {t["name"]: t["sized_by"] for t in hscot.teachers()}["uniform"] == "hscot"
     assert [l["name"] for l in hscot.learners()][0] == "max-margin"
@@ -90,6 +91,11 @@ def test_registries(pipeline):
     assert uniform.atoms == hscot.teach_uniform(candidates, len(hscot_set), seed=1337, trial=0).atoms
     scot, facts = hscot.teach("scot-largest", candidates, universe)
     assert set(facts) == {"scot_environment", "scot_universe_size"}
+    kfold, facts = hscot.teach("hscot-kfold", candidates, universe, cover_multiplicity=2)
+    assert facts["cover_multiplicity"] == 2 and len(kfold) >= len(hscot_set)
+    assert hscot.teach("hscot-kfold", candidates, universe, cover_multiplicity=1)[0].atoms == hscot_set.atoms
+    with pytest.raises(hscot.HscotError, match="cover_multiplicity is 0"):
+        hscot.teach("hscot-kfold", candidates, universe, cover_multiplicity=0)
     largest_first, facts = hscot.teach("largest-first", candidates, universe)
     assert largest_first.complete and facts["largest_first_environments"] >= 1
     with pytest.raises(hscot.HscotError, match="pass atom_count"):

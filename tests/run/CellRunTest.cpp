@@ -100,6 +100,41 @@ TEST(CellRun, SameSeedGivesByteIdenticalJsonAtOneAndTwoThreads) {
   EXPECT_NE(toJson(runCell(other)).dump(), two);
 }
 
+TEST(CellRun, NoisyTeachersEveryLearnerAndSingleFlipsAreThreadIndependent) {
+  // A mistaken comparison teacher, k-fold HSCOT and its uniform baseline, the Bayesian learner, single flips: the
+  // same bytes at one and two threads, and the flips measured for every atom.
+  const auto configWith = [](unsigned threads, const std::string& learner) {
+    CellConfig config = smallCellConfig("gridworld", threads);
+    config.base.feedback.modalities = {Modality::Comparison};
+    config.base.feedback.teacher[Modality::Comparison] = TeacherModel::mistake(0.2);
+    config.methods = {"hscot", "hscot-kfold", "uniform-kfold"};
+    config.learnerName = learner;
+    config.learner.bayesSamples = 200;
+    config.learner.bayesBurnIn = 200;
+    config.singleFlips = true;
+    return config;
+  };
+  for (const std::string learner : {"bayesian", "soft-margin", "max-margin"}) {
+    SCOPED_TRACE(learner);
+    const CellResult result = runCell(configWith(2, learner));
+    EXPECT_EQ(toJson(result).dump(), toJson(runCell(configWith(1, learner))).dump());
+    const MethodRun& hscot = result.methods[0].runs.front();
+    const MethodRun& kfold = result.methods[1].runs.front();
+    EXPECT_GE(kfold.teaching.size(), hscot.teaching.size());
+    EXPECT_EQ(kfold.teacherFacts["cover_multiplicity"], 3);
+    for (const MethodResult& method : result.methods)
+      for (const MethodRun& run : method.runs) {
+        ASSERT_TRUE(run.singleFlips.computed);
+        EXPECT_EQ(run.singleFlips.atoms, run.teaching.size());
+        EXPECT_EQ(run.singleFlips.heldOutRegret.size(), run.teaching.size());
+        EXPECT_LE(run.singleFlips.raisesRegret, run.singleFlips.atoms);
+        if (learner == "bayesian") {
+          EXPECT_EQ(run.learned.status, LearnerStatus::Posterior);
+        }
+      }
+  }
+}
+
 TEST(CellRun, ConfiguredCountLargerThanTheFamilyIsAnError) {
   CellConfig config = smallCellConfig("gridworld", 1);
   config.base.environments = 51;

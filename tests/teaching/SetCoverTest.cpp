@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 namespace hscot {
@@ -36,6 +37,53 @@ TEST(SetCover, ReportsUncoverableElementsAndStops) {
   EXPECT_EQ(greedySetCover({{5, 1}, {0}}, {0}, 6).chosen, (std::vector<int>{1}));
   // No sets at all.
   EXPECT_EQ(greedySetCover({}, {0}, 1).uncovered, (std::vector<int>{0}));
+}
+
+TEST(SetCover, AKFoldCoverCoversEveryElementKTimesOrReportsTheShortfall) {
+  for (const std::uint64_t seed : testSeeds()) {
+    SCOPED_TRACE(seedTrace(seed));
+    Rng rng = Rng(seed).child("multicover");
+    for (int instance = 0; instance < 100; ++instance) {
+      SCOPED_TRACE("instance " + std::to_string(instance));
+      const int n = 1 + static_cast<int>(rng.below(20));
+      std::vector<std::vector<int>> sets(rng.below(40));
+      for (auto& set : sets)
+        for (std::uint64_t j = 0, size = 1 + rng.below(5); j < size; ++j)
+          set.push_back(static_cast<int>(rng.below(static_cast<std::uint64_t>(n))));
+      std::vector<int> target;
+      for (int e = 0; e < n; ++e) target.push_back(e);
+      for (const int k : {1, 2, 3}) {
+        const SetCoverResult lazy = greedySetMulticover(sets, target, n, k);
+        const SetCoverResult naive = naiveGreedySetCover(sets, target, n, k);
+        ASSERT_EQ(lazy.chosen, naive.chosen) << "k = " << k;
+        ASSERT_EQ(lazy.missing, naive.missing) << "k = " << k;
+        // Covered k times by distinct chosen sets, or short by exactly what is reported: an element that occurs in
+        // c sets overall (counting repeats within a set) gets min(c, k).
+        std::vector<int> times(static_cast<std::size_t>(n), 0);
+        std::set<int> distinct(lazy.chosen.begin(), lazy.chosen.end());
+        ASSERT_EQ(distinct.size(), lazy.chosen.size());
+        for (const int i : lazy.chosen)
+          for (const int e : sets[static_cast<std::size_t>(i)]) ++times[static_cast<std::size_t>(e)];
+        std::vector<int> available(static_cast<std::size_t>(n), 0);
+        for (const auto& set : sets)
+          for (const int e : set) ++available[static_cast<std::size_t>(e)];
+        for (int e = 0; e < n; ++e) {
+          const auto u = static_cast<std::size_t>(e);
+          const int short_ = std::max(0, k - std::min(times[u], k));
+          EXPECT_EQ(short_, std::max(0, k - available[u])) << "element " << e << ", k = " << k;
+          const auto it = std::find(lazy.uncovered.begin(), lazy.uncovered.end(), e);
+          if (short_ == 0) {
+            EXPECT_EQ(it, lazy.uncovered.end());
+          } else {
+            ASSERT_NE(it, lazy.uncovered.end());
+            EXPECT_EQ(lazy.missing[static_cast<std::size_t>(it - lazy.uncovered.begin())], short_);
+          }
+        }
+      }
+      EXPECT_EQ(greedySetMulticover(sets, target, n, 1).chosen, greedySetCover(sets, target, n).chosen);
+    }
+  }
+  EXPECT_THROW((void)greedySetMulticover({{0}}, {0}, 1, 0), std::invalid_argument);
 }
 
 TEST(SetCover, LazyAndNaiveGreedyPickIdenticalSequencesOnRandomInstances) {

@@ -9,6 +9,7 @@
 #include "hscot/teaching/Coverage.hpp"
 #include "hscot/teaching/Hscot.hpp"
 #include "hscot/teaching/ImplicationHscot.hpp"
+#include "hscot/teaching/KFoldHscot.hpp"
 #include "hscot/teaching/LargestFirstTeacher.hpp"
 #include "hscot/teaching/Scot.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
@@ -214,6 +215,63 @@ TEST_P(Teachers, TheBestSingleEnvironmentOracleKeepsTheLowestHeldOutRegret) {
   // Without the oracle it cannot run.
   EXPECT_THROW((void)best.teach(TeacherInput{cell.candidates, cell.universe, *solver, 1337, 0, 0}),
                std::invalid_argument);
+}
+
+TEST_P(Teachers, KFoldHscotIsHscotAtKOneAndCoversEveryElementKTimesOrSaysWhy) {
+  const Cell& cell = smallCell(GetParam());
+  const HscotResult hscot = teachHscot(cell.candidates, cell.universe);
+  const KFoldHscotResult one = teachKFoldHscot(cell.candidates, cell.universe, 1);
+  EXPECT_EQ(one.teaching.atoms, hscot.teaching.atoms);
+  EXPECT_EQ(one.teaching.selectedEnvironments, hscot.teaching.selectedEnvironments);
+  for (const int k : {2, 3, 5}) {
+    SCOPED_TRACE("k = " + std::to_string(k));
+    const KFoldHscotResult taught = teachKFoldHscot(cell.candidates, cell.universe, k);
+    // Distinct atoms, each element produced by min(k, #candidate atoms producing it) of them, the shortfall reported.
+    const std::set<ChosenAtom> distinct(taught.teaching.atoms.begin(), taught.teaching.atoms.end());
+    EXPECT_EQ(distinct.size(), taught.teaching.size());
+    std::vector<int> times(cell.universe.size(), 0);
+    for (const ChosenAtom& a : taught.teaching.atoms)
+      for (const int e : cell.universe.atomElements[static_cast<std::size_t>(a.environment)][static_cast<std::size_t>(a.atom)])
+        ++times[static_cast<std::size_t>(e)];
+    std::vector<int> available(cell.universe.size(), 0);
+    for (const auto& environment : cell.universe.atomElements)
+      for (const auto& elements : environment)
+        for (const int e : elements) ++available[static_cast<std::size_t>(e)];
+    long long missing = 0;
+    std::vector<int> shortOnes;
+    for (std::size_t e = 0; e < times.size(); ++e) {
+      EXPECT_GE(times[e], std::min(k, available[e])) << "element " << e;
+      if (available[e] < k) {
+        shortOnes.push_back(static_cast<int>(e));
+        missing += k - available[e];
+      }
+    }
+    EXPECT_EQ(taught.teaching.uncoveredElements, shortOnes);
+    EXPECT_EQ(taught.missingCovers, missing);
+    EXPECT_EQ(taught.teaching.complete, shortOnes.empty());
+    EXPECT_GE(taught.teaching.size(), hscot.teaching.size());
+  }
+  EXPECT_THROW((void)teachKFoldHscot(cell.candidates, cell.universe, 0), std::invalid_argument);
+}
+
+TEST(KFoldHscot, TheRuleForKOutvotesNoElementWithTheGivenRisk) {
+  EXPECT_EQ(coverMultiplicityFor(0.0, 20), 1);
+  EXPECT_EQ(coverMultiplicityFor(0.05, 20), 5);
+  EXPECT_EQ(coverMultiplicityFor(0.1, 20), 9);
+  EXPECT_EQ(coverMultiplicityFor(0.2, 20), 19);
+  EXPECT_EQ(coverMultiplicityFor(0.1, 10), 7);
+  // The definition: P(Bin(3, p) ≥ 2) = 3p²(1 − p) + p³.
+  EXPECT_NEAR(outvotedProbability(3, 0.1), 3 * 0.01 * 0.9 + 0.001, 1e-15);
+  for (const int k : {1, 3, 5, 9, 19}) {
+    const int chosen = coverMultiplicityFor(0.1, 20);
+    if (k < chosen) {
+      EXPECT_GT(20 * outvotedProbability(k, 0.1), 0.05);
+    } else {
+      EXPECT_LE(20 * outvotedProbability(chosen, 0.1), 0.05);
+    }
+  }
+  EXPECT_THROW((void)coverMultiplicityFor(0.5, 20), std::invalid_argument);
+  EXPECT_THROW((void)coverMultiplicityFor(0.45, 1'000'000), std::invalid_argument);  // no k ≤ 99 suffices
 }
 
 TEST_P(Teachers, EveryRegisteredTeacherTeachesThroughTheRegistry) {

@@ -7,11 +7,12 @@
 //   [cell]        name = "" (derived: "<family>-<modality>+<modality>...")
 //   [environment] family, seed, count, heldout_fraction, name, true_reward, the family's parameters (FeedbackConfig)
 //   [feedback]    ...                                            (FeedbackConfig)
-//   [teaching]    methods = ["hscot", "uniform"] (teachers' names), uniform_trials = 10
+//   [teaching]    methods = ["hscot", "uniform"] (teachers' names), uniform_trials = 10, cover_multiplicity = 3,
+//                 expected_mistake_rate (unset)
 //   [learner]     objective = "max-margin" (a learner's name), epsilon = 1e-6, uniform_epsilon (unset),
 //                 zero_on_failure = false, unique = true (max-margin), penalty = 4 (soft-margin), beta = 10,
 //                 samples = 1000, burn_in = 1000, chains = 4 (bayesian)
-//   [evaluation]  start = "non-terminal" | "all-states" | "mdp-start", worst_case_ties = true
+//   [evaluation]  start = "non-terminal" | "all-states" | "mdp-start", worst_case_ties = true, single_flips = false
 //   [constraints] merge_opposite_rows = false (true: the authors' canonical key, v and −v one row; reproduction only)
 //   [run]         threads = 0
 
@@ -34,12 +35,19 @@ struct CellConfig {
   FeedbackConfig base;
   std::vector<std::string> methods{"hscot", "uniform"};  ///< teachers by name (teaching/TeacherRegistry.hpp)
   int uniformTrials = 10;  ///< R, the trials of a repeated teacher
+  int coverMultiplicity = 3;  ///< k of hscot-kfold (teaching.cover_multiplicity)
+  /// teaching.expected_mistake_rate: when set, hscot-kfold takes k = coverMultiplicityFor(p, |U|) instead
+  /// (teaching/KFoldHscot.hpp).
+  std::optional<double> expectedMistakeRate;
   std::string learnerName = "max-margin";  ///< learner.objective, by name (learning/LearnerRegistry.hpp)
   LearnerOptions learner;  ///< the learner's options (its `objective` is set from learnerName when it runs)
   /// ε of the reference objectives for the uniform baseline only: the authors' GridWorld baseline hard-codes 1e-3
   /// (docs/reference-behaviour.md §8.2, §12.3; reference profile). Unset: the same learner as every other method.
   std::optional<double> uniformEpsilon;
   RegretOptions evaluation;
+  /// evaluation.single_flips: for every run, relearn with each atom's answer flipped in turn and report how many of
+  /// D's atoms a single wrong answer makes the learned reward depend on (run/SingleFlips.hpp).
+  bool singleFlips = false;
   /// The authors' canonical key, which identifies v with −v, in the universe and the learner's deduplication
   /// (constraints/CanonicalKey.hpp KeySign::MergeOpposite): a defect kept only so that the reference profile
   /// reproduces the published demonstration bars (docs/reproduction.md).

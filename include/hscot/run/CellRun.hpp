@@ -40,6 +40,19 @@ struct MethodSeconds {
   double evaluate = 0.0;  ///< regrets + coverage
 };
 
+/// How many of D's atoms a single wrong answer makes the learned reward depend on (evaluation.single_flips): D is
+/// relearned with each atom's answer flipped in turn (every row v of that atom replaced by −v, the opposite claim),
+/// and the held-out regret of each flipped ŵ measured.
+struct SingleFlips {
+  bool computed = false;
+  std::size_t atoms = 0;          ///< |D|
+  std::size_t changesReward = 0;  ///< atoms whose flip changes ŵ's direction (cosine below 1 − 1e-9)
+  std::size_t raisesRegret = 0;   ///< atoms whose flip raises the held-out regret (by more than 1e-9)
+  std::vector<double> heldOutRegret;  ///< per atom of D, in D's order
+  double meanHeldOutRegret = 0.0;
+  double maxHeldOutRegret = 0.0;
+};
+
 /// One run of one teacher (a uniform trial is one run).
 struct MethodRun {
   TeachingSet teaching;
@@ -52,6 +65,7 @@ struct MethodRun {
   RegretSummary train;
   RegretSummary heldOut;
   RewardDistances heldOutDistance;  ///< cosine to w* and EPIC on the held-out environments (evaluation/RewardDistance)
+  SingleFlips singleFlips;          ///< computed when evaluation.single_flips is set
   nlohmann::ordered_json teacherFacts = nlohmann::ordered_json::object();  ///< the teacher's own result fields
   std::size_t teacherLps = 0;  ///< LPs the teacher itself solved
   MethodSeconds seconds;
@@ -92,6 +106,8 @@ struct MethodSummary {
   double blindDirections = 0.0;  ///< dim of the taught cone's lineality space (constraints/BlindSpots.hpp)
   double cosineSimilarity = 0.0;  ///< cos(ŵ, w*), over the runs where it is defined (ŵ ≠ 0)
   double heldOutEpic = 0.0;       ///< EPIC distance on the held-out environments, over the runs where defined
+  double flipDependentAtoms = 0.0;  ///< mean SingleFlips::raisesRegret (NaN without evaluation.single_flips)
+  double flipMaxHeldOutRegret = 0.0;  ///< mean SingleFlips::maxHeldOutRegret (NaN without it)
   std::size_t runs = 0;
 };
 [[nodiscard]] MethodSummary summarize(const MethodResult& method);

@@ -42,6 +42,7 @@ struct TeacherInput {
   std::size_t trial = 0;        ///< repeated teachers: the trial, 0 ≤ trial < uniform_trials
   std::size_t atomCount = 0;    ///< teachers with sizedBy: |D| of that teacher
   const HeldOutRegretOracle* heldOutRegret = nullptr;  ///< set for teachers with `oracle`
+  int coverMultiplicity = 1;    ///< k of a k-fold cover (teaching.cover_multiplicity, or from expected_mistake_rate)
 };
 
 struct TeacherOutput {

@@ -17,5 +17,7 @@ struct TeacherEntry;
 /// "uniform" in the teacher registry (teaching/TeacherRegistry.hpp): |D_HSCOT| atoms, trial t from
 /// Rng(seed).child("uniform", {t}).
 [[nodiscard]] TeacherEntry uniformTeacher();
+/// "uniform-kfold": as many atoms as "hscot-kfold" chose, trial t from Rng(seed).child("uniform-kfold", {t}).
+[[nodiscard]] TeacherEntry uniformKFoldTeacher();
 
 }  // namespace hscot

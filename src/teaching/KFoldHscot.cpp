@@ -1,0 +1,86 @@
+#include "hscot/teaching/KFoldHscot.hpp"
+
+#include "hscot/core/Error.hpp"
+#include "hscot/teaching/Hscot.hpp"
+#include "hscot/teaching/SetCover.hpp"
+#include "hscot/teaching/TeacherRegistry.hpp"
+
+#include <cmath>
+#include <numeric>
+
+namespace hscot {
+
+KFoldHscotResult teachKFoldHscot(const CandidateAtoms& candidates, const ConstraintUniverse& universe,
+                                 int multiplicity) {
+  if (multiplicity < 1 || multiplicity > kMaxCoverMultiplicity)
+    throwInvalid("k-fold HSCOT: k = {}, expected 1..{}", multiplicity, kMaxCoverMultiplicity);
+  checkUniverseMatches(candidates, universe);
+  std::vector<int> everything(universe.size());
+  std::iota(everything.begin(), everything.end(), 0);
+  const int n = static_cast<int>(universe.size());
+
+  // Stage 1: environments as multisets of their atoms' elements.
+  std::vector<std::vector<int>> environments(candidates.environments.size());
+  for (std::size_t k = 0; k < environments.size(); ++k)
+    for (const std::vector<int>& elements : universe.atomElements[k])
+      environments[k].insert(environments[k].end(), elements.begin(), elements.end());
+  const SetCoverResult stage1 = greedySetMulticover(environments, everything, n, multiplicity);
+
+  // Stage 2: atoms of the selected environments.
+  const std::vector<ChosenAtom> pool = atomsOfEnvironments(candidates, stage1.chosen);
+  std::vector<std::vector<int>> atoms;
+  atoms.reserve(pool.size());
+  for (const ChosenAtom& a : pool)
+    atoms.push_back(universe.atomElements[static_cast<std::size_t>(a.environment)][static_cast<std::size_t>(a.atom)]);
+  const SetCoverResult stage2 = greedySetMulticover(atoms, everything, n, multiplicity);
+
+  KFoldHscotResult result;
+  result.multiplicity = multiplicity;
+  result.teaching.selectedEnvironments = stage1.chosen;
+  for (const int i : stage2.chosen) result.teaching.atoms.push_back(pool[static_cast<std::size_t>(i)]);
+  result.teaching.uncoveredElements = stage2.uncovered;
+  result.teaching.complete = stage2.complete();
+  result.shortElements = stage2.uncovered.size();
+  for (const int m : stage2.missing) result.missingCovers += m;
+  return result;
+}
+
+double outvotedProbability(int k, double p) {
+  if (k < 1) throwInvalid("outvotedProbability: k = {}, expected ≥ 1", k);
+  if (!(p >= 0.0 && p <= 1.0)) throwInvalid("outvotedProbability: p = {}, expected 0 ≤ p ≤ 1", p);
+  double total = 0.0;
+  for (int j = (k + 1) / 2; j <= k; ++j) {
+    // C(k, j) p^j (1 − p)^{k−j}, from lgamma to stay finite for every k ≤ the cap.
+    const double logChoose = std::lgamma(k + 1.0) - std::lgamma(j + 1.0) - std::lgamma(k - j + 1.0);
+    total += std::exp(logChoose) * std::pow(p, j) * std::pow(1.0 - p, k - j);
+  }
+  return std::min(total, 1.0);
+}
+
+int coverMultiplicityFor(double mistakeRate, std::size_t elements, double risk) {
+  if (!(mistakeRate >= 0.0 && mistakeRate < 0.5))
+    throwInvalid("coverMultiplicityFor: mistake rate {}, expected 0 ≤ p < 0.5 (a majority of answers right)",
+                 mistakeRate);
+  if (!(risk > 0.0 && risk < 1.0)) throwInvalid("coverMultiplicityFor: risk {}, expected 0 < risk < 1", risk);
+  if (mistakeRate == 0.0 || elements == 0) return 1;
+  for (int k = 1; k <= kMaxCoverMultiplicity; k += 2)
+    if (static_cast<double>(elements) * outvotedProbability(k, mistakeRate) <= risk) return k;
+  throwInvalid("coverMultiplicityFor: no odd k ≤ {} keeps {} elements outvoted with probability ≤ {} at p = {}",
+               kMaxCoverMultiplicity, elements, risk, mistakeRate);
+}
+
+TeacherEntry kFoldHscotTeacher() {
+  return {"hscot-kfold", "HSCOT k-fold",
+          "HSCOT with every element of U covered by k distinct atoms (teaching.cover_multiplicity)",
+          /*repeated=*/false, /*sizedBy=*/"", [](const TeacherInput& in) {
+            const KFoldHscotResult taught = teachKFoldHscot(in.candidates, in.universe, in.coverMultiplicity);
+            TeacherOutput out;
+            out.teaching = taught.teaching;
+            out.facts["cover_multiplicity"] = taught.multiplicity;
+            out.facts["short_elements"] = taught.shortElements;
+            out.facts["missing_covers"] = taught.missingCovers;
+            return out;
+          }};
+}
+
+}  // namespace hscot
