@@ -35,6 +35,7 @@ nlohmann::ordered_json cellTablesJson(const CellConfig& config) {
   tables["teaching"]["methods"] = config.methods;
   tables["teaching"]["uniform_trials"] = config.uniformTrials;
   tables["teaching"]["cover_multiplicity"] = config.coverMultiplicity;
+  tables["teaching"]["support_degrees"] = config.supportDegrees;
   tables["teaching"]["expected_mistake_rate"] =
       config.expectedMistakeRate ? OrderedJson(*config.expectedMistakeRate) : OrderedJson(nullptr);
   OrderedJson& learner = tables["learner"];
@@ -45,6 +46,7 @@ nlohmann::ordered_json cellTablesJson(const CellConfig& config) {
   learner["unique"] = config.learner.uniqueOptimum;
   learner["penalty"] = config.learner.softMarginPenalty;
   learner["beta"] = config.learner.bayesBeta;
+  learner["mistake_rate"] = config.learner.bayesMistakeRate;
   learner["samples"] = config.learner.bayesSamples;
   learner["burn_in"] = config.learner.bayesBurnIn;
   learner["chains"] = config.learner.bayesChains;
@@ -74,7 +76,8 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
   readFeedbackSections(top, config.base, folder);
 
   const Section teaching(top.table("teaching"), "teaching", src,
-                         {"methods", "uniform_trials", "cover_multiplicity", "expected_mistake_rate"});
+                         {"methods", "uniform_trials", "cover_multiplicity", "expected_mistake_rate",
+                          "support_degrees"});
   if (const toml::node* node = teaching.find("methods")) {
     const toml::array* list = node->as_array();
     if (list == nullptr) teaching.fail("methods", "expected an array of method names");
@@ -92,6 +95,9 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
   }
   teaching.read("uniform_trials", config.uniformTrials, 1, 1'000'000);
   teaching.read("cover_multiplicity", config.coverMultiplicity, 1, kMaxCoverMultiplicity);
+  teaching.read("support_degrees", config.supportDegrees);
+  if (!(config.supportDegrees >= 0.0 && config.supportDegrees < 90.0))
+    teaching.fail("support_degrees", fmt::format("{} is not an angle in [0, 90)", config.supportDegrees));
   if (teaching.find("expected_mistake_rate") != nullptr) {
     if (teaching.find("cover_multiplicity") != nullptr)
       teaching.fail("expected_mistake_rate", "and cover_multiplicity both choose k: set one of them");
@@ -111,7 +117,7 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
 
   const Section learner(top.table("learner"), "learner", src,
                         {"objective", "epsilon", "uniform_epsilon", "zero_on_failure", "unique", "penalty", "beta",
-                         "samples", "burn_in", "chains"});
+                         "mistake_rate", "samples", "burn_in", "chains"});
   learner.read("objective", config.learnerName);
   if (findLearner(config.learnerName) == nullptr)
     learner.fail("objective", fmt::format("unknown learner \"{}\" (known: {})", config.learnerName, learnerNames()));
@@ -130,6 +136,9 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
   learner.read("beta", options.bayesBeta);
   if (!(options.bayesBeta > 0.0 && options.bayesBeta <= kMaxBayesBeta))
     learner.fail("beta", fmt::format("{} is not in (0, {:g}]", options.bayesBeta, kMaxBayesBeta));
+  learner.read("mistake_rate", options.bayesMistakeRate);
+  if (!(options.bayesMistakeRate >= 0.0 && options.bayesMistakeRate < 1.0))
+    learner.fail("mistake_rate", fmt::format("{} is not in [0, 1)", options.bayesMistakeRate));
   learner.read("chains", options.bayesChains, 1, kMaxBayesChains);
   learner.read("samples", options.bayesSamples, 1, static_cast<int>(kMaxBayesDraws));
   learner.read("burn_in", options.bayesBurnIn, 0, static_cast<int>(kMaxBayesDraws));

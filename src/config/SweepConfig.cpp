@@ -4,8 +4,11 @@
 #include "TomlSection.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/learning/LearnerRegistry.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -15,6 +18,13 @@ namespace {
 using config::Section;
 
 constexpr int kMaxIncludeDepth = 8;
+
+/// A teacher model as a cell-name part: "mistake-0.1", "boltzmann-2", "rational".
+std::string teacherFolderTag(const TeacherModel& model) {
+  std::string text = toString(model);
+  std::replace(text.begin(), text.end(), ':', '-');
+  return text;
+}
 
 SweepConfig parseSweep(std::string_view text, const std::string& source, const std::filesystem::path& folder,
                        int depth) {
@@ -28,10 +38,11 @@ SweepConfig parseSweep(std::string_view text, const std::string& source, const s
   }
   if (!sweepNode->is_table()) throwInvalid("{}: sweep: expected a table", source);
   sweep.hasSweepTable = true;
-  const Section table(sweepNode->as_table(), "sweep", source, {"include", "modalities", "seeds"});
+  const Section table(sweepNode->as_table(), "sweep", source, {"include", "modalities", "seeds", "teachers", "learners"});
 
   if (const toml::node* include = table.find("include")) {
-    if (root.size() != 1 || table.find("modalities") || table.find("seeds"))
+    if (root.size() != 1 || table.find("modalities") || table.find("seeds") || table.find("teachers") ||
+        table.find("learners"))
       table.fail("include", "a file that includes others holds nothing but sweep.include");
     const toml::array* list = include->as_array();
     if (list == nullptr || list->empty()) table.fail("include", "expected a non-empty array of file names");
@@ -80,13 +91,64 @@ SweepConfig parseSweep(std::string_view text, const std::string& source, const s
         seeds.push_back(static_cast<std::uint64_t>(*seed));
       }
     }
+    // Teacher models (each for every modality) and learners: absent, the base cell's; present, one cell per entry,
+    // named with the entry so that the cells never share a results folder.
+    std::vector<std::optional<TeacherModel>> teachers{std::nullopt};
+    if (const toml::node* node = table.find("teachers")) {
+      const toml::array* list = node->as_array();
+      if (list == nullptr || list->empty()) table.fail("teachers", "expected a non-empty array of teacher models");
+      teachers.clear();
+      for (const toml::node& item : *list) {
+        const auto model = item.value_exact<std::string>();
+        if (!model) table.fail("teachers", fmt::format("expected teacher models ({})", teacherModelForms()));
+        try {
+          teachers.emplace_back(parseTeacherModel(*model));
+        } catch (const std::invalid_argument& error) {
+          table.fail("teachers", error.what());
+        }
+      }
+    }
+    std::vector<std::optional<std::string>> learners{std::nullopt};
+    if (const toml::node* node = table.find("learners")) {
+      const toml::array* list = node->as_array();
+      if (list == nullptr || list->empty()) table.fail("learners", "expected a non-empty array of learner names");
+      learners.clear();
+      for (const toml::node& item : *list) {
+        const auto name = item.value_exact<std::string>();
+        if (!name || findLearner(*name) == nullptr)
+          table.fail("learners", fmt::format("unknown learner {} (known: {})",
+                                             name ? "\"" + *name + "\"" : std::string("(not a string)"), learnerNames()));
+        learners.emplace_back(*name);
+      }
+    }
+    if (!base.name.empty() && (teachers.size() > 1 || learners.size() > 1))
+      table.fail(teachers.size() > 1 ? "teachers" : "learners",
+                 "cell.name names one cell: leave it empty to sweep several teachers or learners");
     for (const std::vector<Modality>& modalities : settings) {
-      for (const std::uint64_t seed : seeds) {
-        CellConfig cell = base;
-        cell.base.feedback.modalities = modalities;
-        cell.base.seed = seed;
-        cell.name = cellName(cell);
-        sweep.cells.push_back(std::move(cell));
+      for (const std::optional<TeacherModel>& teacher : teachers) {
+        for (const std::optional<std::string>& learner : learners) {
+          for (const std::uint64_t seed : seeds) {
+            CellConfig cell = base;
+            cell.base.feedback.modalities = modalities;
+            cell.base.seed = seed;
+            std::string suffix;
+            if (teacher) {
+              for (const Modality m : kAllModalities) cell.base.feedback.teacher[m] = *teacher;
+              suffix += "-" + teacherFolderTag(*teacher);
+            }
+            if (learner) {
+              cell.learnerName = *learner;
+              suffix += "-" + *learner;
+            }
+            try {
+              cell.base.feedback.validate();
+            } catch (const std::invalid_argument& error) {
+              table.fail("teachers", error.what());
+            }
+            cell.name = cellName(cell) + suffix;
+            sweep.cells.push_back(std::move(cell));
+          }
+        }
       }
     }
   }

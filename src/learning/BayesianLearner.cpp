@@ -51,12 +51,22 @@ std::vector<Factor> factorsOf(const LearnerInput& input) {
   return factors;
 }
 
-/// ℓ(w) = Σ over factors of the log-likelihood (header comment), with x_i = β w·v_i precomputed in `scores`.
-double logLikelihood(const std::vector<Factor>& factors, const Vector& scores) {
+/// ℓ(w) = Σ over factors of the log-likelihood (header comment), with x_i = β w·v_i precomputed in `scores` and the
+/// mistake rate ε: a factor's probability P becomes ε/m + (1 − ε)·P over its m answers (a Bradley–Terry row: m = 2;
+/// a demonstration with m − 1 rows: m actions).
+double logLikelihood(const std::vector<Factor>& factors, const Vector& scores, double mistakeRate) {
   double total = 0.0;
+  const auto mixed = [&](double logP, double answers) {
+    if (mistakeRate == 0.0) return logP;
+    // log(ε/m + (1 − ε) e^{logP}), from the larger term.
+    const double a = std::log(mistakeRate / answers);
+    const double b = std::log1p(-mistakeRate) + logP;
+    const double top = std::max(a, b);
+    return top + std::log(std::exp(a - top) + std::exp(b - top));
+  };
   for (const Factor& f : factors) {
     if (!f.softmax) {
-      for (Index i = f.begin; i < f.end; ++i) total += logSigmoid(scores(i));
+      for (Index i = f.begin; i < f.end; ++i) total += mixed(logSigmoid(scores(i)), 2.0);
       continue;
     }
     // −log(1 + Σ_b e^{−x_b}) = −logsumexp(0, −x_1, …, −x_m), from the largest exponent.
@@ -64,7 +74,7 @@ double logLikelihood(const std::vector<Factor>& factors, const Vector& scores) {
     for (Index i = f.begin; i < f.end; ++i) top = std::max(top, -scores(i));
     double sum = std::exp(-top);
     for (Index i = f.begin; i < f.end; ++i) sum += std::exp(-scores(i) - top);
-    total -= top + std::log(sum);
+    total += mixed(-(top + std::log(sum)), static_cast<double>(f.end - f.begin + 1));
   }
   return total;
 }
@@ -95,7 +105,7 @@ Chain runChain(const Matrix& scaledRows, const std::vector<Factor>& factors, con
                const LearnerOptions& options, Rng rng) {
   const Index d = scaledRows.cols();
   Vector w = unitDirection(centre + kStartSpread * gaussian(d, rng));
-  double current = logLikelihood(factors, scaledRows * w);
+  double current = logLikelihood(factors, scaledRows * w, options.bayesMistakeRate);
   double step = kInitialStep;
   Chain chain;
   chain.samples.reserve(static_cast<std::size_t>(options.bayesSamples));
@@ -103,7 +113,7 @@ Chain runChain(const Matrix& scaledRows, const std::vector<Factor>& factors, con
   const int total = options.bayesBurnIn + options.bayesSamples;
   for (int k = 0; k < total; ++k) {
     const Vector proposal = unitDirection(w + step * gaussian(d, rng));
-    const double proposed = logLikelihood(factors, scaledRows * proposal);
+    const double proposed = logLikelihood(factors, scaledRows * proposal, options.bayesMistakeRate);
     // Accept with probability min(1, e^{proposed − current}); one uniform per step.
     const bool accept = std::log(rng.uniform()) < proposed - current;
     if (accept) {
@@ -134,6 +144,8 @@ void validate(const LearnerInput& input, const LearnerOptions& options) {
                  input.rows.rows());
   if (!(std::isfinite(options.bayesBeta) && options.bayesBeta > 0.0 && options.bayesBeta <= kMaxBayesBeta))
     throwInvalid("learnBayesian: beta is {}, expected 0 < β ≤ {:g}", options.bayesBeta, kMaxBayesBeta);
+  if (!(options.bayesMistakeRate >= 0.0 && options.bayesMistakeRate < 1.0))
+    throwInvalid("learnBayesian: mistake rate is {}, expected 0 ≤ ε < 1", options.bayesMistakeRate);
   if (options.bayesChains < 1 || options.bayesChains > kMaxBayesChains)
     throwInvalid("learnBayesian: chains is {}, expected 1..{}", options.bayesChains, kMaxBayesChains);
   if (options.bayesSamples < 1 || options.bayesBurnIn < 0 ||
@@ -219,7 +231,7 @@ LearnerResult learnBayesian(const LearnerInput& input, const LearnerOptions& opt
 
 namespace {
 
-constexpr std::array<std::string_view, 4> kBayesianKeys{"beta", "samples", "burn_in", "chains"};
+constexpr std::array<std::string_view, 5> kBayesianKeys{"beta", "mistake_rate", "samples", "burn_in", "chains"};
 
 LearnerResult bayesianFromInput(const LearnerInput& input, LpSolver& /*solver*/, const LearnerOptions& options) {
   return learnBayesian(input, options);

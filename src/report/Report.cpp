@@ -111,6 +111,34 @@ void metricTable(std::ostringstream& md, const std::vector<AggregateRow>& rows, 
   }
 }
 
+/// What sets a cell apart besides its modalities, for the report's "setting": " @<teacher>" when the requested
+/// modalities' teacher is not rational (one model if they share it, else "<modality>=<model>,..."), and
+/// " / <learner>" when the learner is not max-margin. Empty for the paper's cells and for files written before
+/// teacher models.
+std::string settingQualifier(const ParsedJson& config, const ParsedJson& feedback) {
+  std::string out;
+  if (feedback.contains("teacher")) {
+    std::vector<std::pair<std::string, std::string>> models;
+    for (const ParsedJson& m : feedback.at("modalities")) {
+      const std::string modality = m.get<std::string>();
+      models.emplace_back(modality, feedback.at("teacher").value(modality, std::string("rational")));
+    }
+    bool shared = true;
+    for (const auto& model : models) shared = shared && model.second == models.front().second;
+    if (shared && !models.empty() && models.front().second != "rational") out += " @" + models.front().second;
+    if (!shared) {
+      out += " @";
+      for (std::size_t i = 0; i < models.size(); ++i)
+        out += (i ? "," : "") + models[i].first + "=" + models[i].second;
+    }
+  }
+  if (config.contains("learner")) {
+    const std::string learner = config.at("learner").value("objective", std::string("max-margin"));
+    if (learner != "max-margin") out += " / " + learner;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::size_t settingRank(const std::string& setting) { return rank(kSettingOrder, setting); }
@@ -139,8 +167,10 @@ std::vector<ResultRecord> readResults(const std::filesystem::path& folder) {
       std::string setting;
       const ParsedJson& settings = json.at("config").at("settings");
       // The [feedback] table's modalities (files written before the echo took the config's key names: settings.modalities).
-      for (const ParsedJson& m : (settings.contains("feedback") ? settings.at("feedback") : settings).at("modalities"))
+      const ParsedJson& feedback = settings.contains("feedback") ? settings.at("feedback") : settings;
+      for (const ParsedJson& m : feedback.at("modalities"))
         setting += (setting.empty() ? "" : "+") + m.get<std::string>();
+      setting += settingQualifier(json.at("config"), feedback);
       for (const auto& [method, entry] : json.at("methods").items()) {
         ResultRecord record;
         record.cell = json.at("cell").get<std::string>();
@@ -304,6 +334,18 @@ ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) 
     const PlotScriptResult plot = runPlotScript("report", {folder.string(), "--out", figures.string(), "--method-labels",
                                                            labels, "--modality-labels", modalityLabels});
     result.figures = plot.drawn ? fmt::format("figures in {}", figures.string()) : plot.message;
+    // A robustness sweep (cells that vary the teacher model or the learner) also gets its noise curves and
+    // findings (python/hscot/plots/robustness.py writes robustness.md and figures/robustness_<domain>.*).
+    const bool robustness = std::any_of(result.rows.begin(), result.rows.end(), [](const AggregateRow& r) {
+      return r.setting.find(" @") != std::string::npos || r.setting.find(" / ") != std::string::npos;
+    });
+    if (plot.drawn && robustness) {
+      const PlotScriptResult curves = runPlotScript("robustness", {folder.string(), "--out", figures.string()});
+      md << "\n## Robustness\n\n"
+         << (curves.drawn ? "Noise curves below; findings and the table of every noise level in "
+                            "[robustness.md](robustness.md).\n"
+                          : "(Not drawn: " + curves.message + ")\n");
+    }
     if (plot.drawn) {
       md << "\n## Figures\n\n";
       std::vector<std::string> names;

@@ -182,7 +182,7 @@ MethodRun runTeacher(const TeacherEntry& teacher, const CellContext& cell, std::
   };
   TeacherOutput taught = teacher.teach(TeacherInput{cell.candidates, cell.universe, solver, cell.config.base.seed, trial,
                                                     atomCount, teacher.oracle ? &heldOutRegret : nullptr,
-                                                    cell.coverMultiplicity});
+                                                    cell.coverMultiplicity, cell.config.supportDegrees});
   run.teaching = std::move(taught.teaching);
   run.teacherFacts = std::move(taught.facts);
   run.teacherLps = taught.lpsSolved;

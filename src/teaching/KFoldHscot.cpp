@@ -5,16 +5,44 @@
 #include "hscot/teaching/SetCover.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 namespace hscot {
 
+std::vector<std::vector<std::vector<int>>> attestedElements(const CandidateAtoms& candidates,
+                                                           const ConstraintUniverse& universe, double supportDegrees) {
+  if (!(supportDegrees >= 0.0 && supportDegrees < 90.0))
+    throwInvalid("k-fold HSCOT: support angle {}°, expected 0 ≤ θ < 90", supportDegrees);
+  checkUniverseMatches(candidates, universe);
+  std::vector<std::vector<std::vector<int>>> attested = universe.atomElements;  // θ = 0: exactly the elements produced
+  if (supportDegrees == 0.0) return attested;
+  const Matrix elements = universe.elementRows().rowwise().normalized();
+  const double threshold = std::cos(supportDegrees * std::numbers::pi / 180.0);
+  for (std::size_t k = 0; k < candidates.environments.size(); ++k) {
+    const std::vector<Atom>& atoms = candidates.environments[k].atoms;
+    for (std::size_t a = 0; a < atoms.size(); ++a) {
+      std::vector<int>& list = attested[k][a];
+      for (Eigen::Index e = 0; e < elements.rows(); ++e) {
+        bool attests = false;
+        for (const Vector& row : atoms[a].rows)
+          attests = attests || std::abs(elements.row(e).dot(row.normalized())) >= threshold;
+        if (attests && std::find(list.begin(), list.end(), static_cast<int>(e)) == list.end())
+          list.push_back(static_cast<int>(e));
+      }
+      std::sort(list.begin(), list.end());
+    }
+  }
+  return attested;
+}
+
 KFoldHscotResult teachKFoldHscot(const CandidateAtoms& candidates, const ConstraintUniverse& universe,
-                                 int multiplicity) {
+                                 int multiplicity, double supportDegrees) {
   if (multiplicity < 1 || multiplicity > kMaxCoverMultiplicity)
     throwInvalid("k-fold HSCOT: k = {}, expected 1..{}", multiplicity, kMaxCoverMultiplicity);
-  checkUniverseMatches(candidates, universe);
+  const std::vector<std::vector<std::vector<int>>> attested = attestedElements(candidates, universe, supportDegrees);
   std::vector<int> everything(universe.size());
   std::iota(everything.begin(), everything.end(), 0);
   const int n = static_cast<int>(universe.size());
@@ -22,7 +50,7 @@ KFoldHscotResult teachKFoldHscot(const CandidateAtoms& candidates, const Constra
   // Stage 1: environments as multisets of their atoms' elements.
   std::vector<std::vector<int>> environments(candidates.environments.size());
   for (std::size_t k = 0; k < environments.size(); ++k)
-    for (const std::vector<int>& elements : universe.atomElements[k])
+    for (const std::vector<int>& elements : attested[k])
       environments[k].insert(environments[k].end(), elements.begin(), elements.end());
   const SetCoverResult stage1 = greedySetMulticover(environments, everything, n, multiplicity);
 
@@ -31,7 +59,7 @@ KFoldHscotResult teachKFoldHscot(const CandidateAtoms& candidates, const Constra
   std::vector<std::vector<int>> atoms;
   atoms.reserve(pool.size());
   for (const ChosenAtom& a : pool)
-    atoms.push_back(universe.atomElements[static_cast<std::size_t>(a.environment)][static_cast<std::size_t>(a.atom)]);
+    atoms.push_back(attested[static_cast<std::size_t>(a.environment)][static_cast<std::size_t>(a.atom)]);
   const SetCoverResult stage2 = greedySetMulticover(atoms, everything, n, multiplicity);
 
   KFoldHscotResult result;
@@ -73,10 +101,12 @@ TeacherEntry kFoldHscotTeacher() {
   return {"hscot-kfold", "HSCOT k-fold",
           "HSCOT with every element of U covered by k distinct atoms (teaching.cover_multiplicity)",
           /*repeated=*/false, /*sizedBy=*/"", [](const TeacherInput& in) {
-            const KFoldHscotResult taught = teachKFoldHscot(in.candidates, in.universe, in.coverMultiplicity);
+            const KFoldHscotResult taught =
+                teachKFoldHscot(in.candidates, in.universe, in.coverMultiplicity, in.supportDegrees);
             TeacherOutput out;
             out.teaching = taught.teaching;
             out.facts["cover_multiplicity"] = taught.multiplicity;
+            out.facts["support_degrees"] = in.supportDegrees;
             out.facts["short_elements"] = taught.shortElements;
             out.facts["missing_covers"] = taught.missingCovers;
             return out;

@@ -106,6 +106,21 @@ TEST(BayesianLearner, ASymmetricLikelihoodGivesTheSymmetricAnswer) {
   EXPECT_LT(learned.posterior->meanResultantLength, 1.0);
 }
 
+TEST(BayesianLearner, AMistakeRateStopsAConfidentWrongAnswerFromWinning) {
+  // w* = e1: four right answers of gap 1 and one wrong answer of gap 8. Bradley–Terry trusts the wrong one (its
+  // gap makes it confident); with ε = 0.2 every answer may be a uniform mistake and the four outvote it.
+  const Matrix rows = testing::rowsOf({{1.0, 0.2}, {1.0, -0.2}, {1.0, 0.4}, {1.0, -0.4}, {-8.0, 0.0}});
+  LearnerOptions pure;
+  pure.bayesBeta = 2.0;
+  LearnerOptions expecting = pure;
+  expecting.bayesMistakeRate = 0.2;
+  const LearnerResult trusting = learnBayesian(LearnerInput{rows, {}, 5, 1}, pure);
+  const LearnerResult robust = learnBayesian(LearnerInput{rows, {}, 5, 1}, expecting);
+  EXPECT_LT(trusting.weights(0), 0.0);
+  EXPECT_GT(robust.weights(0), 0.0);
+  EXPECT_LT(degreesBetween(robust.weights, Vector::Unit(2, 0)), 45.0);
+}
+
 TEST(BayesianLearner, BadInputThrowsAndEmptyInputLearnsNothing) {
   const Matrix rows = testing::rowsOf({{1.0, 0.0}, {0.0, 1.0}});
   const std::vector<LearnerRowSource> oneSource{{0, Modality::Comparison}};
@@ -113,6 +128,7 @@ TEST(BayesianLearner, BadInputThrowsAndEmptyInputLearnsNothing) {
   for (const auto& bad : std::vector<std::function<void(LearnerOptions&)>>{
            [](LearnerOptions& o) { o.bayesBeta = 0.0; }, [](LearnerOptions& o) { o.bayesChains = 0; },
            [](LearnerOptions& o) { o.bayesSamples = 0; }, [](LearnerOptions& o) { o.bayesBurnIn = -1; },
+           [](LearnerOptions& o) { o.bayesMistakeRate = 1.0; },
            [](LearnerOptions& o) { o.bayesSamples = 1'000'000; }}) {
     LearnerOptions options;
     bad(options);

@@ -88,6 +88,47 @@ TEST(Sweep, SelectionBySeedsAndGlob) {
   EXPECT_EQ(cellName(cells[1]), "gridworld-demonstration+estop");
 }
 
+TEST(Sweep, TeachersAndLearnersMultiplyTheCellsAndTheReportKeepsThemApart) {
+  std::string text(kSmallSweep);
+  text.replace(text.find("modalities = [[\"demonstration\"], [\"comparison\"], [\"demonstration\", \"estop\"]]"),
+               std::string("modalities = [[\"demonstration\"], [\"comparison\"], [\"demonstration\", \"estop\"]]").size(),
+               "modalities = [[\"comparison\"]]\nteachers = [\"rational\", \"mistake:0.2\"]\n"
+               "learners = [\"max-margin\", \"soft-margin\"]");
+  text += "[learner]\npenalty = 2\n";
+  const SweepConfig sweep = parseSweepConfig(text, "s.toml", ".");
+  ASSERT_EQ(sweep.cells.size(), 8U);  // 1 modality × 2 teachers × 2 learners × 2 seeds
+  EXPECT_EQ(cellName(sweep.cells[0]), "gridworld-comparison-rational-max-margin");
+  EXPECT_EQ(cellName(sweep.cells[6]), "gridworld-comparison-mistake-0.2-soft-margin");
+  EXPECT_EQ(sweep.cells[6].base.feedback.teacher[Modality::Comparison], TeacherModel::mistake(0.2));
+  EXPECT_EQ(sweep.cells[6].learnerName, "soft-margin");
+  EXPECT_EQ(sweep.cells[6].learner.softMarginPenalty, 2.0);
+
+  SweepOptions options;
+  options.out = freshFolder("sweep-test-robustness");
+  options.threads = 2;
+  (void)runSweep(sweep, options);
+  (void)writeReport(options.out, /*drawFigures=*/false);
+  const std::string csv = readTextFile(options.out / "summary.csv");
+  for (const char* setting : {",comparison,", ",comparison / soft-margin,", ",comparison @mistake:0.2,",
+                              ",comparison @mistake:0.2 / soft-margin,"})
+    EXPECT_NE(csv.find(std::string("gridworld") + setting + "hscot,heldout_regret,"), std::string::npos) << setting;
+
+  const auto error = [&](const std::string& sweepLines) {
+    try {
+      (void)parseSweepConfig(std::string(kSmallSweep).substr(0, std::string(kSmallSweep).find("[sweep]")) +
+                                 "[sweep]\n" + sweepLines,
+                             "s.toml", ".");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("teachers = [\"mistake:2\"]\n").find("s.toml: sweep.teachers: mistake: p must be in [0, 1)"),
+            std::string::npos);
+  EXPECT_NE(error("learners = [\"bayes\"]\n").find("sweep.learners: unknown learner \"bayes\""), std::string::npos);
+  EXPECT_NE(error("teachers = []\n").find("sweep.teachers: expected a non-empty array"), std::string::npos);
+}
+
 TEST(Sweep, ResumeSkipsFinishedCellsAndResultsEqualSingleCellRuns) {
   const std::filesystem::path folder = freshFolder("sweep-test-resume");
   SweepConfig sweep = parseSweepConfig(kSmallSweep, "s.toml", ".");

@@ -8,9 +8,9 @@
 //   [environment] family, seed, count, heldout_fraction, name, true_reward, the family's parameters (FeedbackConfig)
 //   [feedback]    ...                                            (FeedbackConfig)
 //   [teaching]    methods = ["hscot", "uniform"] (teachers' names), uniform_trials = 10, cover_multiplicity = 3,
-//                 expected_mistake_rate (unset)
+//                 expected_mistake_rate (unset), support_degrees = 0
 //   [learner]     objective = "max-margin" (a learner's name), epsilon = 1e-6, uniform_epsilon (unset),
-//                 zero_on_failure = false, unique = true (max-margin), penalty = 4 (soft-margin), beta = 10,
+//                 zero_on_failure = false, unique = true (max-margin), penalty = 4 (soft-margin), beta = 10, mistake_rate = 0,
 //                 samples = 1000, burn_in = 1000, chains = 4 (bayesian)
 //   [evaluation]  start = "non-terminal" | "all-states" | "mdp-start", worst_case_ties = true, single_flips = false
 //   [constraints] merge_opposite_rows = false (true: the authors' canonical key, v and −v one row; reproduction only)
@@ -36,6 +36,7 @@ struct CellConfig {
   std::vector<std::string> methods{"hscot", "uniform"};  ///< teachers by name (teaching/TeacherRegistry.hpp)
   int uniformTrials = 10;  ///< R, the trials of a repeated teacher
   int coverMultiplicity = 3;  ///< k of hscot-kfold (teaching.cover_multiplicity)
+  double supportDegrees = 0.0;  ///< θ of hscot-kfold (teaching.support_degrees): attested elements
   /// teaching.expected_mistake_rate: when set, hscot-kfold takes k = coverMultiplicityFor(p, |U|) instead
   /// (teaching/KFoldHscot.hpp).
   std::optional<double> expectedMistakeRate;

@@ -10,6 +10,11 @@
 // cell.name when given (then only one modalities entry is allowed) or "<family>-<modalities>", so cells of one
 // sweep never share a results folder unless they differ only in seed.
 //   [sweep]
+//   teachers = ["rational", "boltzmann:1", "mistake:0.1"]   # one cell per teacher model, for every modality
+//   learners = ["max-margin", "soft-margin", "bayesian"]    # one cell per learner
+// multiply the cells further (modalities × teachers × learners × seeds); a cell of a teachers or learners sweep is
+// named "<family>-<modalities>-<teacher>-<learner>" with the parts it sweeps ("mistake-0.1": ':' becomes '-').
+//   [sweep]
 //   include = ["gridworld.toml", "lavaworld.toml"]   # paths relative to this file; nothing else in the file
 // concatenates other sweeps. Two cells with the same name and seed are an error.
 

@@ -13,7 +13,10 @@
 //       Bradley–Terry on the preferred-minus-other row: the comparison's two trajectories, the halted against the
 //       full rollout, the correction against the original (an "equal" answer's pair v, −v gives log σ(x) + log σ(−x),
 //       largest at w·v = 0).
-// (With sources empty, every row is one Bradley–Terry factor.)
+// (With sources empty, every row is one Bradley–Terry factor.) A teacher who makes mistakes regardless of the gap
+// (mistake:p) is not Boltzmann: a wrong answer with a large gap is a confident one to Bradley–Terry. With a mistake
+// rate ε (LearnerOptions::bayesMistakeRate, default 0) every factor's probability P becomes ε/m + (1 − ε) P over its
+// m possible answers (2 for a row, the actions for a demonstration): any answer may be a uniform mistake.
 //
 // Sampler: random-walk Metropolis on the sphere, w' = (w + s ε)/‖w + s ε‖ with ε ~ N(0, I_d): the proposal density is
 // a function of the angle between w and w' alone, hence symmetric, and w' is accepted with probability

@@ -111,6 +111,7 @@ struct LearnerOptions {
   /// The Bayesian learner (learning/BayesianLearner.hpp): the rationality β it assumes of a teacher whose reward
   /// has ‖w‖₂ = 1, and its chain: samples kept per chain, burn-in steps per chain, chains.
   double bayesBeta = 10.0;
+  double bayesMistakeRate = 0.0;  ///< ε: each answer a uniform mistake with this probability (0: pure Boltzmann)
   int bayesSamples = 1'000;
   int bayesBurnIn = 1'000;
   int bayesChains = 4;

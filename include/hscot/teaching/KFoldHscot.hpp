@@ -10,6 +10,13 @@
 // set is then not complete, uncovered_elements lists those elements, and the facts say by how much they fall short.
 // k = 1 is HSCOT, atom for atom.
 //
+// Which atoms count for an element (θ = teaching.support_degrees). With θ = 0 an atom counts for the elements it
+// produces (exact canonical keys, as HSCOT). But two answers rarely give the same direction exactly (on GridWorld
+// comparisons, each element of U is produced by one atom), so with θ > 0 an atom also *attests* every element e
+// with a row within θ of ±e: it answers nearly the same question, either way. A k-fold cover then puts k answers to
+// each of U's questions in D, and a learner that weighs them (soft-margin, bayesian) can outvote a wrong one; the
+// rows of U that are themselves wrong answers get attested by the right answers to nearly the same question.
+//
 // Choosing k (coverMultiplicityFor): if each answer is wrong independently with probability p, an element covered
 // by k atoms is outvoted when at least ⌈k/2⌉ of them are wrong, with probability P(Bin(k, p) ≥ ⌈k/2⌉) (for odd k).
 // A learner that weighs answers (soft-margin, bayesian) recovers every element when no element is outvoted; by the
@@ -34,7 +41,13 @@ struct KFoldHscotResult {
 /// k-fold HSCOT (the header comment). Throws std::invalid_argument for k < 1 or a universe not built from these
 /// candidates.
 [[nodiscard]] KFoldHscotResult teachKFoldHscot(const CandidateAtoms& candidates, const ConstraintUniverse& universe,
-                                               int multiplicity);
+                                               int multiplicity, double supportDegrees = 0.0);
+
+/// For every candidate atom (by environment, then atom), the elements it counts for at support angle θ (above),
+/// ascending. Throws std::invalid_argument for θ outside [0, 90) or a universe not built from these candidates.
+[[nodiscard]] std::vector<std::vector<std::vector<int>>> attestedElements(const CandidateAtoms& candidates,
+                                                                         const ConstraintUniverse& universe,
+                                                                         double supportDegrees);
 
 /// The smallest odd k ≤ kMaxCoverMultiplicity with elements · P(Bin(k, p) ≥ (k+1)/2) ≤ risk (the rule above); 1 for
 /// p = 0. Throws std::invalid_argument for p outside [0, 0.5), risk outside (0, 1), or no k ≤ the cap that suffices.

@@ -43,6 +43,7 @@ struct TeacherInput {
   std::size_t atomCount = 0;    ///< teachers with sizedBy: |D| of that teacher
   const HeldOutRegretOracle* heldOutRegret = nullptr;  ///< set for teachers with `oracle`
   int coverMultiplicity = 1;    ///< k of a k-fold cover (teaching.cover_multiplicity, or from expected_mistake_rate)
+  double supportDegrees = 0.0;  ///< θ of a k-fold cover: an atom attests the elements within θ of ±its rows
 };
 
 struct TeacherOutput {

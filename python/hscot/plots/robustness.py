@@ -1,0 +1,245 @@
+"""Figures and findings of the robustness experiment (reads only the summary.csv that `hscot report` writes).
+
+Usage: python3 -m hscot.plots.robustness RESULTS_DIR [--out FIGURES_DIR] [--report FILE]
+
+A robustness sweep (configs/robustness/) varies the teacher model and the learner of every cell; the report names
+such a cell's setting "<modalities> @<teacher> / <learner>" (no "@" for the rational teacher, no "/" for
+max-margin). From RESULTS_DIR/summary.csv this draws, per domain,
+  robustness_<domain>.png/.svg   held-out regret (top) and held-out EPIC (bottom) against the noise level, one
+                                 column per modality; colour = learner, line style = teacher (HSCOT solid, k-fold
+                                 HSCOT dashed, uniform dotted); bands are ± one standard error over seeds.
+The noise axis runs from the noisiest Boltzmann teacher (β = 0.5) through β = ∞ (the rational teacher, also p = 0)
+to the noisiest mistake teacher (p = 0.2). It also writes the findings as markdown (--report, default
+RESULTS_DIR/robustness.md): which modality degrades first, which learner recovers, what k costs in atoms, and the
+table of every noise level. Written files are listed on stdout, one per line. Exit status 0; 2 when RESULTS_DIR has no
+summary.csv; 3 when matplotlib cannot be imported; 4 when the summary holds no robustness cell.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import os
+import re
+import sys
+from typing import Dict, List, Optional, Tuple
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    MPL_ERROR: Optional[str] = None
+except Exception as error:  # pragma: no cover - depends on the machine
+    MPL_ERROR = f"{type(error).__name__}: {error}"
+
+SETTING = re.compile(r"^(?P<modalities>[a-z+]+)(?: @(?P<teacher>\S+))?(?: / (?P<learner>\S+))?$")
+MODALITIES = ["demonstration", "comparison", "estop", "correction"]
+LEARNER_COLOURS = {"max-margin": "tab:blue", "soft-margin": "tab:orange", "bayesian": "tab:green"}
+METHOD_STYLES = {"hscot": "solid", "hscot-kfold": "dashed", "uniform": "dotted", "uniform-kfold": "dashdot"}
+METHOD_LABELS = {"hscot": "HSCOT", "hscot-kfold": "HSCOT k-fold", "uniform": "Uniform", "uniform-kfold": "Uniform (k-fold size)"}
+
+Key = Tuple[str, str, str, str, str]  # domain, modality, teacher, learner, method
+
+
+def noise_order(teacher: str) -> Optional[float]:
+    """The place of a teacher on the noise axis: Boltzmann β from the left, rational at 0, mistake p to the right."""
+    if teacher == "rational":
+        return 0.0
+    kind, _, value = teacher.partition(":")
+    try:
+        number = float(value)
+    except ValueError:
+        return None
+    if kind == "boltzmann" and number > 0:
+        return -1.0 / number  # β = 0.5 → −2, β = 10 → −0.1, β = ∞ → 0
+    if kind == "mistake":
+        return 10.0 * number  # p = 0.05 → 0.5, p = 0.2 → 2
+    return None
+
+
+def noise_label(teacher: str) -> str:
+    if teacher == "rational":
+        return "β=∞\np=0"
+    kind, _, value = teacher.partition(":")
+    return f"β={value}" if kind == "boltzmann" else f"p={value}"
+
+
+def read_summary(folder: str) -> Dict[Key, Dict[str, Tuple[float, float, int]]]:
+    """(domain, modality, teacher, learner, method) → metric → (mean, se, n), for single-modality robustness cells."""
+    out: Dict[Key, Dict[str, Tuple[float, float, int]]] = {}
+    with open(os.path.join(folder, "summary.csv"), newline="", encoding="utf-8") as handle:
+        for row in csv.DictReader(handle):
+            match = SETTING.match(row["setting"])
+            if match is None or "+" in match.group("modalities"):
+                continue
+            teacher = match.group("teacher") or "rational"
+            learner = match.group("learner") or "max-margin"
+            if noise_order(teacher) is None:
+                continue
+            key = (row["domain"], match.group("modalities"), teacher, learner, row["method"])
+            number = lambda text: float(text) if text not in ("", "nan") else math.nan
+            out.setdefault(key, {})[row["metric"]] = (number(row["mean"]), number(row["se"]), int(row["n"] or 0))
+    return out
+
+
+def is_robustness(summary: Dict[Key, Dict[str, Tuple[float, float, int]]]) -> bool:
+    teachers = {key[2] for key in summary}
+    learners = {key[3] for key in summary}
+    return len(teachers) > 1 or len(learners) > 1
+
+
+def axes_values(summary, domain: str) -> Tuple[List[str], List[str], List[str], List[str]]:
+    keys = [key for key in summary if key[0] == domain]
+    teachers = sorted({key[2] for key in keys}, key=noise_order)
+    modalities = [m for m in MODALITIES if any(key[1] == m for key in keys)]
+    learners = [l for l in LEARNER_COLOURS if any(key[3] == l for key in keys)]
+    learners += sorted({key[3] for key in keys} - set(learners))
+    methods = [m for m in METHOD_STYLES if any(key[4] == m for key in keys)]
+    methods += sorted({key[4] for key in keys} - set(methods))
+    return teachers, modalities, learners, methods
+
+
+def draw(summary, domain: str, out: str) -> List[str]:
+    teachers, modalities, learners, methods = axes_values(summary, domain)
+    metrics = [("heldout_regret", "held-out regret"), ("heldout_epic", "held-out EPIC")]
+    figure, axes = plt.subplots(len(metrics), len(modalities), figsize=(3.4 * len(modalities), 5.6), squeeze=False)
+    xs = list(range(len(teachers)))
+    for column, modality in enumerate(modalities):
+        for row, (metric, label) in enumerate(metrics):
+            ax = axes[row][column]
+            for learner in learners:
+                for method in methods:
+                    points = [summary.get((domain, modality, t, learner, method), {}).get(metric) for t in teachers]
+                    if all(p is None for p in points):
+                        continue
+                    mean = [p[0] if p else math.nan for p in points]
+                    se = [p[1] if p and not math.isnan(p[1]) else 0.0 for p in points]
+                    colour = LEARNER_COLOURS.get(learner, "tab:gray")
+                    ax.plot(xs, mean, color=colour, linestyle=METHOD_STYLES.get(method, "solid"), linewidth=1.4,
+                            label=f"{METHOD_LABELS.get(method, method)}, {learner}")
+                    ax.fill_between(xs, [m - s for m, s in zip(mean, se)], [m + s for m, s in zip(mean, se)],
+                                    color=colour, alpha=0.08, linewidth=0)
+            ax.set_xticks(xs)
+            ax.set_xticklabels([noise_label(t) for t in teachers], fontsize=6)
+            if "rational" in teachers:
+                ax.axvline(teachers.index("rational"), color="0.7", linewidth=0.8)
+            if metric == "heldout_regret":
+                ax.set_yscale("symlog", linthresh=0.1)
+            ax.set_ylim(bottom=0.0)
+            if row == 0:
+                ax.set_title(modality)
+            if column == 0:
+                ax.set_ylabel(label)
+            ax.grid(alpha=0.3)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    figure.legend(handles, labels, loc="lower center", ncol=min(len(labels), 5), fontsize=7, frameon=False)
+    figure.suptitle(f"{domain}: teaching and learning under noisy teachers (mean ± se over seeds)", fontsize=10)
+    figure.tight_layout(rect=(0, 0.08, 1, 0.96))
+    written = []
+    for extension in ("png", "svg"):
+        path = os.path.join(out, f"robustness_{domain}.{extension}")
+        figure.savefig(path, dpi=130)
+        written.append(path)
+    plt.close(figure)
+    return written
+
+
+def value(summary, key: Key, metric: str) -> float:
+    return summary.get(key, {}).get(metric, (math.nan, math.nan, 0))[0]
+
+
+def findings(summary) -> str:
+    """The markdown findings: degradation by modality, the recovering learner, the cost of k, the full table."""
+    lines = ["# Robustness: what noisy teachers do to teaching and learning", ""]
+    for domain in sorted({key[0] for key in summary}):
+        teachers, modalities, learners, methods = axes_values(summary, domain)
+        lines += [f"## {domain}", ""]
+        noisy = [t for t in teachers if t != "rational"]
+        # Degradation: held-out regret of HSCOT with the max-margin learner at each level, relative to the rational.
+        lines.append("**Which modality degrades first** (HSCOT, max-margin: the mildest noise level at which the mean "
+                     "held-out regret exceeds the rational teacher's by more than 0.1)")
+        lines.append("")
+        order = sorted(noisy, key=lambda t: abs(noise_order(t) or 0.0))
+        for modality in modalities:
+            base = value(summary, (domain, modality, "rational", "max-margin", "hscot"), "heldout_regret")
+            first = next((t for t in order
+                          if value(summary, (domain, modality, t, "max-margin", "hscot"), "heldout_regret") > base + 0.1),
+                         None)
+            lines.append(f"- {modality}: rational {base:.3f}; first above it: {first or 'none of the levels'}")
+        lines.append("")
+        lines.append("**Which learner recovers** (mean held-out regret over the noisy levels, per teacher)")
+        lines.append("")
+        lines.append("| teacher | " + " | ".join(learners) + " |")
+        lines.append("|---|" + "---|" * len(learners))
+        for method in methods:
+            cells = []
+            for learner in learners:
+                values = [value(summary, (domain, m, t, learner, method), "heldout_regret") for m in modalities
+                          for t in noisy]
+                values = [v for v in values if not math.isnan(v)]
+                cells.append(f"{sum(values) / len(values):.3f}" if values else "–")
+            lines.append(f"| {METHOD_LABELS.get(method, method)} | " + " | ".join(cells) + " |")
+        lines.append("")
+        if "hscot-kfold" in methods and "hscot" in methods:
+            lines.append("**What k costs in atoms** (mean |D| of k-fold HSCOT against HSCOT's, max-margin)")
+            lines.append("")
+            for modality in modalities:
+                a = [value(summary, (domain, modality, t, "max-margin", "hscot"), "atoms") for t in teachers]
+                b = [value(summary, (domain, modality, t, "max-margin", "hscot-kfold"), "atoms") for t in teachers]
+                a = [x for x in a if not math.isnan(x)]
+                b = [x for x in b if not math.isnan(x)]
+                if a and b:
+                    lines.append(f"- {modality}: {sum(b) / len(b):.1f} atoms against {sum(a) / len(a):.1f} "
+                                 f"(× {sum(b) / sum(a):.2f})")
+            lines.append("")
+        lines.append("**Held-out regret, mean ± se over seeds** (rows: modality, teacher; columns: method / learner)")
+        lines.append("")
+        columns = [(m, l) for m in methods for l in learners]
+        lines.append("| modality | teacher | " + " | ".join(f"{METHOD_LABELS.get(m, m)} / {l}" for m, l in columns)
+                     + " |")
+        lines.append("|---|---|" + "---|" * len(columns))
+        for modality in modalities:
+            for teacher in teachers:
+                row = []
+                for m, l in columns:
+                    entry = summary.get((domain, modality, teacher, l, m), {}).get("heldout_regret")
+                    row.append(f"{entry[0]:.3f} ± {entry[1]:.3f}" if entry and not math.isnan(entry[0]) else "–")
+                lines.append(f"| {modality} | {teacher} | " + " | ".join(row) + " |")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("results")
+    parser.add_argument("--out", default=None, help="figures folder (default RESULTS/figures)")
+    parser.add_argument("--report", default=None, help="findings file (default RESULTS/robustness.md)")
+    args = parser.parse_args(argv)
+    if not os.path.isfile(os.path.join(args.results, "summary.csv")):
+        print(f"robustness: {args.results} has no summary.csv (run hscot report first)", file=sys.stderr)
+        return 2
+    summary = read_summary(args.results)
+    if not is_robustness(summary):
+        print(f"robustness: {args.results} holds no cell with another teacher or learner", file=sys.stderr)
+        return 4
+    report = args.report or os.path.join(args.results, "robustness.md")
+    with open(report + ".tmp", "w", encoding="utf-8") as handle:
+        handle.write(findings(summary))
+    os.replace(report + ".tmp", report)
+    print(report)
+    if MPL_ERROR is not None:
+        print(f"robustness: figures skipped, matplotlib cannot be imported ({MPL_ERROR})", file=sys.stderr)
+        return 3
+    out = args.out or os.path.join(args.results, "figures")
+    os.makedirs(out, exist_ok=True)
+    for domain in sorted({key[0] for key in summary}):
+        for path in draw(summary, domain, out):
+            print(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
