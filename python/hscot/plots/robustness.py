@@ -158,17 +158,29 @@ def findings(summary) -> str:
         teachers, modalities, learners, methods = axes_values(summary, domain)
         lines += [f"## {domain}", ""]
         noisy = [t for t in teachers if t != "rational"]
-        # Degradation: held-out regret of HSCOT with the max-margin learner at each level, relative to the rational.
-        lines.append("**Which modality degrades first** (HSCOT, max-margin: the mildest noise level at which the mean "
-                     "held-out regret exceeds the rational teacher's by more than 0.1)")
+        # Degradation: held-out regret of HSCOT with the max-margin learner at the mildest level of each noise family
+        # (the largest β, the smallest p), against the rational teacher's; the modality worst there degrades first.
+        boltzmann = [t for t in noisy if t.startswith("boltzmann:")]
+        mistakes = [t for t in noisy if t.startswith("mistake:")]
+        mild = [t for t in (max(boltzmann, key=noise_order, default=None), min(mistakes, key=noise_order, default=None))
+                if t is not None]
+        lines.append("**Which modality degrades first** (HSCOT with the max-margin learner: mean held-out regret with "
+                     "the rational teacher and at the mildest noise of each kind)")
         lines.append("")
-        order = sorted(noisy, key=lambda t: abs(noise_order(t) or 0.0))
+        lines.append("| modality | rational | " + " | ".join(mild) + " |")
+        lines.append("|---|---|" + "---|" * len(mild))
+        worst: Dict[str, Tuple[str, float]] = {}
         for modality in modalities:
             base = value(summary, (domain, modality, "rational", "max-margin", "hscot"), "heldout_regret")
-            first = next((t for t in order
-                          if value(summary, (domain, modality, t, "max-margin", "hscot"), "heldout_regret") > base + 0.1),
-                         None)
-            lines.append(f"- {modality}: rational {base:.3f}; first above it: {first or 'none of the levels'}")
+            cells = []
+            for t in mild:
+                v = value(summary, (domain, modality, t, "max-margin", "hscot"), "heldout_regret")
+                cells.append(f"{v:.3f}")
+                if not math.isnan(v) and (t not in worst or v > worst[t][1]):
+                    worst[t] = (modality, v)
+            lines.append(f"| {modality} | {base:.3f} | " + " | ".join(cells) + " |")
+        lines.append("")
+        lines.append("Degrades first: " + "; ".join(f"at {t}, {m} ({v:.3f})" for t, (m, v) in worst.items()) + ".")
         lines.append("")
         lines.append("**Which learner recovers** (mean held-out regret over the noisy levels, per teacher)")
         lines.append("")
