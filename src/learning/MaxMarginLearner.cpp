@@ -158,17 +158,6 @@ void validate(const Matrix& rows, const LearnerOptions& options) {
     throwInvalid("learnReward: softMarginTarget is {}, expected 0 < τ < 1", options.softMarginTarget);
 }
 
-/// Fills margin and violatedRows for the chosen ŵ.
-void finish(LearnerResult& result, const Matrix& unit, const LearnerOptions& options) {
-  if (unit.rows() == 0) return;
-  const Vector margins = unit * result.weights;
-  result.margin = margins.minCoeff();
-  const double slack = options.violationTolerance * result.weights.lpNorm<1>();
-  result.violatedRows = 0;
-  for (Index i = 0; i < margins.size(); ++i)
-    if (margins(i) < -slack) ++result.violatedRows;
-}
-
 /// Steps 1–3 of the header comment.
 void maxMarginChain(LearnerResult& result, const Matrix& unit, const LearnerOptions& options, LpSolver& solve,
                     bool recordPrimary) {
@@ -248,18 +237,9 @@ LearnerResult learnReward(const Matrix& rows, LpSolver& solver, const LearnerOpt
   validate(rows, options);
   const Index d = rows.cols();
   LearnerResult result;
-  result.inputRows = static_cast<std::size_t>(rows.rows());
-  result.weights = Vector::Zero(d);
-
-  // Unit rows; zero rows constrain nothing.
-  const UnitRows units = unitRows(rows);
+  const UnitRows units = detail::beginFit(rows, result);
   const Matrix& unit = units.rows;
-  result.usedRows = units.kept.size();
-  result.zeroRows = result.inputRows - result.usedRows;
-  if (unit.rows() == 0) {
-    result.status = LearnerStatus::EmptyInput;
-    return result;
-  }
+  if (unit.rows() == 0) return result;
 
   CountingLpSolver solve(solver);
   if (options.objective == LearnerObjective::MaxMargin) {
@@ -281,7 +261,7 @@ LearnerResult learnReward(const Matrix& rows, LpSolver& solver, const LearnerOpt
     }
   }
   result.lpsSolved = solve.count();
-  finish(result, unit, options);
+  detail::finishFit(result, unit, options);
   return result;
 }
 

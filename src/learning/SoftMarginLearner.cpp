@@ -18,16 +18,9 @@ LearnerResult learnSoftMargin(const Matrix& rows, LpSolver& solver, const Learne
     throwInvalid("learnSoftMargin: penalty is {}, expected a finite C ≥ 1", options.softMarginPenalty);
   const Eigen::Index d = rows.cols();
   LearnerResult result;
-  result.inputRows = static_cast<std::size_t>(rows.rows());
-  result.weights = Vector::Zero(d);
-  const UnitRows units = unitRows(rows);
+  const UnitRows units = detail::beginFit(rows, result);
   const Matrix& unit = units.rows;
-  result.usedRows = units.kept.size();
-  result.zeroRows = result.inputRows - result.usedRows;
-  if (unit.rows() == 0) {
-    result.status = LearnerStatus::EmptyInput;
-    return result;
-  }
+  if (unit.rows() == 0) return result;
   CountingLpSolver solve(solver);
   const double perRow = options.softMarginPenalty / static_cast<double>(unit.rows());
   const LpResult soft = detail::softMarginLp(unit, options.softMarginTarget, perRow, solve);
@@ -41,11 +34,7 @@ LearnerResult learnSoftMargin(const Matrix& rows, LpSolver& solver, const Learne
     if (norm > tolerance::kZeroRow) result.weights = w / norm;
   }
   if (result.weights.lpNorm<1>() > 0.0) {
-    const Vector margins = unit * result.weights;
-    result.margin = margins.minCoeff();
-    const double slack = options.violationTolerance;  // ‖ŵ‖₁ = 1
-    for (Eigen::Index i = 0; i < margins.size(); ++i)
-      if (margins(i) < -slack) ++result.violatedRows;
+    detail::finishFit(result, unit, options);
     result.status = result.margin > options.marginTolerance ? LearnerStatus::Separated : LearnerStatus::SoftMargin;
   }
   return result;

@@ -4,7 +4,9 @@
 // Variable layout: x = [ w (d, free) | u (d, ≥ 0) | extras ], and the L1 ball ‖w‖₁ ≤ 1 is the 2d + 1 rows
 //     u_j − w_j ≥ 0,   u_j + w_j ≥ 0   (so u_j ≥ |w_j|),     Σ_j u_j ≤ 1.
 
+#include "hscot/constraints/ConeGeometry.hpp"
 #include "hscot/core/Types.hpp"
+#include "hscot/learning/MaxMarginLearner.hpp"
 #include "hscot/lp/LpSolver.hpp"
 
 namespace hscot::detail {
@@ -56,6 +58,29 @@ inline LpResult softMarginLp(const Matrix& unit, double target, double penalty, 
   }
   addL1Ball(lp, d);
   return solve.solve(lp);
+}
+
+/// The start of every fit: a result with ŵ = 0 and the row counts, and the unit rows (zero rows constrain nothing and
+/// are dropped). The status is EmptyInput when no row is left.
+inline UnitRows beginFit(const Matrix& rows, LearnerResult& result) {
+  result.inputRows = static_cast<std::size_t>(rows.rows());
+  result.weights = Vector::Zero(rows.cols());
+  UnitRows units = unitRows(rows);
+  result.usedRows = units.kept.size();
+  result.zeroRows = result.inputRows - result.usedRows;
+  if (units.rows.rows() == 0) result.status = LearnerStatus::EmptyInput;
+  return units;
+}
+
+/// The end of every fit: margin = min_i v̂_i·ŵ and the rows with v̂·ŵ < −violationTolerance·‖ŵ‖₁.
+inline void finishFit(LearnerResult& result, const Matrix& unit, const LearnerOptions& options) {
+  if (unit.rows() == 0) return;
+  const Vector margins = unit * result.weights;
+  result.margin = margins.minCoeff();
+  const double slack = options.violationTolerance * result.weights.lpNorm<1>();
+  result.violatedRows = 0;
+  for (Index i = 0; i < margins.size(); ++i)
+    if (margins(i) < -slack) ++result.violatedRows;
 }
 
 }  // namespace hscot::detail

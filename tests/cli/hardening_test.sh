@@ -54,6 +54,16 @@ JSON
     printf '[feedback]\nmodalities = ["estop"]\n[feedback.beta]\nestop = 1e308\n' >"$work/beta.toml"
     expect_error "beta.toml: feedback.beta.estop: β must be in (0, 1e+09]" run "$work/beta.toml" --out "$work/r"
     expect_nothing_at "$work/r"
+    # Teacher models, learner chains and sweep axes: the same one-line errors, nothing written.
+    printf '[feedback.teacher]\ncomparison = "mistake:1.5"\n' >"$work/teacher.toml"
+    expect_error "teacher.toml: feedback.teacher.comparison: mistake: p must be in [0, 1); got 1.5" run "$work/teacher.toml" --out "$work/r"
+    expect_nothing_at "$work/r"
+    printf '[learner]\nobjective = "bayesian"\nsamples = 600000\nchains = 4\n' >"$work/chains.toml"
+    expect_error "chains.toml: learner.samples: samples × chains = 600000 × 4 exceeds 1000000" run "$work/chains.toml" --out "$work/r"
+    expect_nothing_at "$work/r"
+    printf '[sweep]\nteachers = ["rational", "careless:1"]\n' >"$work/axes.toml"
+    expect_error "axes.toml: sweep.teachers: unknown teacher model \"careless:1\"" run "$work/axes.toml" --out "$work/r"
+    expect_nothing_at "$work/r"
     ;;
   silent-acceptance)
     for seed in -1 18446744073709551616 1.5 ''; do
