@@ -83,7 +83,8 @@ void bindLearning(py::module_& m) {
         return learner->learn(LearnerInput{rows, {}, seed, std::max(1U, threads)}, *solver, options);
       },
       py::arg("rows"), py::arg("objective") = "max-margin", py::arg("epsilon") = kReferenceEpsilon,
-      py::arg("zero_on_failure") = false, py::arg("unique") = true, py::arg("penalty") = LearnerOptions{}.softMarginPenalty,
+      py::arg("zero_on_failure") = false, py::arg("unique") = true,
+      py::arg("penalty") = LearnerOptions{}.softMarginPenalty,
       py::arg("beta") = LearnerOptions{}.bayesBeta, py::arg("samples") = LearnerOptions{}.bayesSamples,
       py::arg("burn_in") = LearnerOptions{}.bayesBurnIn, py::arg("chains") = LearnerOptions{}.bayesChains,
       py::arg("seed") = 0, py::arg("threads") = 1, ReleaseGil(),

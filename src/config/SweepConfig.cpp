@@ -38,7 +38,8 @@ SweepConfig parseSweep(std::string_view text, const std::string& source, const s
   }
   if (!sweepNode->is_table()) throwInvalid("{}: sweep: expected a table", source);
   sweep.hasSweepTable = true;
-  const Section table(sweepNode->as_table(), "sweep", source, {"include", "modalities", "seeds", "teachers", "learners"});
+  const Section table(sweepNode->as_table(), "sweep", source,
+                      {"include", "modalities", "seeds", "teachers", "learners"});
 
   if (const toml::node* include = table.find("include")) {
     if (root.size() != 1 || table.find("modalities") || table.find("seeds") || table.find("teachers") ||
@@ -117,7 +118,8 @@ SweepConfig parseSweep(std::string_view text, const std::string& source, const s
         const auto name = item.value_exact<std::string>();
         if (!name || findLearner(*name) == nullptr)
           table.fail("learners", fmt::format("unknown learner {} (known: {})",
-                                             name ? "\"" + *name + "\"" : std::string("(not a string)"), learnerNames()));
+                                             name ? "\"" + *name + "\"" : std::string("(not a string)"),
+                                             learnerNames()));
         learners.emplace_back(*name);
       }
     }

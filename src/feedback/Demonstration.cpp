@@ -77,7 +77,8 @@ void emitAtom(std::vector<Atom>& atoms, const Mdp& mdp, const SolvedEnvironment&
     const StateId s = demo.states[k];
     const ActionId a = demo.actions[k];
     if (!equal) {
-      for (Vector& row : demonstrationRows(mdp, solved, s, a, settings.demoTieRows)) atom.rows.push_back(std::move(row));
+      for (Vector& row : demonstrationRows(mdp, solved, s, a, settings.demoTieRows))
+        atom.rows.push_back(std::move(row));
       continue;
     }
     // demonstrationRows' loop, with the actions within δ of the best paired.

@@ -116,8 +116,8 @@ std::vector<Atom> generateEStopAtoms(const Mdp& mdp, const TrajectoryPool& pool,
   const bool reference = settings.estopRule == EStopRule::Reference;
   const TeacherModel& teacher = settings.teacher[Modality::EStop];
   // A myopic teacher judges halting on the same MDP with its own discount.
-  const std::optional<Mdp> judging =
-      teacher.kind == TeacherModelKind::Myopic ? std::optional<Mdp>(withDiscount(mdp, teacher.parameter)) : std::nullopt;
+  std::optional<Mdp> judging;
+  if (teacher.kind == TeacherModelKind::Myopic) judging.emplace(withDiscount(mdp, teacher.parameter));
   const auto count = std::min(static_cast<std::size_t>(queries), static_cast<std::size_t>(pool.size()));
   std::vector<double> stepRewards;
   detail::DistinctDraws draws(static_cast<std::size_t>(pool.size()));
@@ -149,13 +149,15 @@ std::vector<Atom> generateEStopAtoms(const Mdp& mdp, const TrajectoryPool& pool,
       HaltChoice judged = best;
       if (judging) {
         judged = bestHalt(*judging, states, trueReward, settings.estopHalt);
-        judged.gain = detail::orderedDot(trueReward, estopRow(*judging, states, judged.haltTime, settings.estopHalt).data());
+        const Vector judgedRow = estopRow(*judging, states, judged.haltTime, settings.estopHalt);
+        judged.gain = detail::orderedDot(trueReward, judgedRow.data());
       }
       // A mistake replaces the rational answer below; every other model decides halt-versus-continue itself.
       const bool mistakes = teacher.kind == TeacherModelKind::Mistake;
       const BinaryDecision decision =
           decideBinary(mistakes ? TeacherModel::rational() : teacher, best.gain, judged.gain, rng);
-      int answer = decision.answer == BinaryAnswer::First || decision.answer == BinaryAnswer::Equal ? judged.haltTime : -1;
+      const bool halts = decision.answer == BinaryAnswer::First || decision.answer == BinaryAnswer::Equal;
+      int answer = halts ? judged.haltTime : -1;
       if (mistakes && mistakeStrikes(teacher, rng)) {
         // Another of the L + 1 answers, uniformly: k ∈ [0, L) over {−1, 0, …, L−1} without the rational one.
         int k = static_cast<int>(rng.below(static_cast<std::uint64_t>(length))) - 1;

@@ -41,9 +41,9 @@ std::vector<Factor> factorsOf(const LearnerInput& input) {
   for (Index i = 0; i < n;) {
     Index j = i + 1;
     const bool grouped = !input.sources.empty();
+    const auto atomOf = [&](Index r) { return input.sources[static_cast<std::size_t>(r)].atom; };
     if (grouped)
-      while (j < n && input.sources[static_cast<std::size_t>(j)].atom == input.sources[static_cast<std::size_t>(i)].atom)
-        ++j;
+      while (j < n && atomOf(j) == atomOf(i)) ++j;
     const bool softmax = grouped && input.sources[static_cast<std::size_t>(i)].modality == Modality::Demonstration;
     factors.push_back({i, j, softmax});
     i = j;
@@ -137,7 +137,8 @@ Chain runChain(const Matrix& scaledRows, const std::vector<Factor>& factors, con
 }
 
 void validate(const LearnerInput& input, const LearnerOptions& options) {
-  if (input.rows.cols() == 0) throwInvalid("learnBayesian: the rows have 0 columns, expected the feature dimension d ≥ 1");
+  if (input.rows.cols() == 0)
+    throwInvalid("learnBayesian: the rows have 0 columns, expected the feature dimension d ≥ 1");
   if (!input.rows.allFinite()) throwInvalid("learnBayesian: the rows have a non-finite entry");
   if (!input.sources.empty() && input.sources.size() != static_cast<std::size_t>(input.rows.rows()))
     throwInvalid("learnBayesian: {} row sources for {} rows, expected one per row (or none)", input.sources.size(),

@@ -10,8 +10,8 @@
 //   [teaching]    methods = ["hscot", "uniform"] (teachers' names), uniform_trials = 10, cover_multiplicity = 3,
 //                 expected_mistake_rate (unset), support_degrees = 0
 //   [learner]     objective = "max-margin" (a learner's name), epsilon = 1e-6, uniform_epsilon (unset),
-//                 zero_on_failure = false, unique = true (max-margin), penalty = 4 (soft-margin), beta = 10, mistake_rate = 0,
-//                 samples = 1000, burn_in = 1000, chains = 4 (bayesian)
+//                 zero_on_failure = false, unique = true (max-margin), penalty = 4 (soft-margin), beta = 10,
+//                 mistake_rate = 0, samples = 1000, burn_in = 1000, chains = 4 (bayesian)
 //   [evaluation]  start = "non-terminal" | "all-states" | "mdp-start", worst_case_ties = true, single_flips = false
 //   [constraints] merge_opposite_rows = false (true: the authors' canonical key, v and −v one row; reproduction only)
 //   [run]         threads = 0

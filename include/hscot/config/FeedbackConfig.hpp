@@ -57,7 +57,8 @@ struct FeedbackConfig {
 [[nodiscard]] FeedbackConfig readFeedbackConfig(const std::filesystem::path& path);
 
 /// The [feedback] table as JSON, with the reader's key names and sub-tables (demonstration, estop, beta, teacher; β
-/// null for every teacher but a Boltzmann one, an absent key in TOML): parseFeedbackConfig reads the same keys back to the same settings.
+/// null for every teacher but a Boltzmann one, an absent key in TOML): parseFeedbackConfig reads the same keys back
+/// to the same settings.
 [[nodiscard]] nlohmann::ordered_json feedbackTableJson(const FeedbackSettings& settings);
 
 /// The settings a result file records (its "settings" object): {"environment": {"count", "heldout_fraction"},
