@@ -132,6 +132,22 @@ def test_boltzmann_teacher(gridworld, gridworld_solved):
     assert len(wrong) == candidates.inconsistent_atoms["comparison"] > 0
     for atom in wrong:
         assert (atom.rows @ gridworld.true_reward < 0).any()
+        assert atom.teacher == "boltzmann:2" and atom.answer == "changed"
+
+
+def test_teacher_models(gridworld, gridworld_solved):
+    """Any teacher model by name, per modality; every atom says who answered and how."""
+    settings = hscot.feedback_settings({"modalities": ["comparison"], "teacher": {"comparison": "equal:0.5"},
+                                        "equal_answers": "pair", "trajs_per_state": 8, "max_horizon": 40,
+                                        "total_budget": 300})
+    assert settings.to_dict()["teacher"]["comparison"] == "equal:0.5"
+    candidates = hscot.generate_candidates(gridworld, gridworld_solved, [0, 1], settings, 1337)
+    atoms = [a for e in candidates.environments for a in e.atoms]
+    equal = [a for a in atoms if a.answer == "equal"]
+    assert equal and all(a.teacher == "equal:0.5" and len(a.rows) == 2 for a in equal)
+    assert all(np.allclose(a.rows[0], -a.rows[1]) for a in equal)
+    with pytest.raises(hscot.HscotError, match="feedback.teacher.comparison: mistake: p must be in"):
+        hscot.feedback_settings({"teacher": {"comparison": "mistake:3"}})
 
 
 def test_reward_distances():
