@@ -32,7 +32,7 @@ RegretOptions regretOptions(const std::string& start, bool worstCaseTies) {
 void bindLearning(py::module_& m) {
   py::class_<LearnerResult>(m, "LearnerResult", "The learned reward and how it was found.")
       .def_property_readonly("status", [](const LearnerResult& r) { return std::string(toString(r.status)); },
-                             "separated, zero-margin-only, soft-margin, reference-zero, failed or empty-input.")
+                             "separated, zero-margin-only, soft-margin, reference-zero, failed, empty-input or posterior.")
       .def_readonly("weights", &LearnerResult::weights, "w-hat, |w-hat|_1 = 1 (0 when nothing was learned).")
       .def_readonly("margin", &LearnerResult::margin, "min_i v_i . w-hat over the unit rows.")
       .def_readonly("primary_objective", &LearnerResult::primaryObjective)

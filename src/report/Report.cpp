@@ -111,32 +111,34 @@ void metricTable(std::ostringstream& md, const std::vector<AggregateRow>& rows, 
   }
 }
 
-/// What sets a cell apart besides its modalities, for the report's "setting": " @<teacher>" when the requested
-/// modalities' teacher is not rational (one model if they share it, else "<modality>=<model>,..."), and
-/// " / <learner>" when the learner is not max-margin. Empty for the paper's cells and for files written before
+/// The teacher part of a cell's setting: " @<teacher>" when the requested modalities' teacher is not rational (one
+/// model if they share it, else "<modality>=<model>,..."). Empty for the paper's cells and for files written before
 /// teacher models.
-std::string settingQualifier(const ParsedJson& config, const ParsedJson& feedback) {
+std::string teacherQualifier(const ParsedJson& feedback) {
   std::string out;
-  if (feedback.contains("teacher")) {
-    std::vector<std::pair<std::string, std::string>> models;
-    for (const ParsedJson& m : feedback.at("modalities")) {
-      const std::string modality = m.get<std::string>();
-      models.emplace_back(modality, feedback.at("teacher").value(modality, std::string("rational")));
-    }
-    bool shared = true;
-    for (const auto& model : models) shared = shared && model.second == models.front().second;
-    if (shared && !models.empty() && models.front().second != "rational") out += " @" + models.front().second;
-    if (!shared) {
-      out += " @";
-      for (std::size_t i = 0; i < models.size(); ++i)
-        out += (i ? "," : "") + models[i].first + "=" + models[i].second;
-    }
+  if (!feedback.contains("teacher")) return out;
+  std::vector<std::pair<std::string, std::string>> models;
+  for (const ParsedJson& m : feedback.at("modalities")) {
+    const std::string modality = m.get<std::string>();
+    models.emplace_back(modality, feedback.at("teacher").value(modality, std::string("rational")));
   }
-  if (config.contains("learner")) {
-    const std::string learner = config.at("learner").value("objective", std::string("max-margin"));
-    if (learner != "max-margin") out += " / " + learner;
+  bool shared = true;
+  for (const auto& model : models) shared = shared && model.second == models.front().second;
+  if (shared && !models.empty() && models.front().second != "rational") out += " @" + models.front().second;
+  if (!shared) {
+    out += " @";
+    for (std::size_t i = 0; i < models.size(); ++i) out += (i ? "," : "") + models[i].first + "=" + models[i].second;
   }
   return out;
+}
+
+/// Appends " / <learner>" to the settings of the records whose domain and setting occur with more than one learner
+/// in the folder (a learners sweep): a profile that uses one learner throughout keeps its plain settings.
+void qualifyLearners(std::vector<ResultRecord>& records) {
+  std::map<std::string, std::set<std::string>> learners;
+  for (const ResultRecord& r : records) learners[r.domain + "/" + r.setting].insert(r.learner);
+  for (ResultRecord& r : records)
+    if (learners[r.domain + "/" + r.setting].size() > 1) r.setting += " / " + r.learner;
 }
 
 }  // namespace
@@ -170,12 +172,16 @@ std::vector<ResultRecord> readResults(const std::filesystem::path& folder) {
       const ParsedJson& feedback = settings.contains("feedback") ? settings.at("feedback") : settings;
       for (const ParsedJson& m : feedback.at("modalities"))
         setting += (setting.empty() ? "" : "+") + m.get<std::string>();
-      setting += settingQualifier(json.at("config"), feedback);
+      setting += teacherQualifier(feedback);
+      const ParsedJson& config = json.at("config");
+      const std::string learner =
+          config.contains("learner") ? config.at("learner").value("objective", std::string("max-margin")) : "max-margin";
       for (const auto& [method, entry] : json.at("methods").items()) {
         ResultRecord record;
         record.cell = json.at("cell").get<std::string>();
         record.domain = json.at("config").at("family").get<std::string>();
         record.setting = setting;
+        record.learner = learner;
         record.seed = json.at("seed").get<std::uint64_t>();
         record.method = method;
         const ParsedJson& summary = entry.at("summary");
@@ -189,6 +195,7 @@ std::vector<ResultRecord> readResults(const std::filesystem::path& folder) {
       throwInvalid("report: {}: {}", file.string(), e.what());
     }
   }
+  qualifyLearners(records);
   return records;
 }
 

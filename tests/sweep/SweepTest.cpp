@@ -109,8 +109,8 @@ TEST(Sweep, TeachersAndLearnersMultiplyTheCellsAndTheReportKeepsThemApart) {
   (void)runSweep(sweep, options);
   (void)writeReport(options.out, /*drawFigures=*/false);
   const std::string csv = readTextFile(options.out / "summary.csv");
-  for (const char* setting : {",comparison,", ",comparison / soft-margin,", ",comparison @mistake:0.2,",
-                              ",comparison @mistake:0.2 / soft-margin,"})
+  for (const char* setting : {",comparison / max-margin,", ",comparison / soft-margin,",
+                              ",comparison @mistake:0.2 / max-margin,", ",comparison @mistake:0.2 / soft-margin,"})
     EXPECT_NE(csv.find(std::string("gridworld") + setting + "hscot,heldout_regret,"), std::string::npos) << setting;
 
   const auto error = [&](const std::string& sweepLines) {

@@ -28,7 +28,10 @@ inline constexpr const char* kReportMetrics[] = {"heldout_regret",   "heldout_wo
 struct ResultRecord {
   std::string cell;
   std::string domain;   ///< the family
-  std::string setting;  ///< modalities joined by '+'
+  /// Modalities joined by '+'; then " @<teacher>" when the teacher is not rational, and " / <learner>" when cells of
+  /// the same domain and modalities in the folder use more than one learner (a learners sweep).
+  std::string setting;
+  std::string learner;  ///< learner.objective of the cell
   std::uint64_t seed = 0;
   std::string method;
   std::vector<double> values;

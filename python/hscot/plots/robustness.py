@@ -3,8 +3,8 @@
 Usage: python3 -m hscot.plots.robustness RESULTS_DIR [--out FIGURES_DIR] [--report FILE]
 
 A robustness sweep (configs/robustness/) varies the teacher model and the learner of every cell; the report names
-such a cell's setting "<modalities> @<teacher> / <learner>" (no "@" for the rational teacher, no "/" for
-max-margin). From RESULTS_DIR/summary.csv this draws, per domain,
+such a cell's setting "<modalities> @<teacher> / <learner>" (no "@" for the rational teacher; no "/" when the folder
+uses one learner, read as max-margin). From RESULTS_DIR/summary.csv this draws, per domain,
   robustness_<domain>.png/.svg   held-out regret (top) and held-out EPIC (bottom) against the noise level, one
                                  column per modality; colour = learner, line style = teacher (HSCOT solid, k-fold
                                  HSCOT dashed, uniform dotted); bands are ± one standard error over seeds.
