@@ -65,7 +65,7 @@ Every row v means w . v >= 0 (what the teacher preferred minus the alternative).
       .def_readonly("environment", &Atom::environment, "Index among the training environments.")
       .def_property_readonly("modality", [](const Atom& a) { return std::string(toString(a.modality())); })
       .def_property_readonly("rows", &atomRows, "(n, d) array of the atom's rows (not normalised).")
-      .def_property_readonly("beta", [](const Atom& a) { return a.beta; }, "Rationality of the teacher (inf: rational).")
+      .def_property_readonly("beta", [](const Atom& a) { return a.beta(); }, "Rationality of the teacher (inf: rational).")
       .def_property_readonly(
           "teacher", [](const Atom& a) { return toString(a.teacher); },
           "The teacher model that answered, e.g. 'rational', 'mistake:0.1' (docs/feedback.md).")

@@ -220,11 +220,6 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config, const std:
                                       toString(*fromBeta)));
     }
   }
-  if (fb.estopRule == EStopRule::Reference && fb.teacher[Modality::EStop].kind != TeacherModelKind::Rational &&
-      fb.teacher[Modality::EStop].kind != TeacherModelKind::Boltzmann)
-    teacher.fail("estop", fmt::format("\"{}\" cannot answer under feedback.estop.rule = \"reference\" (the authors' "
-                                      "rule has its own β, reference_beta)",
-                                      toString(fb.teacher[Modality::EStop])));
 
   const Section run(top.table("run"), "run", src, {"threads"});
   int threads = 0;

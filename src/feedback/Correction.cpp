@@ -63,10 +63,9 @@ std::vector<Atom> generateCorrectionAtoms(const Mdp& mdp, const TrajectoryPool& 
 
   const detail::RolloutKernel kernel(mdp);
   Vector phi(mdp.featureDim());
-  // The return a teacher judges a trajectory by: its return under w* (stored for pool trajectories), or for a myopic
-  // teacher the return with γ'.
-  const auto judgedReturn = [&](const std::vector<StateId>& states, double exact) {
-    return myopic ? detail::discountedReturn(mdp, states, trueReward, teacher.parameter) : exact;
+  // A myopic teacher judges a trajectory by its return with γ' (the pool stores returns with γ).
+  const auto myopicReturn = [&](const std::vector<StateId>& states) {
+    return detail::discountedReturn(mdp, states, trueReward, teacher.parameter);
   };
   const auto count = std::min(static_cast<std::size_t>(queries), static_cast<std::size_t>(pool.size()));
   detail::DistinctDraws draws(static_cast<std::size_t>(pool.size()));
@@ -94,9 +93,10 @@ std::vector<Atom> generateCorrectionAtoms(const Mdp& mdp, const TrajectoryPool& 
     if (poolBest >= 0) {
       best = {0, pool.returnOf(poolBest), std::nullopt, pool.feature(poolBest).transpose()};
       judged = best;
-      if (myopic) judged.value = judgedReturn(pool.states(poolBest), 0.0);
+      if (myopic) judged.value = myopicReturn(pool.states(poolBest));
     }
-    const Rng trialsStart = rng;
+    // Only a mistake can pick an alternative that is not the best: then the trials are replayed from here.
+    const std::optional<Rng> trialsStart = mistakes ? std::optional<Rng>(rng) : std::nullopt;
     for (int trial = 0; trial < settings.correctionTrials; ++trial) {
       const Rng before = rng;
       kernel.run(start, length, rng, phi.data());
@@ -105,13 +105,13 @@ std::vector<Atom> generateCorrectionAtoms(const Mdp& mdp, const TrajectoryPool& 
       if (best.alternative < 0 || r > best.value) best = {alternative, r, before, phi};  // strictly better replaces
       if (myopic) {
         Rng replay = before;
-        const double j = judgedReturn(randomRollout(mdp, start, length, replay).states(), 0.0);
+        const double j = myopicReturn(randomRollout(mdp, start, length, replay).states());
         if (judged.alternative < 0 || j > judged.value) judged = {alternative, j, before, phi};
       }
     }
     if (!myopic) judged = best;
     const double gain = best.value - pool.returnOf(i);
-    const double judgedGain = judged.value - judgedReturn(pool.states(i), pool.returnOf(i));
+    const double judgedGain = myopic ? judged.value - myopicReturn(pool.states(i)) : gain;
     // A mistake replaces the rational answer below; every other model decides correct-versus-keep itself.
     const BinaryDecision decision =
         decideBinary(mistakes ? TeacherModel::rational() : teacher, gain, judgedGain, rng);
@@ -140,7 +140,7 @@ std::vector<Atom> generateCorrectionAtoms(const Mdp& mdp, const TrajectoryPool& 
       poolIndex = poolBest;
       features = pool.feature(poolBest).transpose();
     } else {
-      Rng replay = trialsStart;
+      Rng replay = *trialsStart;
       for (int t = 0; t < answer - (poolBest >= 0 ? 1 : 0); ++t) kernel.run(start, length, replay, phi.data());
       stream = replay;
       kernel.run(start, length, replay, phi.data());

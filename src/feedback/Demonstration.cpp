@@ -64,6 +64,33 @@ double optimalityGap(const SolvedEnvironment& solved, StateId s) {
   return best - second;
 }
 
+/// One row of a demonstrated pair (s, a): v = ψ(s,a) − ψ(s,b) and the alternative b it is against.
+struct AlternativeRow {
+  ActionId against = 0;
+  Vector row;
+};
+
+/// demonstrationRows with each row's alternative b (see the header): b ≠ a, not tied unless tieRows, v not zero.
+std::vector<AlternativeRow> alternativeRows(const Mdp& mdp, const SolvedEnvironment& solved, StateId s,
+                                            ActionId demonstrated, bool tieRows) {
+  if (s < 0 || s >= mdp.numStates() || mdp.isTerminal(s))
+    throwInvalid("demonstrationRows in Mdp '{}': state {} is not a non-terminal state of the {} states", mdp.name(), s,
+                 mdp.numStates());
+  if (demonstrated < 0 || demonstrated >= mdp.numActions())
+    throwInvalid("demonstrationRows in Mdp '{}': action {} is out of range [0, {})", mdp.name(), demonstrated,
+                 mdp.numActions());
+  const SuccessorFeatures& psi = solved.successorFeatures;
+  std::vector<AlternativeRow> rows;
+  for (ActionId b = 0; b < mdp.numActions(); ++b) {
+    if (b == demonstrated) continue;
+    if (!tieRows && demonstrationTied(solved, s, demonstrated, b)) continue;
+    Vector v = (psi.at(s, demonstrated) - psi.at(s, b)).transpose();
+    if (v.norm() < tolerance::kZeroRow) continue;
+    rows.push_back({b, std::move(v)});
+  }
+  return rows;
+}
+
 // One atom from the demonstrated (state, action) pairs; nothing when they give no row. An equal:δ teacher calls the
 // actions b with Q*(s,b) ≥ max Q*(s,·) − δ (not tied) "as good" as the one shown: their rows come as the pair
 // ±(ψ(s,a) − ψ(s,b)) (EqualAnswers::Pair) or not at all (None).
@@ -75,26 +102,15 @@ void emitAtom(std::vector<Atom>& atoms, const Mdp& mdp, const SolvedEnvironment&
   atom.environment = environment;
   for (std::size_t k = 0; k < demo.states.size(); ++k) {
     const StateId s = demo.states[k];
-    const ActionId a = demo.actions[k];
-    if (!equal) {
-      for (Vector& row : demonstrationRows(mdp, solved, s, a, settings.demoTieRows))
-        atom.rows.push_back(std::move(row));
-      continue;
-    }
-    // demonstrationRows' loop, with the actions within δ of the best paired.
     const std::span<const double> q = qRow(solved, s);
     const double best = *std::max_element(q.begin(), q.end());
-    const SuccessorFeatures& psi = solved.successorFeatures;
-    for (ActionId b = 0; b < mdp.numActions(); ++b) {
-      if (b == a || (!settings.demoTieRows && demonstrationTied(solved, s, a, b))) continue;
-      Vector v = (psi.at(s, a) - psi.at(s, b)).transpose();
-      if (v.norm() < tolerance::kZeroRow) continue;
-      if (q[static_cast<std::size_t>(b)] >= best - teacher.parameter) {
-        provenance = TeacherAnswer::Equal;
+    for (AlternativeRow& alternative : alternativeRows(mdp, solved, s, demo.actions[k], settings.demoTieRows)) {
+      if (equal && q[static_cast<std::size_t>(alternative.against)] >= best - teacher.parameter) {
+        provenance = TeacherAnswer::Equal;  // "as good": the pair ±v, or nothing
         if (settings.equalAnswers == EqualAnswers::None) continue;
-        atom.rows.push_back(-v);
+        atom.rows.push_back(-alternative.row);
       }
-      atom.rows.push_back(std::move(v));
+      atom.rows.push_back(std::move(alternative.row));
     }
   }
   if (atom.rows.empty()) return;
@@ -113,21 +129,9 @@ bool demonstrationTied(const SolvedEnvironment& solved, StateId s, ActionId demo
 
 std::vector<Vector> demonstrationRows(const Mdp& mdp, const SolvedEnvironment& solved, StateId s, ActionId demonstrated,
                                       bool tieRows) {
-  if (s < 0 || s >= mdp.numStates() || mdp.isTerminal(s))
-    throwInvalid("demonstrationRows in Mdp '{}': state {} is not a non-terminal state of the {} states", mdp.name(), s,
-                 mdp.numStates());
-  if (demonstrated < 0 || demonstrated >= mdp.numActions())
-    throwInvalid("demonstrationRows in Mdp '{}': action {} is out of range [0, {})", mdp.name(), demonstrated,
-                 mdp.numActions());
-  const SuccessorFeatures& psi = solved.successorFeatures;
   std::vector<Vector> rows;
-  for (ActionId b = 0; b < mdp.numActions(); ++b) {
-    if (b == demonstrated) continue;
-    if (!tieRows && demonstrationTied(solved, s, demonstrated, b)) continue;
-    Vector v = (psi.at(s, demonstrated) - psi.at(s, b)).transpose();
-    if (v.norm() < tolerance::kZeroRow) continue;
-    rows.push_back(std::move(v));
-  }
+  for (AlternativeRow& alternative : alternativeRows(mdp, solved, s, demonstrated, tieRows))
+    rows.push_back(std::move(alternative.row));
   return rows;
 }
 

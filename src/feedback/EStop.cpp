@@ -118,6 +118,7 @@ std::vector<Atom> generateEStopAtoms(const Mdp& mdp, const TrajectoryPool& pool,
   // A myopic teacher judges halting on the same MDP with its own discount.
   std::optional<Mdp> judging;
   if (teacher.kind == TeacherModelKind::Myopic) judging.emplace(withDiscount(mdp, teacher.parameter));
+  const bool mistakes = teacher.kind == TeacherModelKind::Mistake;
   const auto count = std::min(static_cast<std::size_t>(queries), static_cast<std::size_t>(pool.size()));
   std::vector<double> stepRewards;
   detail::DistinctDraws draws(static_cast<std::size_t>(pool.size()));
@@ -146,14 +147,9 @@ std::vector<Atom> generateEStopAtoms(const Mdp& mdp, const TrajectoryPool& pool,
       // The answers: "never" (−1) or a halt time t ∈ [0, L). The rational one halts at the best t iff that gains.
       const HaltChoice best = bestHalt(mdp, states, trueReward, settings.estopHalt);
       const int rationalAnswer = best.gain > 0.0 ? best.haltTime : -1;
-      HaltChoice judged = best;
-      if (judging) {
-        judged = bestHalt(*judging, states, trueReward, settings.estopHalt);
-        const Vector judgedRow = estopRow(*judging, states, judged.haltTime, settings.estopHalt);
-        judged.gain = detail::orderedDot(trueReward, judgedRow.data());
-      }
+      // bestHalt on the judging MDP: the halt time and gain under γ'.
+      const HaltChoice judged = judging ? bestHalt(*judging, states, trueReward, settings.estopHalt) : best;
       // A mistake replaces the rational answer below; every other model decides halt-versus-continue itself.
-      const bool mistakes = teacher.kind == TeacherModelKind::Mistake;
       const BinaryDecision decision =
           decideBinary(mistakes ? TeacherModel::rational() : teacher, best.gain, judged.gain, rng);
       const bool halts = decision.answer == BinaryAnswer::First || decision.answer == BinaryAnswer::Equal;

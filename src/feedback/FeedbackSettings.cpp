@@ -53,6 +53,12 @@ void FeedbackSettings::validate() const {
       throwInvalid("FeedbackSettings.teacher[{}]: {}", toString(m), error.what());
     }
   }
+  const TeacherModelKind estopTeacher = teacher[Modality::EStop].kind;
+  if (estopRule == EStopRule::Reference && estopTeacher != TeacherModelKind::Rational &&
+      estopTeacher != TeacherModelKind::Boltzmann)
+    throwInvalid("FeedbackSettings.teacher[estop]: \"{}\" cannot answer under feedback.estop.rule = \"reference\" (the "
+                 "authors' rule has its own β, reference_beta)",
+                 toString(teacher[Modality::EStop]));
   if (equalAnswers != EqualAnswers::Pair && equalAnswers != EqualAnswers::None)
     throwInvalid("FeedbackSettings.equalAnswers: value {} is not a choice, expected 0..1",
                  static_cast<int>(equalAnswers));

@@ -22,10 +22,9 @@ inline double discountedReturn(const Mdp& mdp, std::span<const StateId> states, 
   return total;
 }
 
-/// Records who answered and how (Atom::teacher, Atom::beta, Atom::answer).
+/// Records who answered and how (Atom::teacher, Atom::answer).
 inline void stampTeacher(Atom& atom, const TeacherModel& teacher, TeacherAnswer answer) {
   atom.teacher = teacher;
-  atom.beta = teacher.beta();
   atom.answer = answer;
 }
 

@@ -35,7 +35,7 @@ Json toJson(const FeedbackRunResult& result) {
       const Atom& atom = env.atoms[i];
       Json a;
       a["modality"] = std::string(toString(atom.modality()));
-      a["beta"] = betaJson(atom.beta);
+      a["beta"] = betaJson(atom.beta());
       a["teacher"] = toString(atom.teacher);
       a["answer"] = std::string(toString(atom.answer));
       a["consistent_with_truth"] = atom.consistentWithTruth;

@@ -80,12 +80,12 @@ AtomRows atomRowsOf(const TeachingSet& teaching, const CandidateAtoms& candidate
   return out;
 }
 
-/// ŵ from D, as every method (and the oracle's candidates) learns it; `seenRows`: the rows the learner saw. A
-/// stochastic learner's streams come from `seed`. `flipped`: the atom of D (by position) whose answer is flipped, all
-/// its rows negated (run/CellRun.hpp SingleFlips).
-LearnerResult learnFromTeaching(const TeachingSet& teaching, const CellContext& cell, const LearnerOptions& options,
-                                LpSolver& solver, std::uint64_t seed, std::size_t& seenRows,
-                                std::optional<std::size_t> flipped = std::nullopt) {
+/// ŵ from D, as every method (and the oracle's candidates) learns it; `unit` = teachingRows(D), `seenRows`: the rows
+/// the learner saw. A stochastic learner's streams come from `seed`. `flipped`: the atom of D (by position) whose
+/// answer is flipped, all its rows negated (run/CellRun.hpp SingleFlips).
+LearnerResult learnFromTeaching(const TeachingSet& teaching, const Matrix& unit, const CellContext& cell,
+                                const LearnerOptions& options, LpSolver& solver, std::uint64_t seed,
+                                std::size_t& seenRows, std::optional<std::size_t> flipped = std::nullopt) {
   if (cell.learner.atomRows) {
     AtomRows given = atomRowsOf(teaching, cell.candidates, cell.dimension);
     if (flipped)
@@ -94,7 +94,7 @@ LearnerResult learnFromTeaching(const TeachingSet& teaching, const CellContext& 
     seenRows = static_cast<std::size_t>(given.rows.rows());
     return cell.learner.learn(LearnerInput{given.rows, given.sources, seed, 1}, solver, options);
   }
-  Matrix rows = teachingRows(teaching, cell.candidates, cell.dimension);
+  Matrix rows = unit;
   if (flipped) {
     Eigen::Index begin = 0;
     for (std::size_t a = 0; a < *flipped; ++a)
@@ -108,20 +108,20 @@ LearnerResult learnFromTeaching(const TeachingSet& teaching, const CellContext& 
 }
 
 /// How far one wrong answer moves the learned reward: D relearned with each atom flipped in turn.
-SingleFlips singleFlipsOf(const MethodRun& run, const CellContext& cell, const LearnerOptions& options,
-                          LpSolver& solver, std::uint64_t seed, unsigned threads) {
+SingleFlips singleFlipsOf(const MethodRun& run, const Matrix& unit, const CellContext& cell,
+                          const LearnerOptions& options, LpSolver& solver, std::uint64_t seed, unsigned threads) {
   SingleFlips flips;
   flips.computed = true;
   flips.atoms = run.teaching.size();
   const Vector& base = run.learned.weights;
+  const double baseNorm = base.norm();
   double total = 0.0;
   for (std::size_t a = 0; a < run.teaching.size(); ++a) {
     std::size_t seenRows = 0;
-    const LearnerResult flipped = learnFromTeaching(run.teaching, cell, options, solver, seed, seenRows, a);
+    const LearnerResult flipped = learnFromTeaching(run.teaching, unit, cell, options, solver, seed, seenRows, a);
     const double regret = evaluateRegrets(cell.family, cell.solved, cell.split.heldOut, flipped.weights,
                                           cell.config.evaluation, threads)
                               .meanRegret;
-    const double baseNorm = base.norm();
     const double flippedNorm = flipped.weights.norm();
     const bool same = baseNorm > 0.0 && flippedNorm > 0.0
                           ? base.dot(flipped.weights) / (baseNorm * flippedNorm) >= 1.0 - kSameDirectionSlack
@@ -148,7 +148,7 @@ void learnAndEvaluate(MethodRun& run, const CellContext& cell, const LearnerOpti
   auto start = StopwatchClock::now();
   const Matrix rows = teachingRows(run.teaching, cell.candidates, cell.dimension);
   run.teachingRows = static_cast<std::size_t>(rows.rows());
-  run.learned = learnFromTeaching(run.teaching, cell, options, solver, seed, run.learnerRows);
+  run.learned = learnFromTeaching(run.teaching, rows, cell, options, solver, seed, run.learnerRows);
   run.seconds.learn = secondsSince(start);
 
   start = StopwatchClock::now();
@@ -162,7 +162,7 @@ void learnAndEvaluate(MethodRun& run, const CellContext& cell, const LearnerOpti
   run.heldOut = evaluateRegrets(cell.family, cell.solved, cell.split.heldOut, run.learned.weights,
                                 cell.config.evaluation, threads);
   run.heldOutDistance = rewardDistances(cell.family, cell.split.heldOut, run.learned.weights);
-  if (cell.config.singleFlips) run.singleFlips = singleFlipsOf(run, cell, options, solver, seed, threads);
+  if (cell.config.singleFlips) run.singleFlips = singleFlipsOf(run, rows, cell, options, solver, seed, threads);
   run.seconds.evaluate = secondsSince(start);
 }
 
@@ -176,7 +176,8 @@ MethodRun runTeacher(const TeacherEntry& teacher, const CellContext& cell, std::
   const std::uint64_t seed = learnerSeed(cell, teacher.name, trial);
   const HeldOutRegretOracle heldOutRegret = [&](const TeachingSet& teaching, LpSolver& oracleSolver) {
     std::size_t seenRows = 0;
-    const LearnerResult learned = learnFromTeaching(teaching, cell, learner, oracleSolver, seed, seenRows);
+    const Matrix unit = teachingRows(teaching, cell.candidates, cell.dimension);
+    const LearnerResult learned = learnFromTeaching(teaching, unit, cell, learner, oracleSolver, seed, seenRows);
     return evaluateRegrets(cell.family, cell.solved, cell.split.heldOut, learned.weights, cell.config.evaluation, threads)
         .meanRegret;
   };

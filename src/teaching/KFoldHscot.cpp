@@ -25,14 +25,13 @@ std::vector<std::vector<std::vector<int>>> attestedElements(const CandidateAtoms
     const std::vector<Atom>& atoms = candidates.environments[k].atoms;
     for (std::size_t a = 0; a < atoms.size(); ++a) {
       std::vector<int>& list = attested[k][a];
-      for (Eigen::Index e = 0; e < elements.rows(); ++e) {
-        bool attests = false;
-        for (const Vector& row : atoms[a].rows)
-          attests = attests || std::abs(elements.row(e).dot(row.normalized())) >= threshold;
-        if (attests && std::find(list.begin(), list.end(), static_cast<int>(e)) == list.end())
-          list.push_back(static_cast<int>(e));
+      for (const Vector& row : atoms[a].rows) {
+        const Vector cosines = elements * row.normalized();  // |cos| of the row with every element of U
+        for (Eigen::Index e = 0; e < cosines.size(); ++e)
+          if (std::abs(cosines(e)) >= threshold) list.push_back(static_cast<int>(e));
       }
       std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
     }
   }
   return attested;

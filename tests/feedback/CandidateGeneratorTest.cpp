@@ -43,7 +43,7 @@ void expectRationalRowsSatisfiedByTruth(const testing::SolvedFixture& fixture, s
     for (const Atom& atom : env.atoms) {
       ASSERT_FALSE(atom.rows.empty());
       EXPECT_TRUE(atom.consistentWithTruth);
-      EXPECT_TRUE(std::isinf(atom.beta));
+      EXPECT_TRUE(std::isinf(atom.beta()));
       for (const Vector& v : atom.rows) {
         const double margin = w.dot(v);
         if (atom.modality() == Modality::Demonstration)

@@ -165,7 +165,7 @@ TEST(Demonstration, NoisyDemonstratorClaimsItsActionIsOptimal) {
     const SolvedEnvironment& solved = fixture.solved[k];
     Rng rng = Rng(99).child("demo", {k});
     for (const Atom& atom : generateDemonstrationAtoms(mdp, solved, fixture.family.trueReward, 0, settings, rng)) {
-      EXPECT_EQ(atom.beta, 1.0);
+      EXPECT_EQ(atom.beta(), 1.0);
       const StateId s = std::get<DemonstrationAtom>(atom.payload).states[0];
       const ActionId a = std::get<DemonstrationAtom>(atom.payload).actions[0];
       // Rows: every b ≠ a* not tied with a*.

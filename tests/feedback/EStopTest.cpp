@@ -174,7 +174,7 @@ TEST(EStop, RationalRowsAreConsistentAndReferenceRowsAreFlaggedHonestly) {
         const auto& e = std::get<EStopAtom>(atom.payload);
         EXPECT_GE(e.haltTime, 1);
         EXPECT_LT(e.haltTime, pool.length(e.rollout));
-        EXPECT_EQ(atom.beta, settings.estopReferenceBeta);
+        EXPECT_EQ(atom.beta(), settings.estopReferenceBeta);
         EXPECT_EQ(atom.consistentWithTruth, rowsConsistentWith(atom.rows, w));
         ++referenceAtoms;
       }

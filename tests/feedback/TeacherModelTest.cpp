@@ -83,7 +83,6 @@ void expectSameAtomsAsRational(const std::vector<Atom>& rational, const std::vec
     EXPECT_EQ(a.teacher, model);
     EXPECT_EQ(a.answer, TeacherAnswer::AsRational);
     a.teacher = rational[i].teacher;
-    a.beta = rational[i].beta;
     EXPECT_TRUE(a == rational[i]) << toString(model) << ", atom " << i;
   }
 }

@@ -127,6 +127,10 @@ TEST(Sweep, TeachersAndLearnersMultiplyTheCellsAndTheReportKeepsThemApart) {
             std::string::npos);
   EXPECT_NE(error("learners = [\"bayes\"]\n").find("sweep.learners: unknown learner \"bayes\""), std::string::npos);
   EXPECT_NE(error("teachers = []\n").find("sweep.teachers: expected a non-empty array"), std::string::npos);
+  // The same rule as a single config: the authors' E-stop rule has its own β, so only rational or Boltzmann.
+  EXPECT_NE(error("teachers = [\"skip:1\"]\n[feedback.estop]\nrule = \"reference\"\n")
+                .find("sweep.teachers: FeedbackSettings.teacher[estop]: \"skip:1\" cannot answer under"),
+            std::string::npos);
 }
 
 TEST(Sweep, ResumeSkipsFinishedCellsAndResultsEqualSingleCellRuns) {

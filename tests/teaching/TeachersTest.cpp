@@ -262,12 +262,13 @@ TEST(KFoldHscot, TheRuleForKOutvotesNoElementWithTheGivenRisk) {
   EXPECT_EQ(coverMultiplicityFor(0.1, 10), 7);
   // The definition: P(Bin(3, p) ≥ 2) = 3p²(1 − p) + p³.
   EXPECT_NEAR(outvotedProbability(3, 0.1), 3 * 0.01 * 0.9 + 0.001, 1e-15);
-  for (const int k : {1, 3, 5, 9, 19}) {
-    const int chosen = coverMultiplicityFor(0.1, 20);
+  // The smallest odd k that suffices: every smaller one fails the risk, it and every larger one meets it.
+  const int chosen = coverMultiplicityFor(0.1, 20);
+  for (const int k : {1, 3, 5, 7, 9, 11, 19}) {
     if (k < chosen) {
-      EXPECT_GT(20 * outvotedProbability(k, 0.1), 0.05);
+      EXPECT_GT(20 * outvotedProbability(k, 0.1), 0.05) << "k = " << k;
     } else {
-      EXPECT_LE(20 * outvotedProbability(chosen, 0.1), 0.05);
+      EXPECT_LE(20 * outvotedProbability(k, 0.1), 0.05) << "k = " << k;
     }
   }
   EXPECT_THROW((void)coverMultiplicityFor(0.5, 20), std::invalid_argument);

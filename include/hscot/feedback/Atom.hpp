@@ -86,8 +86,9 @@ struct Atom {
   int environment = 0;  ///< index in the list of training environments given to the generator
   AtomPayload payload;  ///< what the teacher said; its alternative is the atom's modality
   std::vector<Vector> rows;  ///< each v means w·v ≥ 0 (preferred minus other), not normalised, never zero
-  double beta = 0.0;  ///< the rationality of the teacher who gave it (+∞ = rational; EStopRule::Reference: its β)
-  TeacherModel teacher;  ///< the model of the teacher who gave it (feedback/TeacherModel.hpp)
+  /// The model of the teacher who gave it (feedback/TeacherModel.hpp); the authors' E-stop rule (EStopRule::Reference)
+  /// is recorded as boltzmann with its β.
+  TeacherModel teacher;
   /// How the answer relates to the rational teacher's: as rational, changed (a Boltzmann sample, a mistake, a myopic
   /// judgement that differs), or "can't tell" (an equal:δ teacher's ± pair of rows).
   TeacherAnswer answer = TeacherAnswer::AsRational;
@@ -97,6 +98,8 @@ struct Atom {
   bool consistentWithTruth = true;
 
   [[nodiscard]] Modality modality() const { return modalityOf(payload); }
+  /// The rationality of the teacher who gave it: its Boltzmann β, +∞ for every other model.
+  [[nodiscard]] double beta() const { return teacher.beta(); }
   bool operator==(const Atom&) const = default;
 };
 

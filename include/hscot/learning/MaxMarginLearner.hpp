@@ -50,7 +50,7 @@
 // or a non-finite entry, throws std::invalid_argument naming the place.
 //
 // A unique ŵ (LearnerOptions::uniqueOptimum, on by default). The max-margin optimum is often not a single point:
-// in about one run in six of the paper sweep the optimal set is a segment, and the regret can differ along it. So
+// in 305 of the paper sweep's 1,960 runs the centre below differs from CLP's vertex, and in 124 the regret does. So
 // after step 1 (or 2a) ŵ is not the backend's optimal vertex but the centre of the optimal face
 //     O = { w : v̂_i·w ≥ t* − s (i ∈ I),  v̂_e·w = 0 (e ∈ E),  ‖w‖₁ ≤ 1 },     s = tolerance::kOptimalFaceSlack,
 // found by 2d more LPs: for j = 1..d in turn, c_j = the midpoint of [min w_j, max w_j] over O with w_1..w_{j−1}

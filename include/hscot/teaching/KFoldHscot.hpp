@@ -12,7 +12,7 @@
 //
 // Which atoms count for an element (θ = teaching.support_degrees). With θ = 0 an atom counts for the elements it
 // produces (exact canonical keys, as HSCOT). But two answers rarely give the same direction exactly (on GridWorld
-// comparisons, each element of U is produced by one atom), so with θ > 0 an atom also *attests* every element e
+// comparisons an exact 3-fold cover is short on nearly every element: docs/teaching.md), so with θ > 0 an atom also *attests* every element e
 // with a row within θ of ±e: it answers nearly the same question, either way. A k-fold cover then puts k answers to
 // each of U's questions in D, and a learner that weighs them (soft-margin, bayesian) can outvote a wrong one; the
 // rows of U that are themselves wrong answers get attested by the right answers to nearly the same question.

@@ -402,13 +402,11 @@ def load_json(path: str) -> Optional[Dict[str, Any]]:
         return None
 
 
-def varies_teacher_or_learner(config: Dict[str, Any]) -> bool:
-    """A cell of a robustness sweep: a teacher model other than rational, or a learner other than max-margin."""
+def noisy_teacher(config: Dict[str, Any]) -> bool:
+    """A cell whose teacher is not rational for some requested modality (a robustness sweep's noisy cell)."""
     feedback = (config.get("settings") or {}).get("feedback") or {}
     teachers = feedback.get("teacher") or {}
-    requested = feedback.get("modalities") or []
-    noisy = any(teachers.get(m, "rational") != "rational" for m in requested)
-    return noisy or (config.get("learner") or {}).get("objective", "max-margin") != "max-margin"
+    return any(teachers.get(m, "rational") != "rational" for m in feedback.get("modalities") or [])
 
 
 def teaching_maps(results: str, out_dir: str, seed: Optional[int], high_regret: float,
@@ -431,8 +429,8 @@ def teaching_maps(results: str, out_dir: str, seed: Optional[int], high_regret: 
         if data is None:
             continue
         config = data.get("config") or {}
-        if varies_teacher_or_learner(config):
-            continue  # a robustness cell: its family's maps are those of its rational, max-margin cell
+        if noisy_teacher(config):
+            continue  # a noisy cell of a robustness sweep: its family's maps are those of its rational cells
         own = (config.get("environment") or {}).get("kind") in ("files", "mdps")  # the user's own environments
         if own or fnmatch.fnmatch(str(config.get("family", "")), families):
             written += map_figure(data, chosen, out_dir, high_regret)
