@@ -16,6 +16,11 @@ packages=(
   python3-matplotlib python3-numpy python3-dev python3-venv pybind11-dev python3-pytest
   slurm-wlm munge
 )
+# The test preset (debug) also drives the answering page of `hscot queries export` in a real headless browser
+# (tests/queries/browser_test.py): Debian's Chromium, its driver and Selenium.
+if [ "$preset" = debug ]; then
+  packages+=(chromium chromium-driver python3-selenium)
+fi
 # The asan preset builds with clang, whose libFuzzer and sanitizer runtimes are in libclang-rt-14-dev (the fuzz targets
 # of fuzz/, docs/development.md); the other presets build with g++.
 if [ "$preset" = asan ]; then

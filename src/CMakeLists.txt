@@ -6,7 +6,14 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HSCOT_REFERENCE
 file(READ ${HSCOT_REFERENCE_NUMBERS_FILE} HSCOT_REFERENCE_NUMBERS_JSON)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/core/ReferenceNumbersData.cpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/ReferenceNumbersData.cpp @ONLY)
-add_library(hscot STATIC ${HSCOT_LIBRARY_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/ReferenceNumbersData.cpp)
+# The answering page of exported queries (queries/QueryPage.hpp), embedded from its template.
+set(HSCOT_QUERY_PAGE_FILE ${CMAKE_CURRENT_SOURCE_DIR}/queries/page/index.html)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HSCOT_QUERY_PAGE_FILE})
+file(READ ${HSCOT_QUERY_PAGE_FILE} HSCOT_QUERY_PAGE_HTML)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/queries/QueryPage.cpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/QueryPage.cpp @ONLY)
+add_library(hscot STATIC ${HSCOT_LIBRARY_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/ReferenceNumbersData.cpp
+                         ${CMAKE_CURRENT_BINARY_DIR}/generated/QueryPage.cpp)
 add_library(hscot::hscot ALIAS hscot)
 set_target_properties(hscot PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also linked into the Python module
 target_include_directories(hscot PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -38,9 +38,20 @@ endif()
 # End-to-end tests of the CLI binary.
 foreach(cli_case help env-list env-show export-import solve demo-determinism feedback run sweep-kill shard slurm bad-input
                  own-families own-families-errors golden
-                 analyze blind-spots)
+                 analyze blind-spots queries)
   add_test(NAME cli.${cli_case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:hscot_cli> ${cli_case})
 endforeach()
+
+# The answering page in a real headless Chromium (Debian's chromium, chromium-driver, python3-selenium): an exported
+# HSCOT teaching set answered through the page's controls, its answers.json imported (skipped, exit 77, where
+# Chromium cannot start). Not under the sanitizers (the browser is the slow part; the import runs in cli.queries).
+if(NOT HSCOT_SANITIZE)
+  add_test(NAME queries.browser
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/queries/browser_test.py $<TARGET_FILE:hscot_cli>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/queries/gridworld.toml ${CMAKE_CURRENT_BINARY_DIR}/queries-browser)
+  set_tests_properties(queries.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                       ENVIRONMENT "HSCOT_PYTHON_DIR=${PROJECT_SOURCE_DIR}/python")
+endif()
 
 # The bad-input table (tests/cli/hardening_test.sh): one test per class of hostile input.
 foreach(hardening_class overflow silent-acceptance output-after-error memory messages concurrency signals)

@@ -3,10 +3,12 @@ add_executable(hscot_cli
   DemoCommand.cpp
   EnvCommands.cpp
   AnalyzeCommand.cpp
+  AnswersCommand.cpp
   BlindSpotsAnalysis.cpp
   FeedbackCommand.cpp
   Interrupt.cpp
   MdpSource.cpp
+  QueriesCommand.cpp
   ReportCommand.cpp
   RunCommand.cpp
   SlurmCommand.cpp

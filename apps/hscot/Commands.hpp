@@ -14,5 +14,7 @@ void addRunCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
 void addAnalyzeCommand(CLI::App& app);
 void addSlurmCommand(CLI::App& app);
+void addQueriesCommand(CLI::App& app);
+void addAnswersCommand(CLI::App& app);
 
 }  // namespace hscot::cli

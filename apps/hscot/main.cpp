@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   hscot::cli::addReportCommand(app);
   hscot::cli::addSlurmCommand(app);
   hscot::cli::addAnalyzeCommand(app);
+  hscot::cli::addQueriesCommand(app);
+  hscot::cli::addAnswersCommand(app);
   hscot::cli::handleInterrupts();
   try {
     app.parse(argc, argv);

@@ -463,4 +463,30 @@ VolumeEstimate coneVolume(const Matrix& V, LpSolver& solver, Rng& rng, const Con
   return hitAndRunConeVolume(V, solver, walkStream, options.hitAndRun);
 }
 
+std::vector<Vector> coneSamples(const Matrix& V, int dimension, LpSolver& solver, Rng& rng, int count,
+                                int thinning) {
+  if (count < 0 || thinning < 1) throwInvalid("coneSamples: need count ≥ 0 and thinning ≥ 1");
+  requireFinite(V, "coneSamples");
+  if (V.rows() > 0 && V.cols() != dimension) throwInvalid("coneSamples: rows of {} entries, d = {}", V.cols(), dimension);
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index i = 0; i < V.rows(); ++i)
+    if (V.row(i).norm() >= tolerance::kZeroRow) kept.push_back(i);
+  Matrix A(static_cast<Eigen::Index>(kept.size()), dimension);
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    A.row(static_cast<Eigen::Index>(i)) = V.row(kept[i]) / V.row(kept[i]).norm();
+  Vector start = Vector::Zero(dimension);
+  if (A.rows() > 0) {
+    const ChebyshevPoint centre = coneChebyshevPoint(A, solver);
+    if (!centre.solved || centre.margin <= tolerance::kConeInterior || centre.point.norm() == 0.0) return {};
+    start = 0.5 * centre.point / centre.point.norm();
+  }
+  std::vector<Vector> samples;
+  samples.reserve(static_cast<std::size_t>(count));
+  int step = 0;
+  walk(A, start, dimension * thinning, count * thinning, rng, [&](const Vector& x) {
+    if (++step % thinning == 0) samples.push_back(x);
+  });
+  return samples;
+}
+
 }  // namespace hscot

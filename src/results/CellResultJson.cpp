@@ -13,16 +13,6 @@ namespace hscot {
 
 using Json = nlohmann::ordered_json;
 
-namespace {
-
-/// Family indices of training positions.
-std::vector<int> toFamilyIndices(const std::vector<int>& training, const TrainTestSplit& split) {
-  std::vector<int> out;
-  out.reserve(training.size());
-  for (const int k : training) out.push_back(split.training[static_cast<std::size_t>(k)]);
-  return out;
-}
-
 Json regretJson(const RegretSummary& summary) {
   Json out;
   out["environments"] = summary.environments;
@@ -46,6 +36,40 @@ Json blindSpotSummaryJson(const BlindSpots& spots) {
   return out;
 }
 
+Json learnerResultJson(const LearnerResult& learned, std::size_t rows) {
+  Json learner;
+  learner["status"] = std::string(toString(learned.status));
+  learner["weights"] = vectorJson(learned.weights);
+  learner["margin"] = learned.margin;
+  learner["objective_value"] = learned.primaryObjective;
+  learner["fell_back"] = learned.primaryFellBack;
+  learner["rows"] = rows;
+  learner["violated_rows"] = learned.violatedRows;
+  learner["centred"] = learned.centred;
+  if (const auto& posterior = learned.posterior) {
+    Json p;
+    p["mean"] = vectorJson(posterior->mean);
+    p["map"] = vectorJson(posterior->map);
+    p["mean_resultant_length"] = posterior->meanResultantLength;
+    p["credible_angle_degrees"] = posterior->credibleAngleDegrees;
+    p["acceptance_rate"] = posterior->acceptanceRate;
+    p["samples"] = posterior->samples;
+    p["seed"] = posterior->seed;
+    learner["posterior"] = std::move(p);
+  }
+  return learner;
+}
+
+namespace {
+
+/// Family indices of training positions.
+std::vector<int> toFamilyIndices(const std::vector<int>& training, const TrainTestSplit& split) {
+  std::vector<int> out;
+  out.reserve(training.size());
+  for (const int k : training) out.push_back(split.training[static_cast<std::size_t>(k)]);
+  return out;
+}
+
 Json runJson(const MethodRun& run, const CellResult& cell) {
   Json out;
   const std::vector<int> used = environmentsUsed(run.teaching);
@@ -66,26 +90,7 @@ Json runJson(const MethodRun& run, const CellResult& cell) {
   coverage["implication_lp_failures"] = run.coverage.impliedUnknown;
   out["coverage"] = coverage;
 
-  Json learner;
-  learner["status"] = std::string(toString(run.learned.status));
-  learner["weights"] = vectorJson(run.learned.weights);
-  learner["margin"] = run.learned.margin;
-  learner["objective_value"] = run.learned.primaryObjective;
-  learner["fell_back"] = run.learned.primaryFellBack;
-  learner["rows"] = run.learnerRows;
-  learner["violated_rows"] = run.learned.violatedRows;
-  learner["centred"] = run.learned.centred;
-  if (const auto& posterior = run.learned.posterior) {
-    Json p;
-    p["mean"] = vectorJson(posterior->mean);
-    p["map"] = vectorJson(posterior->map);
-    p["mean_resultant_length"] = posterior->meanResultantLength;
-    p["credible_angle_degrees"] = posterior->credibleAngleDegrees;
-    p["acceptance_rate"] = posterior->acceptanceRate;
-    p["samples"] = posterior->samples;
-    p["seed"] = posterior->seed;
-    learner["posterior"] = std::move(p);
-  }
+  Json learner = learnerResultJson(run.learned, run.learnerRows);
   out["learner"] = learner;
   out["blind_spots"] = blindSpotSummaryJson(run.blindSpots);
   out["train"] = regretJson(run.train);

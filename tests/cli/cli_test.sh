@@ -496,6 +496,108 @@ colors = "eight"'
     [ ! -e "$work/bad" ] || fail "a failed analyze left output behind"
     expect_error "--repetitions: 0 is out of range [1, 65535]" analyze budget-sweep --repetitions 0 --out "$work/bad"
     ;;
+  queries)
+    # A teaching set as questions: its designed answers give back the cell's ŵ; simulated respondents answer in the
+    # same format; every bad answers file is a one-line error with nothing written; a question pool asks again.
+    config="$(dirname "$0")/../data/queries/gridworld.toml"
+    "$hscot" run "$config" --out "$work/r" --threads 2 --quiet >/dev/null || fail "run"
+    result="$work/r/gridworld-queries/seed_3.json"
+    "$hscot" queries export "$result" --method hscot --out "$work/q" --no-pictures >/dev/null || fail "export"
+    for f in queries.json design.json index.html; do [ -s "$work/q/$f" ] || fail "export wrote no $f"; done
+    py=/usr/bin/python3
+    $py - "$work" <<'PY' || fail "designed answers file"
+import json, sys
+w = sys.argv[1]
+d = json.load(open(w + "/q/design.json"))
+q = json.load(open(w + "/q/queries.json"))
+assert {x["modality"] for x in q["queries"]} == {"demonstration", "comparison", "estop", "correction"}, q["queries"]
+json.dump({"format": "hscot-answers", "version": 1, "export_id": d["export_id"], "answers": d["answers"]},
+          open(w + "/designed.json", "w"))
+PY
+    "$hscot" answers import "$work/q" "$work/designed.json" --out "$work/learned.json" --threads 1 >/dev/null ||
+      fail "import the designed answers"
+    $py - "$work/learned.json" "$result" <<'PY' || fail "the designed answers do not teach the cell's reward"
+import json, sys
+learned, result = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+hscot = result["methods"]["hscot"]["result"]
+assert learned["learner"]["weights"] == hscot["learner"]["weights"], (learned["learner"], hscot["learner"])
+assert learned["truth"]["heldout"]["mean_regret"] == hscot["heldout"]["mean_regret"] == 0.0
+assert learned["truth"]["agreement"] == 1.0 and not learned["contradictory"]
+assert all(a["provenance"] == "answered" and a["consistent_with_truth"] for a in learned["answers"])
+assert learned["rows"] == hscot["num_rows"], (learned["rows"], hscot["num_rows"])
+PY
+    "$hscot" answers simulate "$work/q" --teacher mistake:0.5 --seed 3 --out "$work/sim.json" >/dev/null || fail "simulate"
+    "$hscot" answers simulate "$work/q" --teacher mistake:0.5 --seed 3 --out "$work/sim2.json" >/dev/null || fail "simulate"
+    cmp -s "$work/sim.json" "$work/sim2.json" || fail "a seed does not give the same answers"
+    "$hscot" answers import "$work/q" "$work/sim.json" --out "$work/l2.json" --threads 1 --no-volume >/dev/null ||
+      fail "import simulated answers"
+    expect_error "not a respondent model" answers simulate "$work/q" --teacher skip:0.1 --out "$work/bad.json"
+    # Bad answers files: each names the problem; no LEARNED file appears.
+    $py - "$work" <<'PY' || fail "writing the bad answers files"
+import copy, json, sys
+w = sys.argv[1]
+good = json.load(open(w + "/designed.json"))
+q = {x["id"]: x for x in json.load(open(w + "/q/queries.json"))["queries"]}
+def write(name, doc):
+    json.dump(doc, open(w + "/" + name, "w"))
+def edited(change):
+    doc = copy.deepcopy(good)
+    change(doc)
+    return doc
+open(w + "/truncated.json", "w").write(json.dumps(good)[:200])
+write("version.json", edited(lambda d: d.update(version=2)))
+write("other.json", edited(lambda d: d.update(export_id="0123456789abcdef")))
+write("duplicate.json", edited(lambda d: d["answers"].append(d["answers"][0])))
+write("unknown.json", edited(lambda d: d["answers"].append({"id": "q99", "choice": "A"})))
+demo = next(i for i, a in enumerate(good["answers"]) if q[a["id"]]["modality"] == "demonstration")
+write("action.json", edited(lambda d: d["answers"][demo].update(action=7)))
+stop = next(i for i, a in enumerate(good["answers"]) if q[a["id"]]["modality"] == "estop")
+write("stop.json", edited(lambda d: d["answers"][stop].update(stop=999)))
+corr = next(i for i, a in enumerate(good["answers"]) if q[a["id"]]["modality"] == "correction")
+def teleport(d):
+    path = d["answers"][corr]["path"]
+    path["states"][1] = path["states"][0] + 3 if path["states"][0] + 3 < 30 else path["states"][0] - 3
+write("teleport.json", edited(teleport))
+write("kind.json", edited(lambda d: d["answers"][demo].update(choice="A")))
+PY
+    expect_error "truncated.json" answers import "$work/q" "$work/truncated.json" --out "$work/bad/l.json"
+    expect_error "unsupported hscot-answers version 2" answers import "$work/q" "$work/version.json" --out "$work/bad.json"
+    expect_error "are for export 0123456789abcdef" answers import "$work/q" "$work/other.json" --out "$work/bad.json"
+    expect_error "is answered twice" answers import "$work/q" "$work/duplicate.json" --out "$work/bad.json"
+    expect_error "unknown query id \"q99\"" answers import "$work/q" "$work/unknown.json" --out "$work/bad.json"
+    expect_error "out of range" answers import "$work/q" "$work/action.json" --out "$work/bad.json"
+    expect_error "stop step 999 is out of range" answers import "$work/q" "$work/stop.json" --out "$work/bad.json"
+    expect_error "breaks the dynamics" answers import "$work/q" "$work/teleport.json" --out "$work/bad.json"
+    expect_error "exactly one of" answers import "$work/q" "$work/kind.json" --out "$work/bad.json"
+    [ ! -e "$work/bad.json" ] && [ ! -e "$work/bad" ] || fail "a rejected answers file left output"
+    cp "$work/q/queries.json" "$work/queries.orig"
+    sed -i 's/"Which is better?"/"Which is worse?"/' "$work/q/queries.json"
+    expect_error "does not match the contents" answers import "$work/q" "$work/designed.json" --out "$work/bad.json"
+    cp "$work/queries.orig" "$work/q/queries.json"
+    expect_error "has no method \"nope\"" queries export "$result" --method nope --out "$work/bad"
+    expect_error "is not empty and holds no earlier export" queries export "$result" --out "$work/r"
+    [ ! -e "$work/bad" ] || fail "a failed export left output"
+    # A question pool: every strategy picks unanswered questions; answers accumulate across rounds.
+    "$hscot" queries export "$result" --method candidates --out "$work/pool" >/dev/null || fail "export candidates"
+    [ -s "$work/pool/candidates.json" ] || fail "no candidates.json"
+    for strategy in random volume-removal max-min hscot-estimate; do
+      "$hscot" queries next "$work/pool" --strategy "$strategy" --batch 3 --no-pictures >"$work/next" ||
+        fail "next by $strategy"
+      [ "$(tail -1 "$work/next" | grep -oE ' q[0-9]+' | wc -l)" -eq 3 ] || fail "$strategy did not pick 3: $(cat "$work/next")"
+      "$hscot" answers simulate "$work/pool" --seed 2 --out "$work/round.json" >/dev/null || fail "simulate a round"
+      "$hscot" answers import "$work/pool" "$work/round.json" --out "$work/pl.json" --threads 1 --no-volume >/dev/null ||
+        fail "import a round ($strategy)"
+      expect_error "answered in an earlier round" answers import "$work/pool" "$work/round.json" --out "$work/bad.json"
+    done
+    $py - "$work/pool/answered.json" "$work/pl.json" <<'PY' || fail "the pool's answers"
+import json, sys
+answered, learned = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+ids = [a["id"] for a in answered["answers"]]
+assert len(ids) == 12 == len(set(ids)) == learned["answered"], (ids, learned["answered"])
+assert learned["truth"]["known"] and learned["learner"]["status"] != "empty-input"
+PY
+    expect_error "unknown query strategy \"best\"" queries next "$work/pool" --strategy best
+    ;;
   blind-spots)
     # The E-stop blind spot is named, the demonstrations close it, a result file gives the same table as its config,
     # and an edited or foreign input is a one-line error with nothing written.

@@ -119,6 +119,13 @@ struct ConeVolumeOptions {
 [[nodiscard]] VolumeEstimate coneVolume(const Matrix& V, LpSolver& solver, Rng& rng,
                                         const ConeVolumeOptions& options = {});
 
+/// `count` points of C ∩ B (the rows' cone within the unit ball), close to uniform: one hit-and-run walk (the
+/// step above) from half the cone's unit Chebyshev direction (from 0 when there are no rows), `thinning` steps between
+/// kept points after d·thinning steps of burn-in. Their directions are close to uniform on C ∩ S^{d−1}, so the share of
+/// points in a sub-cone estimates its share of G. Empty when C has no interior. Throws for count < 0 or thinning < 1.
+[[nodiscard]] std::vector<Vector> coneSamples(const Matrix& V, int dimension, LpSolver& solver, Rng& rng, int count,
+                                              int thinning = 10);
+
 struct ChebyshevPoint {
   double margin = 0.0;  ///< max { t : v̂_i·w ≥ t, −1 ≤ w ≤ 1 } (≤ kConeInterior: empty interior)
   Vector point;         ///< the maximiser w (d entries); empty when the LP failed

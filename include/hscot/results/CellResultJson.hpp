@@ -23,6 +23,12 @@ namespace hscot {
 /// equals it was computed from this config (a sweep skips such cells when resumed).
 [[nodiscard]] std::string cellConfigHash(const CellConfig& config);
 
+/// The pieces of a method run's record, shared with other result files (queries/AnswerImport.hpp): regrets per
+/// environment and their means; the blind-spot summary; the learner's status, ŵ, margin and posterior.
+[[nodiscard]] nlohmann::ordered_json regretJson(const RegretSummary& summary);
+[[nodiscard]] nlohmann::ordered_json blindSpotSummaryJson(const BlindSpots& spots);
+[[nodiscard]] nlohmann::ordered_json learnerResultJson(const LearnerResult& learned, std::size_t rows);
+
 /// Seconds per stage and per method run (the `.timings.json` file beside the result).
 [[nodiscard]] nlohmann::ordered_json timingsJson(const CellResult& result);
 

@@ -1,0 +1,94 @@
+#pragma once
+// Asking the next questions when the reward is unknown (`hscot queries next STATE_DIR --strategy S --batch B`,
+// docs/queries.md "Asking the next questions").
+//
+// The state: a question pool (candidates.json, every candidate query of the training environments) and the answers
+// so far (answered.json). The current estimate ŵ is what the answers teach (queries/AnswerImport.hpp, max-margin,
+// without any known reward). Each unanswered pool query q has a finite set of answer options o, each with
+//   value_o  the features a respondent with reward w compares: the rational answer under w is argmax_o w·value_o
+//   rows_o   the rows the answer would add (queries/AnswerRows.hpp)
+// per modality: demonstration, each action a with value ψ(s,a) of ŵ's optimal policy (one-step features
+// E[φ(s')|s,a] while ŵ = 0); comparison, A and B with Φ(A), Φ(B); E-stop, each stop step t with Φ(ξ_halted,t) and
+// never with Φ(ξ_R); correction, keep with Φ(ξ_R) and ŵ's optimal path from the rollout's start (none while ŵ = 0).
+//
+// Strategies (a registry: a strategy is its own file plus one entry in kStrategies, src/queries/ActiveQueries.cpp):
+//   random          B unanswered queries uniformly (the "uniform queries" baseline)
+//   volume-removal  the B queries whose answer is expected to remove the most of the feasible cone: with N points
+//                   w_j of C ∩ B (analysis/ConeVolume.hpp coneSamples; N = kVolumeSamples), p_o the share of
+//                   points whose rational answer is o and r_o the share satisfying rows_o,
+//                     removal(q) = Σ_o p_o (1 − r_o)        (1 − Σ p_o² for a comparison)
+//   max-min         the B queries closest to halving the cone through its centre ĉ = ŵ/‖ŵ‖: with o* = the rational
+//                   answer at ĉ, the smallest margin min_{v ∈ rows_o*} v̂·ĉ (for a comparison |v̂·ĉ|: the distance of ĉ
+//                   from the query's hyperplane); queries whose o* adds no row come last
+//   hscot-estimate  HSCOT planned as if ŵ were true: the rational answers under ŵ of every pool query become atoms,
+//                   their universe is built and HSCOT run on it; its first B atoms not yet answered are asked (then
+//                   random ones, when HSCOT's set is exhausted)
+// With no estimate yet (ŵ = 0) every strategy but random has nothing to go on and draws at random.
+
+#include "hscot/core/Rng.hpp"
+#include "hscot/lp/LpSolver.hpp"
+#include "hscot/queries/AnswerImport.hpp"
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace hscot {
+
+inline constexpr int kVolumeSamples = 400;
+
+struct AnswerOption {
+  QueryAnswer answer;
+  Vector value;
+  std::vector<Vector> rows;
+};
+
+/// What a strategy sees.
+struct ActiveState {
+  const QuerySet& pool;
+  const std::vector<std::vector<AnswerOption>>& options;  ///< per pool query
+  const std::vector<char>& answered;                      ///< per pool query
+  const Matrix& rows;                                     ///< the answered rows (the current cone)
+  const Vector& estimate;                                 ///< ŵ; zero when nothing is known yet
+  std::size_t batch = 1;
+  Rng& rng;
+  LpSolver& solver;
+};
+
+struct QueryStrategyEntry {
+  std::string_view name;
+  std::string_view description;
+  /// Up to `batch` distinct unanswered pool indices, in asking order.
+  std::vector<std::size_t> (*pick)(const ActiveState& state) = nullptr;
+};
+
+[[nodiscard]] std::span<const QueryStrategyEntry> queryStrategyRegistry();
+[[nodiscard]] const QueryStrategyEntry& queryStrategyNamed(std::string_view name);
+[[nodiscard]] std::string queryStrategyNames();
+
+/// The rational option under w (first among equal values).
+[[nodiscard]] std::size_t rationalOption(const std::vector<AnswerOption>& options, const Vector& w);
+/// `count` unanswered pool indices drawn uniformly, none of `taken`.
+[[nodiscard]] std::vector<std::size_t> randomUnanswered(const ActiveState& state, std::size_t count,
+                                                        const std::vector<std::size_t>& taken = {});
+
+struct NextQueries {
+  QuerySet batch;  ///< the pool's chosen queries, as a queries file (its own export id)
+  std::vector<std::size_t> picked;  ///< their pool indices
+  std::size_t answered = 0;
+  std::size_t poolSize = 0;
+};
+
+/// The next `batch` questions by `strategy`, streams from Rng(seed).child("next", {answered}).
+[[nodiscard]] NextQueries nextQueries(const QuestionPool& pool, std::string_view strategy, std::size_t batch,
+                                      std::uint64_t seed);
+
+namespace detail {
+/// The entries of kStrategies (one file each).
+QueryStrategyEntry randomQueries();
+QueryStrategyEntry volumeRemovalQueries();
+QueryStrategyEntry maxMinQueries();
+QueryStrategyEntry hscotEstimateQueries();
+}  // namespace detail
+
+}  // namespace hscot

@@ -1,0 +1,119 @@
+#pragma once
+// Queries for people (docs/queries.md): a question shown to a respondent, the answer they give, and the folder of
+// questions an export writes.
+//
+// A query asks, in one training environment of a cell:
+//   demonstration  "What would you do here?"   at `state`:    an action, or a path of 1..maxLength steps from it
+//   comparison     "Which is better?"          trajectories A, B:  A, B or "equal" (can't tell)
+//   estop          "Where would you stop this?" the rollout:  a stop step t ∈ [0, L−1] (the robot stays at s_t), never
+//   correction     "Improve this"              the rollout:  a new path from its start of 1..maxLength steps, or keep
+// Every answer turns into rows v (w·v ≥ 0) exactly as the teacher's atom of the same modality does
+// (queries/AnswerRows.hpp), so the designed answers of an exported teaching set give back its rows.
+
+#include "hscot/core/Types.hpp"
+#include "hscot/feedback/FeedbackSettings.hpp"
+#include "hscot/feedback/Modality.hpp"
+#include "hscot/feedback/Trajectory.hpp"
+#include "hscot/mdp/Mdp.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hscot {
+
+/// The queries file's format name and version (queries.json), and those of the answers and design files.
+inline constexpr std::string_view kQueriesFormat = "hscot-queries";
+inline constexpr std::string_view kAnswersFormat = "hscot-answers";
+inline constexpr std::string_view kDesignFormat = "hscot-queries-design";
+inline constexpr int kQueriesVersion = 1;
+
+/// The choices of a comparison, in their file spelling.
+enum class ComparisonChoice { A, B, Equal };
+
+struct LabelledTrajectory {
+  std::string label;  ///< "A", "B" (comparisons) or "rollout"
+  Trajectory trajectory;
+  bool operator==(const LabelledTrajectory&) const = default;
+};
+
+struct Query {
+  std::string id;  ///< unique in its file: letters, digits, '-' and '_'
+  Modality modality = Modality::Comparison;
+  int environment = 0;  ///< index into QuerySet::environments' `environment` values (a training environment)
+  std::string prompt;   ///< what the page asks (queryPrompt(modality) unless the file says otherwise)
+  StateId state = -1;   ///< demonstrations: the state asked about
+  std::vector<LabelledTrajectory> trajectories;  ///< comparisons: A then B; E-stops and corrections: the rollout
+  int maxLength = 0;  ///< demonstrations and corrections: the longest path accepted
+  bool operator==(const Query&) const = default;
+};
+
+/// The prompt a modality's query shows.
+[[nodiscard]] std::string_view queryPrompt(Modality modality);
+
+/// One environment the queries are asked in.
+struct QueryEnvironment {
+  int environment = 0;  ///< the index queries refer to (the source cell's training-environment index)
+  int familyIndex = 0;  ///< its index in the family
+  Mdp mdp;              ///< must have state labels (x, y) to be drawn
+};
+
+/// How answers turn into rows: the settings of the cell the queries came from.
+struct QueryRowSettings {
+  EStopHalt estopHalt = EStopHalt::Stay;
+  EqualAnswers equalAnswers = EqualAnswers::Pair;
+  bool demoTieRows = false;
+};
+
+/// The contents of queries.json (docs/queries.md).
+struct QuerySet {
+  std::string exportId;  ///< 16 hex digits: FNV-1a of the file's other contents (queriesJson computes it)
+  std::string title;
+  nlohmann::ordered_json source = nlohmann::ordered_json::object();  ///< where the queries came from
+  nlohmann::ordered_json family;  ///< the family record ({"name", "kind", "seed", "parameters"}) or null
+  QueryRowSettings settings;
+  std::vector<std::string> featureNames;
+  std::vector<QueryEnvironment> environments;
+  std::vector<Query> queries;
+
+  /// The environment a query refers to; throws std::invalid_argument when there is none.
+  [[nodiscard]] const QueryEnvironment& environmentOf(const Query& query) const;
+  /// The query with this id, or nullptr.
+  [[nodiscard]] const Query* find(std::string_view id) const;
+};
+
+/// An answer, as an answers file holds it.
+struct QueryAnswer {
+  enum class Kind { Action, Path, Choice, Stop, Never, Keep };
+  std::string id;
+  Kind kind = Kind::Choice;
+  ActionId action = 0;               ///< Kind::Action
+  std::optional<Trajectory> path;    ///< Kind::Path
+  ComparisonChoice choice = ComparisonChoice::A;  ///< Kind::Choice
+  int stop = 0;                      ///< Kind::Stop
+  std::optional<double> seconds;     ///< the time the respondent took, when recorded
+  bool operator==(const QueryAnswer&) const = default;
+};
+
+/// The contents of answers.json.
+struct AnswerSheet {
+  std::string exportId;
+  std::string respondent;  ///< free text, may be empty
+  std::vector<QueryAnswer> answers;
+};
+
+/// What the designer of the queries knows (design.json): the true reward when there is one, the designed answer of
+/// every query (the simulated teacher's, for an exported teaching set) and the held-out environments regret is
+/// measured on.
+struct QueryDesign {
+  std::string exportId;
+  std::optional<Vector> trueReward;
+  std::vector<QueryAnswer> answers;  ///< the designed answers, in query order (a query may have none)
+  std::vector<QueryEnvironment> heldOut;
+  std::string method;  ///< the teacher whose teaching set was exported ("candidates": every candidate)
+  std::size_t teachingSetAtoms = 0;  ///< |D| of that teacher (0 for "candidates")
+};
+
+}  // namespace hscot

@@ -1,0 +1,183 @@
+// Asking the next questions (include/hscot/queries/ActiveQueries.hpp): answer options, the strategy registry, the
+// step from a pool's state to its next batch.
+
+#include "hscot/queries/ActiveQueries.hpp"
+
+#include "hscot/core/Error.hpp"
+#include "hscot/env/SolvedFamily.hpp"
+#include "hscot/feedback/EStop.hpp"
+#include "hscot/lp/LpBackends.hpp"
+#include "hscot/queries/AnswerRows.hpp"
+#include "hscot/queries/QueryJson.hpp"
+#include "hscot/queries/SimulatedRespondent.hpp"
+
+#include <algorithm>
+#include <array>
+#include <set>
+
+namespace hscot {
+namespace {
+
+const std::array<QueryStrategyEntry, 4>& strategies() {
+  static const std::array<QueryStrategyEntry, 4> kStrategies{detail::randomQueries(), detail::volumeRemovalQueries(),
+                                                             detail::maxMinQueries(), detail::hscotEstimateQueries()};
+  return kStrategies;
+}
+
+/// The options of one query (header comment); `solved` is its environment solved for ŵ, or null while ŵ = 0.
+std::vector<AnswerOption> queryOptions(const Query& q, const QuerySet& set, const SolvedEnvironment* solved) {
+  const Mdp& mdp = set.environmentOf(q).mdp;
+  std::vector<AnswerOption> out;
+  QueryAnswer a;
+  a.id = q.id;
+  switch (q.modality) {
+    case Modality::Demonstration:
+      a.kind = QueryAnswer::Kind::Action;
+      for (ActionId b = 0; b < mdp.numActions(); ++b) {
+        a.action = b;
+        Vector value = Vector::Zero(mdp.featureDim());
+        if (solved) {
+          value = solved->successorFeatures.at(q.state, b).transpose();
+        } else {
+          for (const Transition& t : mdp.transitions(q.state, b))
+            value += t.probability * mdp.features().row(t.next).transpose();
+        }
+        out.push_back({a, value, solved ? answerRows(a, q, set, solved) : oneStepDemonstrationRows(mdp, q.state, b)});
+      }
+      break;
+    case Modality::Comparison:
+      a.kind = QueryAnswer::Kind::Choice;
+      for (const ComparisonChoice c : {ComparisonChoice::A, ComparisonChoice::B}) {
+        a.choice = c;
+        const Trajectory& t = q.trajectories[c == ComparisonChoice::A ? 0 : 1].trajectory;
+        out.push_back({a, discountedFeatureCount(mdp, t), answerRows(a, q, set, nullptr)});
+      }
+      break;
+    case Modality::EStop: {
+      const Trajectory& rollout = q.trajectories[0].trajectory;
+      a.kind = QueryAnswer::Kind::Stop;
+      for (int t = 0; t < rollout.length(); ++t) {
+        a.stop = t;
+        out.push_back({a, haltedFeatureCount(mdp, rollout.states(), t, set.settings.estopHalt),
+                       answerRows(a, q, set, nullptr)});
+      }
+      a.kind = QueryAnswer::Kind::Never;
+      a.stop = 0;
+      out.push_back({a, discountedFeatureCount(mdp, rollout), {}});
+      break;
+    }
+    case Modality::Correction: {
+      const Trajectory& rollout = q.trajectories[0].trajectory;
+      a.kind = QueryAnswer::Kind::Keep;
+      out.push_back({a, discountedFeatureCount(mdp, rollout), {}});
+      if (solved) {
+        const Trajectory path = optimalPath(mdp, solved->optimal.optimalActions, rollout.start(), q.maxLength);
+        if (path.length() >= 1 && !(path == rollout)) {
+          a.kind = QueryAnswer::Kind::Path;
+          a.path = path;
+          out.push_back({a, discountedFeatureCount(mdp, path), answerRows(a, q, set, nullptr)});
+        }
+      }
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::span<const QueryStrategyEntry> queryStrategyRegistry() { return strategies(); }
+
+const QueryStrategyEntry& queryStrategyNamed(std::string_view name) {
+  for (const QueryStrategyEntry& s : strategies())
+    if (s.name == name) return s;
+  throwInvalid("unknown query strategy \"{}\" (known: {})", name, queryStrategyNames());
+}
+
+std::string queryStrategyNames() {
+  std::string out;
+  for (const QueryStrategyEntry& s : strategies()) out += (out.empty() ? "" : ", ") + std::string(s.name);
+  return out;
+}
+
+std::size_t rationalOption(const std::vector<AnswerOption>& options, const Vector& w) {
+  std::size_t best = 0;
+  for (std::size_t o = 1; o < options.size(); ++o)
+    if (w.dot(options[o].value) > w.dot(options[best].value)) best = o;
+  return best;
+}
+
+std::vector<std::size_t> randomUnanswered(const ActiveState& state, std::size_t count,
+                                          const std::vector<std::size_t>& taken) {
+  std::vector<std::size_t> open;
+  for (std::size_t i = 0; i < state.answered.size(); ++i)
+    if (!state.answered[i] && std::find(taken.begin(), taken.end(), i) == taken.end()) open.push_back(i);
+  std::vector<std::size_t> out;
+  for (const std::size_t k : state.rng.sampleWithoutReplacement(open.size(), std::min(count, open.size())))
+    out.push_back(open[k]);
+  return out;
+}
+
+NextQueries nextQueries(const QuestionPool& pool, std::string_view strategy, std::size_t batch, std::uint64_t seed) {
+  const QueryStrategyEntry& entry = queryStrategyNamed(strategy);
+  if (batch < 1) throwInvalid("queries next: --batch must be at least 1");
+  const QuerySet& set = pool.candidates;
+  NextQueries out;
+  out.poolSize = set.queries.size();
+  out.answered = pool.answered.size();
+  std::vector<char> answered(set.queries.size(), 0);
+  for (const QueryAnswer& a : pool.answered)
+    for (std::size_t i = 0; i < set.queries.size(); ++i)
+      if (set.queries[i].id == a.id) answered[i] = 1;
+
+  AnswerLearningOptions learning;
+  learning.demonstratorKnowsTruth = false;
+  learning.volume = false;
+  learning.seed = seed;
+  const AnswerLearning current = learnFromAnswers(set, pool.answered, nullptr, learning);
+  const int d = static_cast<int>(set.featureNames.size());
+  Vector estimate = current.learned.weights.size() == d ? current.learned.weights : Vector::Zero(d);
+  if (!estimate.allFinite()) estimate = Vector::Zero(d);
+  std::size_t rowCount = 0;
+  for (const LearnedAnswer& a : current.answers) rowCount += a.rows.size();
+  Matrix rows(static_cast<Eigen::Index>(rowCount), d);
+  Eigen::Index r = 0;
+  for (const LearnedAnswer& a : current.answers)
+    for (const Vector& v : a.rows) rows.row(r++) = v.transpose();
+
+  std::vector<SolvedEnvironment> solved;
+  if (estimate.norm() > 0.0) {
+    EnvironmentFamily family;
+    family.trueReward = estimate;
+    for (const QueryEnvironment& env : set.environments) family.mdps.push_back(env.mdp);
+    solved = solveFamily(family, 1);
+  }
+  std::vector<std::vector<AnswerOption>> options;
+  for (const Query& q : set.queries) {
+    const SolvedEnvironment* s = nullptr;
+    for (std::size_t i = 0; i < set.environments.size() && !solved.empty(); ++i)
+      if (set.environments[i].environment == q.environment) s = &solved[i];
+    options.push_back(answered[options.size()] ? std::vector<AnswerOption>{} : queryOptions(q, set, s));
+  }
+  Rng rng = Rng(seed).child("next", {out.answered});
+  const std::unique_ptr<LpSolver> solver = makeDefaultLpSolver();
+  const ActiveState state{set, options, answered, rows, estimate, batch, rng, *solver};
+  out.picked = estimate.norm() > 0.0 || entry.name == "random" ? entry.pick(state) : randomUnanswered(state, batch);
+
+  out.batch = set;
+  out.batch.queries.clear();
+  std::set<int> environments;
+  for (const std::size_t i : out.picked) {
+    out.batch.queries.push_back(set.queries[i]);
+    environments.insert(set.queries[i].environment);
+  }
+  out.batch.environments.clear();
+  for (const QueryEnvironment& env : set.environments)
+    if (environments.count(env.environment)) out.batch.environments.push_back(env);
+  out.batch.source["strategy"] = std::string(strategy);
+  out.batch.source["round_after_answers"] = out.answered;
+  out.batch.exportId = queriesExportId(out.batch);
+  return out;
+}
+
+}  // namespace hscot

@@ -1,0 +1,220 @@
+// Exporting a teaching set as questions (include/hscot/queries/QueryExport.hpp).
+
+#include "hscot/queries/QueryExport.hpp"
+
+#include "hscot/core/AtomicFile.hpp"
+#include "hscot/core/Error.hpp"
+#include "hscot/core/JsonInput.hpp"
+#include "hscot/core/Rng.hpp"
+#include "hscot/env/FamilyKind.hpp"
+#include "hscot/queries/QueryJson.hpp"
+#include "hscot/queries/QueryPage.hpp"
+#include "hscot/report/PlotScript.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+
+namespace hscot {
+namespace {
+
+/// Numbered ids of equal width: q1..q9, or q01..q42, ...
+std::string queryId(std::size_t i, std::size_t count) {
+  const int width = static_cast<int>(std::to_string(std::max<std::size_t>(count, 9)).size());
+  return fmt::format("q{:0{}}", i + 1, width);
+}
+
+struct DraftQuery {
+  Query query;
+  QueryAnswer designed;
+};
+
+/// The queries of one atom (one per demonstrated pair; one otherwise) with their designed answers.
+std::vector<DraftQuery> atomQueries(const Atom& atom, const EnvironmentCandidates& env, int maxLength, Rng order) {
+  std::vector<DraftQuery> out;
+  const auto rollout = [&](int poolIndex) { return env.pool.trajectory(poolIndex); };
+  std::visit(
+      [&](const auto& payload) {
+        using Payload = std::decay_t<decltype(payload)>;
+        DraftQuery draft;
+        draft.query.modality = Payload::kModality;
+        draft.query.environment = env.environment;
+        draft.query.prompt = std::string(queryPrompt(Payload::kModality));
+        if constexpr (std::is_same_v<Payload, DemonstrationAtom>) {
+          for (std::size_t k = 0; k < payload.states.size(); ++k) {
+            DraftQuery pair = draft;
+            pair.query.state = payload.states[k];
+            pair.query.maxLength = maxLength;
+            pair.designed.kind = QueryAnswer::Kind::Action;
+            pair.designed.action = payload.actions[k];
+            out.push_back(std::move(pair));
+          }
+          return;
+        } else if constexpr (std::is_same_v<Payload, ComparisonAtom>) {
+          const bool preferredFirst = order.below(2) == 0;
+          const int first = preferredFirst ? payload.preferred : payload.other;
+          const int second = preferredFirst ? payload.other : payload.preferred;
+          draft.query.trajectories = {{"A", rollout(first)}, {"B", rollout(second)}};
+          draft.designed.kind = QueryAnswer::Kind::Choice;
+          draft.designed.choice = atom.answer == TeacherAnswer::Equal ? ComparisonChoice::Equal
+                                  : preferredFirst                    ? ComparisonChoice::A
+                                                                      : ComparisonChoice::B;
+        } else if constexpr (std::is_same_v<Payload, EStopAtom>) {
+          draft.query.trajectories = {{"rollout", rollout(payload.rollout)}};
+          draft.designed.kind = QueryAnswer::Kind::Stop;
+          draft.designed.stop = payload.haltTime;
+        } else {
+          draft.query.trajectories = {{"rollout", rollout(payload.rollout)}};
+          draft.query.maxLength = std::max(maxLength, payload.corrected.length());
+          draft.designed.kind = QueryAnswer::Kind::Path;
+          draft.designed.path = payload.corrected;
+        }
+        out.push_back(std::move(draft));
+      },
+      atom.payload);
+  return out;
+}
+
+QueryEnvironment queryEnvironment(const CellResult& cell, int trainingIndex) {
+  const EnvironmentCandidates& env = cell.candidates.environments[static_cast<std::size_t>(trainingIndex)];
+  return {env.environment, env.familyIndex, cell.family.mdps[static_cast<std::size_t>(env.familyIndex)]};
+}
+
+}  // namespace
+
+QueryExport exportQueries(const CellResult& cell, const std::string& method, std::size_t run,
+                          const nlohmann::ordered_json& source) {
+  QueryExport out;
+  out.candidatePool = method == "candidates";
+  std::vector<ChosenAtom> chosen;
+  if (out.candidatePool) {
+    for (const EnvironmentCandidates& env : cell.candidates.environments)
+      for (std::size_t a = 0; a < env.atoms.size(); ++a) chosen.push_back({env.environment, static_cast<int>(a)});
+  } else {
+    const auto it = std::find_if(cell.methods.begin(), cell.methods.end(),
+                                 [&](const MethodResult& m) { return m.method == method; });
+    if (it == cell.methods.end()) {
+      std::string names = "candidates";
+      for (const MethodResult& m : cell.methods) names += ", " + m.method;
+      throwInvalid("queries export: the cell has no method \"{}\" (its methods: {})", method, names);
+    }
+    if (run >= it->runs.size())
+      throwInvalid("queries export: method {} has {} run(s); --run {} is out of range", method, it->runs.size(), run);
+    chosen = it->runs[run].teaching.atoms;
+    out.design.teachingSetAtoms = chosen.size();
+  }
+  const Rng root(cell.config.base.seed);
+  std::vector<DraftQuery> drafts;
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    const EnvironmentCandidates& env = cell.candidates.environments[static_cast<std::size_t>(chosen[i].environment)];
+    for (DraftQuery& d : atomQueries(atomOf(cell.candidates, chosen[i]), env, cell.config.base.feedback.maxHorizon,
+                                     root.child("query-order", {i})))
+      drafts.push_back(std::move(d));
+  }
+
+  QuerySet& set = out.queries;
+  set.title = fmt::format("{} seed {}: {}", cellName(cell.config), cell.config.base.seed, method);
+  set.source = source;
+  set.source["cell"] = cellName(cell.config);
+  set.source["seed"] = cell.config.base.seed;
+  set.source["method"] = method;
+  if (!out.candidatePool) set.source["run"] = run;
+  set.family = familyRecordJson(cell.family.spec, cell.family.seed, cell.config.base.given.get());
+  set.settings = {cell.config.base.feedback.estopHalt, cell.config.base.feedback.equalAnswers,
+                  cell.config.base.feedback.demoTieRows};
+  set.featureNames = cell.family.mdps.front().featureNames();
+  if (set.featureNames.empty())
+    for (int k = 0; k < cell.family.mdps.front().featureDim(); ++k) set.featureNames.push_back(fmt::format("f{}", k));
+  std::map<int, bool> used;
+  for (const DraftQuery& d : drafts) used[d.query.environment] = true;
+  for (const auto& [environment, unused] : used) {
+    (void)unused;
+    set.environments.push_back(queryEnvironment(cell, environment));
+    if (!set.environments.back().mdp.hasLabels())
+      throwInvalid("queries export: environment {} ({}) has no state labels (x, y), so it cannot be drawn",
+                   environment, set.environments.back().mdp.name());
+  }
+  for (std::size_t i = 0; i < drafts.size(); ++i) {
+    drafts[i].query.id = queryId(i, drafts.size());
+    drafts[i].designed.id = drafts[i].query.id;
+    set.queries.push_back(drafts[i].query);
+    out.design.answers.push_back(drafts[i].designed);
+  }
+  set.exportId = queriesExportId(set);
+
+  out.design.exportId = set.exportId;
+  out.design.method = method;
+  out.design.trueReward = cell.family.trueReward;
+  for (const int k : cell.split.heldOut)
+    out.design.heldOut.push_back({-1, k, cell.family.mdps[static_cast<std::size_t>(k)]});
+  for (std::size_t i = 0; i < set.queries.size(); ++i)
+    validateAnswer(out.design.answers[i], set.queries[i], set, "design");
+  return out;
+}
+
+QuerySet readQuerySet(const std::filesystem::path& file) {
+  return querySetFromJson(parseJsonDocument(readTextFile(file), file.string()), file.string());
+}
+
+namespace {
+std::string picturesLine(const std::filesystem::path& folder, const QueryFolderOptions& options, std::size_t count) {
+  if (!options.pictures || count == 0) return "pictures: not drawn";
+  std::error_code ignored;
+  std::filesystem::remove_all(folder / "pictures", ignored);
+  const PlotScriptResult drawn = runPlotScript("queries", {folder.string()});
+  return drawn.message;
+}
+
+nlohmann::ordered_json emptyBatch(const QuerySet& pool) {
+  QuerySet batch = pool;
+  batch.queries.clear();
+  batch.environments.clear();
+  batch.exportId = queriesExportId(batch);
+  return queriesJson(batch);
+}
+}  // namespace
+
+std::vector<std::string> writeQueryFolder(const QueryExport& exported, const std::filesystem::path& folder,
+                                          const QueryFolderOptions& options) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::exists(folder, error)) {
+    if (!fs::is_directory(folder, error)) throwInvalid("queries export: {} exists and is not a folder", folder.string());
+    const bool earlier = fs::exists(folder / "queries.json", error);
+    if (!earlier && !fs::is_empty(folder, error))
+      throwInvalid("queries export: {} is not empty and holds no earlier export (no queries.json); choose another "
+                   "--out", folder.string());
+    if (exported.candidatePool == false && fs::exists(folder / "answered.json", error))
+      throwInvalid("queries export: {} holds answers collected by `hscot queries next` (answered.json); choose "
+                   "another --out", folder.string());
+  }
+  fs::create_directories(folder, error);
+  if (error) throwInvalid("queries export: cannot create {}: {}", folder.string(), error.message());
+  const nlohmann::ordered_json queries = exported.candidatePool ? emptyBatch(exported.queries)
+                                                                : queriesJson(exported.queries);
+  std::vector<std::pair<fs::path, std::string>> files;
+  files.emplace_back(folder / "queries.json", queries.dump(1) + "\n");
+  if (exported.candidatePool) files.emplace_back(folder / "candidates.json", queriesJson(exported.queries).dump(1) + "\n");
+  files.emplace_back(folder / "design.json", designJson(exported.design).dump(1) + "\n");
+  files.emplace_back(folder / "index.html", queryPageHtml(queries));
+  if (exported.candidatePool) fs::remove(folder / "answered.json", error);
+  writeFilesAtomically(files);
+  std::vector<std::string> lines;
+  lines.push_back(fmt::format("wrote {} queries ({}) to {}", exported.queries.queries.size(),
+                              exported.candidatePool ? "candidates.json: the question pool" : "queries.json",
+                              folder.string()));
+  lines.push_back(picturesLine(folder, options, exported.candidatePool ? 0 : exported.queries.queries.size()));
+  return lines;
+}
+
+std::vector<std::string> writeQueryPage(const QuerySet& set, const std::filesystem::path& folder,
+                                        const QueryFolderOptions& options) {
+  const nlohmann::ordered_json queries = queriesJson(set);
+  writeFilesAtomically({{folder / "queries.json", queries.dump(1) + "\n"},
+                        {folder / "index.html", queryPageHtml(queries)}});
+  return {fmt::format("wrote {} queries to {}", set.queries.size(), (folder / "queries.json").string()),
+          picturesLine(folder, options, set.queries.size())};
+}
+
+}  // namespace hscot
