@@ -3,13 +3,8 @@
 #include "Commands.hpp"
 #include "OptionChecks.hpp"
 
-#include "hscot/core/AtomicFile.hpp"
-#include "hscot/core/Error.hpp"
-#include "hscot/core/JsonInput.hpp"
 #include "hscot/learning/LearnerRegistry.hpp"
 #include "hscot/queries/AnswerImport.hpp"
-#include "hscot/queries/QueryExport.hpp"
-#include "hscot/queries/QueryJson.hpp"
 #include "hscot/queries/SimulatedRespondent.hpp"
 
 #include <fmt/format.h>
@@ -60,25 +55,7 @@ struct SimulateOptions {
 };
 
 void runSimulate(const SimulateOptions& o) {
-  namespace fs = std::filesystem;
-  const TeacherModel teacher = parseTeacherModel(o.teacher);
-  const fs::path folder(o.folder);
-  const QuerySet shown = readQuerySet(folder / "queries.json");
-  // The design belongs to the pool in a question pool, to the queries otherwise.
-  const bool pool = fs::exists(folder / "candidates.json");
-  const QuerySet reference = pool ? readQuerySet(folder / "candidates.json") : shown;
-  const fs::path designFile = folder / "design.json";
-  if (!fs::exists(designFile)) throwInvalid("answers simulate: {} has no design.json (no known reward)", o.folder);
-  const QueryDesign design =
-      designFromJson(parseJsonDocument(readTextFile(designFile), designFile.string()), designFile.string(), reference);
-  if (!design.trueReward) throwInvalid("answers simulate: {} records no true reward to answer with", designFile.string());
-  std::vector<std::size_t> places;
-  for (const Query& q : shown.queries) {
-    for (std::size_t i = 0; i < reference.queries.size(); ++i)
-      if (reference.queries[i].id == q.id) places.push_back(i);
-  }
-  const AnswerSheet sheet = simulateAnswers(shown, *design.trueReward, teacher, o.seed, places);
-  writeFileAtomically(o.out, answerSheetJson(sheet).dump(1) + "\n");
+  const AnswerSheet sheet = simulateAnswerFile(o.folder, parseTeacherModel(o.teacher), o.seed, o.out);
   fmt::print("wrote {} answers ({}) to {}\n", sheet.answers.size(), sheet.respondent, o.out);
 }
 

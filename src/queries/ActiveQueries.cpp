@@ -8,6 +8,7 @@
 #include "hscot/feedback/EStop.hpp"
 #include "hscot/lp/LpBackends.hpp"
 #include "hscot/queries/AnswerRows.hpp"
+#include "hscot/queries/QueryExport.hpp"
 #include "hscot/queries/QueryJson.hpp"
 #include "hscot/queries/SimulatedRespondent.hpp"
 
@@ -178,6 +179,17 @@ NextQueries nextQueries(const QuestionPool& pool, std::string_view strategy, std
   out.batch.source["round_after_answers"] = out.answered;
   out.batch.exportId = queriesExportId(out.batch);
   return out;
+}
+
+NextQueries askNextQueries(const std::filesystem::path& folder, std::string_view strategy, std::size_t batch,
+                           std::uint64_t seed, bool pictures, std::vector<std::string>* lines) {
+  if (!std::filesystem::exists(folder / "candidates.json"))
+    throwInvalid("queries next: {} is not a question pool (no candidates.json; make one with hscot queries export "
+                 "... --method candidates)", folder.string());
+  NextQueries next = nextQueries(readQuestionPool(folder), strategy, batch, seed);
+  std::vector<std::string> written = writeQueryPage(next.batch, folder, {pictures});
+  if (lines) *lines = std::move(written);
+  return next;
 }
 
 }  // namespace hscot

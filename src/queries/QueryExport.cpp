@@ -10,6 +10,7 @@
 #include "hscot/queries/QueryJson.hpp"
 #include "hscot/queries/QueryPage.hpp"
 #include "hscot/report/PlotScript.hpp"
+#include "hscot/results/CellInputs.hpp"
 
 #include <fmt/format.h>
 
@@ -215,6 +216,36 @@ std::vector<std::string> writeQueryPage(const QuerySet& set, const std::filesyst
                         {folder / "index.html", queryPageHtml(queries)}});
   return {fmt::format("wrote {} queries to {}", set.queries.size(), (folder / "queries.json").string()),
           picturesLine(folder, options, set.queries.size())};
+}
+
+std::vector<std::string> exportQueryFolder(const QueryExportRequest& o) {
+  const std::filesystem::path input(o.input);
+  const bool result = input.extension() == ".json";
+  CellResult cell = [&] {
+    if (result) {
+      if (!o.cell.empty() || o.seed)
+        throwInvalid("queries export: --cell and --seed select a cell of a config, not of a result file");
+      return rerunResultCell(parseJsonDocument(readTextFile(input), input.string()), input.string(), o.threads);
+    }
+    std::vector<CellConfig> cells = selectConfigCells(input, o.cell, o.seed ? std::vector{*o.seed}
+                                                                              : std::vector<std::uint64_t>{},
+                                                      "queries export");
+    if (cells.size() > 1)
+      throwInvalid("queries export: {} has {} cells; choose one with --cell and --seed", input.string(),
+                   cells.size());
+    cells.front().base.threads = o.threads;
+    return runCell(cells.front());
+  }();
+  const nlohmann::ordered_json source = {{"kind", result ? "result" : "config"},
+                                         {"file", input.filename().string()}};
+  return writeQueryFolder(exportQueries(cell, o.method, o.run, source), o.out, {o.pictures});
+}
+
+std::vector<std::string> exportQueryFolder(const CellConfig& config, const std::string& method, std::size_t run,
+                                           const std::filesystem::path& out, bool pictures) {
+  const CellResult cell = runCell(config);
+  return writeQueryFolder(exportQueries(cell, method, run, {{"kind", "config"}, {"file", nullptr}}), out,
+                          {pictures});
 }
 
 }  // namespace hscot

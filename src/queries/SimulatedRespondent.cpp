@@ -6,6 +6,10 @@
 #include "hscot/core/Rng.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/feedback/EStop.hpp"
+#include "hscot/core/AtomicFile.hpp"
+#include "hscot/core/JsonInput.hpp"
+#include "hscot/queries/QueryExport.hpp"
+#include "hscot/queries/QueryJson.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -123,5 +127,28 @@ AnswerSheet simulateAnswers(const QuerySet& set, const Vector& trueReward, const
   }
   return sheet;
 }
+
+AnswerSheet simulateAnswerFile(const std::filesystem::path& folder, const TeacherModel& teacher, std::uint64_t seed,
+                               const std::filesystem::path& out) {
+  namespace fs = std::filesystem;
+  const QuerySet shown = readQuerySet(folder / "queries.json");
+  // The design belongs to the pool in a question pool, to the queries otherwise.
+  const bool pool = fs::exists(folder / "candidates.json");
+  const QuerySet reference = pool ? readQuerySet(folder / "candidates.json") : shown;
+  const fs::path designFile = folder / "design.json";
+  if (!fs::exists(designFile)) throwInvalid("answers simulate: {} has no design.json (no known reward)", folder.string());
+  const QueryDesign design =
+      designFromJson(parseJsonDocument(readTextFile(designFile), designFile.string()), designFile.string(), reference);
+  if (!design.trueReward) throwInvalid("answers simulate: {} records no true reward to answer with", designFile.string());
+  std::vector<std::size_t> places;
+  for (const Query& q : shown.queries) {
+    for (std::size_t i = 0; i < reference.queries.size(); ++i)
+      if (reference.queries[i].id == q.id) places.push_back(i);
+  }
+  const AnswerSheet sheet = simulateAnswers(shown, *design.trueReward, teacher, seed, places);
+  writeFileAtomically(out, answerSheetJson(sheet).dump(1) + "\n");
+  return sheet;
+}
+
 
 }  // namespace hscot

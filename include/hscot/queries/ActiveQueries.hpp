@@ -29,6 +29,7 @@
 #include "hscot/lp/LpSolver.hpp"
 #include "hscot/queries/AnswerImport.hpp"
 
+#include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
@@ -82,6 +83,12 @@ struct NextQueries {
 /// The next `batch` questions by `strategy`, streams from Rng(seed).child("next", {answered}).
 [[nodiscard]] NextQueries nextQueries(const QuestionPool& pool, std::string_view strategy, std::size_t batch,
                                       std::uint64_t seed);
+
+/// `hscot queries next DIR`: the next batch of DIR's question pool, written as DIR's queries.json, index.html and
+/// pictures (queries/QueryExport.hpp writeQueryPage); `lines` gets what was written.
+[[nodiscard]] NextQueries askNextQueries(const std::filesystem::path& folder, std::string_view strategy,
+                                         std::size_t batch, std::uint64_t seed, bool pictures,
+                                         std::vector<std::string>* lines = nullptr);
 
 namespace detail {
 /// The entries of kStrategies (one file each).

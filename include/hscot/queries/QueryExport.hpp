@@ -19,6 +19,7 @@
 #include "hscot/run/CellRun.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace hscot {
@@ -49,6 +50,25 @@ std::vector<std::string> writeQueryFolder(const QueryExport& exported, const std
 /// next`), atomically per file.
 std::vector<std::string> writeQueryPage(const QuerySet& set, const std::filesystem::path& folder,
                                         const QueryFolderOptions& options = {});
+
+/// `hscot queries export INPUT --method M --out DIR` as a library call: INPUT is a result file (its cell rebuilt, run
+/// again and checked against the file: results/CellInputs.hpp) or a config (one cell, chosen by `cell` and `seed`
+/// when it has several). Returns writeQueryFolder's lines.
+struct QueryExportRequest {
+  std::string input;
+  std::string method = "hscot";
+  std::size_t run = 0;
+  std::string cell;                  ///< configs only
+  std::optional<std::uint64_t> seed;  ///< configs only
+  std::filesystem::path out;
+  unsigned threads = 0;
+  bool pictures = true;
+};
+std::vector<std::string> exportQueryFolder(const QueryExportRequest& request);
+
+/// The same for a cell config given in memory (Python's config dicts): the cell is run, then exported.
+std::vector<std::string> exportQueryFolder(const CellConfig& config, const std::string& method, std::size_t run,
+                                           const std::filesystem::path& out, bool pictures);
 
 /// Reads a folder's queries.json (and its candidates.json when `candidates`).
 [[nodiscard]] QuerySet readQuerySet(const std::filesystem::path& file);

@@ -19,6 +19,7 @@
 #include "hscot/queries/Query.hpp"
 
 #include <cstdint>
+#include <filesystem>
 
 namespace hscot {
 
@@ -26,6 +27,11 @@ namespace hscot {
 /// queries are the whole pool). Throws std::invalid_argument for another teacher model or a reward of the wrong size.
 [[nodiscard]] AnswerSheet simulateAnswers(const QuerySet& set, const Vector& trueReward, const TeacherModel& teacher,
                                           std::uint64_t seed, const std::vector<std::size_t>& places = {});
+
+/// `hscot answers simulate DIR`: answers to DIR's queries.json from the true reward of DIR/design.json (in a question
+/// pool, the queries' places in candidates.json seed them), written atomically to `out`.
+AnswerSheet simulateAnswerFile(const std::filesystem::path& folder, const TeacherModel& teacher, std::uint64_t seed,
+                               const std::filesystem::path& out);
 
 /// The optimal path of the respondent above from `start` (at most `maxLength` steps), under `reward`.
 [[nodiscard]] Trajectory optimalPath(const Mdp& mdp, const std::vector<std::vector<ActionId>>& optimalActions,
