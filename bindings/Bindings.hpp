@@ -59,5 +59,6 @@ void bindConstraints(py::module_& module);
 void bindTeaching(py::module_& module);
 void bindLearning(py::module_& module);
 void bindExperiment(py::module_& module);
+void bindQueries(py::module_& module);
 
 }  // namespace hscot::python

@@ -104,4 +104,5 @@ PYBIND11_MODULE(_hscot, module) {
   bindTeaching(module);
   bindLearning(module);
   bindExperiment(module);
+  bindQueries(module);
 }

@@ -4,6 +4,8 @@
 #include "Commands.hpp"
 #include "OptionChecks.hpp"
 
+#include "hscot/config/SweepConfig.hpp"
+#include "hscot/queries/ActiveBenchmark.hpp"
 #include "hscot/queries/ActiveQueries.hpp"
 #include "hscot/queries/QueryExport.hpp"
 
@@ -30,6 +32,17 @@ void runNext(const NextOptions& o) {
   fmt::print("{} of {} pool questions answered so far; next by {}:", next.answered, next.poolSize, o.strategy);
   for (const Query& q : next.batch.queries) fmt::print(" {}", q.id);
   fmt::print("\n");
+}
+
+struct BenchmarkOptions {
+  std::string config;
+  std::string out;
+  ActiveBenchmarkOptions options;
+};
+
+void runBenchmark(const BenchmarkOptions& o) {
+  const ActiveBenchmark benchmark = runActiveBenchmark(readSweepConfig(o.config), o.options);
+  for (const std::string& line : writeActiveBenchmark(benchmark, o.out)) fmt::print("{}\n", line);
 }
 
 }  // namespace
@@ -64,6 +77,22 @@ void addQueriesCommand(CLI::App& app) {
   next->add_option("--seed", n->seed, "the strategy's stream")->check(seedValue());
   next->add_flag("!--no-pictures", n->pictures, "do not draw pictures/");
   next->callback([n] { runNext(*n); });
+
+  auto b = std::make_shared<BenchmarkOptions>();
+  CLI::App* bench = queries->add_subcommand(
+      "benchmark", "compare the strategies of queries next with simulated respondents against HSCOT with w*");
+  bench->add_option("CONFIG", b->config, "a config whose cells (modality, seed) give the question pools")
+      ->required()
+      ->check(kNonEmptyPath);
+  bench->add_option("--out", b->out, "the folder for active-queries.csv, .md and figures/")->required();
+  bench->add_option("--strategies", b->options.strategies, "default: every strategy")->delimiter(',');
+  bench->add_option("--respondents", b->options.respondents, "teacher models answering, e.g. rational,mistake:0.1")
+      ->delimiter(',');
+  bench->add_option("--questions", b->options.questions, "questions asked per loop")->check(integerIn(1, 100'000));
+  bench->add_option("--batch", b->options.batch, "questions per round")->check(integerIn(1, 10'000));
+  bench->add_option("--target", b->options.regretTarget, "the held-out regret to reach")->check(numberIn(0, 1e300));
+  bench->add_option("--threads", b->options.threads, "0 = every core")->check(threadCount());
+  bench->callback([b] { runBenchmark(*b); });
 }
 
 }  // namespace hscot::cli

@@ -1,0 +1,231 @@
+// Python bindings of the queries stage (docs/queries.md): a teaching set exported as questions for people, answers
+// learnt from, simulated respondents, and the next questions of a question pool. The same library calls as `hscot
+// queries export|next` and `hscot answers import|simulate`, writing the same files.
+//
+// Arguments are taken as Python objects and checked here, so a wrong type or a number out of the CLI's range is a
+// one-line HscotError naming the argument (pybind11's conversion raises a many-line TypeError instead).
+#include "Bindings.hpp"
+
+#include "hscot/config/CellConfig.hpp"
+#include "hscot/core/Error.hpp"
+#include "hscot/core/Parallel.hpp"
+#include "hscot/env/EnvironmentFamily.hpp"
+#include "hscot/feedback/TeacherModel.hpp"
+#include "hscot/learning/LearnerRegistry.hpp"
+#include "hscot/queries/ActiveQueries.hpp"
+#include "hscot/queries/AnswerImport.hpp"
+#include "hscot/queries/QueryExport.hpp"
+#include "hscot/queries/QueryJson.hpp"
+#include "hscot/queries/SimulatedRespondent.hpp"
+
+#include <pybind11/stl.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hscot::python {
+namespace {
+
+// The CLI's limits (apps/hscot/OptionChecks.hpp and the options of QueriesCommand.cpp).
+constexpr std::uint64_t kQueryMaxSeed = std::numeric_limits<std::uint64_t>::max();
+constexpr std::uint64_t kQueryMaxRun = 1'000'000;
+constexpr std::uint64_t kQueryMaxBatch = 10'000;
+
+std::string queryTypeName(py::handle value) {
+  return py::str(py::type::of(value).attr("__name__")).cast<std::string>();
+}
+
+/// An integer (an int or anything with __index__, not a bool) in [lowest, highest].
+std::uint64_t queryInteger(py::handle value, std::string_view what, std::uint64_t lowest, std::uint64_t highest) {
+  if (py::isinstance<py::bool_>(value) || !PyIndex_Check(value.ptr()))
+    throwInvalid("{}: expected an integer, got {}", what, queryTypeName(value));
+  const auto number = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
+  if (!number) throw py::error_already_set();
+  if (number < py::int_(lowest) || number > py::int_(highest))
+    throwInvalid("{}: {} is out of range [{}, {}]", what, py::str(number).cast<std::string>(), lowest, highest);
+  return number.cast<std::uint64_t>();
+}
+
+std::uint64_t querySeed(py::handle value, std::string_view what) { return queryInteger(value, what, 0, kQueryMaxSeed); }
+
+unsigned queryThreads(py::handle value, std::string_view what) {
+  return static_cast<unsigned>(queryInteger(value, what, 0, kMaxThreads));
+}
+
+bool queryFlag(py::handle value, std::string_view what) {
+  if (!py::isinstance<py::bool_>(value)) throwInvalid("{}: expected True or False, got {}", what, queryTypeName(value));
+  return value.cast<bool>();
+}
+
+std::string queryText(py::handle value, std::string_view what) {
+  if (!py::isinstance<py::str>(value)) throwInvalid("{}: expected a string, got {}", what, queryTypeName(value));
+  return value.cast<std::string>();
+}
+
+/// A str or os.PathLike naming a non-empty path.
+std::filesystem::path queryPath(py::handle value, std::string_view what) {
+  if (!py::isinstance<py::str>(value) && !py::hasattr(value, "__fspath__"))
+    throwInvalid("{}: expected a path (str or os.PathLike), got {}", what, queryTypeName(value));
+  const py::object text = py::module_::import("os").attr("fspath")(value);
+  if (!py::isinstance<py::str>(text)) throwInvalid("{}: expected a path of text, got {}", what, queryTypeName(text));
+  std::string path = text.cast<std::string>();
+  if (path.empty()) throwInvalid("{}: the path is empty", what);
+  return std::filesystem::path(std::move(path));
+}
+
+py::list queryLines(const std::vector<std::string>& lines) {
+  py::list list;
+  for (const std::string& line : lines) list.append(line);
+  return list;
+}
+
+}  // namespace
+
+void bindQueries(py::module_& m) {
+  m.def(
+      "export_queries_file",
+      [](const py::object& path, const py::object& out, const py::object& method, const py::object& run,
+         const py::object& cell, const py::object& seed, const py::object& threads, const py::object& pictures) {
+        QueryExportRequest request;
+        request.input = queryPath(path, "export_queries: source").string();
+        request.out = queryPath(out, "export_queries: out");
+        request.method = queryText(method, "export_queries: method");
+        request.run = queryInteger(run, "export_queries: run", 0, kQueryMaxRun);
+        if (!cell.is_none()) request.cell = queryText(cell, "export_queries: cell");
+        if (!seed.is_none()) request.seed = querySeed(seed, "export_queries: seed");
+        request.threads = queryThreads(threads, "export_queries: threads");
+        request.pictures = queryFlag(pictures, "export_queries: pictures");
+        std::vector<std::string> lines;
+        {
+          const py::gil_scoped_release release;
+          lines = exportQueryFolder(request);
+        }
+        return queryLines(lines);
+      },
+      py::arg("path"), py::arg("out"), py::kw_only(), py::arg("method") = "hscot", py::arg("run") = 0,
+      py::arg("cell") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = 0,
+      py::arg("pictures") = true,
+      R"(export_queries for a result file (.json: its cell run again and checked) or a config file (.toml).
+
+cell and seed choose the cell of a config with several; returns the lines `hscot queries export` prints.)");
+  m.def(
+      "export_queries_toml",
+      [](const py::object& text, const py::object& source, const py::object& out, const py::object& family,
+         const py::object& method, const py::object& run, const py::object& seed, const py::object& threads,
+         const py::object& pictures) {
+        CellConfig config = parseCellConfig(queryText(text, "export_queries: text"),
+                                            queryText(source, "export_queries: source"));
+        if (!family.is_none()) {
+          if (!py::isinstance<EnvironmentFamily>(family))
+            throwInvalid("export_queries: family: expected an EnvironmentFamily, got {}", queryTypeName(family));
+          config.base.given = family.cast<std::shared_ptr<EnvironmentFamily>>();
+        }
+        const std::filesystem::path folder = queryPath(out, "export_queries: out");
+        const std::string name = queryText(method, "export_queries: method");
+        const std::size_t trial = queryInteger(run, "export_queries: run", 0, kQueryMaxRun);
+        if (!seed.is_none()) config.base.seed = querySeed(seed, "export_queries: seed");
+        config.base.threads = queryThreads(threads, "export_queries: threads");
+        const bool draw = queryFlag(pictures, "export_queries: pictures");
+        std::vector<std::string> lines;
+        {
+          const py::gil_scoped_release release;
+          lines = exportQueryFolder(config, name, trial, folder, draw);
+        }
+        return queryLines(lines);
+      },
+      py::arg("text"), py::arg("source"), py::arg("out"), py::kw_only(), py::arg("family") = py::none(),
+      py::arg("method") = "hscot", py::arg("run") = 0, py::arg("seed") = py::none(), py::arg("threads") = 0,
+      py::arg("pictures") = true,
+      R"(export_queries for a cell config given as TOML text (and a family object in place of its environments).
+
+The cell is run, then its teaching set exported (queries.json records the source as a config without a file).)");
+
+  m.def(
+      "import_answers",
+      [](const py::object& folder, const py::object& answers, const py::object& out, const py::object& learner,
+         const py::object& seed, const py::object& threads, const py::object& volume) {
+        const std::filesystem::path dir = queryPath(folder, "import_answers: folder");
+        const std::filesystem::path sheet = queryPath(answers, "import_answers: answers");
+        const std::filesystem::path file = queryPath(out, "import_answers: out");
+        AnswerLearningOptions options;
+        options.learner = queryText(learner, "import_answers: learner");
+        (void)learnerNamed(options.learner);  // an unknown learner is an error before anything is read
+        options.seed = querySeed(seed, "import_answers: seed");
+        options.threads = queryThreads(threads, "import_answers: threads");
+        options.volume = queryFlag(volume, "import_answers: volume");
+        nlohmann::ordered_json json;
+        {
+          const py::gil_scoped_release release;
+          json = toJson(importAnswers(dir, sheet, file, options));
+        }
+        return toPython(json);
+      },
+      py::arg("folder"), py::arg("answers"), py::arg("out"), py::kw_only(), py::arg("learner") = "max-margin",
+      py::arg("seed") = 1, py::arg("threads") = 0, py::arg("volume") = true,
+      R"(Learns a reward from answers to a folder's queries and writes out (LEARNED.json), as `hscot answers import`.
+
+Returns the file's contents as a dict: the answers with their rows, the learner's weights and status, G(D) (unless
+volume=False), the blind spots and, with a known reward, agreement and regret. In a question pool the answers are
+added to folder/answered.json. A bad answers file raises HscotError and writes nothing.)");
+  m.def(
+      "simulate_answers",
+      [](const py::object& folder, const py::object& out, const py::object& teacher, const py::object& seed) {
+        const std::filesystem::path dir = queryPath(folder, "simulate_answers: folder");
+        const std::filesystem::path file = queryPath(out, "simulate_answers: out");
+        const TeacherModel model = parseTeacherModel(queryText(teacher, "simulate_answers: teacher"));
+        const std::uint64_t stream = querySeed(seed, "simulate_answers: seed");
+        nlohmann::ordered_json json;
+        {
+          const py::gil_scoped_release release;
+          json = answerSheetJson(simulateAnswerFile(dir, model, stream, file));
+        }
+        return toPython(json);
+      },
+      py::arg("folder"), py::arg("out"), py::kw_only(), py::arg("teacher") = "rational", py::arg("seed") = 1,
+      R"(Answers a folder's queries as a simulated respondent, as `hscot answers simulate`.
+
+The respondent has the true reward of folder/design.json and the teacher model teacher: "rational",
+"boltzmann:BETA" or "mistake:P". Writes the answers file out and returns it as a dict; the same seed gives the same
+answers.)");
+  m.def(
+      "next_queries",
+      [](const py::object& folder, const py::object& strategy, const py::object& batch, const py::object& seed,
+         const py::object& pictures) {
+        const std::filesystem::path dir = queryPath(folder, "next_queries: folder");
+        const std::string name = queryText(strategy, "next_queries: strategy");
+        const std::size_t count = queryInteger(batch, "next_queries: batch", 1, kQueryMaxBatch);
+        const std::uint64_t stream = querySeed(seed, "next_queries: seed");
+        const bool draw = queryFlag(pictures, "next_queries: pictures");
+        std::vector<std::string> ids;
+        {
+          const py::gil_scoped_release release;
+          const NextQueries next = askNextQueries(dir, name, count, stream, draw);
+          for (const Query& query : next.batch.queries) ids.push_back(query.id);
+        }
+        return ids;
+      },
+      py::arg("folder"), py::kw_only(), py::arg("strategy") = "volume-removal", py::arg("batch") = 5,
+      py::arg("seed") = 1, py::arg("pictures") = true,
+      R"(Picks the next questions of a question pool (export_queries(method="candidates")), as `hscot queries next`.
+
+Writes them as folder/queries.json (with index.html and pictures) and returns their ids in asking order.
+strategy: one of query_strategies().)");
+  m.def(
+      "query_strategies",
+      [] {
+        std::vector<std::string> names;
+        for (const QueryStrategyEntry& entry : queryStrategyRegistry()) names.emplace_back(entry.name);
+        return names;
+      },
+      R"(The names of the strategies next_queries can use, in the registry's order.
+
+random, volume-removal, max-min and hscot-estimate (include/hscot/queries/ActiveQueries.hpp describes each).)");
+}
+
+}  // namespace hscot::python
