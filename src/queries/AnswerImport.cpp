@@ -10,6 +10,8 @@
 #include "hscot/feedback/Atom.hpp"
 #include "hscot/learning/LearnerRegistry.hpp"
 #include "hscot/lp/LpBackends.hpp"
+#include "hscot/mdp/Policy.hpp"
+#include "hscot/mdp/SuccessorFeatures.hpp"
 #include "hscot/queries/AnswerRows.hpp"
 #include "hscot/queries/QueryExport.hpp"
 #include "hscot/queries/QueryJson.hpp"
@@ -18,6 +20,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <set>
 
 namespace hscot {
@@ -37,6 +40,68 @@ std::size_t environmentPosition(const QuerySet& set, const Query& query) {
   for (std::size_t i = 0; i < set.environments.size(); ++i)
     if (set.environments[i].environment == query.environment) return i;
   throwInvalid("query {}: environment {} is not in the file's environments", query.id, query.environment);
+}
+
+/// ψ^{π_D} per environment, π_D the demonstrated policy: the demonstrated action at every state with an answer (the
+/// last one given), fill[e][s] elsewhere, uniform over the actions while there is no fill.
+std::vector<SuccessorFeatures> demonstratedSuccessorFeatures(const QuerySet& set, const std::vector<const Query*>& queries,
+                                                             const std::vector<QueryAnswer>& answers,
+                                                             const std::vector<std::vector<ActionId>>& fill) {
+  std::vector<Matrix> policies;
+  for (std::size_t e = 0; e < set.environments.size(); ++e) {
+    const Mdp& mdp = set.environments[e].mdp;
+    Matrix p = Matrix::Constant(mdp.numStates(), mdp.numActions(), 1.0 / mdp.numActions());
+    if (!fill.empty())
+      for (StateId s = 0; s < mdp.numStates(); ++s) {
+        p.row(s).setZero();
+        p(s, fill[e][static_cast<std::size_t>(s)]) = 1.0;
+      }
+    policies.push_back(std::move(p));
+  }
+  const auto demonstrate = [&](std::size_t e, StateId s, ActionId a) {
+    policies[e].row(s).setZero();
+    policies[e](s, a) = 1.0;
+  };
+  for (std::size_t i = 0; i < answers.size(); ++i) {
+    if (queries[i]->modality != Modality::Demonstration) continue;
+    const std::size_t e = environmentPosition(set, *queries[i]);
+    if (answers[i].kind == QueryAnswer::Kind::Action) {
+      demonstrate(e, queries[i]->state, answers[i].action);
+    } else {
+      for (int t = 0; t < answers[i].path->length(); ++t)
+        demonstrate(e, answers[i].path->states()[static_cast<std::size_t>(t)],
+                    answers[i].path->actions()[static_cast<std::size_t>(t)]);
+    }
+  }
+  std::vector<SuccessorFeatures> out;
+  for (std::size_t e = 0; e < set.environments.size(); ++e) {
+    const Mdp& mdp = set.environments[e].mdp;
+    for (const StateId t : mdp.terminals()) policies[e].row(t).setZero();
+    out.push_back(computeSuccessorFeatures(mdp, Policy(mdp, std::move(policies[e]))));
+  }
+  return out;
+}
+
+/// ψ(s,a) − ψ(s,b) for every b ≠ a at each demonstrated (s, a) (zero rows dropped).
+std::vector<Vector> demonstratedRows(const QueryAnswer& answer, const Query& query, const QuerySet& set,
+                                     const SuccessorFeatures& psi) {
+  const Mdp& mdp = set.environmentOf(query).mdp;
+  std::vector<std::pair<StateId, ActionId>> pairs;
+  if (answer.kind == QueryAnswer::Kind::Action) pairs.emplace_back(query.state, answer.action);
+  else
+    for (int t = 0; t < answer.path->length(); ++t)
+      pairs.emplace_back(answer.path->states()[static_cast<std::size_t>(t)],
+                         answer.path->actions()[static_cast<std::size_t>(t)]);
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  std::vector<Vector> rows;
+  for (const auto& [s, a] : pairs)
+    for (ActionId b = 0; b < mdp.numActions(); ++b) {
+      if (b == a) continue;
+      Vector v = (psi.at(s, a) - psi.at(s, b)).transpose();
+      if (v.norm() >= tolerance::kZeroRow) rows.push_back(std::move(v));
+    }
+  return rows;
 }
 
 Matrix stack(const std::vector<LearnedAnswer>& answers, int d, std::vector<LearnerRowSource>* sources,
@@ -122,49 +187,34 @@ AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnsw
     out.answers.push_back({a, q->modality, {}, std::nullopt, std::nullopt});
   }
   // The rows of every answer but demonstrations, whose ψ depends on the demonstrator's policy (below).
-  const auto buildRows = [&](const std::vector<SolvedEnvironment>* solved, bool oneStep) {
-    for (std::size_t i = 0; i < answers.size(); ++i) {
-      const Query& q = *queries[i];
-      if (q.modality == Modality::Demonstration && oneStep) {
-        out.answers[i].rows.clear();
-        const Mdp& mdp = set.environmentOf(q).mdp;
-        if (answers[i].kind == QueryAnswer::Kind::Action) {
-          out.answers[i].rows = oneStepDemonstrationRows(mdp, q.state, answers[i].action);
-        } else {
-          for (int t = 0; t < answers[i].path->length(); ++t)
-            for (Vector& v : oneStepDemonstrationRows(mdp, answers[i].path->states()[static_cast<std::size_t>(t)],
-                                                      answers[i].path->actions()[static_cast<std::size_t>(t)]))
-              out.answers[i].rows.push_back(std::move(v));
-        }
-        continue;
-      }
-      if (q.modality == Modality::Demonstration && solved)
-        out.answers[i].rows = answerRows(answers[i], q, set, &(*solved)[environmentPosition(set, q)]);
-      else if (q.modality != Modality::Demonstration && !solved)
-        out.answers[i].rows = answerRows(answers[i], q, set, nullptr);
-    }
-  };
-  if (!demonstrations) {
-    buildRows(nullptr, false);
-  } else if (options.demonstratorKnowsTruth && out.trueReward) {
+  for (std::size_t i = 0; i < answers.size(); ++i)
+    if (queries[i]->modality != Modality::Demonstration)
+      out.answers[i].rows = answerRows(answers[i], *queries[i], set, nullptr);
+  if (demonstrations && options.demonstratorKnowsTruth && out.trueReward) {
     const std::vector<SolvedEnvironment> solved = solveFor(set.environments, *out.trueReward, options.threads);
-    buildRows(nullptr, false);
-    buildRows(&solved, false);
-  } else {
-    // The fixed point of "ψ of the estimate's optimal policy" and "the estimate from those rows" (header comment).
-    buildRows(nullptr, false);
-    buildRows(nullptr, true);
-    std::vector<std::vector<std::vector<ActionId>>> lastPolicy;
+    for (std::size_t i = 0; i < answers.size(); ++i)
+      if (queries[i]->modality == Modality::Demonstration)
+        out.answers[i].rows =
+            answerRows(answers[i], *queries[i], set, &solved[environmentPosition(set, *queries[i])]);
+  } else if (demonstrations) {
+    // ψ of the demonstrated policy: the answers where given, the estimate's policy elsewhere (header comment).
+    std::vector<std::vector<ActionId>> fill;  // per environment: the estimate's action per state (empty: uniform)
     for (int round = 0; round < kDemonstrationRounds; ++round) {
-      const LearnerResult estimate = learnWith(learner, out.answers, d, options, *solver);
-      if (estimate.weights.size() != d || estimate.weights.norm() == 0.0) break;
-      const std::vector<SolvedEnvironment> solved = solveFor(set.environments, estimate.weights, options.threads);
-      std::vector<std::vector<std::vector<ActionId>>> policy;
-      for (const SolvedEnvironment& s : solved) policy.push_back(s.optimal.optimalActions);
+      const std::vector<SuccessorFeatures> psi = demonstratedSuccessorFeatures(set, queries, answers, fill);
+      for (std::size_t i = 0; i < answers.size(); ++i)
+        if (queries[i]->modality == Modality::Demonstration)
+          out.answers[i].rows = demonstratedRows(answers[i], *queries[i], set, psi[environmentPosition(set, *queries[i])]);
       out.demonstrationRounds = round + 1;
-      if (policy == lastPolicy) break;
-      lastPolicy = policy;
-      buildRows(&solved, false);
+      const LearnerResult estimate = learnWith(learner, out.answers, d, options, *solver);
+      if (estimate.weights.size() != d || estimate.weights.norm() == 0.0 || !estimate.weights.allFinite()) break;
+      std::vector<std::vector<ActionId>> next;
+      for (const SolvedEnvironment& s : solveFor(set.environments, estimate.weights, options.threads)) {
+        std::vector<ActionId> actions;
+        for (const std::vector<ActionId>& best : s.optimal.optimalActions) actions.push_back(best.empty() ? 0 : best[0]);
+        next.push_back(std::move(actions));
+      }
+      if (next == fill) break;
+      fill = std::move(next);
     }
   }
 

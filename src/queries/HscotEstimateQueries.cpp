@@ -38,8 +38,10 @@ std::vector<std::size_t> pickByHscotEstimate(const ActiveState& state) {
     candidates.environments[k].atoms.push_back(std::move(atom));
     poolIndex[k].push_back(i);
   }
-  for (EnvironmentCandidates& c : candidates.environments)
+  for (EnvironmentCandidates& c : candidates.environments) {
     c.modalityRange[Modality::Comparison] = {0, static_cast<int>(c.atoms.size())};
+    candidates.atoms[Modality::Comparison] += c.atoms.size();
+  }
   std::vector<std::size_t> out;
   if (candidates.totalAtoms() > 0) {
     const ConstraintUniverse universe = buildConstraintUniverse(candidates, d, state.solver);

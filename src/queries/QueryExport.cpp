@@ -53,7 +53,8 @@ std::vector<DraftQuery> atomQueries(const Atom& atom, const EnvironmentCandidate
           }
           return;
         } else if constexpr (std::is_same_v<Payload, ComparisonAtom>) {
-          const bool preferredFirst = order.below(2) == 0;
+          // A "can't tell" pair keeps the teacher's order, so its rows come in the atom's order.
+          const bool preferredFirst = atom.answer == TeacherAnswer::Equal || order.below(2) == 0;
           const int first = preferredFirst ? payload.preferred : payload.other;
           const int second = preferredFirst ? payload.other : payload.preferred;
           draft.query.trajectories = {{"A", rollout(first)}, {"B", rollout(second)}};

@@ -14,11 +14,14 @@
 // With a known w* (design.json): each answer's agreement with the designed one (the same action, choice, stop step or
 // path) and whether its rows hold for w*, and ŵ's regret on the query environments and the held-out ones.
 //
-// Demonstrations: the rows use the successor features ψ of the policy the demonstrator is assumed to follow. For an
-// exported teaching set that is the optimal policy of the design's w* (the paper's setting: the learner knows the
-// demonstrator's ψ). Without a known w* (and always in a question pool of `hscot queries next`) it is the optimal
-// policy of the current estimate: ŵ is learnt from the other answers, the demonstration rows built from its policy,
-// and the two steps repeated (kDemonstrationRounds times, or until the policy stops changing).
+// Demonstrations: the rows use the successor features ψ of the policy the demonstrator follows. For an exported
+// teaching set that is the optimal policy of the design's w* (the paper's setting: the learner knows the
+// demonstrator's ψ; the rows are then exactly the atoms' rows, queries/AnswerRows.hpp). Without a known w* (and always
+// in a question pool of `hscot queries next`) it is the demonstrated policy π_D itself (Ng and Russell's condition for
+// IRL: if π_D is optimal for w, then w·(ψ^{π_D}(s,a) − ψ^{π_D}(s,b)) ≥ 0 at every demonstrated (s, a)): the
+// demonstrated action at every answered state, and elsewhere uniform actions at first, then the optimal action of
+// the estimate ŵ learnt from all rows; repeated until that policy stops changing (at most kDemonstrationRounds).
+// When every state is answered, π_D is known and one round is exact.
 
 #include "hscot/analysis/ConeVolume.hpp"
 #include "hscot/constraints/BlindSpots.hpp"
