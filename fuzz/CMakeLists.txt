@@ -2,7 +2,7 @@
 # With HSCOT_BUILD_FUZZERS (clang, the asan preset) each links libFuzzer, and ctest fuzzes it for HSCOT_FUZZ_SECONDS
 # (fuzz.<Target>). Without it (gcc) each links ReplayMain.cpp instead. In both, fuzz.<Target>.replay runs every input
 # of corpus/<Target>/ and regressions/<Target>/ once.
-set(HSCOT_FUZZ_TARGETS MdpJsonFuzzer FamilyPackFuzzer LayoutTextFuzzer TomlConfigFuzzer)
+set(HSCOT_FUZZ_TARGETS MdpJsonFuzzer FamilyPackFuzzer LayoutTextFuzzer TomlConfigFuzzer AnswersFuzzer)
 set(HSCOT_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz.<Target> test fuzzes (HSCOT_BUILD_FUZZERS)")
 
 if(NOT HSCOT_BUILD_FUZZERS)

@@ -94,7 +94,8 @@ ActiveBenchmark runActiveBenchmark(const SweepConfig& config, const ActiveBenchm
         p.uniformRegret = summarize(m).heldOutRegret;
       }
     }
-    if (!p.hscotAtoms) throwInvalid("queries benchmark: cell {} must run the hscot teacher ([teaching] methods)", p.name);
+    if (!p.hscotAtoms)
+      throwInvalid("queries benchmark: cell {} must run the hscot teacher ([teaching] methods)", p.name);
     cells.push_back(std::move(p));
   }
 

@@ -44,7 +44,8 @@ std::size_t environmentPosition(const QuerySet& set, const Query& query) {
 
 /// ψ^{π_D} per environment, π_D the demonstrated policy: the demonstrated action at every state with an answer (the
 /// last one given), fill[e][s] elsewhere, uniform over the actions while there is no fill.
-std::vector<SuccessorFeatures> demonstratedSuccessorFeatures(const QuerySet& set, const std::vector<const Query*>& queries,
+std::vector<SuccessorFeatures> demonstratedSuccessorFeatures(const QuerySet& set,
+                                                             const std::vector<const Query*>& queries,
                                                              const std::vector<QueryAnswer>& answers,
                                                              const std::vector<std::vector<ActionId>>& fill) {
   std::vector<Matrix> policies;
@@ -203,14 +204,16 @@ AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnsw
       const std::vector<SuccessorFeatures> psi = demonstratedSuccessorFeatures(set, queries, answers, fill);
       for (std::size_t i = 0; i < answers.size(); ++i)
         if (queries[i]->modality == Modality::Demonstration)
-          out.answers[i].rows = demonstratedRows(answers[i], *queries[i], set, psi[environmentPosition(set, *queries[i])]);
+          out.answers[i].rows =
+              demonstratedRows(answers[i], *queries[i], set, psi[environmentPosition(set, *queries[i])]);
       out.demonstrationRounds = round + 1;
       const LearnerResult estimate = learnWith(learner, out.answers, d, options, *solver);
       if (estimate.weights.size() != d || estimate.weights.norm() == 0.0 || !estimate.weights.allFinite()) break;
       std::vector<std::vector<ActionId>> next;
       for (const SolvedEnvironment& s : solveFor(set.environments, estimate.weights, options.threads)) {
         std::vector<ActionId> actions;
-        for (const std::vector<ActionId>& best : s.optimal.optimalActions) actions.push_back(best.empty() ? 0 : best[0]);
+        for (const std::vector<ActionId>& best : s.optimal.optimalActions)
+          actions.push_back(best.empty() ? 0 : best[0]);
         next.push_back(std::move(actions));
       }
       if (next == fill) break;

@@ -59,7 +59,8 @@ std::vector<std::size_t> pickByHscotEstimate(const ActiveState& state) {
 }  // namespace
 
 QueryStrategyEntry hscotEstimateQueries() {
-  return {"hscot-estimate", "HSCOT's teaching set planned as if the estimate were the true reward", pickByHscotEstimate};
+  return {"hscot-estimate", "HSCOT's teaching set planned as if the estimate were the true reward",
+          pickByHscotEstimate};
 }
 
 }  // namespace hscot::detail

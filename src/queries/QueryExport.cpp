@@ -182,7 +182,8 @@ std::vector<std::string> writeQueryFolder(const QueryExport& exported, const std
   namespace fs = std::filesystem;
   std::error_code error;
   if (fs::exists(folder, error)) {
-    if (!fs::is_directory(folder, error)) throwInvalid("queries export: {} exists and is not a folder", folder.string());
+    if (!fs::is_directory(folder, error))
+      throwInvalid("queries export: {} exists and is not a folder", folder.string());
     const bool earlier = fs::exists(folder / "queries.json", error);
     if (!earlier && !fs::is_empty(folder, error))
       throwInvalid("queries export: {} is not empty and holds no earlier export (no queries.json); choose another "
@@ -197,7 +198,8 @@ std::vector<std::string> writeQueryFolder(const QueryExport& exported, const std
                                                                 : queriesJson(exported.queries);
   std::vector<std::pair<fs::path, std::string>> files;
   files.emplace_back(folder / "queries.json", queries.dump(1) + "\n");
-  if (exported.candidatePool) files.emplace_back(folder / "candidates.json", queriesJson(exported.queries).dump(1) + "\n");
+  if (exported.candidatePool)
+    files.emplace_back(folder / "candidates.json", queriesJson(exported.queries).dump(1) + "\n");
   files.emplace_back(folder / "design.json", designJson(exported.design).dump(1) + "\n");
   files.emplace_back(folder / "index.html", queryPageHtml(queries));
   if (exported.candidatePool) fs::remove(folder / "answered.json", error);

@@ -136,10 +136,12 @@ AnswerSheet simulateAnswerFile(const std::filesystem::path& folder, const Teache
   const bool pool = fs::exists(folder / "candidates.json");
   const QuerySet reference = pool ? readQuerySet(folder / "candidates.json") : shown;
   const fs::path designFile = folder / "design.json";
-  if (!fs::exists(designFile)) throwInvalid("answers simulate: {} has no design.json (no known reward)", folder.string());
+  if (!fs::exists(designFile))
+    throwInvalid("answers simulate: {} has no design.json (no known reward)", folder.string());
   const QueryDesign design =
       designFromJson(parseJsonDocument(readTextFile(designFile), designFile.string()), designFile.string(), reference);
-  if (!design.trueReward) throwInvalid("answers simulate: {} records no true reward to answer with", designFile.string());
+  if (!design.trueReward)
+    throwInvalid("answers simulate: {} records no true reward to answer with", designFile.string());
   std::vector<std::size_t> places;
   for (const Query& q : shown.queries) {
     for (std::size_t i = 0; i < reference.queries.size(); ++i)

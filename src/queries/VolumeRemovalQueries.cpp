@@ -46,7 +46,8 @@ std::vector<std::size_t> pickByVolumeRemoval(const ActiveState& state) {
 }  // namespace
 
 QueryStrategyEntry volumeRemovalQueries() {
-  return {"volume-removal", "the queries expected to remove the most of the feasible cone (sampled)", pickByVolumeRemoval};
+  return {"volume-removal", "the queries expected to remove the most of the feasible cone (sampled)",
+          pickByVolumeRemoval};
 }
 
 }  // namespace hscot::detail

@@ -526,8 +526,9 @@ assert learned["truth"]["agreement"] == 1.0 and not learned["contradictory"]
 assert all(a["provenance"] == "answered" and a["consistent_with_truth"] for a in learned["answers"])
 assert learned["rows"] == hscot["num_rows"], (learned["rows"], hscot["num_rows"])
 PY
-    "$hscot" answers simulate "$work/q" --teacher mistake:0.5 --seed 3 --out "$work/sim.json" >/dev/null || fail "simulate"
-    "$hscot" answers simulate "$work/q" --teacher mistake:0.5 --seed 3 --out "$work/sim2.json" >/dev/null || fail "simulate"
+    for f in sim sim2; do
+      "$hscot" answers simulate "$work/q" --teacher mistake:0.5 --seed 3 --out "$work/$f.json" >/dev/null || fail "simulate"
+    done
     cmp -s "$work/sim.json" "$work/sim2.json" || fail "a seed does not give the same answers"
     "$hscot" answers import "$work/q" "$work/sim.json" --out "$work/l2.json" --threads 1 --no-volume >/dev/null ||
       fail "import simulated answers"
@@ -561,7 +562,8 @@ write("teleport.json", edited(teleport))
 write("kind.json", edited(lambda d: d["answers"][demo].update(choice="A")))
 PY
     expect_error "truncated.json" answers import "$work/q" "$work/truncated.json" --out "$work/bad/l.json"
-    expect_error "unsupported hscot-answers version 2" answers import "$work/q" "$work/version.json" --out "$work/bad.json"
+    expect_error "unsupported hscot-answers version 2" answers import "$work/q" "$work/version.json" \
+      --out "$work/bad.json"
     expect_error "are for export 0123456789abcdef" answers import "$work/q" "$work/other.json" --out "$work/bad.json"
     expect_error "is answered twice" answers import "$work/q" "$work/duplicate.json" --out "$work/bad.json"
     expect_error "unknown query id \"q99\"" answers import "$work/q" "$work/unknown.json" --out "$work/bad.json"
@@ -583,9 +585,11 @@ PY
     for strategy in random volume-removal max-min hscot-estimate; do
       "$hscot" queries next "$work/pool" --strategy "$strategy" --batch 3 --no-pictures >"$work/next" ||
         fail "next by $strategy"
-      [ "$(tail -1 "$work/next" | grep -oE ' q[0-9]+' | wc -l)" -eq 3 ] || fail "$strategy did not pick 3: $(cat "$work/next")"
+      [ "$(tail -1 "$work/next" | grep -oE ' q[0-9]+' | wc -l)" -eq 3 ] ||
+        fail "$strategy did not pick 3: $(cat "$work/next")"
       "$hscot" answers simulate "$work/pool" --seed 2 --out "$work/round.json" >/dev/null || fail "simulate a round"
-      "$hscot" answers import "$work/pool" "$work/round.json" --out "$work/pl.json" --threads 1 --no-volume >/dev/null ||
+      "$hscot" answers import "$work/pool" "$work/round.json" --out "$work/pl.json" --threads 1 --no-volume \
+        >/dev/null ||
         fail "import a round ($strategy)"
       expect_error "answered in an earlier round" answers import "$work/pool" "$work/round.json" --out "$work/bad.json"
     done
@@ -597,6 +601,16 @@ assert len(ids) == 12 == len(set(ids)) == learned["answered"], (ids, learned["an
 assert learned["truth"]["known"] and learned["learner"]["status"] != "empty-input"
 PY
     expect_error "unknown query strategy \"best\"" queries next "$work/pool" --strategy best
+    expect_error "not a question pool" queries next "$work/q"
+    # The benchmark: one slot per loop, so the thread count changes no byte.
+    for t in 1 2; do
+      "$hscot" queries benchmark "$config" --out "$work/bench$t" --strategies random,max-min --respondents rational \
+        --questions 3 --threads $t >/dev/null || fail "queries benchmark --threads $t"
+    done
+    cmp -s "$work/bench1/active-queries.csv" "$work/bench2/active-queries.csv" ||
+      fail "the benchmark depends on threads"
+    grep -q '^| max-min |' "$work/bench1/active-queries.md" || fail "no benchmark table"
+    expect_error "not a respondent model" queries benchmark "$config" --out "$work/bad" --respondents skip:0.1
     ;;
   blind-spots)
     # The E-stop blind spot is named, the demonstrations close it, a result file gives the same table as its config,

@@ -96,7 +96,8 @@ TEST(QueryJson, BadAnswersFilesNameTheProblemAndTheQuery) {
   const std::string start = read([&](nlohmann::json& d) {
     d["answers"][correction]["path"] = {{"states", {0, 1}}, {"actions", {3}}};
   });
-  EXPECT_TRUE(start.find("starts at state") != std::string::npos || start.find("breaks the dynamics") != std::string::npos)
+  EXPECT_TRUE(start.find("starts at state") != std::string::npos ||
+              start.find("breaks the dynamics") != std::string::npos)
       << start;
   EXPECT_NE(read([&](nlohmann::json& d) { d["answers"][stop] = {{"id", set.queries[stop].id}, {"keep", true}}; })
                 .find("takes \"stop\""),
