@@ -24,9 +24,9 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
-#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace hscot::python {
@@ -48,7 +48,7 @@ std::uint64_t queryInteger(py::handle value, std::string_view what, std::uint64_
   const auto number = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
   if (!number) throw py::error_already_set();
   if (number < py::int_(lowest) || number > py::int_(highest))
-    throwInvalid("{}: {} is out of range [{}, {}]", what, py::str(number).cast<std::string>(), lowest, highest);
+    throwInvalid("{}: {} is out of range [{}, {}]", what, py::repr(number).cast<std::string>(), lowest, highest);
   return number.cast<std::uint64_t>();
 }
 
@@ -88,6 +88,9 @@ py::list queryLines(const std::vector<std::string>& lines) {
 }  // namespace
 
 void bindQueries(py::module_& m) {
+  // The arguments are objects (checked above), so each docstring states the typed signature itself.
+  py::options signatures;
+  signatures.disable_function_signatures();
   m.def(
       "export_queries_file",
       [](const py::object& path, const py::object& out, const py::object& method, const py::object& run,
@@ -111,6 +114,8 @@ void bindQueries(py::module_& m) {
       py::arg("path"), py::arg("out"), py::kw_only(), py::arg("method") = "hscot", py::arg("run") = 0,
       py::arg("cell") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = 0,
       py::arg("pictures") = true,
+      "export_queries_file(path: str | os.PathLike, out: str | os.PathLike, *, method: str = 'hscot', run: int = 0, "
+      "cell: str | None = None, seed: int | None = None, threads: int = 0, pictures: bool = True) -> list[str]\n\n"
       R"(export_queries for a result file (.json: its cell run again and checked) or a config file (.toml).
 
 cell and seed choose the cell of a config with several; returns the lines `hscot queries export` prints.)");
@@ -142,6 +147,9 @@ cell and seed choose the cell of a config with several; returns the lines `hscot
       py::arg("text"), py::arg("source"), py::arg("out"), py::kw_only(), py::arg("family") = py::none(),
       py::arg("method") = "hscot", py::arg("run") = 0, py::arg("seed") = py::none(), py::arg("threads") = 0,
       py::arg("pictures") = true,
+      "export_queries_toml(text: str, source: str, out: str | os.PathLike, *, family: EnvironmentFamily | None = None, "
+      "method: str = 'hscot', run: int = 0, seed: int | None = None, threads: int = 0, pictures: bool = True) "
+      "-> list[str]\n\n"
       R"(export_queries for a cell config given as TOML text (and a family object in place of its environments).
 
 The cell is run, then its teaching set exported (queries.json records the source as a config without a file).)");
@@ -168,6 +176,8 @@ The cell is run, then its teaching set exported (queries.json records the source
       },
       py::arg("folder"), py::arg("answers"), py::arg("out"), py::kw_only(), py::arg("learner") = "max-margin",
       py::arg("seed") = 1, py::arg("threads") = 0, py::arg("volume") = true,
+      "import_answers(folder: str | os.PathLike, answers: str | os.PathLike, out: str | os.PathLike, *, "
+      "learner: str = 'max-margin', seed: int = 1, threads: int = 0, volume: bool = True) -> dict\n\n"
       R"(Learns a reward from answers to a folder's queries and writes out (LEARNED.json), as `hscot answers import`.
 
 Returns the file's contents as a dict: the answers with their rows, the learner's weights and status, G(D) (unless
@@ -188,6 +198,8 @@ added to folder/answered.json. A bad answers file raises HscotError and writes n
         return toPython(json);
       },
       py::arg("folder"), py::arg("out"), py::kw_only(), py::arg("teacher") = "rational", py::arg("seed") = 1,
+      "simulate_answers(folder: str | os.PathLike, out: str | os.PathLike, *, teacher: str = 'rational', "
+      "seed: int = 1) -> dict\n\n"
       R"(Answers a folder's queries as a simulated respondent, as `hscot answers simulate`.
 
 The respondent has the true reward of folder/design.json and the teacher model teacher: "rational",
@@ -212,6 +224,8 @@ answers.)");
       },
       py::arg("folder"), py::kw_only(), py::arg("strategy") = "volume-removal", py::arg("batch") = 5,
       py::arg("seed") = 1, py::arg("pictures") = true,
+      "next_queries(folder: str | os.PathLike, *, strategy: str = 'volume-removal', batch: int = 5, seed: int = 1, "
+      "pictures: bool = True) -> list[str]\n\n"
       R"(Picks the next questions of a question pool (export_queries(method="candidates")), as `hscot queries next`.
 
 Writes them as folder/queries.json (with index.html and pictures) and returns their ids in asking order.
@@ -223,6 +237,7 @@ strategy: one of query_strategies().)");
         for (const QueryStrategyEntry& entry : queryStrategyRegistry()) names.emplace_back(entry.name);
         return names;
       },
+      "query_strategies() -> list[str]\n\n"
       R"(The names of the strategies next_queries can use, in the registry's order.
 
 random, volume-removal, max-min and hscot-estimate (include/hscot/queries/ActiveQueries.hpp describes each).)");

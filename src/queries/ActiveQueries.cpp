@@ -121,7 +121,7 @@ std::vector<std::size_t> randomUnanswered(const ActiveState& state, std::size_t 
 
 NextQueries nextQueries(const QuestionPool& pool, std::string_view strategy, std::size_t batch, std::uint64_t seed) {
   const QueryStrategyEntry& entry = queryStrategyNamed(strategy);
-  if (batch < 1) throwInvalid("queries next: --batch must be at least 1");
+  if (batch < 1) throwInvalid("queries next: the batch must be at least 1 question");
   const QuerySet& set = pool.candidates;
   NextQueries out;
   out.poolSize = set.queries.size();

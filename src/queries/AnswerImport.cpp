@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <set>
+#include <thread>
 
 namespace hscot {
 namespace {
@@ -130,7 +131,8 @@ LearnerResult learnWith(const LearnerEntry& learner, const std::vector<LearnedAn
   std::vector<LearnerRowSource> sources;
   const Matrix V = stack(answers, d, learner.atomRows ? &sources : nullptr);
   const std::uint64_t seed = Rng(options.seed).child("learner").nextU64();
-  return learner.learn(LearnerInput{V, sources, seed, options.threads}, solver, options.learnerOptions);
+  const unsigned threads = options.threads ? options.threads : std::max(1U, std::thread::hardware_concurrency());
+  return learner.learn(LearnerInput{V, sources, seed, threads}, solver, options.learnerOptions);
 }
 
 bool sameAnswer(const QueryAnswer& a, const QueryAnswer& b) {

@@ -83,6 +83,14 @@ QueryEnvironment queryEnvironment(const CellResult& cell, int trainingIndex) {
   return {env.environment, env.familyIndex, cell.family.mdps[static_cast<std::size_t>(env.familyIndex)]};
 }
 
+/// The method must be one the cell runs (or "candidates"): checked before the cell is run.
+void checkQueryMethod(const CellConfig& config, const std::string& method) {
+  if (method == "candidates") return;
+  if (std::find(config.methods.begin(), config.methods.end(), method) != config.methods.end()) return;
+  std::string names = "candidates";
+  for (const std::string& m : config.methods) names += ", " + m;
+  throwInvalid("queries export: the cell has no method \"{}\" (its methods: {})", method, names);
+}
 }  // namespace
 
 QueryExport exportQueries(const CellResult& cell, const std::string& method, std::size_t run,
@@ -94,13 +102,9 @@ QueryExport exportQueries(const CellResult& cell, const std::string& method, std
     for (const EnvironmentCandidates& env : cell.candidates.environments)
       for (std::size_t a = 0; a < env.atoms.size(); ++a) chosen.push_back({env.environment, static_cast<int>(a)});
   } else {
+    checkQueryMethod(cell.config, method);
     const auto it = std::find_if(cell.methods.begin(), cell.methods.end(),
                                  [&](const MethodResult& m) { return m.method == method; });
-    if (it == cell.methods.end()) {
-      std::string names = "candidates";
-      for (const MethodResult& m : cell.methods) names += ", " + m.method;
-      throwInvalid("queries export: the cell has no method \"{}\" (its methods: {})", method, names);
-    }
     if (run >= it->runs.size())
       throwInvalid("queries export: method {} has {} run(s); --run {} is out of range", method, it->runs.size(), run);
     chosen = it->runs[run].teaching.atoms;
@@ -177,21 +181,29 @@ nlohmann::ordered_json emptyBatch(const QuerySet& pool) {
 }
 }  // namespace
 
+namespace {
+/// An output folder must be new, empty or an earlier export (not a question pool with answers, for a teaching set).
+void checkQueryFolder(const std::filesystem::path& folder, bool candidatePool) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (!fs::exists(folder, error)) return;
+  if (!fs::is_directory(folder, error))
+    throwInvalid("queries export: {} exists and is not a folder", folder.string());
+  if (!fs::exists(folder / "queries.json", error) && !fs::is_empty(folder, error))
+    throwInvalid("queries export: {} is not empty and holds no earlier export (no queries.json); choose another "
+                 "output folder", folder.string());
+  if (!candidatePool && fs::exists(folder / "answered.json", error))
+    throwInvalid("queries export: {} holds answers collected by `hscot queries next` (answered.json); choose "
+                 "another output folder", folder.string());
+}
+
+}  // namespace
+
 std::vector<std::string> writeQueryFolder(const QueryExport& exported, const std::filesystem::path& folder,
                                           const QueryFolderOptions& options) {
   namespace fs = std::filesystem;
+  checkQueryFolder(folder, exported.candidatePool);
   std::error_code error;
-  if (fs::exists(folder, error)) {
-    if (!fs::is_directory(folder, error))
-      throwInvalid("queries export: {} exists and is not a folder", folder.string());
-    const bool earlier = fs::exists(folder / "queries.json", error);
-    if (!earlier && !fs::is_empty(folder, error))
-      throwInvalid("queries export: {} is not empty and holds no earlier export (no queries.json); choose another "
-                   "--out", folder.string());
-    if (exported.candidatePool == false && fs::exists(folder / "answered.json", error))
-      throwInvalid("queries export: {} holds answers collected by `hscot queries next` (answered.json); choose "
-                   "another --out", folder.string());
-  }
   fs::create_directories(folder, error);
   if (error) throwInvalid("queries export: cannot create {}: {}", folder.string(), error.message());
   const nlohmann::ordered_json queries = exported.candidatePool ? emptyBatch(exported.queries)
@@ -227,15 +239,19 @@ std::vector<std::string> exportQueryFolder(const QueryExportRequest& o) {
   CellResult cell = [&] {
     if (result) {
       if (!o.cell.empty() || o.seed)
-        throwInvalid("queries export: --cell and --seed select a cell of a config, not of a result file");
-      return rerunResultCell(parseJsonDocument(readTextFile(input), input.string()), input.string(), o.threads);
+        throwInvalid("queries export: a cell name and seed select a cell of a config, not of a result file");
+      const nlohmann::json file = parseJsonDocument(readTextFile(input), input.string());
+      checkQueryFolder(o.out, o.method == "candidates");
+      return rerunResultCell(file, input.string(), o.threads);
     }
     std::vector<CellConfig> cells = selectConfigCells(input, o.cell, o.seed ? std::vector{*o.seed}
                                                                               : std::vector<std::uint64_t>{},
                                                       "queries export");
     if (cells.size() > 1)
-      throwInvalid("queries export: {} has {} cells; choose one with --cell and --seed", input.string(),
+      throwInvalid("queries export: {} has {} cells; choose one by its name and seed", input.string(),
                    cells.size());
+    checkQueryMethod(cells.front(), o.method);
+    checkQueryFolder(o.out, o.method == "candidates");
     cells.front().base.threads = o.threads;
     return runCell(cells.front());
   }();
@@ -246,6 +262,8 @@ std::vector<std::string> exportQueryFolder(const QueryExportRequest& o) {
 
 std::vector<std::string> exportQueryFolder(const CellConfig& config, const std::string& method, std::size_t run,
                                            const std::filesystem::path& out, bool pictures) {
+  checkQueryMethod(config, method);
+  checkQueryFolder(out, method == "candidates");
   const CellResult cell = runCell(config);
   return writeQueryFolder(exportQueries(cell, method, run, {{"kind", "config"}, {"file", nullptr}}), out,
                           {pictures});
