@@ -58,6 +58,15 @@ JSON
     printf '[feedback.teacher]\ncomparison = "mistake:1.5"\n' >"$work/teacher.toml"
     expect_error "teacher.toml: feedback.teacher.comparison: mistake: p must be in [0, 1); got 1.5" run "$work/teacher.toml" --out "$work/r"
     expect_nothing_at "$work/r"
+    # Queries: numbers out of range and unknown names are refused before anything is read or written.
+    expect_error "--batch: 0 is out of range [1, 10000]" queries next "$work/pool" --batch 0
+    expect_error "--batch: -3 is out of range [1, 10000]" queries next "$work/pool" --batch -3
+    expect_error "--run: 99999999999 is out of range" queries export "$work/r.json" --run 99999999999 --out "$work/q"
+    expect_error "--questions: 0 is out of range" queries benchmark "$work/beta.toml" --questions 0 --out "$work/q"
+    expect_error "--seed: -1 is out of range" answers simulate "$work/q" --seed -1 --out "$work/a.json"
+    expect_error "unknown learner" answers import "$work/q" "$work/a.json" --learner best --out "$work/l.json"
+    expect_nothing_at "$work/q"
+    [ ! -e "$work/a.json" ] && [ ! -e "$work/l.json" ] || fail "a refused queries command wrote a file"
     printf '[learner]\nobjective = "bayesian"\nsamples = 600000\nchains = 4\n' >"$work/chains.toml"
     expect_error "chains.toml: learner.samples: samples × chains = 600000 × 4 exceeds 1000000" run "$work/chains.toml" --out "$work/r"
     expect_nothing_at "$work/r"
