@@ -18,8 +18,9 @@
 namespace hscot {
 namespace {
 
-constexpr std::array kChoiceNames{EnumName{ComparisonChoice::A, "A"}, EnumName{ComparisonChoice::B, "B"},
-                                  EnumName{ComparisonChoice::Equal, "equal"}};
+constexpr std::array kChoiceNames{EnumName<ComparisonChoice>{ComparisonChoice::A, "A"},
+                                  EnumName<ComparisonChoice>{ComparisonChoice::B, "B"},
+                                  EnumName<ComparisonChoice>{ComparisonChoice::Equal, "equal"}};
 
 nlohmann::ordered_json trajectoryJson(const Trajectory& t) {
   return {{"states", t.states()}, {"actions", t.actions()}};

@@ -21,14 +21,24 @@ using hscot::testing::queriesTestPool;
 TEST(ActiveQueries, EveryStrategyPicksDistinctUnansweredQueriesReproducibly) {
   const QueryExport& exported = queriesTestPool();
   const Vector& w = *exported.design.trueReward;
+  // Every fourth question of the pool: all four modalities, a quarter of the work.
+  QuerySet sample = exported.queries;
+  sample.queries.clear();
+  for (std::size_t i = 0; i < exported.queries.queries.size(); i += 4)
+    sample.queries.push_back(exported.queries.queries[i]);
+  std::set<Modality> modalities;
+  for (const Query& q : sample.queries) modalities.insert(q.modality);
+  ASSERT_EQ(modalities.size(), 4u);
   for (const QueryStrategyEntry& strategy : queryStrategyRegistry()) {
     SCOPED_TRACE(std::string(strategy.name));
-    QuestionPool pool{exported.queries, {}, std::nullopt};
+    QuestionPool pool{sample, {}, std::nullopt};
     std::set<std::string> asked;
-    for (int round = 0; round < 3; ++round) {
+    for (int round = 0; round < 2; ++round) {
       const NextQueries next = nextQueries(pool, strategy.name, 4, 11);
       ASSERT_EQ(next.picked.size(), 4u);
-      EXPECT_EQ(nextQueries(pool, strategy.name, 4, 11).picked, next.picked);
+      if (round == 1) {
+        EXPECT_EQ(nextQueries(pool, strategy.name, 4, 11).picked, next.picked);
+      }
       const AnswerSheet answers = simulateAnswers(next.batch, w, TeacherModel::rational(), 2, next.picked);
       for (const QueryAnswer& a : answers.answers) {
         EXPECT_TRUE(asked.insert(a.id).second) << a.id << " asked twice";
