@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # scripts/test.sh — set up, build and run every test: the debug build (warnings as errors; the C++ unit tests, the
-# CLI tests, the Python module's pytest suite and the one-node Slurm test), then the C++ and CLI tests built with
-# clang, AddressSanitizer + UndefinedBehaviorSanitizer, and the fuzz targets of fuzz/ (30 s of libFuzzer each).
+# CLI tests, the Python module's pytest suite, the one-node Slurm test and the answering page in headless Chromium),
+# then the C++ and CLI tests built with clang, AddressSanitizer + UndefinedBehaviorSanitizer, and the fuzz targets of
+# fuzz/ (30 s of libFuzzer each).
 # Exits non-zero if anything fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
