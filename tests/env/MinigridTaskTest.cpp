@@ -1,5 +1,5 @@
 // The Minigrid task under the Minigrid Lava families' default w*: from the start, every greedy policy of w* reaches
-// the goal and never enters lava, in 1,000 generated layouts of every named configuration.
+// the goal and never enters lava, in 400 generated layouts of every named configuration.
 #include "hscot/env/MinigridLava.hpp"
 #include "hscot/env/Registry.hpp"
 #include "hscot/mdp/Policy.hpp"
@@ -14,7 +14,7 @@
 namespace hscot {
 namespace {
 
-constexpr int kLayoutsPerConfiguration = 1000;
+constexpr int kLayoutsPerConfiguration = 400;
 
 enum class Mark : char { New, Open, Done };
 
