@@ -242,6 +242,7 @@ AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnsw
   }
   out.learner = std::string(used->name);
   out.learned = learnWith(*used, out.answers, d, options, *solver);
+  if (!out.learned.weights.allFinite()) throwInvalid("answers: the learner returned a non-finite ŵ");
   if (options.volume) {
     Rng rng = Rng(options.seed).child("volume");
     out.volume = coneVolume(V, *solver, rng, answerVolumeOptions());
@@ -255,7 +256,6 @@ AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnsw
   }
   if (out.trueReward) {
     for (LearnedAnswer& a : out.answers) a.consistentWithTruth = rowsConsistentWith(a.rows, *out.trueReward);
-    if (!std::isfinite(out.learned.weights.sum())) throwInvalid("answers: the learner returned a non-finite ŵ");
     const Vector w = out.learned.weights.size() == d ? out.learned.weights : Vector::Zero(d);
     const auto regrets = [&](const std::vector<QueryEnvironment>& environments) {
       EnvironmentFamily family;
