@@ -131,39 +131,35 @@ NextQueries nextQueries(const QuestionPool& pool, std::string_view strategy, std
     for (std::size_t i = 0; i < set.queries.size(); ++i)
       if (set.queries[i].id == a.id) answered[i] = 1;
 
-  AnswerLearningOptions learning;
-  learning.demonstratorKnowsTruth = false;
-  learning.volume = false;
-  learning.seed = seed;
-  const AnswerLearning current = learnFromAnswers(set, pool.answered, nullptr, learning);
+  // What an informed strategy sees: the estimate, the answered rows, every open question's answer options.
   const int d = static_cast<int>(set.featureNames.size());
-  Vector estimate = current.learned.weights.size() == d ? current.learned.weights : Vector::Zero(d);
-  if (!estimate.allFinite()) estimate = Vector::Zero(d);
-  std::size_t rowCount = 0;
-  for (const LearnedAnswer& a : current.answers) rowCount += a.rows.size();
-  Matrix rows(static_cast<Eigen::Index>(rowCount), d);
-  Eigen::Index r = 0;
-  for (const LearnedAnswer& a : current.answers)
-    for (const Vector& v : a.rows) rows.row(r++) = v.transpose();
-
-  std::vector<SolvedEnvironment> solved;
-  if (estimate.norm() > 0.0) {
-    EnvironmentFamily family;
-    family.trueReward = estimate;
-    for (const QueryEnvironment& env : set.environments) family.mdps.push_back(env.mdp);
-    solved = solveFamily(family, 1);
-  }
-  std::vector<std::vector<AnswerOption>> options;
-  for (const Query& q : set.queries) {
-    const SolvedEnvironment* s = nullptr;
-    for (std::size_t i = 0; i < set.environments.size() && !solved.empty(); ++i)
-      if (set.environments[i].environment == q.environment) s = &solved[i];
-    options.push_back(answered[options.size()] ? std::vector<AnswerOption>{} : queryOptions(q, set, s));
+  Vector estimate = Vector::Zero(d);
+  Matrix rows(0, d);
+  std::vector<std::vector<AnswerOption>> options(set.queries.size());
+  if (entry.informed) {
+    AnswerLearningOptions learning;
+    learning.demonstratorKnowsTruth = false;
+    learning.volume = false;
+    learning.seed = seed;
+    const AnswerLearning current = learnFromAnswers(set, pool.answered, nullptr, learning);
+    if (current.learned.weights.size() == d && current.learned.weights.allFinite()) estimate = current.learned.weights;
+    std::size_t rowCount = 0;
+    for (const LearnedAnswer& a : current.answers) rowCount += a.rows.size();
+    rows.resize(static_cast<Eigen::Index>(rowCount), d);
+    Eigen::Index r = 0;
+    for (const LearnedAnswer& a : current.answers)
+      for (const Vector& v : a.rows) rows.row(r++) = v.transpose();
+    std::vector<SolvedEnvironment> solved;
+    if (estimate.norm() > 0.0) solved = solveQueryEnvironments(set.environments, estimate, 1);
+    for (std::size_t i = 0; i < set.queries.size(); ++i)
+      if (!answered[i])
+        options[i] = queryOptions(set.queries[i], set,
+                                  solved.empty() ? nullptr : &solved[set.environmentPosition(set.queries[i])]);
   }
   Rng rng = Rng(seed).child("next", {out.answered});
   const std::unique_ptr<LpSolver> solver = makeDefaultLpSolver();
   const ActiveState state{set, options, answered, rows, estimate, batch, rng, *solver};
-  out.picked = estimate.norm() > 0.0 || entry.name == "random" ? entry.pick(state) : randomUnanswered(state, batch);
+  out.picked = !entry.informed || estimate.norm() > 0.0 ? entry.pick(state) : randomUnanswered(state, batch);
 
   out.batch = set;
   out.batch.queries.clear();

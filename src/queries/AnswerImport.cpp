@@ -21,27 +21,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <numeric>
 #include <set>
 #include <thread>
 
 namespace hscot {
 namespace {
-
-/// Every query environment solved for `w` (in QuerySet::environments' order).
-std::vector<SolvedEnvironment> solveFor(const std::vector<QueryEnvironment>& environments, const Vector& w,
-                                        unsigned threads) {
-  EnvironmentFamily family;
-  family.name = "queries";
-  family.trueReward = w;
-  for (const QueryEnvironment& env : environments) family.mdps.push_back(env.mdp);
-  return solveFamily(family, threads);
-}
-
-std::size_t environmentPosition(const QuerySet& set, const Query& query) {
-  for (std::size_t i = 0; i < set.environments.size(); ++i)
-    if (set.environments[i].environment == query.environment) return i;
-  throwInvalid("query {}: environment {} is not in the file's environments", query.id, query.environment);
-}
 
 /// ψ^{π_D} per environment, π_D the demonstrated policy: the demonstrated action at every state with an answer (the
 /// last one given), fill[e][s] elsewhere, uniform over the actions while there is no fill.
@@ -60,19 +45,12 @@ std::vector<SuccessorFeatures> demonstratedSuccessorFeatures(const QuerySet& set
       }
     policies.push_back(std::move(p));
   }
-  const auto demonstrate = [&](std::size_t e, StateId s, ActionId a) {
-    policies[e].row(s).setZero();
-    policies[e](s, a) = 1.0;
-  };
   for (std::size_t i = 0; i < answers.size(); ++i) {
     if (queries[i]->modality != Modality::Demonstration) continue;
-    const std::size_t e = environmentPosition(set, *queries[i]);
-    if (answers[i].kind == QueryAnswer::Kind::Action) {
-      demonstrate(e, queries[i]->state, answers[i].action);
-    } else {
-      for (int t = 0; t < answers[i].path->length(); ++t)
-        demonstrate(e, answers[i].path->states()[static_cast<std::size_t>(t)],
-                    answers[i].path->actions()[static_cast<std::size_t>(t)]);
+    Matrix& policy = policies[set.environmentPosition(*queries[i])];
+    for (const auto& [s, a] : demonstratedPairs(answers[i], *queries[i])) {
+      policy.row(s).setZero();
+      policy(s, a) = 1.0;
     }
   }
   std::vector<SuccessorFeatures> out;
@@ -88,16 +66,8 @@ std::vector<SuccessorFeatures> demonstratedSuccessorFeatures(const QuerySet& set
 std::vector<Vector> demonstratedRows(const QueryAnswer& answer, const Query& query, const QuerySet& set,
                                      const SuccessorFeatures& psi) {
   const Mdp& mdp = set.environmentOf(query).mdp;
-  std::vector<std::pair<StateId, ActionId>> pairs;
-  if (answer.kind == QueryAnswer::Kind::Action) pairs.emplace_back(query.state, answer.action);
-  else
-    for (int t = 0; t < answer.path->length(); ++t)
-      pairs.emplace_back(answer.path->states()[static_cast<std::size_t>(t)],
-                         answer.path->actions()[static_cast<std::size_t>(t)]);
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   std::vector<Vector> rows;
-  for (const auto& [s, a] : pairs)
+  for (const auto& [s, a] : demonstratedPairs(answer, query))
     for (ActionId b = 0; b < mdp.numActions(); ++b) {
       if (b == a) continue;
       Vector v = (psi.at(s, a) - psi.at(s, b)).transpose();
@@ -194,11 +164,12 @@ AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnsw
     if (queries[i]->modality != Modality::Demonstration)
       out.answers[i].rows = answerRows(answers[i], *queries[i], set, nullptr);
   if (demonstrations && options.demonstratorKnowsTruth && out.trueReward) {
-    const std::vector<SolvedEnvironment> solved = solveFor(set.environments, *out.trueReward, options.threads);
+    const std::vector<SolvedEnvironment> solved =
+        solveQueryEnvironments(set.environments, *out.trueReward, options.threads);
     for (std::size_t i = 0; i < answers.size(); ++i)
       if (queries[i]->modality == Modality::Demonstration)
         out.answers[i].rows =
-            answerRows(answers[i], *queries[i], set, &solved[environmentPosition(set, *queries[i])]);
+            answerRows(answers[i], *queries[i], set, &solved[set.environmentPosition(*queries[i])]);
   } else if (demonstrations) {
     // ψ of the demonstrated policy: the answers where given, the estimate's policy elsewhere (header comment).
     std::vector<std::vector<ActionId>> fill;  // per environment: the estimate's action per state (empty: uniform)
@@ -207,12 +178,12 @@ AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnsw
       for (std::size_t i = 0; i < answers.size(); ++i)
         if (queries[i]->modality == Modality::Demonstration)
           out.answers[i].rows =
-              demonstratedRows(answers[i], *queries[i], set, psi[environmentPosition(set, *queries[i])]);
+              demonstratedRows(answers[i], *queries[i], set, psi[set.environmentPosition(*queries[i])]);
       out.demonstrationRounds = round + 1;
       const LearnerResult estimate = learnWith(learner, out.answers, d, options, *solver);
       if (estimate.weights.size() != d || estimate.weights.norm() == 0.0 || !estimate.weights.allFinite()) break;
       std::vector<std::vector<ActionId>> next;
-      for (const SolvedEnvironment& s : solveFor(set.environments, estimate.weights, options.threads)) {
+      for (const SolvedEnvironment& s : solveQueryEnvironments(set.environments, estimate.weights, options.threads)) {
         std::vector<ActionId> actions;
         for (const std::vector<ActionId>& best : s.optimal.optimalActions)
           actions.push_back(best.empty() ? 0 : best[0]);
@@ -258,13 +229,9 @@ AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnsw
     for (LearnedAnswer& a : out.answers) a.consistentWithTruth = rowsConsistentWith(a.rows, *out.trueReward);
     const Vector w = out.learned.weights.size() == d ? out.learned.weights : Vector::Zero(d);
     const auto regrets = [&](const std::vector<QueryEnvironment>& environments) {
-      EnvironmentFamily family;
-      family.trueReward = *out.trueReward;
-      std::vector<int> indices;
-      for (const QueryEnvironment& env : environments) {
-        indices.push_back(static_cast<int>(family.mdps.size()));
-        family.mdps.push_back(env.mdp);
-      }
+      const EnvironmentFamily family = queryFamily(environments, *out.trueReward);
+      std::vector<int> indices(environments.size());
+      std::iota(indices.begin(), indices.end(), 0);
       const std::vector<SolvedEnvironment> solved = solveFamily(family, options.threads);
       RegretSummary summary = evaluateRegrets(family, solved, indices, w, {}, options.threads);
       for (std::size_t i = 0; i < environments.size(); ++i) summary.environments[i] = environments[i].familyIndex;
@@ -278,10 +245,7 @@ AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnsw
 
 nlohmann::ordered_json toJson(const AnswerLearning& learning) {
   using Json = nlohmann::ordered_json;
-  Json out;
-  out["format"] = "hscot-learned";
-  out["version"] = kQueriesVersion;
-  out["export_id"] = learning.exportId;
+  Json out = queriesFileHeader(kLearnedFormat, learning.exportId);
   out["queries"] = learning.queries;
   out["answered"] = learning.answers.size();
   std::size_t rows = 0, agreeing = 0, withDesign = 0, consistent = 0;

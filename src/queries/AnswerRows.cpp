@@ -29,6 +29,21 @@ Vector queryFeatureCount(const QuerySet& set, const Query& query, const Trajecto
   return discountedFeatureCount(set.environmentOf(query).mdp, trajectory);
 }
 
+std::vector<std::pair<StateId, ActionId>> demonstratedPairs(const QueryAnswer& answer, const Query& query) {
+  std::vector<std::pair<StateId, ActionId>> pairs;
+  if (answer.kind == QueryAnswer::Kind::Action) {
+    pairs.emplace_back(query.state, answer.action);
+    return pairs;
+  }
+  std::set<std::pair<StateId, ActionId>> seen;
+  for (int t = 0; t < answer.path->length(); ++t) {
+    const std::pair pair{answer.path->states()[static_cast<std::size_t>(t)],
+                         answer.path->actions()[static_cast<std::size_t>(t)]};
+    if (seen.insert(pair).second) pairs.push_back(pair);
+  }
+  return pairs;
+}
+
 std::vector<Vector> answerRows(const QueryAnswer& answer, const Query& query, const QuerySet& set,
                                const SolvedEnvironment* solved) {
   using Kind = QueryAnswer::Kind;
@@ -40,18 +55,7 @@ std::vector<Vector> answerRows(const QueryAnswer& answer, const Query& query, co
   switch (query.modality) {
     case Modality::Demonstration: {
       if (!solved) throwInvalid("answer {}: demonstration rows need the demonstrator's solved environment", query.id);
-      std::vector<std::pair<StateId, ActionId>> pairs;
-      if (answer.kind == Kind::Action) {
-        pairs.emplace_back(query.state, answer.action);
-      } else {
-        std::set<std::pair<StateId, ActionId>> seen;
-        for (int t = 0; t < answer.path->length(); ++t) {
-          const std::pair pair{answer.path->states()[static_cast<std::size_t>(t)],
-                               answer.path->actions()[static_cast<std::size_t>(t)]};
-          if (seen.insert(pair).second) pairs.push_back(pair);
-        }
-      }
-      for (const auto& [s, a] : pairs)
+      for (const auto& [s, a] : demonstratedPairs(answer, query))
         for (Vector& v : demonstrationRows(mdp, *solved, s, a, set.settings.demoTieRows)) add(std::move(v));
       break;
     }

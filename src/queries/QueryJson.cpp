@@ -245,28 +245,6 @@ std::string hexOf(const std::string& text) { return contentDigest(text); }
 
 }  // namespace
 
-std::string_view queryPrompt(Modality modality) {
-  switch (modality) {
-    case Modality::Demonstration: return "What would you do here?";
-    case Modality::Comparison: return "Which is better?";
-    case Modality::EStop: return "Where would you stop this?";
-    case Modality::Correction: return "Improve this";
-  }
-  return "";
-}
-
-const QueryEnvironment& QuerySet::environmentOf(const Query& query) const {
-  for (const QueryEnvironment& env : environments)
-    if (env.environment == query.environment) return env;
-  throwInvalid("query {}: environment {} is not in the file's environments", query.id, query.environment);
-}
-
-const Query* QuerySet::find(std::string_view id) const {
-  for (const Query& q : queries)
-    if (q.id == id) return &q;
-  return nullptr;
-}
-
 namespace {
 nlohmann::ordered_json queriesBody(const QuerySet& set) {
   nlohmann::ordered_json out;
@@ -288,14 +266,19 @@ nlohmann::ordered_json queriesBody(const QuerySet& set) {
 }  // namespace
 
 /// The id hashes the body with its keys sorted, so that it reads back the same from a parsed (unordered) document.
+nlohmann::ordered_json queriesFileHeader(std::string_view format, const std::string& exportId) {
+  nlohmann::ordered_json out;
+  out["format"] = format;
+  out["version"] = kQueriesVersion;
+  out["export_id"] = exportId;
+  return out;
+}
+
 std::string queriesExportId(const QuerySet& set) { return hexOf(nlohmann::json(queriesBody(set)).dump()); }
 
 nlohmann::ordered_json queriesJson(const QuerySet& set) {
   nlohmann::ordered_json body = queriesBody(set);
-  nlohmann::ordered_json out;
-  out["format"] = kQueriesFormat;
-  out["version"] = kQueriesVersion;
-  out["export_id"] = hexOf(nlohmann::json(body).dump());
+  nlohmann::ordered_json out = queriesFileHeader(kQueriesFormat, hexOf(nlohmann::json(body).dump()));
   for (auto& [key, value] : body.items()) out[key] = std::move(value);
   return out;
 }
@@ -358,10 +341,7 @@ nlohmann::ordered_json answerJson(const QueryAnswer& a) {
 }
 
 nlohmann::ordered_json answerSheetJson(const AnswerSheet& sheet) {
-  nlohmann::ordered_json out;
-  out["format"] = kAnswersFormat;
-  out["version"] = kQueriesVersion;
-  out["export_id"] = sheet.exportId;
+  nlohmann::ordered_json out = queriesFileHeader(kAnswersFormat, sheet.exportId);
   if (!sheet.respondent.empty()) out["respondent"] = sheet.respondent;
   nlohmann::ordered_json answers = nlohmann::ordered_json::array();
   for (const QueryAnswer& a : sheet.answers) answers.push_back(answerJson(a));
@@ -494,10 +474,7 @@ AnswerSheet answerSheetFromJson(const nlohmann::json& json, std::string_view sou
 }
 
 nlohmann::ordered_json designJson(const QueryDesign& design) {
-  nlohmann::ordered_json out;
-  out["format"] = kDesignFormat;
-  out["version"] = kQueriesVersion;
-  out["export_id"] = design.exportId;
+  nlohmann::ordered_json out = queriesFileHeader(kDesignFormat, design.exportId);
   out["method"] = design.method;
   out["teaching_set_atoms"] = design.teachingSetAtoms;
   out["true_reward"] = design.trueReward ? vectorJson(*design.trueReward) : nlohmann::ordered_json();

@@ -6,7 +6,7 @@ namespace hscot::detail {
 
 QueryStrategyEntry randomQueries() {
   return {"random", "unanswered queries drawn uniformly (the uniform-queries baseline)",
-          [](const ActiveState& state) { return randomUnanswered(state, state.batch); }};
+          [](const ActiveState& state) { return randomUnanswered(state, state.batch); }, /*informed=*/false};
 }
 
 }  // namespace hscot::detail

@@ -43,15 +43,8 @@ AnswerSheet simulateAnswers(const QuerySet& set, const Vector& trueReward, const
   if (trueReward.size() != static_cast<Eigen::Index>(set.featureNames.size()) || !trueReward.allFinite())
     throwInvalid("answers simulate: the reward has {} entries, the queries have {} features", trueReward.size(),
                  set.featureNames.size());
-  EnvironmentFamily family;
-  family.trueReward = trueReward;
-  for (const QueryEnvironment& env : set.environments) family.mdps.push_back(env.mdp);
-  const std::vector<SolvedEnvironment> solved = solveFamily(family, 1);
-  const auto solvedOf = [&](const Query& q) -> const SolvedEnvironment& {
-    for (std::size_t i = 0; i < set.environments.size(); ++i)
-      if (set.environments[i].environment == q.environment) return solved[i];
-    throwInvalid("query {}: environment {} is not in the file's environments", q.id, q.environment);
-  };
+  const std::vector<SolvedEnvironment> solved = solveQueryEnvironments(set.environments, trueReward, 1);
+  const auto solvedOf = [&](const Query& q) -> const SolvedEnvironment& { return solved[set.environmentPosition(q)]; };
   const auto ret = [&](const Query& q, const Trajectory& t) {
     return trueReward.dot(discountedFeatureCount(set.environmentOf(q).mdp, t));
   };

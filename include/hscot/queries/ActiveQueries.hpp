@@ -61,6 +61,9 @@ struct QueryStrategyEntry {
   std::string_view description;
   /// Up to `batch` distinct unanswered pool indices, in asking order.
   std::vector<std::size_t> (*pick)(const ActiveState& state) = nullptr;
+  /// It reads the estimate, the answered rows and the answer options (all but random): nextQueries computes them,
+  /// and draws at random instead while there is no estimate.
+  bool informed = true;
 };
 
 [[nodiscard]] std::span<const QueryStrategyEntry> queryStrategyRegistry();

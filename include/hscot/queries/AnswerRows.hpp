@@ -15,9 +15,14 @@
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/queries/Query.hpp"
 
+#include <utility>
 #include <vector>
 
 namespace hscot {
+
+/// The distinct (s, a) a demonstration answer shows, in visiting order: (state, action), or every (s_t, a_t) of a path.
+[[nodiscard]] std::vector<std::pair<StateId, ActionId>> demonstratedPairs(const QueryAnswer& answer,
+                                                                          const Query& query);
 
 [[nodiscard]] std::vector<Vector> answerRows(const QueryAnswer& answer, const Query& query, const QuerySet& set,
                                              const SolvedEnvironment* solved);

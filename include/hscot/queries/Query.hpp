@@ -11,6 +11,8 @@
 // (queries/AnswerRows.hpp), so the designed answers of an exported teaching set give back its rows.
 
 #include "hscot/core/Types.hpp"
+#include "hscot/env/EnvironmentFamily.hpp"
+#include "hscot/env/SolvedFamily.hpp"
 #include "hscot/feedback/FeedbackSettings.hpp"
 #include "hscot/feedback/Modality.hpp"
 #include "hscot/feedback/Trajectory.hpp"
@@ -28,6 +30,7 @@ namespace hscot {
 inline constexpr std::string_view kQueriesFormat = "hscot-queries";
 inline constexpr std::string_view kAnswersFormat = "hscot-answers";
 inline constexpr std::string_view kDesignFormat = "hscot-queries-design";
+inline constexpr std::string_view kLearnedFormat = "hscot-learned";
 inline constexpr int kQueriesVersion = 1;
 
 /// The choices of a comparison, in their file spelling.
@@ -78,11 +81,19 @@ struct QuerySet {
   std::vector<QueryEnvironment> environments;
   std::vector<Query> queries;
 
-  /// The environment a query refers to; throws std::invalid_argument when there is none.
+  /// The environment a query refers to, and its position in `environments`; throw std::invalid_argument when there
+  /// is none.
   [[nodiscard]] const QueryEnvironment& environmentOf(const Query& query) const;
+  [[nodiscard]] std::size_t environmentPosition(const Query& query) const;
   /// The query with this id, or nullptr.
   [[nodiscard]] const Query* find(std::string_view id) const;
 };
+
+/// The query environments as a family sharing the reward `w` (any d-vector: w*, or an estimate ŵ), and that family
+/// solved (one SolvedEnvironment per entry of `environments`, in order; threads = 0 uses every core).
+[[nodiscard]] EnvironmentFamily queryFamily(const std::vector<QueryEnvironment>& environments, const Vector& w);
+[[nodiscard]] std::vector<SolvedEnvironment> solveQueryEnvironments(const std::vector<QueryEnvironment>& environments,
+                                                                    const Vector& w, unsigned threads);
 
 /// An answer, as an answers file holds it.
 struct QueryAnswer {

@@ -11,6 +11,9 @@
 
 namespace hscot {
 
+/// The first keys of every file of a queries folder: {"format": format, "version": 1, "export_id": exportId}.
+[[nodiscard]] nlohmann::ordered_json queriesFileHeader(std::string_view format, const std::string& exportId);
+
 /// queries.json; computes the export id from the other contents (and stores it in the returned JSON only).
 [[nodiscard]] nlohmann::ordered_json queriesJson(const QuerySet& set);
 /// The export id queriesJson records for `set` (16 hex digits).

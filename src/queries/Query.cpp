@@ -1,0 +1,48 @@
+// Queries, answers and the query set's lookups (include/hscot/queries/Query.hpp).
+
+#include "hscot/queries/Query.hpp"
+
+#include "hscot/core/Error.hpp"
+
+namespace hscot {
+
+std::string_view queryPrompt(Modality modality) {
+  switch (modality) {
+    case Modality::Demonstration: return "What would you do here?";
+    case Modality::Comparison: return "Which is better?";
+    case Modality::EStop: return "Where would you stop this?";
+    case Modality::Correction: return "Improve this";
+  }
+  return "";
+}
+
+std::size_t QuerySet::environmentPosition(const Query& query) const {
+  for (std::size_t i = 0; i < environments.size(); ++i)
+    if (environments[i].environment == query.environment) return i;
+  throwInvalid("query {}: environment {} is not in the file's environments", query.id, query.environment);
+}
+
+const QueryEnvironment& QuerySet::environmentOf(const Query& query) const {
+  return environments[environmentPosition(query)];
+}
+
+const Query* QuerySet::find(std::string_view id) const {
+  for (const Query& q : queries)
+    if (q.id == id) return &q;
+  return nullptr;
+}
+
+EnvironmentFamily queryFamily(const std::vector<QueryEnvironment>& environments, const Vector& w) {
+  EnvironmentFamily family;
+  family.name = "queries";
+  family.trueReward = w;
+  for (const QueryEnvironment& env : environments) family.mdps.push_back(env.mdp);
+  return family;
+}
+
+std::vector<SolvedEnvironment> solveQueryEnvironments(const std::vector<QueryEnvironment>& environments,
+                                                      const Vector& w, unsigned threads) {
+  return solveFamily(queryFamily(environments, w), threads);
+}
+
+}  // namespace hscot
