@@ -41,6 +41,10 @@ struct RunOptions {
   std::string seeds;
   std::string shard;
   bool quiet = false;
+  std::string trajectories = "once";
+  [[nodiscard]] CellResultJsonOptions resultFile() const {
+    return {trajectories == "seeds" ? TrajectoryRecord::Seeds : TrajectoryRecord::Once};
+  }
 };
 
 std::string number(double value, int decimals) {
@@ -61,6 +65,7 @@ void runSweepCommand(const SweepConfig& sweep, const RunOptions& options, const 
   SweepOptions sweepOptions;
   sweepOptions.out = options.out;
   sweepOptions.only = options.only;
+  sweepOptions.resultFile = options.resultFile();
   if (!options.seeds.empty()) sweepOptions.seeds = parseSeedList(options.seeds);
   if (shard) sweepOptions.shard = *shard;
   const unsigned threads = options.threads ? *options.threads : sweep.cells.front().base.threads;
@@ -194,7 +199,7 @@ void runRunCommand(const RunOptions& options) {
   const std::filesystem::path folder = std::filesystem::path(options.out) / name;
   const std::filesystem::path file = folder / fmt::format("seed_{}.json", config.base.seed);
   writeFilesAtomically({{folder / fmt::format("seed_{}.timings.json", config.base.seed), timingsJson(result).dump(2) + "\n"},
-                        {file, toJson(result).dump() + "\n"}});
+                        {file, toJson(result, options.resultFile()).dump() + "\n"}});
   fmt::print("wrote {}\n", file.string());
 }
 
@@ -215,6 +220,10 @@ void addRunCommand(CLI::App& app) {
   run->add_option("--shard", options->shard,
                   "sweep: run only shard I of N (I/N, 0 <= I < N) of the selected cells, balanced by expected cost");
   run->add_flag("--quiet", options->quiet, "no progress line");
+  run->add_option("--trajectories", options->trajectories,
+                  "how result files record the atoms' trajectories, each once per cell: 'once' (states and actions, "
+                  "the default) or 'seeds' (rollout seeds only; docs/run.md)")
+      ->check(CLI::IsMember({"once", "seeds"}));
   run->callback([options] { runRunCommand(*options); });
 }
 

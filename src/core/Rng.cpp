@@ -29,7 +29,9 @@ std::uint64_t hashName(std::string_view name) {
 
 }  // namespace
 
-Rng::Rng(std::uint64_t rootSeed) : Rng(rootSeed, mix64(rootSeed), std::to_string(rootSeed)) {}
+Rng::Rng(std::uint64_t rootSeed) : Rng(rootSeed, mix64(rootSeed), std::string()) {}
+
+std::string Rng::path() const { return path_.empty() ? std::to_string(rootSeed_) : path_; }
 
 Rng::Rng(std::uint64_t rootSeed, std::uint64_t key, std::string path)
     : rootSeed_(rootSeed), key_(key), path_(std::move(path)) {
@@ -44,7 +46,7 @@ Rng Rng::child(std::string_view name, std::initializer_list<std::uint64_t> indic
   // key' = mix(key ⊕ mix(hash(name))), then folded with every index in order, and with the count of indices so
   // that ("a", {}) and ("a", {0}) differ.
   std::uint64_t key = mix64(key_ ^ mix64(hashName(name)));
-  std::string path = path_ + "/" + std::string(name);
+  std::string path = this->path() + "/" + std::string(name);
   if (indices.size() > 0) {
     path += "[";
     bool first = true;
@@ -59,21 +61,6 @@ Rng Rng::child(std::string_view name, std::initializer_list<std::uint64_t> indic
   key = mix64(key + indices.size());
   return Rng(rootSeed_, key, std::move(path));
 }
-
-std::uint64_t Rng::nextU64() {
-  // xoshiro256** 1.0 (Blackman & Vigna 2018).
-  const std::uint64_t result = std::rotl(state_[1] * 5, 7) * 9;
-  const std::uint64_t t = state_[1] << 17;
-  state_[2] ^= state_[0];
-  state_[3] ^= state_[1];
-  state_[1] ^= state_[2];
-  state_[0] ^= state_[3];
-  state_[2] ^= t;
-  state_[3] = std::rotl(state_[3], 45);
-  return result;
-}
-
-double Rng::uniform() { return static_cast<double>(nextU64() >> 11) * 0x1.0p-53; }
 
 double Rng::uniform(double lo, double hi) {
   if (!(lo <= hi) || !std::isfinite(hi - lo)) throwInvalid("Rng::uniform: need finite lo ≤ hi, got [{}, {})", lo, hi);

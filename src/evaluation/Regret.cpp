@@ -67,6 +67,27 @@ Vector stateRegret(const Mdp& mdp, const Vector& optimal, const Vector& values, 
   return regret;
 }
 
+/// V_0 for value iteration under ŵ: V_0(s) = max_a ŵ·ψ*(s,a), where ψ* are the successor features of the
+/// tie-averaged w*-optimal policy π* (solved.successorFeatures). ŵ·ψ*(s,a) = Q^{π*}_ŵ(s,a) ≤ Q*_ŵ(s,a), so V_0 ≤ V*_ŵ,
+/// with equality when π* is also ŵ-optimal — the usual case for a well-taught ŵ, where the sweeps stop after a few
+/// hundred sweeps instead of the ≈ log(R/ε)/(1−γ) a cold start needs. The stopping rule bounds the error whatever V_0
+/// is (mdp/ValueIteration.hpp), so the start changes only how many sweeps are made. Zeros when ψ* is absent.
+Vector warmStartValues(const Mdp& mdp, const SolvedEnvironment& solved, const Vector& learnedReward) {
+  const SuccessorFeatures& psi = solved.successorFeatures;
+  const int S = mdp.numStates();
+  const int A = mdp.numActions();
+  Vector start = Vector::Zero(S);
+  if (psi.numActions != A || psi.action.rows() != static_cast<Eigen::Index>(S) * A ||
+      psi.action.cols() != learnedReward.size())
+    return start;
+  const Vector q = psi.action * learnedReward;
+  for (StateId s = 0; s < S; ++s) {
+    if (mdp.isTerminal(s)) continue;
+    start(s) = q.segment(static_cast<Eigen::Index>(s) * A, A).maxCoeff();
+  }
+  return start.allFinite() ? start : Vector(Vector::Zero(S));
+}
+
 }  // namespace
 
 RegretResult evaluateRegret(const Mdp& mdp, const SolvedEnvironment& solved, const Vector& trueReward,
@@ -83,9 +104,13 @@ RegretResult evaluateRegret(const Mdp& mdp, const SolvedEnvironment& solved, con
   const Vector& optimal = solved.optimal.values;
 
   // π(ŵ): value iteration under ŵ, first tied action.
-  const ValueIterationResult learned = solveValueIteration(mdp, learnedReward, options.learnedSolve);
+  const ValueIterationResult learned =
+      options.warmStart
+          ? solveValueIteration(mdp, learnedReward, options.learnedSolve, warmStartValues(mdp, solved, learnedReward))
+          : solveValueIteration(mdp, learnedReward, options.learnedSolve);
   RegretResult result;
   result.learnedSolveStatus = learned.status;
+  result.learnedSolveSweeps = learned.iterations;
   result.policy.assign(static_cast<std::size_t>(S), 0);
   for (StateId s = 0; s < S; ++s) {
     if (mdp.isTerminal(s)) continue;

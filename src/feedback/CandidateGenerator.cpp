@@ -51,6 +51,8 @@ EnvironmentWork generateForEnvironment(const EnvironmentFamily& family, const So
     }
     out.modalityRange[m] = PoolRange{begin, static_cast<int>(out.atoms.size())};
   }
+  // The atoms are drawn: keep only what redraws a trajectory, so that a family's pools are never in memory together.
+  out.pool.releaseRolloutData();
   return work;
 }
 

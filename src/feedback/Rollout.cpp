@@ -21,24 +21,6 @@ StateId sampleSuccessor(const Mdp& mdp, StateId s, ActionId a, Rng& rng) {
   return last;
 }
 
-ActionId sampleUniformAction(const Mdp& mdp, Rng& rng) {
-  __extension__ using Wide = unsigned __int128;  // GCC/Clang; __extension__ keeps -Wpedantic quiet
-  const auto n = static_cast<std::uint64_t>(mdp.numActions());
-  if (n == 1) return 0;
-  // Lemire (2019), "Fast random integer generation in an interval": the high word of r·n is uniform on [0, n) once
-  // the low words below 2^64 mod n are rejected; the threshold (a division) is only formed when l < n.
-  Wide product = static_cast<Wide>(rng.nextU64()) * n;
-  auto low = static_cast<std::uint64_t>(product);
-  if (low < n) {
-    const std::uint64_t threshold = (0 - n) % n;
-    while (low < threshold) {
-      product = static_cast<Wide>(rng.nextU64()) * n;
-      low = static_cast<std::uint64_t>(product);
-    }
-  }
-  return static_cast<ActionId>(product >> 64);
-}
-
 Trajectory policyRollout(const Mdp& mdp, StateId start, int horizon, Rng& rng, const ActionChooser& chooseAction) {
   if (start < 0 || start >= mdp.numStates())
     throwInvalid("rollout in Mdp '{}': start state {} is out of range [0, {})", mdp.name(), start, mdp.numStates());

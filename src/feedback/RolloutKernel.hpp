@@ -2,8 +2,12 @@
 // Internal to src/feedback: the inner loop of randomRollout without storing the trajectory, for the pool and the
 // correction search. It draws exactly the numbers randomRollout draws (sampleUniformAction, then sampleSuccessor,
 // which draws nothing for a single successor — here read from a table) and accumulates Φ with the operations of
-// detail::accumulateFeatureCount in the same order, so its Φ and length are those of
-// randomRollout(mdp, start, horizon, rng) bit for bit (tests/feedback/TrajectoryPoolTest.cpp checks it).
+// detail::accumulateFeatureCount, so its Φ and length are those of randomRollout(mdp, start, horizon, rng) bit for
+// bit (tests/feedback/TrajectoryPoolTest.cpp checks it).
+//
+// Only the non-zero entries of φ(s') are added: for finite features φ_k(s') = 0 adds γ^t·0 = +0, and x + (+0) = x
+// for every x except −0, which Φ_k never is (it starts at +0, and a sum of finite numbers is −0 only if both terms
+// are). So skipping zeros changes no bit, and a one-hot GridWorld step costs one addition instead of d.
 
 #include "hscot/core/Rng.hpp"
 #include "hscot/feedback/Rollout.hpp"
@@ -23,14 +27,25 @@ class RolloutKernel {
         features_(mdp.features().data()),
         gamma_(mdp.gamma()),
         next_(static_cast<std::size_t>(mdp.numStates()) * actions_, -1),
-        terminal_(static_cast<std::size_t>(mdp.numStates()), 0) {
+        terminal_(static_cast<std::size_t>(mdp.numStates()), 0),
+        nonZeroBegin_(static_cast<std::size_t>(mdp.numStates()) + 1, 0) {
     for (StateId s = 0; s < mdp.numStates(); ++s) {
+      const double* row = features_ + static_cast<std::size_t>(s) * dimension_;
+      for (std::size_t k = 0; k < dimension_; ++k)
+        if (row[k] != 0.0) nonZero_.push_back({k, row[k]});
+      nonZeroBegin_[static_cast<std::size_t>(s) + 1] = nonZero_.size();
+      oneEntry_ = oneEntry_ && nonZero_.size() - nonZeroBegin_[static_cast<std::size_t>(s)] <= 1;
       terminal_[static_cast<std::size_t>(s)] = mdp.isTerminal(s) ? 1 : 0;
       for (ActionId a = 0; a < mdp.numActions(); ++a) {
         const auto successors = mdp.transitions(s, a);
         if (successors.size() == 1)
           next_[static_cast<std::size_t>(s) * actions_ + static_cast<std::size_t>(a)] = successors.front().next;
       }
+    }
+    if (oneEntry_) {
+      single_.assign(static_cast<std::size_t>(mdp.numStates()), NonZero{0, 0.0});
+      for (std::size_t s = 0; s + 1 < nonZeroBegin_.size(); ++s)
+        if (nonZeroBegin_[s + 1] > nonZeroBegin_[s]) single_[s] = nonZero_[nonZeroBegin_[s]];
     }
   }
 
@@ -41,23 +56,35 @@ class RolloutKernel {
 
   /// Draws one random rollout; phi[0..d) receives Φ.
   Outcome run(StateId start, int horizon, Rng& rng, double* phi) const {
+    return oneEntry_ ? walk<true>(start, horizon, rng, phi) : walk<false>(start, horizon, rng, phi);
+  }
+
+ private:
+  /// OneEntry: every φ(s) has at most one non-zero entry (one-hot features), read without a loop; a state with
+  /// none adds γ^t·0 = +0 to Φ_0, which changes no bit (see the top of the file).
+  template <bool OneEntry>
+  Outcome walk(StateId start, int horizon, Rng& rng, double* phi) const {
     for (std::size_t k = 0; k < dimension_; ++k) phi[k] = 0.0;
     double discount = 1.0;
     StateId current = start;
     int length = 0;
     while (length < horizon && terminal_[static_cast<std::size_t>(current)] == 0) {
-      const ActionId a = sampleUniformAction(mdp_, rng);
+      const ActionId a = uniformAction(actions_, rng);
       const StateId fixed = next_[static_cast<std::size_t>(current) * actions_ + static_cast<std::size_t>(a)];
       current = fixed >= 0 ? fixed : sampleSuccessor(mdp_, current, a, rng);
-      const double* entered = features_ + static_cast<std::size_t>(current) * dimension_;
-      for (std::size_t k = 0; k < dimension_; ++k) phi[k] += discount * entered[k];
+      const auto entered = static_cast<std::size_t>(current);
+      if constexpr (OneEntry) {
+        phi[single_[entered].index] += discount * single_[entered].value;
+      } else {
+        for (std::size_t j = nonZeroBegin_[entered]; j < nonZeroBegin_[entered + 1]; ++j)
+          phi[nonZero_[j].index] += discount * nonZero_[j].value;
+      }
       discount *= gamma_;
       ++length;
     }
     return {length, terminal_[static_cast<std::size_t>(current)] != 0};
   }
 
- private:
   const Mdp& mdp_;
   std::size_t actions_;
   std::size_t dimension_;
@@ -65,6 +92,14 @@ class RolloutKernel {
   double gamma_;
   std::vector<StateId> next_;  ///< the successor of (s, a) when it is unique, else −1
   std::vector<unsigned char> terminal_;
+  struct NonZero {
+    std::size_t index;
+    double value;
+  };
+  std::vector<NonZero> nonZero_;          ///< the non-zero φ_k(s), state by state
+  std::vector<std::size_t> nonZeroBegin_;  ///< state s's entries are nonZero_[begin[s], begin[s + 1])
+  bool oneEntry_ = true;
+  std::vector<NonZero> single_;  ///< when oneEntry_: state s's entry, or {0, 0.0}
 };
 
 }  // namespace hscot::detail

@@ -26,10 +26,11 @@ TrajectoryPool TrajectoryPool::build(const Mdp& mdp, const Vector& trueReward, c
   TrajectoryPool pool;
   pool.mdp_ = std::make_shared<const Mdp>(mdp);
   pool.options_ = options;
+  pool.stream_ = std::make_shared<const Rng>(poolStream);
+  pool.size_ = static_cast<int>(total);
   const auto n = static_cast<std::size_t>(total);
   const auto d = static_cast<std::size_t>(mdp.featureDim());
   pool.seeds_.reserve(n);
-  pool.starts_.reserve(n);
   pool.lengths_.reserve(n);
   pool.ended_.reserve(n);
   pool.rangeByState_.assign(static_cast<std::size_t>(mdp.numStates()), PoolRange{});
@@ -49,7 +50,6 @@ TrajectoryPool TrajectoryPool::build(const Mdp& mdp, const Vector& trueReward, c
       double* phi = pool.features_.data() + static_cast<std::size_t>(index) * d;
       const detail::RolloutKernel::Outcome outcome = kernel.run(s, options.maxHorizon, rng, phi);
       pool.seeds_.push_back(seed);
-      pool.starts_.push_back(s);
       pool.lengths_.push_back(outcome.length);
       pool.ended_.push_back(outcome.endedInTerminal ? 1 : 0);
       pool.returns_(index) = detail::orderedDot(trueReward, phi);
@@ -67,6 +67,27 @@ Trajectory TrajectoryPool::trajectory(int i) const {
   if (i < 0 || i >= size()) throwInvalid("TrajectoryPool::trajectory: index {} is out of range [0, {})", i, size());
   Rng rng(rolloutSeed(i));
   return randomRollout(*mdp_, start(i), options_.maxHorizon, rng);
+}
+
+std::uint64_t TrajectoryPool::rolloutSeed(int i) const {
+  if (!released_) return seeds_[static_cast<std::size_t>(i)];
+  const int j = i % options_.trajsPerState;
+  Rng stateStream = stream_->child("state", {static_cast<std::uint64_t>(start(i))});
+  for (int k = 0; k < j; ++k) (void)stateStream.nextU64();
+  return stateStream.nextU64();
+}
+
+void TrajectoryPool::throwReleased(const char* what) {
+  throwInvalid("TrajectoryPool::{}: the pool's rollout data was released (TrajectoryPool::releaseRolloutData)", what);
+}
+
+void TrajectoryPool::releaseRolloutData() {
+  released_ = true;
+  features_ = Matrix();
+  returns_ = Vector();
+  std::vector<std::uint64_t>().swap(seeds_);
+  std::vector<int>().swap(lengths_);
+  std::vector<unsigned char>().swap(ended_);
 }
 
 PoolRange TrajectoryPool::byStart(StateId s) const {

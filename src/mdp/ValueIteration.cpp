@@ -84,7 +84,15 @@ std::vector<std::vector<ActionId>> optimalActionsFromQ(const Mdp& mdp, const Mat
 }
 
 ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const ValueIterationOptions& options) {
+  return solveValueIteration(mdp, w, options, Vector::Zero(mdp.numStates()));
+}
+
+ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const ValueIterationOptions& options,
+                                         const Vector& initialValues) {
   requireRewardWeights(mdp, w, "solveValueIteration");
+  requireEqual(initialValues.size(), static_cast<Eigen::Index>(mdp.numStates()),
+               "solveValueIteration: size of the initial values vs S");
+  if (!initialValues.allFinite()) throwInvalid("solveValueIteration: the initial values have a non-finite entry");
   if (!(options.epsilon > 0.0)) throwInvalid("solveValueIteration: epsilon must be positive, got {}", options.epsilon);
   if (!(options.tieTolerance >= 0.0))
     throwInvalid("solveValueIteration: tieTolerance must be non-negative, got {}", options.tieTolerance);
@@ -100,6 +108,7 @@ ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const 
 
   std::vector<double> v(S, 0.0);
   std::vector<double> vNext(S, 0.0);
+  for (const StateId s : flat.states) v[static_cast<std::size_t>(s)] = initialValues(s);  // V(terminal) stays 0
   ValueIterationResult result;
   result.status = SolveStatus::IterationLimit;
   for (int k = 1; k <= options.maxIterations; ++k) {

@@ -7,7 +7,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
 #include <set>
+#include <utility>
 
 namespace hscot {
 
@@ -62,6 +64,40 @@ Json learnerResultJson(const LearnerResult& learned, std::size_t rows) {
 
 namespace {
 
+/// The trajectories the atoms of a cell refer to, each stored once, numbered in order of first reference (methods in
+/// the result's order, atoms in D's order, a payload's pool indices ascending).
+class TrajectoryTable {
+ public:
+  TrajectoryTable(const CellResult& cell, TrajectoryRecord record) : cell_(cell), record_(record) {}
+
+  /// The id of trajectory `poolIndex` of training position `environment`, stored on first use.
+  int idOf(int environment, int poolIndex) {
+    const auto [it, inserted] = ids_.try_emplace({environment, poolIndex}, static_cast<int>(entries_.size()));
+    if (inserted) {
+      const EnvironmentCandidates& env = cell_.candidates.environments[static_cast<std::size_t>(environment)];
+      Json entry;
+      entry["environment"] = env.familyIndex;
+      entry["pool_index"] = poolIndex;
+      entry["seed"] = env.pool.rolloutSeed(poolIndex);
+      if (record_ == TrajectoryRecord::Once) {
+        const Trajectory t = env.pool.trajectory(poolIndex);
+        const Json path = trajectoryJson(t.states(), t.actions());
+        for (const auto& [key, value] : path.items()) entry[key] = value;
+      }
+      entries_.push_back(std::move(entry));
+    }
+    return it->second;
+  }
+
+  [[nodiscard]] Json take() { return std::move(entries_); }
+
+ private:
+  const CellResult& cell_;
+  TrajectoryRecord record_;
+  std::map<std::pair<int, int>, int> ids_;
+  Json entries_ = Json::array();
+};
+
 /// Family indices of training positions.
 std::vector<int> toFamilyIndices(const std::vector<int>& training, const TrainTestSplit& split) {
   std::vector<int> out;
@@ -70,7 +106,7 @@ std::vector<int> toFamilyIndices(const std::vector<int>& training, const TrainTe
   return out;
 }
 
-Json runJson(const MethodRun& run, const CellResult& cell) {
+Json runJson(const MethodRun& run, const CellResult& cell, TrajectoryTable& trajectories) {
   Json out;
   const std::vector<int> used = environmentsUsed(run.teaching);
   out["num_atoms"] = run.teaching.size();
@@ -121,14 +157,11 @@ Json runJson(const MethodRun& run, const CellResult& cell) {
     a["atom"] = chosen.atom;
     std::set<int> referenced;
     a["payload"] = payloadJson(atom.payload, referenced);
-    Json trajectories = Json::array();
-    for (const int index : referenced) {
-      const Trajectory t = env.pool.trajectory(index);
-      Json tj = trajectoryJson(t.states(), t.actions());
-      tj["pool_index"] = index;
-      trajectories.push_back(std::move(tj));
+    if (!referenced.empty()) {
+      Json ids = Json::array();
+      for (const int index : referenced) ids.push_back(trajectories.idOf(chosen.environment, index));
+      a["trajectory_ids"] = std::move(ids);
     }
-    if (!trajectories.empty()) a["trajectories"] = std::move(trajectories);
     Json rows = Json::array();
     for (const Vector& row : atom.rows) rows.push_back(vectorJson(row));
     a["rows"] = rows;
@@ -176,13 +209,15 @@ Json cellConfigJson(const CellConfig& config) {
 }
 
 std::string cellConfigHash(const CellConfig& config) {
-  // FNV-1a (64 bit) of the version, the cell, the seed and the config echo: any change of a setting or of hscot
-  // changes it.
-  return contentDigest(fmt::format("{}\n{}\n{}\n{}", HSCOT_VERSION, cellName(config), config.base.seed,
-                                   cellConfigJson(config).dump()));
+  // FNV-1a (64 bit) of the version, the layout of the result file, the cell, the seed and the config echo: any change
+  // of a setting, of hscot or of the file's layout changes it, so a resumed folder never mixes layouts. Layout 2:
+  // trajectories stored once per cell (the "trajectories" list).
+  constexpr int kResultLayout = 2;
+  return contentDigest(fmt::format("{}\nlayout {}\n{}\n{}\n{}", HSCOT_VERSION, kResultLayout, cellName(config),
+                                   config.base.seed, cellConfigJson(config).dump()));
 }
 
-Json toJson(const CellResult& result) {
+Json toJson(const CellResult& result, const CellResultJsonOptions& options) {
   const CellConfig& config = result.config;
   Json out;
   out["job"] = "run";
@@ -229,19 +264,22 @@ Json toJson(const CellResult& result) {
   }
   out["candidates"] = candidates;
 
+  TrajectoryTable trajectories(result, options.trajectories);
   Json methodResults;
   for (const MethodResult& method : result.methods) {
     Json m;
     m["summary"] = summaryJson(summarize(method));
     if (method.repeated) {
       Json trials = Json::array();
-      for (const MethodRun& run : method.runs) trials.push_back(runJson(run, result));
+      for (const MethodRun& run : method.runs) trials.push_back(runJson(run, result, trajectories));
       m["trials"] = std::move(trials);
     } else {
-      m["result"] = runJson(method.runs.front(), result);
+      m["result"] = runJson(method.runs.front(), result, trajectories);
     }
     methodResults[method.method] = std::move(m);
   }
+  out["trajectory_record"] = std::string(toString(options.trajectories));
+  out["trajectories"] = trajectories.take();
   out["methods"] = std::move(methodResults);
   return out;
 }

@@ -158,7 +158,7 @@ SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
       timings.replace_extension(".timings.json");
       // Both or neither; the result file last, since it marks the cell as done.
       writeFilesAtomically({{timings, timingsJson(cellResult).dump(2) + "\n"},
-                            {outcome.file, toJson(cellResult).dump() + "\n"}});
+                            {outcome.file, toJson(cellResult, options.resultFile).dump() + "\n"}});
     } catch (const std::exception& error) {
       const std::lock_guard<std::mutex> lock(failureMutex);
       if (failure.empty()) failure = fmt::format("cell {} seed {}: {}", outcome.cell, outcome.seed, error.what());

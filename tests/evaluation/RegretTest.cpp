@@ -132,6 +132,35 @@ TEST(Regret, NonNegativeAndWorstTieAtLeastFirstIndexOnRandomMdps) {
   }
 }
 
+TEST(Regret, WarmStartGivesTheColdStartsPoliciesAndRegretsInFewerSweeps) {
+  // ŵ = w* (π* is ŵ-optimal: the warm start is the answer), ŵ near w*, and far from it.
+  for (const char* name : {"gridworld", "lavaworld"}) {
+    SCOPED_TRACE(name);
+    const auto& fixture = testing::registryFixture(name);
+    const Vector& wStar = fixture.family.trueReward;
+    Rng rng = Rng(7).child("warm-start", {static_cast<std::uint64_t>(name[0])});
+    const Vector noise = randomWeights(rng, static_cast<int>(wStar.size()));
+    RegretOptions cold;
+    cold.warmStart = false;
+    long warmSweeps = 0;
+    long coldSweeps = 0;
+    for (const Vector& wHat : {Vector(wStar), Vector(wStar + 0.05 * noise), Vector(noise)}) {
+      const RegretSummary warm = evaluateRegrets(fixture.family, fixture.solved, fixture.allEnvironments, wHat, {}, 1);
+      const RegretSummary plain =
+          evaluateRegrets(fixture.family, fixture.solved, fixture.allEnvironments, wHat, cold, 1);
+      for (std::size_t k = 0; k < warm.results.size(); ++k) {
+        EXPECT_EQ(warm.results[k].policy, plain.results[k].policy) << "environment " << k;
+        EXPECT_EQ(warm.results[k].worstPolicy, plain.results[k].worstPolicy) << "environment " << k;
+        EXPECT_EQ(warm.results[k].regret, plain.results[k].regret) << "environment " << k;
+        EXPECT_EQ(warm.results[k].worstTieRegret, plain.results[k].worstTieRegret) << "environment " << k;
+        warmSweeps += warm.results[k].learnedSolveSweeps;
+        coldSweeps += plain.results[k].learnedSolveSweeps;
+      }
+    }
+    EXPECT_LE(warmSweeps, coldSweeps);
+  }
+}
+
 TEST(Regret, FirstIndexRegretIsThatOfTheGreedyPolicy) {
   Rng rng = Rng(testing::testSeeds(1).front()).child("regret-greedy");
   const Mdp mdp = testing::randomMdp(rng);

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace hscot {
 namespace {
@@ -135,7 +136,10 @@ TEST(CandidateGenerator, SameSeedSameAtomsWithOneOrTwoThreads) {
     ASSERT_EQ(one.environments.size(), two.environments.size());
     for (std::size_t i = 0; i < one.environments.size(); ++i) {
       expectSameAtoms(one.environments[i].atoms, two.environments[i].atoms);
-      EXPECT_EQ(one.environments[i].pool.features(), two.environments[i].pool.features());
+      const TrajectoryPool& a = one.environments[i].pool;
+      const TrajectoryPool& b = two.environments[i].pool;
+      ASSERT_EQ(a.size(), b.size());
+      for (int t = 0; t < a.size(); t += 7) EXPECT_EQ(a.rolloutSeed(t), b.rolloutSeed(t)) << "trajectory " << t;
     }
     EXPECT_EQ(one.atoms, two.atoms);
     EXPECT_EQ(one.rows, two.rows);
@@ -201,7 +205,16 @@ TEST(CandidateGenerator, UsesTheDocumentedStreams) {
   const Rng root(seed);
   const TrajectoryPool pool =
       TrajectoryPool::build(mdp, w, {settings.trajsPerState, settings.maxHorizon}, root.child("pool", {k}));
-  EXPECT_EQ(pool.features(), env.pool.features());
+  // The generator's pool is this one with its rollout data released: the same seeds (redrawn from the state
+  // streams), hence the same trajectories.
+  EXPECT_FALSE(env.pool.hasRolloutData());
+  ASSERT_EQ(pool.size(), env.pool.size());
+  for (int t = 0; t < pool.size(); ++t) {
+    EXPECT_EQ(pool.rolloutSeed(t), env.pool.rolloutSeed(t)) << "trajectory " << t;
+    EXPECT_EQ(pool.start(t), env.pool.start(t)) << "trajectory " << t;
+  }
+  EXPECT_EQ(pool.length(pool.size() - 1), env.pool.length(pool.size() - 1));
+  EXPECT_THROW((void)env.pool.features(), std::invalid_argument);
   auto stream = [&](Modality m) { return root.child("feedback", {k, static_cast<std::uint64_t>(m)}); };
   Rng demo = stream(Modality::Demonstration);
   expectSameAtoms(env.atomsOf(Modality::Demonstration),

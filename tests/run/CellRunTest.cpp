@@ -5,13 +5,17 @@
 #include "hscot/constraints/Universe.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/env/TwoMdpExample.hpp"
+#include "hscot/feedback/Rollout.hpp"
 #include "hscot/lp/LpBackends.hpp"
 #include "hscot/results/CellResultJson.hpp"
 #include "hscot/teaching/Hscot.hpp"
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
+#include <utility>
+#include <vector>
 
 namespace hscot {
 namespace {
@@ -98,6 +102,57 @@ TEST(CellRun, SameSeedGivesByteIdenticalJsonAtOneAndTwoThreads) {
   CellConfig other = smallCellConfig("gridworld", 2);
   other.base.seed = 1338;
   EXPECT_NE(toJson(runCell(other)).dump(), two);
+}
+
+TEST(CellRun, ResultFileStoresEachTrajectoryOnceAndItsSeedRedrawsIt) {
+  const CellResult result = runCell(smallCellConfig("gridworld", 2));
+  const nlohmann::ordered_json full = toJson(result);
+  const nlohmann::ordered_json seeds = toJson(result, {TrajectoryRecord::Seeds});
+  EXPECT_EQ(full.at("trajectory_record"), "once");
+  EXPECT_EQ(seeds.at("trajectory_record"), "seeds");
+  const auto& table = full.at("trajectories");
+  ASSERT_EQ(table.size(), seeds.at("trajectories").size());
+  ASSERT_GT(table.size(), 0U);
+  std::map<int, int> trainingPosition;  // family index → position among the training environments
+  for (std::size_t k = 0; k < result.split.training.size(); ++k)
+    trainingPosition[result.split.training[k]] = static_cast<int>(k);
+  std::set<std::pair<int, int>> stored;
+  for (std::size_t id = 0; id < table.size(); ++id) {
+    const auto& entry = table[id];
+    const int environment = entry.at("environment").get<int>();
+    const int poolIndex = entry.at("pool_index").get<int>();
+    EXPECT_TRUE(stored.insert({environment, poolIndex}).second) << "trajectory " << id << " stored twice";
+    const TrajectoryPool& pool =
+        result.candidates.environments[static_cast<std::size_t>(trainingPosition.at(environment))].pool;
+    // The seed redraws exactly the stored states and actions; the seeds-only file has the same entry without them.
+    const std::uint64_t seed = entry.at("seed").get<std::uint64_t>();
+    EXPECT_EQ(seed, pool.rolloutSeed(poolIndex));
+    Rng rng(seed);
+    const Trajectory redrawn = randomRollout(pool.mdp(), pool.start(poolIndex), pool.options().maxHorizon, rng);
+    EXPECT_EQ(entry.at("states").get<std::vector<StateId>>(), redrawn.states()) << "trajectory " << id;
+    EXPECT_EQ(entry.at("actions").get<std::vector<ActionId>>(), redrawn.actions()) << "trajectory " << id;
+    const auto& lean = seeds.at("trajectories")[id];
+    EXPECT_EQ(lean.at("seed"), entry.at("seed"));
+    EXPECT_FALSE(lean.contains("states"));
+  }
+  // Every atom's ids name trajectories of its own environment, and every stored one is named by some atom.
+  std::set<std::size_t> named;
+  for (const auto& [name, method] : full.at("methods").items()) {
+    const std::vector<nlohmann::ordered_json> runs =
+        method.contains("trials") ? method.at("trials").get<std::vector<nlohmann::ordered_json>>()
+                                  : std::vector<nlohmann::ordered_json>{method.at("result")};
+    for (const auto& run : runs)
+      for (const auto& atom : run.at("atoms")) {
+        EXPECT_FALSE(atom.contains("trajectories")) << name;
+        for (const auto& id : atom.value("trajectory_ids", nlohmann::ordered_json::array())) {
+          const auto i = id.get<std::size_t>();
+          ASSERT_LT(i, table.size()) << name;
+          EXPECT_EQ(table[i].at("environment"), atom.at("environment")) << name;
+          named.insert(i);
+        }
+      }
+  }
+  EXPECT_EQ(named.size(), table.size());
 }
 
 TEST(CellRun, NoisyTeachersEveryLearnerAndSingleFlipsAreThreadIndependent) {

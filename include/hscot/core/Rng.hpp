@@ -8,6 +8,7 @@
 // whichever thread computed it. The generator is xoshiro256** seeded through SplitMix64; all distributions are
 // implemented here (not by <random>), so the numbers are the same with every standard library.
 
+#include <bit>
 #include <cstdint>
 #include <initializer_list>
 #include <span>
@@ -28,12 +29,22 @@ class Rng {
 
   [[nodiscard]] std::uint64_t rootSeed() const { return rootSeed_; }
   /// "root/name[i,j]/..." — for messages and debugging.
-  [[nodiscard]] const std::string& path() const { return path_; }
+  [[nodiscard]] std::string path() const;
 
-  /// 64 uniformly random bits.
-  std::uint64_t nextU64();
+  /// 64 uniformly random bits: xoshiro256** 1.0 (Blackman & Vigna 2018). Inline: rollouts draw one per step.
+  std::uint64_t nextU64() {
+    const std::uint64_t result = std::rotl(state_[1] * 5, 7) * 9;
+    const std::uint64_t t = state_[1] << 17;
+    state_[2] ^= state_[0];
+    state_[3] ^= state_[1];
+    state_[1] ^= state_[2];
+    state_[0] ^= state_[3];
+    state_[2] ^= t;
+    state_[3] = std::rotl(state_[3], 45);
+    return result;
+  }
   /// Uniform on [0, 1) with 53 random bits.
-  double uniform();
+  double uniform() { return static_cast<double>(nextU64() >> 11) * 0x1.0p-53; }
   /// Uniform on [lo, hi); lo == hi returns lo.
   double uniform(double lo, double hi);
   /// Uniform integer in [0, n), unbiased; n > 0.
@@ -61,7 +72,7 @@ class Rng {
 
   std::uint64_t rootSeed_;
   std::uint64_t key_;  ///< identity of the stream; children derive from it
-  std::string path_;
+  std::string path_;   ///< empty for a root stream, whose path is its seed (formatted on demand: no allocation)
   std::uint64_t state_[4];
   bool hasSpareNormal_ = false;
   double spareNormal_ = 0.0;

@@ -62,6 +62,9 @@ struct RegretOptions {
   LinearSolveOptions evaluation;       ///< exact policy evaluation under w*
   bool worstCaseTies = true;           ///< compute worstTieRegret (one exact evaluation per policy-iteration step)
   int maxPolicyIterations = 10'000;    ///< cap of the worst-case policy iteration
+  /// Start value iteration under ŵ from max_a ŵ·ψ*(s,a) (the w*-optimal policy's values under ŵ) instead of 0: the
+  /// same answer to the stopping tolerance in fewer sweeps (src/evaluation/Regret.cpp). Off: the cold start.
+  bool warmStart = true;
 };
 
 struct RegretResult {
@@ -76,6 +79,7 @@ struct RegretResult {
   SolveStatus learnedSolveStatus = SolveStatus::Converged;  ///< value iteration under ŵ
   SolveStatus worstCaseStatus = SolveStatus::Converged;     ///< IterationLimit if policy iteration hit its cap
   int policyIterations = 0;  ///< improvement steps of the worst-case policy iteration
+  int learnedSolveSweeps = 0;  ///< sweeps of the value iteration under ŵ
 };
 
 /// Regret of ŵ in one environment. `solved` must be the solution of `mdp` under `trueReward` (solveFamily). Throws

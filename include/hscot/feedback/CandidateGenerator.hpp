@@ -44,7 +44,7 @@ using ModalityCounts = PerModality<std::size_t>;
 struct EnvironmentCandidates {
   int environment = 0;                       ///< position in trainingEnvironments (= Atom::environment)
   int familyIndex = 0;                       ///< index of the MDP in the family
-  TrajectoryPool pool;                       ///< empty when no requested modality needed it
+  TrajectoryPool pool;  ///< empty when no requested modality needed it; its rollout data released (redraws only)
   std::vector<Atom> atoms;                   ///< demonstrations, then comparisons, E-stops, corrections
   PerModality<int> queries{};              ///< per modality: the budget share (demonstrations: 0, not budgeted)
   PerModality<PoolRange> modalityRange{};  ///< per modality: its block of `atoms`

@@ -25,8 +25,28 @@ namespace hscot {
 
 /// a ~ U{0..A−1}, exactly uniform, by Lemire's multiply-and-shift: a = ⌊r·A / 2^64⌋ for r = Rng::nextU64(),
 /// rejecting the (2^64 mod A) low products (never for A a power of two; in general with probability < A/2^64).
-/// Unlike Rng::below it needs no division: this is the inner loop of the trajectory pool. None drawn when A = 1.
-[[nodiscard]] ActionId sampleUniformAction(const Mdp& mdp, Rng& rng);
+/// Unlike Rng::below it needs no division: this is the inner loop of the trajectory pool (inline for it). None
+/// drawn when A = 1. `uniformAction(A, rng)` is the same draw for a known A ≥ 1.
+[[nodiscard]] inline ActionId uniformAction(std::uint64_t numActions, Rng& rng) {
+  __extension__ using Wide = unsigned __int128;  // GCC/Clang; __extension__ keeps -Wpedantic quiet
+  const std::uint64_t n = numActions;
+  if (n == 1) return 0;
+  // Lemire (2019), "Fast random integer generation in an interval": the high word of r·n is uniform on [0, n) once
+  // the low words below 2^64 mod n are rejected; the threshold (a division) is only formed when l < n.
+  Wide product = static_cast<Wide>(rng.nextU64()) * n;
+  auto low = static_cast<std::uint64_t>(product);
+  if (low < n) [[unlikely]] {
+    const std::uint64_t threshold = (0 - n) % n;
+    while (low < threshold) {
+      product = static_cast<Wide>(rng.nextU64()) * n;
+      low = static_cast<std::uint64_t>(product);
+    }
+  }
+  return static_cast<ActionId>(product >> 64);
+}
+[[nodiscard]] inline ActionId sampleUniformAction(const Mdp& mdp, Rng& rng) {
+  return uniformAction(static_cast<std::uint64_t>(mdp.numActions()), rng);
+}
 
 /// Chooses a_t at a non-terminal state.
 using ActionChooser = std::function<ActionId(StateId state, Rng& rng)>;

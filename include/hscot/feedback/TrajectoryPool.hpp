@@ -55,18 +55,26 @@ class TrajectoryPool {
                                             const TrajectoryPoolOptions& options, const Rng& poolStream);
 
   /// n, the number of trajectories.
-  [[nodiscard]] int size() const { return static_cast<int>(starts_.size()); }
-  [[nodiscard]] bool empty() const { return starts_.empty(); }
-  [[nodiscard]] int featureDim() const { return static_cast<int>(features_.cols()); }
+  [[nodiscard]] int size() const { return size_; }
+  [[nodiscard]] bool empty() const { return size_ == 0; }
+  [[nodiscard]] int featureDim() const { return mdp_ ? mdp_->featureDim() : 0; }
   [[nodiscard]] const TrajectoryPoolOptions& options() const { return options_; }
   /// The MDP the pool was drawn in (a copy); throws for an empty pool.
   [[nodiscard]] const Mdp& mdp() const;
 
-  [[nodiscard]] StateId start(int i) const { return starts_[static_cast<std::size_t>(i)]; }
-  [[nodiscard]] int length(int i) const { return lengths_[static_cast<std::size_t>(i)]; }
-  [[nodiscard]] bool endedInTerminal(int i) const { return ended_[static_cast<std::size_t>(i)] != 0; }
-  /// σ_i: trajectory i is randomRollout(mdp(), start(i), options().maxHorizon, Rng(σ_i)).
-  [[nodiscard]] std::uint64_t rolloutSeed(int i) const { return seeds_[static_cast<std::size_t>(i)]; }
+  [[nodiscard]] StateId start(int i) const {
+    return startStates_[static_cast<std::size_t>(i / options_.trajsPerState)];
+  }
+  /// L_i and whether τ_i entered a terminal (redrawn once the rollout data is released).
+  [[nodiscard]] int length(int i) const {
+    return released_ ? trajectory(i).length() : lengths_[static_cast<std::size_t>(i)];
+  }
+  [[nodiscard]] bool endedInTerminal(int i) const {
+    return released_ ? trajectory(i).endedInTerminal() : ended_[static_cast<std::size_t>(i)] != 0;
+  }
+  /// σ_i: trajectory i is randomRollout(mdp(), start(i), options().maxHorizon, Rng(σ_i)). (Once the rollout data is
+  /// released, σ_i is drawn again from the state's stream: j + 1 numbers for the j-th rollout of its state.)
+  [[nodiscard]] std::uint64_t rolloutSeed(int i) const;
   /// Trajectory i, redrawn from its seed (O(L_i)). Throws for an index out of range.
   [[nodiscard]] Trajectory trajectory(int i) const;
   /// s_0..s_L of trajectory i (redrawn; use trajectory(i) when both states and actions are needed).
@@ -74,12 +82,24 @@ class TrajectoryPool {
   /// a_0..a_{L−1} of trajectory i (redrawn).
   [[nodiscard]] std::vector<ActionId> actions(int i) const { return trajectory(i).actions(); }
 
-  /// n × d, row i = Φ(τ_i).
-  [[nodiscard]] const Matrix& features() const { return features_; }
-  [[nodiscard]] auto feature(int i) const { return features_.row(i); }
+  /// n × d, row i = Φ(τ_i). These two need the rollout data (they throw once it is released).
+  [[nodiscard]] const Matrix& features() const {
+    if (released_) throwReleased("features");
+    return features_;
+  }
+  [[nodiscard]] auto feature(int i) const { return features().row(i); }
   /// R_i = w*·Φ(τ_i).
-  [[nodiscard]] const Vector& returns() const { return returns_; }
-  [[nodiscard]] double returnOf(int i) const { return returns_(i); }
+  [[nodiscard]] const Vector& returns() const {
+    if (released_) throwReleased("returns");
+    return returns_;
+  }
+  [[nodiscard]] double returnOf(int i) const { return returns()(i); }
+
+  /// Frees Φ, R, σ, L and the end flags of every trajectory (about 8d + 25 bytes each), keeping what redraws them:
+  /// the MDP, the options and the pool's stream. The candidate generator calls it once an environment's atoms are
+  /// drawn, so a family's pools never sit in memory together (docs/performance.md "Large families").
+  void releaseRolloutData();
+  [[nodiscard]] bool hasRolloutData() const { return !released_; }
 
   /// The pool indices of the rollouts that start at s (empty for terminal or unknown states), in pool order.
   [[nodiscard]] PoolRange byStart(StateId s) const;
@@ -87,10 +107,14 @@ class TrajectoryPool {
   [[nodiscard]] const std::vector<StateId>& startStates() const { return startStates_; }
 
  private:
+  [[noreturn]] static void throwReleased(const char* what);
+
   std::shared_ptr<const Mdp> mdp_;
   TrajectoryPoolOptions options_;
+  std::shared_ptr<const Rng> stream_;  ///< poolStream of build()
+  int size_ = 0;
+  bool released_ = false;
   std::vector<std::uint64_t> seeds_;     ///< σ_i
-  std::vector<StateId> starts_;          ///< s_0 of each trajectory
   std::vector<int> lengths_;             ///< L_i
   std::vector<unsigned char> ended_;     ///< endedInTerminal of each trajectory
   std::vector<StateId> startStates_;     ///< the non-terminal states, ascending

@@ -2,8 +2,9 @@
 // Value iteration for the entering-reward convention (mdp/Mdp.hpp):
 //   Q_k(s,a)  = Σ_s' T(s'|s,a) (w·φ(s') + γ V_k(s'))      for non-terminal s;  Q(t,·) = 0, V(t) = 0
 //   V_{k+1}(s) = max_a Q_k(s,a)
-// Synchronous (Jacobi) sweeps from V_0 = 0, stopped at the first k with ‖V_{k+1} − V_k‖∞ ≤ ε(1−γ)/γ, which bounds
-// ‖V_{k+1} − V*‖∞ ≤ ε. The returned Q is formed from the returned V.
+// Synchronous (Jacobi) sweeps from V_0 = 0 (or a given V_0), stopped at the first k with ‖V_{k+1} − V_k‖∞ ≤
+// ε(1−γ)/γ, which bounds ‖V_{k+1} − V*‖∞ ≤ γ/(1−γ)·‖V_{k+1} − V_k‖∞ ≤ ε whatever V_0 was (the Bellman operator is
+// a γ-contraction). The returned Q is formed from the returned V.
 
 #include "hscot/core/Status.hpp"
 #include "hscot/core/Tolerances.hpp"
@@ -32,6 +33,11 @@ struct ValueIterationResult {
 /// Solves the MDP for reward weights w (d entries). Throws std::invalid_argument on bad w or options.
 [[nodiscard]] ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w,
                                                        const ValueIterationOptions& options = {});
+/// The same from V_0 = `initialValues` (S finite entries; those of terminal states are ignored, V(t) = 0). A V_0
+/// near the answer saves sweeps: regret evaluation starts from the values of the w*-optimal policy under ŵ.
+[[nodiscard]] ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w,
+                                                       const ValueIterationOptions& options,
+                                                       const Vector& initialValues);
 
 /// The optimal actions of every state given Q (ties within `tieTolerance`); empty lists at terminals.
 [[nodiscard]] std::vector<std::vector<ActionId>> optimalActionsFromQ(const Mdp& mdp, const Matrix& q,

@@ -10,10 +10,27 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <string_view>
 
 namespace hscot {
 
-[[nodiscard]] nlohmann::ordered_json toJson(const CellResult& result);
+/// How the trajectories the atoms refer to are recorded (docs/run.md "Trajectories"). Either way each one is stored
+/// once per cell, in the top-level "trajectories" list, with its environment, pool index and rollout seed σ; atoms
+/// name theirs by position in it ("trajectory_ids").
+enum class TrajectoryRecord {
+  Once,   ///< with its states and actions: the full record (the default)
+  Seeds,  ///< without them: the smallest file; TrajectoryPool::trajectory redraws each from (MDP, start, σ)
+};
+
+[[nodiscard]] constexpr std::string_view toString(TrajectoryRecord record) {
+  return record == TrajectoryRecord::Once ? "once" : "seeds";
+}
+
+struct CellResultJsonOptions {
+  TrajectoryRecord trajectories = TrajectoryRecord::Once;
+};
+
+[[nodiscard]] nlohmann::ordered_json toJson(const CellResult& result, const CellResultJsonOptions& options = {});
 
 /// The config as recorded in the result file: family, seed-independent settings, methods, learner, evaluation.
 /// (The seed is recorded beside it.)

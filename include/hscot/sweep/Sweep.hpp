@@ -16,6 +16,7 @@
 // writes the same manifest and `hscot report` can tell which cells of the sweep are missing.
 
 #include "hscot/config/SweepConfig.hpp"
+#include "hscot/results/CellResultJson.hpp"
 #include "hscot/sweep/SweepShard.hpp"
 
 #include <filesystem>
@@ -31,6 +32,7 @@ struct SweepOptions {
   std::string only;                     ///< glob on cell names ('*' and '?'); empty = all
   std::vector<std::uint64_t> seeds;     ///< empty = all
   Shard shard;                          ///< run only this shard of the selection (default 0/1: all of it)
+  CellResultJsonOptions resultFile;     ///< how the result files record trajectories
   /// Called after each cell (done, total, cell name, seed, skipped) from the worker that ran it; may be empty.
   std::function<void(std::size_t, std::size_t, const std::string&, std::uint64_t, bool)> progress;
 };

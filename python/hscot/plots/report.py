@@ -1,6 +1,6 @@
 """Figures of the experiment report (reads only the files `hscot run` and `hscot report` write).
 
-Usage: python3 -m hscot.plots.report RESULTS_DIR [--out FIGURES_DIR] [--seed S] [--high-regret R]
+Usage: python3 -m hscot.plots.report RESULTS_DIR [--out FIGURES_DIR] [--seed S] [--high-regret R] [--jobs N]
 
 From RESULTS_DIR/summary.csv (columns domain,setting,method,metric,mean,std,se,n) it draws, per domain,
   fig5_heldout_regret_<domain>.png/.svg  held-out regret, mean and standard error over seeds (paper Fig. 5);
@@ -12,7 +12,7 @@ seed present, or --seed) it draws the teaching map of every cell with grid layou
   maps_<cell>_seed<S>.png/.svg           every family member, HSCOT's environments outlined in orange, held-out
                                          ones in dashed cyan with an 'H', high-regret training ones in yellow,
                                          the per-environment HSCOT regret in each panel title.
-Written files are listed on stdout, one per line; every skipped item gets one line on stderr. Exit status 0,
+The figures are drawn --jobs at a time (default: one per core). Written files are listed on stdout, one per line; every skipped item gets one line on stderr. Exit status 0,
 2 when RESULTS_DIR is not a directory, 3 when matplotlib cannot be imported.
 """
 
@@ -409,11 +409,11 @@ def noisy_teacher(config: Dict[str, Any]) -> bool:
     return any(teachers.get(m, "rational") != "rational" for m in feedback.get("modalities") or [])
 
 
-def teaching_maps(results: str, out_dir: str, seed: Optional[int], high_regret: float,
-                  families: str) -> List[str]:
-    """Teaching maps of every cell folder of RESULTS_DIR whose family matches the glob `families`, and of every
-    cell on the user's own environments (families read from files or built in Python)."""
-    written: List[str] = []
+def teaching_maps(results: str, out_dir: str, seed: Optional[int], families: str) -> List[Tuple[str, int]]:
+    """The (result file, seed) of every teaching map to draw: every cell folder of RESULTS_DIR whose family matches
+    the glob `families`, and every cell on the user's own environments (families read from files or built in
+    Python)."""
+    maps: List[Tuple[str, int]] = []
     for name in sorted(os.listdir(results)):
         cell_dir = os.path.join(results, name)
         if not os.path.isdir(cell_dir) or os.path.abspath(cell_dir) == os.path.abspath(out_dir):
@@ -433,8 +433,28 @@ def teaching_maps(results: str, out_dir: str, seed: Optional[int], high_regret: 
             continue  # a noisy cell of a robustness sweep: its family's maps are those of its rational cells
         own = (config.get("environment") or {}).get("kind") in ("files", "mdps")  # the user's own environments
         if own or fnmatch.fnmatch(str(config.get("family", "")), families):
-            written += map_figure(data, chosen, out_dir, high_regret)
-    return written
+            maps.append((files[chosen], chosen))
+    return maps
+
+
+def draw_map(path: str, seed: int, out_dir: str, high_regret: float) -> List[str]:
+    """One teaching map from its result file (a figure job)."""
+    data = load_json(path)
+    return map_figure(data, seed, out_dir, high_regret) if data is not None else []
+
+
+def run_jobs(jobs: List[Tuple[Any, tuple]], workers: int) -> List[str]:
+    """Every figure job (function, arguments), on `workers` processes; the written files in job order, so the
+    listing is the same whatever the number of workers. Each figure is drawn by one process from the same inputs,
+    so its bytes do not depend on the number either."""
+    if workers <= 1 or len(jobs) <= 1:
+        return [path for function, args in jobs for path in function(*args)]
+    import multiprocessing  # pylint: disable=import-outside-toplevel
+
+    # fork: the workers inherit the labels and rcParams set in main().
+    with multiprocessing.get_context("fork").Pool(min(workers, len(jobs))) as pool:
+        pending = [pool.apply_async(function, args) for function, args in jobs]
+        return [path for result in pending for path in result.get()]
 
 
 def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
@@ -449,6 +469,8 @@ def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
                         help="display names of the teachers, 'name=Label;...' (hscot report passes the registry's)")
     parser.add_argument("--modality-labels", default="",
                         help="display names of the modalities, 'name=Label;...' (hscot report passes the table's)")
+    parser.add_argument("--jobs", type=int, default=len(os.sched_getaffinity(0)),
+                        help="figures drawn at once, one process each (default: the cores this process may use)")
     parser.add_argument("--high-regret", type=float, default=0.1,
                         help="training environments above this HSCOT regret get a yellow border (default 0.1)")
     return parser.parse_args(argv)
@@ -469,11 +491,13 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     os.makedirs(out_dir, exist_ok=True)
     plt.rcParams.update({"svg.hashsalt": "hscot-report", "font.size": 10})
     table = read_summary(os.path.join(args.results, "summary.csv"))
-    written: List[str] = []
+    jobs: List[Tuple[Any, tuple]] = []
     for domain in sorted({k[0] for k in table}):
         for metric in METRICS:
-            written += bar_figure(table, domain, metric, out_dir)
-    written += teaching_maps(args.results, out_dir, args.seed, args.high_regret, args.maps)
+            jobs.append((bar_figure, (table, domain, metric, out_dir)))
+    for path, seed in teaching_maps(args.results, out_dir, args.seed, args.maps):
+        jobs.append((draw_map, (path, seed, out_dir, args.high_regret)))
+    written = run_jobs(jobs, args.jobs)
     for path in written:
         print(path)
     return 0
