@@ -5,14 +5,16 @@
 // detail::accumulateFeatureCount, so its Φ and length are those of randomRollout(mdp, start, horizon, rng) bit for
 // bit (tests/feedback/TrajectoryPoolTest.cpp checks it).
 //
-// Only the non-zero entries of φ(s') are added: for finite features φ_k(s') = 0 adds γ^t·0 = +0, and x + (+0) = x
-// for every x except −0, which Φ_k never is (it starts at +0, and a sum of finite numbers is −0 only if both terms
-// are). So skipping zeros changes no bit, and a one-hot GridWorld step costs one addition instead of d.
+// For d ≤ 8, Φ is summed in registers (d fixed at compile time). Above, only the non-zero entries of φ(s') are added:
+// for finite features φ_k(s') = 0 adds γ^t·0 = +0, and x + (+0) = x for every x except −0, which Φ_k never is (it
+// starts at +0, and a sum of finite numbers is −0 only if both terms are). So skipping zeros changes no bit, and a
+// one-hot step costs one addition instead of d.
 
 #include "hscot/core/Rng.hpp"
 #include "hscot/feedback/Rollout.hpp"
 #include "hscot/mdp/Mdp.hpp"
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -56,15 +58,47 @@ class RolloutKernel {
 
   /// Draws one random rollout; phi[0..d) receives Φ.
   Outcome run(StateId start, int horizon, Rng& rng, double* phi) const {
-    return oneEntry_ ? walk<true>(start, horizon, rng, phi) : walk<false>(start, horizon, rng, phi);
+    switch (dimension_) {  // small d: Φ in registers
+      case 1: return dense<1>(start, horizon, rng, phi);
+      case 2: return dense<2>(start, horizon, rng, phi);
+      case 3: return dense<3>(start, horizon, rng, phi);
+      case 4: return dense<4>(start, horizon, rng, phi);
+      case 5: return dense<5>(start, horizon, rng, phi);
+      case 6: return dense<6>(start, horizon, rng, phi);
+      case 7: return dense<7>(start, horizon, rng, phi);
+      case 8: return dense<8>(start, horizon, rng, phi);
+      default: break;
+    }
+    for (std::size_t k = 0; k < dimension_; ++k) phi[k] = 0.0;
+    if (oneEntry_) {
+      return walk(start, horizon, rng, [&](std::size_t entered, double discount) {
+        phi[single_[entered].index] += discount * single_[entered].value;
+      });
+    }
+    return walk(start, horizon, rng, [&](std::size_t entered, double discount) {
+      for (std::size_t j = nonZeroBegin_[entered]; j < nonZeroBegin_[entered + 1]; ++j)
+        phi[nonZero_[j].index] += discount * nonZero_[j].value;
+    });
   }
 
  private:
-  /// OneEntry: every φ(s) has at most one non-zero entry (one-hot features), read without a loop; a state with
-  /// none adds γ^t·0 = +0 to Φ_0, which changes no bit (see the top of the file).
-  template <bool OneEntry>
-  Outcome walk(StateId start, int horizon, Rng& rng, double* phi) const {
-    for (std::size_t k = 0; k < dimension_; ++k) phi[k] = 0.0;
+  /// d = D known at compile time: every entry added (zeros included) into D accumulators the compiler keeps in
+  /// registers, then stored once; the same additions in the same order per entry as the loops below.
+  template <std::size_t D>
+  Outcome dense(StateId start, int horizon, Rng& rng, double* phi) const {
+    std::array<double, D> sum{};
+    const Outcome outcome = walk(start, horizon, rng, [&](std::size_t entered, double discount) {
+      const double* f = features_ + entered * D;
+      for (std::size_t k = 0; k < D; ++k) sum[k] += discount * f[k];
+    });
+    for (std::size_t k = 0; k < D; ++k) phi[k] = sum[k];
+    return outcome;
+  }
+
+  /// The walk; add(s', γ^t) accumulates γ^t φ(s') for each state entered. (With oneEntry_, every φ(s) has at most one
+  /// non-zero entry, read without a loop; a state with none adds γ^t·0 = +0 to Φ_0, which changes no bit.)
+  template <typename Add>
+  Outcome walk(StateId start, int horizon, Rng& rng, Add&& add) const {
     double discount = 1.0;
     StateId current = start;
     int length = 0;
@@ -72,13 +106,7 @@ class RolloutKernel {
       const ActionId a = uniformAction(actions_, rng);
       const StateId fixed = next_[static_cast<std::size_t>(current) * actions_ + static_cast<std::size_t>(a)];
       current = fixed >= 0 ? fixed : sampleSuccessor(mdp_, current, a, rng);
-      const auto entered = static_cast<std::size_t>(current);
-      if constexpr (OneEntry) {
-        phi[single_[entered].index] += discount * single_[entered].value;
-      } else {
-        for (std::size_t j = nonZeroBegin_[entered]; j < nonZeroBegin_[entered + 1]; ++j)
-          phi[nonZero_[j].index] += discount * nonZero_[j].value;
-      }
+      add(static_cast<std::size_t>(current), discount);
       discount *= gamma_;
       ++length;
     }
