@@ -8,14 +8,24 @@ shift || true
 targets=("$@")
 cd "$(dirname "$0")/.."
 
-# Debian (bookworm) packages hscot builds and tests with.
+# Debian (bookworm) packages hscot builds and tests with. The main job (scripts/run.sh: the release binary alone and
+# its figures) needs only the first group; every other build also needs the second (tests, benchmarks, the Python
+# module, the Slurm tests).
 packages=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev nlohmann-json3-dev libfmt-dev libcli11-dev libtomlplusplus-dev coinor-libclp-dev
-  libgtest-dev libbenchmark-dev libglpk-dev libcdd-dev
-  python3-matplotlib python3-numpy python3-dev python3-venv pybind11-dev python3-pytest
-  slurm-wlm munge
+  python3-matplotlib python3-numpy
 )
+main_job_only=false
+if [ "$preset" = release ] && [ "${targets[*]}" = hscot_cli ]; then
+  main_job_only=true
+else
+  packages+=(
+    libgtest-dev libbenchmark-dev libglpk-dev libcdd-dev
+    python3-dev python3-venv pybind11-dev python3-pytest
+    slurm-wlm munge
+  )
+fi
 # The test preset (debug) also drives the answering page of `hscot queries export` in a real headless browser
 # (tests/queries/browser_test.py): Debian's Chromium, its driver and Selenium.
 if [ "$preset" = debug ]; then
@@ -45,11 +55,18 @@ if [ ${#missing[@]} -gt 0 ]; then
   fi
 fi
 
-# Configure once, and afresh (a new cache) when CMakePresets.json changed since, e.g. the compiler of a preset.
-if [ ! -f "build/$preset/CMakeCache.txt" ]; then
-  cmake --preset "$preset"
-elif [ CMakePresets.json -nt "build/$preset/CMakeCache.txt" ]; then
-  cmake --preset "$preset" --fresh
+# Configure once, and afresh (a new cache) when CMakePresets.json changed since, e.g. the compiler of a preset. The
+# main job's build configures without the tests (their packages are not installed); any later full build of the
+# same preset turns them back on.
+tests=ON
+$main_job_only && tests=OFF
+cache="build/$preset/CMakeCache.txt"
+if [ ! -f "$cache" ]; then
+  cmake --preset "$preset" -DHSCOT_BUILD_TESTS=$tests
+elif [ CMakePresets.json -nt "$cache" ]; then
+  cmake --preset "$preset" --fresh -DHSCOT_BUILD_TESTS=$tests
+elif ! $main_job_only && grep -q '^HSCOT_BUILD_TESTS:BOOL=OFF' "$cache"; then
+  cmake --preset "$preset" -DHSCOT_BUILD_TESTS=ON
 fi
 if [ ${#targets[@]} -gt 0 ]; then
   cmake --build --preset "$preset" -j "$(nproc)" --target "${targets[@]}"
