@@ -6,12 +6,15 @@
 // times of CellResult.seconds and of each run), total, and peak_mib, the peak resident memory of the cell (the
 // process's high-water mark is reset before it: /proc/self/clear_refs).
 // Drawn, with fitted exponents, by scripts/cost-curves.sh (docs/performance.md "Cost curves"). Not meant for the
-// default `hscot_bench` run: select it with --benchmark_filter=CostCurve (it takes about half an hour).
+// default `hscot_bench` run: select it with --benchmark_filter=CostCurve (about 5 minutes).
 #include "hscot/config/CellConfig.hpp"
 #include "hscot/run/CellRun.hpp"
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <array>
 #include <fstream>
@@ -46,8 +49,13 @@ std::string cellText(const char* modality, const Curve& curve, long value) {
       p == "rollouts" ? value : 500, p == "budget" ? value : 10000);
 }
 
-/// Resets the peak resident set size (VmHWM) to the current one (Linux ≥ 4.0); false where that is not possible.
+/// Resets the peak resident set size (VmHWM) to the current one (Linux ≥ 4.0), after handing the memory the previous
+/// points freed back to the system (glibc keeps it otherwise, and it would count as resident); false where the reset
+/// is not possible.
 bool resetPeakMemory() {
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
   std::ofstream clear("/proc/self/clear_refs");
   clear << "5";
   return static_cast<bool>(clear);

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/cost-curves.sh [OUT_DIR] — regenerate the cost curves of docs/performance.md "Cost curves": builds the
-# release benchmarks, runs bench/CostCurveBench.cpp (one cell per point on one thread: about half an hour on 2 cores,
-# 1 used) and the large-family cell, then draws the curves and the exponent table with python/hscot/plots/costs.py.
+# release benchmarks, runs bench/CostCurveBench.cpp (one cell per point, on one thread) and the large-family cell,
+# then draws the curves and the exponent table with python/hscot/plots/costs.py.
 # Output (default docs/figures/costs): costs.json (the raw benchmark), costs.md, costs_<modality>.png/.svg,
 # large-family.txt (`/usr/bin/time -v` of configs/scale/gridworld-large.toml and its per-stage times).
 set -euo pipefail
