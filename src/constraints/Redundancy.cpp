@@ -71,6 +71,12 @@
 //      tight at r*; if ‖h − μc − Σ λ_k x_k‖₁ ≤ tol then h·u ≥ −tol on C(K) ∩ box: redundant.
 //   If the certificate fails (degenerate facets, rounding), the LP decides. Rays are only ever hints: a wrong ray
 //   costs an LP or a wasted shot, never a wrong decision.
+// In higher dimension (D > options.maxExtremeRayDimension) C(K) has too many extreme rays to keep (d = 12, 30 facets:
+// more than 16,000, and each double-description step costs more than the LPs it saves), so the prefilter is instead
+// a non-negative combination found directly: λ ≥ 0 by non-negative least squares on the rows of K (trying the
+// supports of the latest certificates first, as most rows lie in one of a few simplicial cones of K). If
+// ‖h − Σ_K λ_k x_k‖₁ ≤ tol then h·u ≥ Σ λ_k x_k·u − tol ≥ −tol on C(K) ∩ box: redundant, the same proof as above. Rows
+// it cannot certify go to the LP, so it decides nothing the LP would not.
 //
 // Final pass: each k ∈ K (ascending index) is tested against the other rows still in K and removed if implied —
 // one at a time, so the cone is unchanged. A cheap witness proves most rows irredundant without an LP: the exit point
@@ -334,7 +340,9 @@ class FacetSearch {
   /// x: unit rows, z: x z > 0. `deduplicate`: rows may coincide in these coordinates (parallel modulo W).
   FacetSearch(const Matrix& x, const Vector& z, bool deduplicate, LpSolver& solver, const RedundancyOptions& options)
       : x_(x), z_(z), solver_(solver), options_(options), dim_(x.cols()),
-        state_(static_cast<std::size_t>(x.rows()), RowState::Undecided), atZ_(x * z) {
+        state_(static_cast<std::size_t>(x.rows()), RowState::Undecided), atZ_(x * z),
+        useRays_(options.useExtremeRays && x.cols() <= options.maxExtremeRayDimension),
+        useCombinations_(options.useExtremeRays && !useRays_) {
     lp_ = LpProblem::withVariables(dim_, -1.0, 1.0);
     csum_ = Vector::Zero(dim_);
     if (!deduplicate) return;
@@ -380,6 +388,10 @@ class FacetSearch {
         ++rayDecisions_;
         return;
       }
+    } else if (useCombinations_ && combinationCertifies(h)) {
+      state(i) = RowState::Redundant;
+      ++rayDecisions_;
+      return;
     }
     if (witness.size() == 0) {
       lp_.objective = h;
@@ -429,7 +441,7 @@ class FacetSearch {
     exitPoints_.push_back(exit);
     csum_ += x_.row(row).transpose();
     lp_.addRow(x_.row(row).transpose(), 0.0, kLpInfinity);
-    if (!options_.useExtremeRays || raysDisabled_) return;
+    if (!useRays_ || raysDisabled_) return;
     if (raysActive_) {
       addRowToRays(p);
     } else {
@@ -631,6 +643,100 @@ class FacetSearch {
     return (rest - ray.tightColumns * lambda).lpNorm<1>() <= options_.implicationTolerance;
   }
 
+  /// Proves h ∈ cone(K) (up to the tolerance) without an LP and without rays: λ ≥ 0 from non-negative least squares
+  /// on the rows of K (Lawson & Hanson, "Solving Least Squares Problems", 1974, ch. 23), accepted only if
+  /// ‖h − Σ_K λ_k x_k‖₁ ≤ tol, which gives h·u ≥ −tol on C(K) ∩ box: redundant, as the LP would find. False when the
+  /// residual is larger or the iterations run out (then the LP decides). For the dimensions where the extreme rays of
+  /// C(K) are too many to keep (options.maxExtremeRayDimension).
+  bool combinationCertifies(const Vector& h) const {
+    const auto k = static_cast<Index>(facetRows_.size());
+    if (k == 0) return false;
+    if (!facetColumnsCached_ || facetColumns_.cols() != k) {
+      facetColumns_.resize(dim_, k);
+      for (Index p = 0; p < k; ++p) facetColumns_.col(p) = x_.row(facetRows_[static_cast<std::size_t>(p)]).transpose();
+      facetColumnsCached_ = true;
+    }
+    const Eigen::MatrixXd& A = facetColumns_;
+    // Most rows lie in one of a few simplicial cones of K: first the supports of the latest certificates.
+    for (std::size_t c = 0; c < supports_.size(); ++c) {
+      const SupportCache& support = supports_[c];
+      const Eigen::VectorXd z = support.qr.solve(h).cwiseMax(0.0);
+      Eigen::VectorXd rest = h;
+      for (std::size_t q = 0; q < support.columns.size(); ++q)
+        rest -= z(static_cast<Index>(q)) * A.col(support.columns[q]);
+      if (rest.lpNorm<1>() <= options_.implicationTolerance) {
+        if (c > 0) std::rotate(supports_.begin(), supports_.begin() + static_cast<std::ptrdiff_t>(c),
+                               supports_.begin() + static_cast<std::ptrdiff_t>(c) + 1);
+        return true;
+      }
+    }
+    Eigen::VectorXd lambda = Eigen::VectorXd::Zero(k);
+    std::vector<char> passive(static_cast<std::size_t>(k), 0);
+    std::vector<Index> set;
+    Eigen::VectorXd residual = h;
+    const double stop = 1e-14;
+    const auto remember = [&]() {
+      SupportCache support;
+      for (const Index p : set)
+        if (lambda(p) > 0.0) support.columns.push_back(p);
+      if (support.columns.empty()) return;
+      Eigen::MatrixXd sub(dim_, static_cast<Index>(support.columns.size()));
+      for (std::size_t q = 0; q < support.columns.size(); ++q)
+        sub.col(static_cast<Index>(q)) = A.col(support.columns[q]);
+      support.qr.compute(sub);
+      supports_.insert(supports_.begin(), std::move(support));
+      if (supports_.size() > kSupportCacheSize) supports_.pop_back();
+    };
+    for (int outer = 0; outer < 3 * static_cast<int>(dim_) + 10; ++outer) {
+      if (residual.lpNorm<1>() <= options_.implicationTolerance) {
+        remember();
+        return true;
+      }
+      const Eigen::VectorXd gradient = A.transpose() * residual;
+      Index best = -1;
+      double bestValue = stop;
+      for (Index p = 0; p < k; ++p)
+        if (!passive[static_cast<std::size_t>(p)] && gradient(p) > bestValue) {
+          bestValue = gradient(p);
+          best = p;
+        }
+      if (best < 0) return false;  // optimal: h is farther from cone(K) than the tolerance
+      passive[static_cast<std::size_t>(best)] = 1;
+      set.push_back(best);
+      for (int inner = 0; inner < 3 * static_cast<int>(dim_) + 10; ++inner) {
+        Eigen::MatrixXd sub(dim_, static_cast<Index>(set.size()));
+        for (std::size_t q = 0; q < set.size(); ++q) sub.col(static_cast<Index>(q)) = A.col(set[q]);
+        const Eigen::VectorXd z = sub.colPivHouseholderQr().solve(h);
+        double alpha = 1.0;
+        for (std::size_t q = 0; q < set.size(); ++q) {
+          const double zq = z(static_cast<Index>(q));
+          if (zq <= stop) {
+            const double lq = lambda(set[q]);
+            alpha = std::min(alpha, lq / (lq - zq));
+          }
+        }
+        for (std::size_t q = 0; q < set.size(); ++q)
+          lambda(set[q]) += alpha * (z(static_cast<Index>(q)) - lambda(set[q]));
+        if (alpha >= 1.0) break;
+        std::vector<Index> stay;
+        for (const Index p : set) {
+          if (lambda(p) > stop) {
+            stay.push_back(p);
+          } else {
+            lambda(p) = 0.0;
+            passive[static_cast<std::size_t>(p)] = 0;
+          }
+        }
+        set = std::move(stay);
+        if (set.empty()) break;
+      }
+      residual = h - A * lambda;
+    }
+    if (residual.lpNorm<1>() > options_.implicationTolerance) return false;
+    remember();
+    return true;
+  }
+
   // Final pass.
 
   /// Checks the witness e_p − ε x_p for "K[p] is not implied by the other active rows of K".
@@ -688,9 +794,20 @@ class FacetSearch {
   // Scratch of addRowToRays, kept to avoid reallocating every step.
   std::vector<std::size_t> rayStart_, rowStart_, fill_;
   std::vector<std::uint32_t> tightRows_, incidence_, shared_;
+  bool useRays_ = true;           ///< the double-description prefilter (low dimension)
+  bool useCombinations_ = false;  ///< NNLS certificates instead (higher dimension)
   bool raysActive_ = false;
   bool raysDisabled_ = false;
   std::size_t rayDecisions_ = 0;
+  mutable Eigen::MatrixXd facetColumns_;  ///< the rows of K as columns (D × |K|), for combinationCertifies
+  mutable bool facetColumnsCached_ = false;
+  /// The supports (positions in K) of the latest NNLS certificates and their factorisations, latest first.
+  struct SupportCache {
+    std::vector<Index> columns;
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr;
+  };
+  static constexpr std::size_t kSupportCacheSize = 8;
+  mutable std::vector<SupportCache> supports_;
 };
 
 // ── Phase C ──────────────────────────────────────────────────────────────────────────────────────────────────────

@@ -35,10 +35,15 @@ struct RedundancyOptions {
   double implicationTolerance = tolerance::kConeImplication;
   /// Largest margin at or below which the cone is treated as having an empty interior (see Tolerances.hpp).
   double interiorTolerance = tolerance::kConeInterior;
-  /// Use the extreme rays of the current cone to decide most rows without an LP (verified; only affects speed).
+  /// Use the extreme rays of the current cone (in higher dimension: non-negative combinations of the kept rows) to
+  /// decide most rows without an LP (verified; only affects speed).
   bool useExtremeRays = true;
   /// The extreme-ray prefilter switches itself off (falling back to LPs) when the current cone has more rays.
   std::size_t maxExtremeRays = 20000;
+  /// Above this dimension (of the cone's pointed part) the extreme rays are not kept (in d ≥ 10 they number tens of
+  /// thousands after a few dozen facets and their updates cost more than the LPs they save); a row is then first
+  /// tried with a non-negative combination of the kept rows (NNLS, verified), and the LP decides the rest.
+  Eigen::Index maxExtremeRayDimension = 8;
 };
 
 struct RedundancyResult {
