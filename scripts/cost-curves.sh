@@ -11,7 +11,7 @@ mkdir -p "$out"
 scripts/setup.sh release hscot_bench hscot_cli >&2
 build/release/bin/hscot_bench --benchmark_filter=CostCurve --benchmark_out="$out/costs.json" \
   --benchmark_out_format=json
-PYTHONPATH=python python3 -m hscot.plots.costs "$out/costs.json" --out "$out"
+PYTHONPATH=python /usr/bin/python3 -m hscot.plots.costs "$out/costs.json" --out "$out"
 large="$(mktemp -d)"
 /usr/bin/time -v build/release/bin/hscot run configs/scale/gridworld-large.toml --threads 1 --out "$large" \
   >"$out/large-family.txt" 2>&1
