@@ -95,6 +95,17 @@ TOML
     "$hscot" run "$work/cell.toml" --threads 2 --seed 1340 --out "$work/two" >/dev/null || fail "run (2 threads)"
     cmp -s "$work/one/small/seed_1340.json" "$work/two/small/seed_1340.json" || fail "run JSON depends on the thread count"
     grep -q '"seed":1340' "$work/one/small/seed_1340.json" || fail "seed not recorded"
+    # --trajectories seeds: the same file without the trajectories' states and actions (a sweep too).
+    grep -q '"trajectory_record":"once","trajectories":\[{"environment"' "$work/one/small/seed_1340.json" ||
+      fail "the result file lacks its trajectory table"
+    "$hscot" run "$work/cell.toml" --threads 1 --seed 1340 --out "$work/lean" --trajectories seeds >/dev/null ||
+      fail "run --trajectories seeds"
+    grep -q '"trajectory_record":"seeds"' "$work/lean/small/seed_1340.json" || fail "--trajectories seeds not recorded"
+    grep -q '"seed":[0-9]*,"states"' "$work/one/small/seed_1340.json" || fail "the trajectory table lacks states"
+    ! grep -q '"seed":[0-9]*,"states"' "$work/lean/small/seed_1340.json" || fail "--trajectories seeds kept states"
+    [ "$(stat -c %s "$work/lean/small/seed_1340.json")" -lt "$(stat -c %s "$work/one/small/seed_1340.json")" ] ||
+      fail "--trajectories seeds did not make the file smaller"
+    expect_error "--trajectories: bogus not in {once,seeds}" run "$work/cell.toml" --trajectories bogus --out "$work/none"
     printf '[teaching]\nmethods = ["hscot", "random"]\n' >"$work/badmethod.toml"
     expect_error 'teaching.methods: unknown method "random"' run "$work/badmethod.toml" --out "$work/none"
     [ ! -e "$work/none" ] || fail "a failed run left output"
