@@ -69,9 +69,10 @@ Vector stateRegret(const Mdp& mdp, const Vector& optimal, const Vector& values, 
 
 /// V_0 for value iteration under ŵ: V_0(s) = max_a ŵ·ψ*(s,a), where ψ* are the successor features of the
 /// tie-averaged w*-optimal policy π* (solved.successorFeatures). ŵ·ψ*(s,a) = Q^{π*}_ŵ(s,a) ≤ Q*_ŵ(s,a), so V_0 ≤ V*_ŵ,
-/// with equality when π* is also ŵ-optimal — the usual case for a well-taught ŵ, where the sweeps stop after a few
-/// hundred sweeps instead of the ≈ log(R/ε)/(1−γ) a cold start needs. The stopping rule bounds the error whatever V_0
-/// is (mdp/ValueIteration.hpp), so the start changes only how many sweeps are made. Zeros when ψ* is absent.
+/// with equality when π* is also ŵ-optimal — the usual case for a well-taught ŵ, where value iteration stops after one
+/// or two sweeps (1.44 per layout in bench/EvaluationBench.cpp) instead of the ≈ log(R/ε)/(1−γ) of a cold start. The
+/// stopping rule bounds the error whatever V_0 is (mdp/ValueIteration.hpp), so the start changes only how many sweeps
+/// are made. Zeros when ψ* is absent.
 Vector warmStartValues(const Mdp& mdp, const SolvedEnvironment& solved, const Vector& learnedReward) {
   const SuccessorFeatures& psi = solved.successorFeatures;
   const int S = mdp.numStates();
