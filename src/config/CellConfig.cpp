@@ -25,7 +25,7 @@ std::string cellName(const CellConfig& config) {
   if (!config.name.empty()) return config.name;
   std::string name = familyName(config.base) + "-";
   for (std::size_t i = 0; i < config.base.feedback.modalities.size(); ++i)
-    name += (i ? "+" : "") + std::string(toString(config.base.feedback.modalities[i]));
+    name.append(i ? "+" : "").append(toString(config.base.feedback.modalities[i]));
   return name;
 }
 

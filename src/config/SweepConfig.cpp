@@ -136,7 +136,7 @@ SweepConfig parseSweep(std::string_view text, const std::string& source, const s
             std::string suffix;
             if (teacher) {
               for (const Modality m : kAllModalities) cell.base.feedback.teacher[m] = *teacher;
-              suffix += "-" + teacherFolderTag(*teacher);
+              suffix.append("-").append(teacherFolderTag(*teacher));
             }
             if (learner) {
               cell.learnerName = *learner;

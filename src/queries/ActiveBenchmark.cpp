@@ -33,7 +33,7 @@ struct PreparedCell {
 
 std::string modalityName(const CellConfig& config) {
   std::string out;
-  for (const Modality m : config.base.feedback.modalities) out += (out.empty() ? "" : "+") + std::string(toString(m));
+  for (const Modality m : config.base.feedback.modalities) out.append(out.empty() ? "" : "+").append(toString(m));
   return out;
 }
 
@@ -182,7 +182,7 @@ std::string activeBenchmarkMarkdown(const ActiveBenchmark& benchmark) {
         std::size_t count = 0;
         for (const ActiveRun* run : runs)
           if (run->strategy == strategy && !std::isnan(regretAt(*run, c))) sum += regretAt(*run, c), ++count;
-        out += " " + number(count ? sum / static_cast<double>(count) : std::nan("")) + " |";
+        out.append(" ").append(number(count ? sum / static_cast<double>(count) : std::nan(""))).append(" |");
       }
       double reached = 0.0;
       std::size_t seeds = 0;
