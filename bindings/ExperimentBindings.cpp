@@ -27,14 +27,16 @@ namespace {
 /// Runs a cell without the GIL and returns its result file's JSON (and, when asked, the timings).
 /// With `out`, the result file is also written as `hscot run --out` writes it: out/<cell>/seed_<S>.json.
 py::object runCellToPython(CellConfig config, std::optional<std::uint64_t> seed, std::optional<unsigned> threads,
-                           bool withTimings, const std::optional<std::filesystem::path>& out = std::nullopt) {
+                           bool withTimings, const std::optional<std::filesystem::path>& out,
+                           const std::string& trajectories) {
+  const CellResultJsonOptions file{parseTrajectoryRecord(trajectories, "trajectories")};
   if (seed) config.base.seed = *seed;
   if (threads) config.base.threads = *threads;
   nlohmann::ordered_json result, timings;
   {
     const py::gil_scoped_release release;
     const CellResult cell = runCell(config);
-    result = toJson(cell);
+    result = toJson(cell, file);
     if (withTimings) timings = timingsJson(cell);
     if (out)
       writeFileAtomically(*out / cellName(config) / fmt::format("seed_{}.json", config.base.seed), result.dump() + "\n");
@@ -74,35 +76,40 @@ void bindExperiment(py::module_& m) {
   m.def(
       "run_toml",
       [](const std::string& text, const std::string& source, std::optional<std::uint64_t> seed,
-         std::optional<unsigned> threads, bool withTimings, std::optional<std::filesystem::path> out) {
-        return runCellToPython(parseCellConfig(text, source), seed, threads, withTimings, out);
+         std::optional<unsigned> threads, bool withTimings, std::optional<std::filesystem::path> out,
+         const std::string& trajectories) {
+        return runCellToPython(parseCellConfig(text, source), seed, threads, withTimings, out, trajectories);
       },
       py::arg("text"), py::arg("source") = "<string>", py::arg("seed") = std::nullopt,
       py::arg("threads") = std::nullopt, py::arg("timings") = false, py::arg("out") = std::nullopt,
+      py::arg("trajectories") = "once",
       R"(Runs one experiment cell from TOML text and returns its result as a dict.
 
 The dict equals the JSON file `hscot run` writes for the same config and seed (docs/run.md). seed and threads
-override the config's; the result does not depend on threads. timings=True returns (result, timings).)");
+override the config's; the result does not depend on threads. timings=True returns (result, timings).
+trajectories: "once" (each trajectory an atom uses, with its states and actions) or "seeds" (rollout seeds only),
+as `hscot run --trajectories`.)");
   m.def(
       "run_toml_family",
       [](const std::string& text, const std::string& source, std::shared_ptr<EnvironmentFamily> family,
          std::optional<std::uint64_t> seed, std::optional<unsigned> threads, bool withTimings,
-         std::optional<std::filesystem::path> out) {
+         std::optional<std::filesystem::path> out, const std::string& trajectories) {
         CellConfig config = parseCellConfig(text, source);
         config.base.given = std::move(family);
-        return runCellToPython(std::move(config), seed, threads, withTimings, out);
+        return runCellToPython(std::move(config), seed, threads, withTimings, out, trajectories);
       },
       py::arg("text"), py::arg("source"), py::arg("family"), py::arg("seed") = std::nullopt,
       py::arg("threads") = std::nullopt, py::arg("timings") = false, py::arg("out") = std::nullopt,
+      py::arg("trajectories") = "once",
       "run_toml on a family object: the config's [environment] may only set seed, count and heldout_fraction.");
   m.def(
       "run_file",
       [](const std::filesystem::path& path, std::optional<std::uint64_t> seed, std::optional<unsigned> threads,
-         bool withTimings, std::optional<std::filesystem::path> out) {
-        return runCellToPython(readCellConfig(path), seed, threads, withTimings, out);
+         bool withTimings, std::optional<std::filesystem::path> out, const std::string& trajectories) {
+        return runCellToPython(readCellConfig(path), seed, threads, withTimings, out, trajectories);
       },
       py::arg("path"), py::arg("seed") = std::nullopt, py::arg("threads") = std::nullopt,
-      py::arg("timings") = false, py::arg("out") = std::nullopt, "run_toml for a config file (one cell; a sweep is run with run_sweep).");
+      py::arg("timings") = false, py::arg("out") = std::nullopt, py::arg("trajectories") = "once", "run_toml for a config file (one cell; a sweep is run with run_sweep).");
 
   m.def(
       "blind_spot_analysis",
@@ -143,9 +150,11 @@ held-out regret of its most ambiguous consistent rewards (largest_regret, worst_
   m.def(
       "run_sweep",
       [](const std::filesystem::path& path, const std::filesystem::path& out, unsigned threads,
-         const std::string& only, const std::vector<std::uint64_t>& seeds, const std::string& shard) {
-        const SweepConfig sweep = readSweepConfig(path);
+         const std::string& only, const std::vector<std::uint64_t>& seeds, const std::string& shard,
+         const std::string& trajectories) {
         SweepOptions options;
+        options.resultFile.trajectories = parseTrajectoryRecord(trajectories, "trajectories");
+        const SweepConfig sweep = readSweepConfig(path);
         options.shard = parseShard(shard);
         options.out = out;
         options.threads = threads;
@@ -175,10 +184,11 @@ held-out regret of its most ambiguous consistent rewards (largest_regret, worst_
         return summary;
       },
       py::arg("path"), py::arg("out") = "results", py::arg("threads") = 0, py::arg("only") = "",
-      py::arg("seeds") = std::vector<std::uint64_t>{}, py::arg("shard") = "0/1",
+      py::arg("seeds") = std::vector<std::uint64_t>{}, py::arg("shard") = "0/1", py::arg("trajectories") = "once",
       R"(Runs (or resumes) a sweep into out/<cell>/seed_<S>.json, as `hscot run CONFIG`; returns what it did.
 
-shard "I/N" runs only shard I of N of the selected cells (as `hscot run --shard I/N`, docs/cluster.md).)");
+shard "I/N" runs only shard I of N of the selected cells (as `hscot run --shard I/N`, docs/cluster.md);
+trajectories "once" or "seeds" as `hscot run --trajectories`.)");
 
   m.def(
       "read_results",

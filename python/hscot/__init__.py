@@ -61,7 +61,8 @@ def _cell_toml(config: Mapping[str, Any]) -> Tuple[str, Optional["EnvironmentFam
 
 
 def run(config: ConfigLike, *, seed: Optional[int] = None, threads: Optional[int] = None,
-        timings: bool = False, out: Optional[Union[str, "os.PathLike[str]"]] = None) -> Any:
+        timings: bool = False, out: Optional[Union[str, "os.PathLike[str]"]] = None,
+        trajectories: str = "once") -> Any:
     """Runs one experiment cell and returns its result dict (the JSON file `hscot run` writes).
 
     ``config`` is a dict of a config's tables (``{"environment": {"family": "gridworld"}, "feedback": {...}}``,
@@ -72,15 +73,17 @@ def run(config: ConfigLike, *, seed: Optional[int] = None, threads: Optional[int
     resolved against the working directory. ``seed`` and ``threads`` override the config's; the result does not
     depend on ``threads``. With ``timings=True`` it returns ``(result, timings)``. With ``out`` it also writes
     the result file as ``hscot run --out OUT`` does (``OUT/<cell>/seed_<S>.json``, the same bytes).
+    ``trajectories`` is ``"once"`` (each trajectory an atom uses, with its states and actions) or ``"seeds"``
+    (rollout seeds only), as ``hscot run --trajectories`` (docs/run.md "Trajectories").
     """
     out_path = None if out is None else os.fspath(out)
     if isinstance(config, Mapping):
         text, family = _cell_toml(config)
         if family is not None:
-            return run_toml_family(text, "<dict>", family, seed, threads, timings, out_path)
-        return run_toml(text, "<dict>", seed, threads, timings, out_path)
+            return run_toml_family(text, "<dict>", family, seed, threads, timings, out_path, trajectories)
+        return run_toml(text, "<dict>", seed, threads, timings, out_path, trajectories)
     if isinstance(config, (str, os.PathLike)):
-        return run_file(os.fspath(config), seed, threads, timings, out_path)
+        return run_file(os.fspath(config), seed, threads, timings, out_path, trajectories)
     raise TypeError(f"run: config must be a dict or a path, got {type(config).__name__}")
 
 

@@ -9,11 +9,18 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <stdexcept>
 #include <utility>
 
 namespace hscot {
 
 using Json = nlohmann::ordered_json;
+
+TrajectoryRecord parseTrajectoryRecord(std::string_view name, std::string_view where) {
+  for (const TrajectoryRecord record : {TrajectoryRecord::Once, TrajectoryRecord::Seeds})
+    if (name == toString(record)) return record;
+  throw std::invalid_argument(fmt::format("{}: trajectories must be 'once' or 'seeds', not '{}'", where, name));
+}
 
 Json regretJson(const RegretSummary& summary) {
   Json out;

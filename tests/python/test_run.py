@@ -76,3 +76,24 @@ def test_sweep_from_python_equals_the_cli_sweep(cli, small_cell, tmp_path):
     report = hscot.write_report(tmp_path / "py")
     assert report["files"] == 4 and report["missing"] == []
     assert (tmp_path / "py" / "summary.csv").exists()
+
+
+def test_trajectory_record_from_python_equals_the_cli_flag(cli, small_cell, tmp_path):
+    cell = dict(small_cell)
+    cell["feedback"] = {**cell.get("feedback", {}), "modalities": ["comparison"]}
+    config = tmp_path / "cell.toml"
+    config.write_text(hscot.to_toml(cell))
+    cli_run(cli, config, tmp_path / "cli", "--trajectories", "seeds")
+    name = "small/seed_1340.json"
+    lean = hscot.run(cell, out=tmp_path / "py", trajectories="seeds")
+    assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
+    full = hscot.run(cell)
+    assert lean["trajectories"] and len(lean["trajectories"]) == len(full["trajectories"])
+    assert all("states" not in t for t in lean["trajectories"])
+    assert all("states" in t and "actions" in t for t in full["trajectories"])
+    assert [t["seed"] for t in lean["trajectories"]] == [t["seed"] for t in full["trajectories"]]
+    with pytest.raises(hscot.HscotError, match="trajectories must be 'once' or 'seeds', not 'all'"):
+        hscot.run(cell, trajectories="all")
+    with pytest.raises(hscot.HscotError, match="trajectories"):
+        hscot.run_sweep(config, tmp_path / "bad", trajectories="")
+    assert not (tmp_path / "bad").exists()

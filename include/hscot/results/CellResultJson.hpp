@@ -26,6 +26,9 @@ enum class TrajectoryRecord {
   return record == TrajectoryRecord::Once ? "once" : "seeds";
 }
 
+/// "once" or "seeds" (the spelling of `hscot run --trajectories`); std::invalid_argument naming `where` otherwise.
+[[nodiscard]] TrajectoryRecord parseTrajectoryRecord(std::string_view name, std::string_view where);
+
 struct CellResultJsonOptions {
   TrajectoryRecord trajectories = TrajectoryRecord::Once;
 };
