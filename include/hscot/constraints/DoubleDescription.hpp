@@ -64,6 +64,10 @@ class DoubleDescription {
   /// |R| × d, unit rows: the extreme rays of the pointed part.
   [[nodiscard]] const Matrix& rays() const { return rays_; }
   [[nodiscard]] std::size_t rayCount() const { return static_cast<std::size_t>(rays_.rows()); }
+  /// Whether row `row` (in the order added) is tight on ray `ray`.
+  [[nodiscard]] bool tight(std::size_t ray, std::size_t row) const {
+    return (tight_[ray * words_ + row / 64] >> (row % 64)) & 1U;
+  }
 
  private:
   void addToLineality(const Vector& a, const Vector& projection, double norm);
