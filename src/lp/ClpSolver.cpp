@@ -23,6 +23,12 @@
 // CLP's automatic scaling misbehaves on rounding-noise coefficients (~1e-17, as projections produce): it reported
 // min{h·u : Xu ≥ 0, −1 ≤ u ≤ 1}, which u = 0 satisfies, as infeasible; unscaled it solves correctly.
 //
+// Determinism: a solve depends only on its problem and, for a warm start, on the problem held before it. CLP keeps a
+// random number stream and an adaptive perturbation setting per model, which degenerate problems consume; left alone,
+// they would make a reloaded problem's optimum (among several) depend on how many LPs the solver object ran before.
+// Every reload therefore restores both to their initial values, so adding or removing LPs earlier in a cell (another
+// teacher, a cheaper prefilter) changes no later result that starts from a reload.
+//
 // Robustness: a warm start that does not end optimal is repeated from a freshly loaded model; a cold solve that
 // fails (numerical trouble, or optimal only with unscaled infeasibilities, secondary status 2–4) is repeated once
 // with CLP's automatic scaling. Only then is the outcome reported, so Failed means CLP failed from scratch twice.
@@ -104,6 +110,7 @@ class ClpSolver final : public LpSolver {
  private:
   static constexpr int kNoScaling = 0;
   static constexpr int kAutomaticScaling = 3;  // CLP's default
+  static constexpr int kClpRandomSeed = 12345678;  // CoinThreadRandom's own initial seed
 
   void configure() {
     model_.setLogLevel(0);
@@ -111,6 +118,7 @@ class ClpSolver final : public LpSolver {
     model_.setPrimalTolerance(tolerance::kLpFeasibility);
     model_.setDualTolerance(tolerance::kLpFeasibility);
     model_.scaling(kNoScaling);
+    initialPerturbation_ = model_.perturbation();
   }
 
   /// Loads `p` from scratch (column-major copy of the dense rows, zeros skipped).
@@ -145,6 +153,8 @@ class ClpSolver final : public LpSolver {
     }
     model_.loadProblem(n, m, start.data(), index.data(), value.data(), colLower.data(), colUpper.data(),
                        objective.data(), rowLower.data(), rowUpper.data());
+    model_.setRandomSeed(kClpRandomSeed);  // see "Determinism" above
+    model_.setPerturbation(initialPerturbation_);
     model_.setOptimizationDirection(p.sense == LpSense::Maximise ? -1.0 : 1.0);
     held_ = p;
     loaded_ = true;
@@ -231,6 +241,7 @@ class ClpSolver final : public LpSolver {
   LpProblem held_;  ///< the problem model_ currently holds
   bool loaded_ = false;
   bool lastOptimal_ = false;
+  int initialPerturbation_ = 50;
 };
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <utility>
@@ -102,6 +103,54 @@ TEST(CellRun, SameSeedGivesByteIdenticalJsonAtOneAndTwoThreads) {
   CellConfig other = smallCellConfig("gridworld", 2);
   other.base.seed = 1338;
   EXPECT_NE(toJson(runCell(other)).dump(), two);
+}
+
+// The cell's teachers share one LP solver. Each learner LP starts from a reload, and a reload restores CLP's random
+// stream and perturbation setting (lp/ClpSolver.cpp "Determinism"), so a method learns the same bits whichever
+// methods ran before it. (Without that, 3 of these 4 runs differed in ŵ, by up to 2e-9.)
+TEST(CellRun, AMethodsResultDoesNotDependOnTheOtherMethodsOfTheCell) {
+  const std::string cell = R"(
+[environment]
+family = "lavaworld"
+count = 8
+heldout_fraction = 0.25
+seed = 5
+[feedback]
+modalities = ["%m"]
+trajs_per_state = 6
+max_horizon = 60
+total_budget = 80
+[teaching]
+methods = [%t]
+uniform_trials = 3
+)";
+  const auto config = [&](const std::string& modality, const std::string& methods) {
+    std::string text = cell;
+    text.replace(text.find("%m"), 2, modality);
+    text.replace(text.find("%t"), 2, methods);
+    return parseCellConfig(text, "cell.toml");
+  };
+  for (const char* modality : {"correction", "estop"}) {
+    SCOPED_TRACE(modality);
+    const CellResult all =
+        runCell(config(modality, R"("hscot", "uniform", "hscot-implication", "scot-largest", "scot-random")"));
+    for (const char* method : {"scot-largest", "scot-random"}) {
+      SCOPED_TRACE(method);
+      const CellResult alone = runCell(config(modality, std::string("\"") + method + "\""));
+      ASSERT_EQ(alone.methods.size(), 1U);
+      const auto inAll = std::find_if(all.methods.begin(), all.methods.end(),
+                                      [&](const MethodResult& m) { return m.method == method; });
+      ASSERT_NE(inAll, all.methods.end());
+      const MethodRun& a = alone.methods.front().runs.front();
+      const MethodRun& b = inAll->runs.front();
+      ASSERT_EQ(a.teaching.size(), b.teaching.size());
+      ASSERT_EQ(a.learned.weights.size(), b.learned.weights.size());
+      for (Eigen::Index k = 0; k < a.learned.weights.size(); ++k)
+        EXPECT_EQ(a.learned.weights(k), b.learned.weights(k)) << "weight " << k;  // bit for bit
+      EXPECT_EQ(a.learned.margin, b.learned.margin);
+      EXPECT_EQ(a.heldOut.regrets, b.heldOut.regrets);
+    }
+  }
 }
 
 TEST(CellRun, ResultFileStoresEachTrajectoryOnceAndItsSeedRedrawsIt) {
