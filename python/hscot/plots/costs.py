@@ -22,10 +22,11 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 STAGES = ["candidates", "universe", "teach_hscot-implication", "teach_hscot", "teach_uniform", "teach_scot-largest",
           "teach_scot-random", "learn", "evaluate", "solve", "family"]
-STAGE_LABELS = {"candidates": "candidates (pools + atoms)", "universe": "universe", "teach_hscot": "HSCOT",
-                "teach_hscot-implication": "implication HSCOT", "teach_uniform": "uniform × 10",
-                "teach_scot-largest": "SCOT (largest)", "teach_scot-random": "SCOT (random)", "learn": "learning",
-                "evaluate": "evaluation", "solve": "solving", "family": "family"}
+# The teachers' stages are their teaching alone; every run's learning and evaluation are "learning" and "evaluation".
+STAGE_LABELS = {"candidates": "candidates (pools + atoms)", "universe": "universe", "teach_hscot": "HSCOT teaching",
+                "teach_hscot-implication": "implication HSCOT teaching", "teach_uniform": "uniform × 10 teaching",
+                "teach_scot-largest": "SCOT (largest) teaching", "teach_scot-random": "SCOT (random) teaching",
+                "learn": "learning", "evaluate": "evaluation (all runs)", "solve": "solving", "family": "family"}
 PARAMETER_LABELS = {"layouts": "layouts K", "side": "grid side N", "d": "feature dimension d",
                     "rollouts": "rollouts per state", "budget": "candidate budget"}
 MIN_SECONDS = 1e-3  # stages below this at a point are left out of the fit (timer noise)
