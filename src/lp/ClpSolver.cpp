@@ -23,11 +23,11 @@
 // CLP's automatic scaling misbehaves on rounding-noise coefficients (~1e-17, as projections produce): it reported
 // min{h·u : Xu ≥ 0, −1 ≤ u ≤ 1}, which u = 0 satisfies, as infeasible; unscaled it solves correctly.
 //
-// Determinism: a solve depends only on its problem and, for a warm start, on the problem held before it. CLP keeps a
-// random number stream and an adaptive perturbation setting per model, which degenerate problems consume; left alone,
-// they would make a reloaded problem's optimum (among several) depend on how many LPs the solver object ran before.
-// Every reload therefore restores both to their initial values, so adding or removing LPs earlier in a cell (another
-// teacher, a cheaper prefilter) changes no later result that starts from a reload.
+// Determinism: a solve depends only on its problem and, for a warm start, on the problems solved since the last
+// reload. CLP keeps a random number stream and an adaptive perturbation setting per model, which degenerate problems
+// consume; left alone, they would make a reloaded problem's optimum (among several) depend on how many LPs the solver
+// object ran before. Every reload therefore restores both to their initial values, so adding or removing LPs earlier
+// in a cell (another teacher, a cheaper prefilter) changes no later result that starts from a reload.
 //
 // Robustness: a warm start that does not end optimal is repeated from a freshly loaded model; a cold solve that
 // fails (numerical trouble, or optimal only with unscaled infeasibilities, secondary status 2–4) is repeated once
