@@ -16,5 +16,6 @@ large="$(mktemp -d)"
 /usr/bin/time -v build/release/bin/hscot run configs/scale/gridworld-large.toml --threads 1 --out "$large" \
   >"$out/large-family.txt" 2>&1
 cat "$large"/*/seed_*.timings.json >>"$out/large-family.txt"
+sed -i "s|$large|TMPDIR|g" "$out/large-family.txt"  # the scratch folder's name, not this machine's
 rm -rf "$large"
 echo "wrote $out/costs.md, $out/costs_*.png, $out/large-family.txt"
