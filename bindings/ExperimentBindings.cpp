@@ -20,6 +20,7 @@
 
 #include <memory>
 #include <optional>
+#include <string_view>
 
 namespace hscot::python {
 namespace {
@@ -28,8 +29,8 @@ namespace {
 /// With `out`, the result file is also written as `hscot run --out` writes it: out/<cell>/seed_<S>.json.
 py::object runCellToPython(CellConfig config, std::optional<std::uint64_t> seed, std::optional<unsigned> threads,
                            bool withTimings, const std::optional<std::filesystem::path>& out,
-                           const std::string& trajectories) {
-  const CellResultJsonOptions file{parseTrajectoryRecord(trajectories, "trajectories")};
+                           const std::string& trajectories, std::string_view function) {
+  const CellResultJsonOptions file{parseTrajectoryRecord(trajectories, function)};
   if (seed) config.base.seed = *seed;
   if (threads) config.base.threads = *threads;
   nlohmann::ordered_json result, timings;
@@ -78,7 +79,8 @@ void bindExperiment(py::module_& m) {
       [](const std::string& text, const std::string& source, std::optional<std::uint64_t> seed,
          std::optional<unsigned> threads, bool withTimings, std::optional<std::filesystem::path> out,
          const std::string& trajectories) {
-        return runCellToPython(parseCellConfig(text, source), seed, threads, withTimings, out, trajectories);
+        return runCellToPython(parseCellConfig(text, source), seed, threads, withTimings, out, trajectories,
+                               "run_toml");
       },
       py::arg("text"), py::arg("source") = "<string>", py::arg("seed") = std::nullopt,
       py::arg("threads") = std::nullopt, py::arg("timings") = false, py::arg("out") = std::nullopt,
@@ -96,7 +98,7 @@ as `hscot run --trajectories`.)");
          std::optional<std::filesystem::path> out, const std::string& trajectories) {
         CellConfig config = parseCellConfig(text, source);
         config.base.given = std::move(family);
-        return runCellToPython(std::move(config), seed, threads, withTimings, out, trajectories);
+        return runCellToPython(std::move(config), seed, threads, withTimings, out, trajectories, "run_toml_family");
       },
       py::arg("text"), py::arg("source"), py::arg("family"), py::arg("seed") = std::nullopt,
       py::arg("threads") = std::nullopt, py::arg("timings") = false, py::arg("out") = std::nullopt,
@@ -106,10 +108,11 @@ as `hscot run --trajectories`.)");
       "run_file",
       [](const std::filesystem::path& path, std::optional<std::uint64_t> seed, std::optional<unsigned> threads,
          bool withTimings, std::optional<std::filesystem::path> out, const std::string& trajectories) {
-        return runCellToPython(readCellConfig(path), seed, threads, withTimings, out, trajectories);
+        return runCellToPython(readCellConfig(path), seed, threads, withTimings, out, trajectories, "run_file");
       },
       py::arg("path"), py::arg("seed") = std::nullopt, py::arg("threads") = std::nullopt,
-      py::arg("timings") = false, py::arg("out") = std::nullopt, py::arg("trajectories") = "once", "run_toml for a config file (one cell; a sweep is run with run_sweep).");
+      py::arg("timings") = false, py::arg("out") = std::nullopt, py::arg("trajectories") = "once",
+      "run_toml for a config file (one cell; a sweep is run with run_sweep).");
 
   m.def(
       "blind_spot_analysis",
@@ -153,7 +156,7 @@ held-out regret of its most ambiguous consistent rewards (largest_regret, worst_
          const std::string& only, const std::vector<std::uint64_t>& seeds, const std::string& shard,
          const std::string& trajectories) {
         SweepOptions options;
-        options.resultFile.trajectories = parseTrajectoryRecord(trajectories, "trajectories");
+        options.resultFile.trajectories = parseTrajectoryRecord(trajectories, "run_sweep");
         const SweepConfig sweep = readSweepConfig(path);
         options.shard = parseShard(shard);
         options.out = out;

@@ -43,7 +43,7 @@ struct RunOptions {
   bool quiet = false;
   std::string trajectories = "once";
   [[nodiscard]] CellResultJsonOptions resultFile() const {
-    return {trajectories == "seeds" ? TrajectoryRecord::Seeds : TrajectoryRecord::Once};
+    return {parseTrajectoryRecord(trajectories, "--trajectories")};
   }
 };
 

@@ -92,8 +92,8 @@ def test_trajectory_record_from_python_equals_the_cli_flag(cli, small_cell, tmp_
     assert all("states" not in t for t in lean["trajectories"])
     assert all("states" in t and "actions" in t for t in full["trajectories"])
     assert [t["seed"] for t in lean["trajectories"]] == [t["seed"] for t in full["trajectories"]]
-    with pytest.raises(hscot.HscotError, match="trajectories must be 'once' or 'seeds', not 'all'"):
+    with pytest.raises(hscot.HscotError, match="run_toml: trajectories must be 'once' or 'seeds', not 'all'"):
         hscot.run(cell, trajectories="all")
-    with pytest.raises(hscot.HscotError, match="trajectories"):
+    with pytest.raises(hscot.HscotError, match="run_sweep: trajectories must be"):
         hscot.run_sweep(config, tmp_path / "bad", trajectories="")
     assert not (tmp_path / "bad").exists()

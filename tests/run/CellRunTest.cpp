@@ -105,9 +105,9 @@ TEST(CellRun, SameSeedGivesByteIdenticalJsonAtOneAndTwoThreads) {
   EXPECT_NE(toJson(runCell(other)).dump(), two);
 }
 
-// The cell's teachers share one LP solver. Each learner LP starts from a reload, and a reload restores CLP's random
-// stream and perturbation setting (lp/ClpSolver.cpp "Determinism"), so a method learns the same bits whichever
-// methods ran before it. (Without that, 3 of these 4 runs differed in ŵ, by up to 2e-9.)
+// The cell's teachers share one LP solver, and every reload restores CLP's random stream and perturbation setting
+// (lp/ClpSolver.cpp "Determinism"), so a method learns the same bits whichever methods ran before it. (Without that,
+// 3 of these 4 runs differed in ŵ, by up to 2e-9.)
 TEST(CellRun, AMethodsResultDoesNotDependOnTheOtherMethodsOfTheCell) {
   const std::string cell = R"(
 [environment]
