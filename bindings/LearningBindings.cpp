@@ -43,6 +43,8 @@ void bindLearning(py::module_& m) {
       .def_readonly("equality_rows", &LearnerResult::equalityRows)
       .def_readonly("lps_solved", &LearnerResult::lpsSolved)
       .def_readonly("centred", &LearnerResult::centred, "w-hat is the centre of the max-margin optimal face.")
+      .def_readonly("face_dimension", &LearnerResult::faceDimension,
+                    "Dimension of the max-margin optimal face when it was found (0: a unique optimum), -1 otherwise.")
       .def_property_readonly(
           "posterior",
           [](const LearnerResult& r) -> py::object {

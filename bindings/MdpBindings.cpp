@@ -168,6 +168,7 @@ Raises HscotError naming the first problem.)")
       .def_readonly("optimal_actions", &ValueIterationResult::optimalActions,
                     "Per state, the tied optimal actions (ascending; empty at terminals).")
       .def_readonly("residual", &ValueIterationResult::residual)
+      .def_readonly("value_scale", &ValueIterationResult::valueScale)
       .def_readonly("iterations", &ValueIterationResult::iterations)
       .def_property_readonly("status", [](const ValueIterationResult& r) { return std::string(toString(r.status)); })
       .def_property_readonly("converged",
@@ -180,9 +181,10 @@ Raises HscotError naming the first problem.)")
       },
       py::arg("mdp"), py::arg("w"), py::arg("epsilon") = tolerance::kValueIteration,
       py::arg("tie_tolerance") = tolerance::kOptimalActionTie, py::arg("max_iterations") = 1'000'000, ReleaseGil(),
-      R"(Solves the MDP for reward weights w: ||V - V*||_inf <= epsilon at the end.
+      R"(Solves the MDP for reward weights w: ||V - V*||_inf <= epsilon * rho at the end.
 
-Actions within tie_tolerance of the best are optimal (ties).)");
+Both tolerances are relative to the value scale rho = max_s |w . phi(s)| / (1 - gamma) (a bound on every |V| and
+|Q|; result.value_scale): actions within tie_tolerance * rho of the best are optimal (ties).)");
 
   m.def(
       "greedy_policy",

@@ -43,7 +43,7 @@ void runSolve(const SolveOptions& options) {
   fmt::print("w* = {}\n", formatVector(*document.trueReward));
   fmt::print("value iteration: {} after {} sweeps, residual {:.3g} (stop at {:.3g})\n", toString(solution.status),
              solution.iterations, solution.residual,
-             mdp.gamma() > 0 ? options.epsilon * (1 - mdp.gamma()) / mdp.gamma() : 0.0);
+             mdp.gamma() > 0 ? options.epsilon * solution.valueScale * (1 - mdp.gamma()) / mdp.gamma() : 0.0);
   fmt::print("V* over {} non-terminal states in [{:.6g}, {:.6g}]; {} states with tied optimal actions\n",
              mdp.numNonTerminal(), lo, hi, tied);
   if (options.listActions) {
@@ -63,7 +63,7 @@ void addSolveCommand(CLI::App& app) {
   auto options = std::make_shared<SolveOptions>();
   CLI::App* solve = app.add_subcommand("solve", "value iteration under w*: V* range, optimal actions, sweeps, residual");
   addMdpArgument(*solve, options->mdp, "registry name or MDP JSON file (with a true_reward)");
-  solve->add_option("--epsilon", options->epsilon, "stop when ‖V_{k+1} − V_k‖∞ ≤ ε(1−γ)/γ")
+  solve->add_option("--epsilon", options->epsilon, "stop when ‖V_{k+1} − V_k‖∞ ≤ ε·ρ·(1−γ)/γ, ρ = max|Φw*|/(1−γ) (relative)")
       ->check(numberIn(1e-300, 1e6))
       ->capture_default_str();
   solve->add_flag("--actions", options->listActions, "list V* and the optimal actions of every state");

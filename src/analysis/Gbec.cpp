@@ -1,6 +1,7 @@
 #include "hscot/analysis/Gbec.hpp"
 
 #include "hscot/constraints/ConeGeometry.hpp"
+#include "hscot/core/Cancellation.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
 
@@ -23,8 +24,8 @@ Gbec optimalDemonstrationGbec(const Mdp& mdp, const SolvedEnvironment& solved, c
     for (const ActionId a : best)
       for (ActionId b = 0; b < mdp.numActions(); ++b) {
         if (std::find(best.begin(), best.end(), b) != best.end()) continue;
+        if (isCancellationOf(psi.at(s, a), psi.at(s, b))) continue;  // tied ψ, up to rounding
         const Vector v = (psi.at(s, a) - psi.at(s, b)).transpose();
-        if (isZeroRow(v)) continue;
         rows.push_back(v / v.norm());
         gbec.sources.push_back({s, a, b});
       }

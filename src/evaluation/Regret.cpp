@@ -12,10 +12,10 @@
 //
 // V_min is computed by policy iteration for the minimiser, with exact (LU) evaluation: start from π₀ = first-index
 // (the policy of `regret`); evaluate Q^π under w*; switch s to argmin_{a ∈ T̂(s)} Q^π(s,a) (lowest index among
-// equals) when it is below Q^π(s,π(s)) − kPolicyImprovement; repeat until nothing switches. By the policy
+// equals) when it is below Q^π(s,π(s)) − kPolicyImprovement·ρ(w*); repeat until nothing switches. By the policy
 // improvement theorem (for minimisation) every step lowers V^π weakly at every state, so worstTieRegret ≥ regret
 // state by state; every step lowers it strictly somewhere, so it ends (finitely many policies). At the end no
-// action of T̂(s) is more than δ = kPolicyImprovement below Q^π(s, π(s)), hence V^π ≤ V_min + δ/(1 − γ).
+// action of T̂(s) is more than δ = kPolicyImprovement·ρ(w*) below Q^π(s, π(s)), hence V^π ≤ V_min + δ/(1 − γ).
 // (Value iteration with min over T̂(s) would give the same V_min to its stopping tolerance; policy iteration gives
 // the value of an actual policy, evaluated exactly, and the ordering worst ≥ first-index by construction.)
 
@@ -52,16 +52,17 @@ Vector startWeights(const Mdp& mdp, RegretStart start) {
 }
 
 /// V*(s) − V(s) per state, 0 at terminals, clamped at 0 within kRegretNegative; throws below that.
-Vector stateRegret(const Mdp& mdp, const Vector& optimal, const Vector& values, const char* what) {
+Vector stateRegret(const Mdp& mdp, const Vector& optimal, double scale, const Vector& values, const char* what) {
   Vector regret = Vector::Zero(mdp.numStates());
+  const double rounding = tolerance::kRegretNegative * scale;
   for (StateId s = 0; s < mdp.numStates(); ++s) {
     if (mdp.isTerminal(s)) continue;
     const double r = optimal(s) - values(s);
-    if (r < -tolerance::kRegretNegative)
+    if (r < -rounding)
       throwInvalid(
           "evaluateRegret: the {} policy's value {} exceeds V* = {} at state {} of '{}' by more than {}: the "
           "solution passed in is not that of this MDP under the true reward",
-          what, values(s), optimal(s), s, mdp.name(), tolerance::kRegretNegative);
+          what, values(s), optimal(s), s, mdp.name(), rounding);
     regret(s) = std::max(r, 0.0);
   }
   return regret;
@@ -123,7 +124,10 @@ RegretResult evaluateRegret(const Mdp& mdp, const SolvedEnvironment& solved, con
 
   PolicyEvaluationResult first =
       evaluatePolicy(mdp, Policy::deterministic(mdp, result.policy), trueReward, options.evaluation);
-  result.stateRegret = stateRegret(mdp, optimal, first.values, "first-index");
+  // The unit of the rounding cuts: ρ(w*), from the solution passed in (or computed, for a hand-made one).
+  const double scale =
+      solved.optimal.valueScale > 0.0 ? solved.optimal.valueScale : valueScale(mdp, trueReward);
+  result.stateRegret = stateRegret(mdp, optimal, scale, first.values, "first-index");
   result.regret = mu.dot(result.stateRegret);
 
   result.worstPolicy = result.policy;
@@ -149,7 +153,7 @@ RegretResult evaluateRegret(const Mdp& mdp, const SolvedEnvironment& solved, con
           best = a;
         }
       }
-      if (best != policy[k] && bestQ < here - tolerance::kPolicyImprovement) {
+      if (best != policy[k] && bestQ < here - tolerance::kPolicyImprovement * scale) {
         policy[k] = best;
         changed = true;
       }
@@ -163,7 +167,8 @@ RegretResult evaluateRegret(const Mdp& mdp, const SolvedEnvironment& solved, con
   }
   result.worstPolicy = policy;
   // Monotone in exact arithmetic; the max guards the ordering against rounding of the last solve.
-  result.worstStateRegret = stateRegret(mdp, optimal, current.values, "worst tied").cwiseMax(result.stateRegret);
+  result.worstStateRegret =
+      stateRegret(mdp, optimal, scale, current.values, "worst tied").cwiseMax(result.stateRegret);
   result.worstTieRegret = std::max(mu.dot(result.worstStateRegret), result.regret);
   return result;
 }

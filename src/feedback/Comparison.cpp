@@ -2,6 +2,7 @@
 
 #include "JudgedReturn.hpp"
 #include "PayloadJson.hpp"
+#include "hscot/core/Cancellation.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
 #include "hscot/feedback/ModalityTable.hpp"
@@ -37,8 +38,8 @@ std::vector<Atom> generateComparisonAtoms(const TrajectoryPool& pool, const Vect
     const bool first = decision.answer != BinaryAnswer::Second;  // Equal: rows ±(Φ_i − Φ_j)
     const int preferred = first ? i : j;
     const int other = first ? j : i;
+    if (isCancellationOf(pool.feature(preferred), pool.feature(other))) continue;  // the same Φ, up to rounding
     Vector v = (pool.feature(preferred) - pool.feature(other)).transpose();
-    if (v.norm() < tolerance::kZeroRow) continue;
     Atom atom;
     atom.environment = environment;
     atom.payload = ComparisonAtom{preferred, other};

@@ -5,6 +5,7 @@
 #include "JudgedReturn.hpp"
 #include "PayloadJson.hpp"
 #include "RolloutKernel.hpp"
+#include "hscot/core/Cancellation.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
 #include "hscot/feedback/ModalityTable.hpp"
@@ -146,8 +147,8 @@ std::vector<Atom> generateCorrectionAtoms(const Mdp& mdp, const TrajectoryPool& 
       kernel.run(start, length, replay, phi.data());
       features = phi;
     }
+    if (isCancellationOf(features, pool.feature(i).transpose())) continue;  // the same Φ, up to rounding
     Vector v = features - pool.feature(i).transpose();
-    if (v.norm() < tolerance::kZeroRow) continue;
     Atom atom;
     atom.environment = environment;
     if (poolIndex >= 0) {

@@ -2,6 +2,7 @@
 
 #include "JudgedReturn.hpp"
 #include "PayloadJson.hpp"
+#include "hscot/core/Cancellation.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
 #include "hscot/feedback/ModalityTable.hpp"
@@ -84,8 +85,8 @@ std::vector<AlternativeRow> alternativeRows(const Mdp& mdp, const SolvedEnvironm
   for (ActionId b = 0; b < mdp.numActions(); ++b) {
     if (b == demonstrated) continue;
     if (!tieRows && demonstrationTied(solved, s, demonstrated, b)) continue;
+    if (isCancellationOf(psi.at(s, demonstrated), psi.at(s, b))) continue;  // tied ψ, up to rounding
     Vector v = (psi.at(s, demonstrated) - psi.at(s, b)).transpose();
-    if (v.norm() < tolerance::kZeroRow) continue;
     rows.push_back({b, std::move(v)});
   }
   return rows;
@@ -124,7 +125,8 @@ void emitAtom(std::vector<Atom>& atoms, const Mdp& mdp, const SolvedEnvironment&
 
 bool demonstrationTied(const SolvedEnvironment& solved, StateId s, ActionId demonstrated, ActionId b) {
   if (isOptimal(solved, s, demonstrated)) return isOptimal(solved, s, b);
-  return std::abs(solved.optimal.q(s, demonstrated) - solved.optimal.q(s, b)) <= tolerance::kOptimalActionTie;
+  return std::abs(solved.optimal.q(s, demonstrated) - solved.optimal.q(s, b)) <=
+         tolerance::kOptimalActionTie * solved.optimal.valueScale;
 }
 
 std::vector<Vector> demonstrationRows(const Mdp& mdp, const SolvedEnvironment& solved, StateId s, ActionId demonstrated,

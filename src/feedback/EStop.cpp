@@ -4,6 +4,7 @@
 #include "FeatureSum.hpp"
 #include "JudgedReturn.hpp"
 #include "PayloadJson.hpp"
+#include "hscot/core/Cancellation.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
 #include "hscot/feedback/ModalityTable.hpp"
@@ -51,6 +52,12 @@ Vector estopRow(const Mdp& mdp, std::span<const StateId> states, int haltTime, E
       v -= discount * features.row(states[k + 1]).transpose();
   }
   return v;
+}
+
+double estopRowOperandNorm(const Mdp& mdp, std::span<const StateId> states, int haltTime, EStopHalt halt) {
+  const int length = static_cast<int>(states.size()) - 1;
+  return std::max(haltedFeatureCount(mdp, states, haltTime, halt).norm(),
+                  haltedFeatureCount(mdp, states, length, halt).norm());
 }
 
 HaltChoice bestHalt(const Mdp& mdp, std::span<const StateId> states, const Vector& w, EStopHalt halt) {
@@ -170,7 +177,9 @@ std::vector<Atom> generateEStopAtoms(const Mdp& mdp, const TrajectoryPool& pool,
                            : answer == rationalAnswer             ? TeacherAnswer::AsRational
                                                                   : TeacherAnswer::Changed);
     }
-    if (atom.rows.front().norm() < tolerance::kZeroRow) continue;
+    if (isCancellation(atom.rows.front().norm(),
+                       estopRowOperandNorm(mdp, states, std::get<EStopAtom>(atom.payload).haltTime, settings.estopHalt)))
+      continue;  // halting changes Φ only by rounding
     atom.consistentWithTruth = rowsConsistentWith(atom.rows, trueReward);
     atoms.push_back(std::move(atom));
   }

@@ -209,7 +209,7 @@ LearnerResult learnBayesian(const LearnerInput& input, const LearnerOptions& opt
   posterior.mean /= static_cast<double>(posterior.samples);
   posterior.meanResultantLength = posterior.mean.norm();
   posterior.acceptanceRate = static_cast<double>(accepted) / static_cast<double>(posterior.samples);
-  const Vector direction = posterior.meanResultantLength > tolerance::kZeroRow ? unitDirection(posterior.mean)
+  const Vector direction = posterior.meanResultantLength > tolerance::kUnitScaleZero ? unitDirection(posterior.mean)
                                                                              : posterior.map;
   std::vector<double> angles;
   angles.reserve(posterior.samples);

@@ -8,6 +8,7 @@
 
 #include "hscot/learning/MaxMarginLearner.hpp"
 
+#include "OptimalFace.hpp"
 #include "WeightLp.hpp"
 
 #include "hscot/learning/LearnerRegistry.hpp"
@@ -86,40 +87,6 @@ LpResult referenceMaximinLp(const Matrix& unit, double epsilon, LpSolver& solve)
   return solve.solve(lp);
 }
 
-/// The centre of the optimal face (header, "A unique ŵ"): with O = {w : v̂_i·w ≥ t* − slack (inequality[i]),
-/// v̂_e·w = 0 (otherwise), ‖w‖₁ ≤ 1}, fix c_j = (min + max of w_j over O ∩ {w_k = c_k, k < j}) / 2 for j = 0..d−1.
-/// Each slice is non-empty (O is convex and c_j lies between two of its points), so c ∈ O; the 2d optima are unique
-/// numbers, so c does not depend on which optimal vertex a backend returns. nullopt when an LP is not optimal.
-std::optional<Vector> optimalFaceCentre(const Matrix& unit, const std::vector<char>& inequality, double tStar,
-                                        LpSolver& solve) {
-  const Index d = unit.cols();
-  LpProblem lp = weightProblem(d, 0);
-  Vector row = Vector::Zero(lp.numVariables());
-  const double floor = tStar - tolerance::kOptimalFaceSlack;
-  for (Index i = 0; i < unit.rows(); ++i) {
-    row.head(d) = unit.row(i).transpose();
-    const bool inequalityRow = inequality[static_cast<std::size_t>(i)] != 0;
-    lp.addRow(row, inequalityRow ? floor : 0.0, inequalityRow ? kLpInfinity : 0.0);
-  }
-  addL1Ball(lp, d);
-  Vector centre(d);
-  for (Index j = 0; j < d; ++j) {
-    std::array<double, 2> ends{};
-    for (const LpSense sense : {LpSense::Minimise, LpSense::Maximise}) {
-      lp.sense = sense;
-      lp.objective.setZero();
-      lp.objective(j) = 1.0;
-      const LpResult end = solve.solve(lp);
-      if (end.status != LpStatus::Optimal) return std::nullopt;
-      ends[sense == LpSense::Minimise ? 0 : 1] = end.objective;
-    }
-    centre(j) = 0.5 * (ends[0] + ends[1]);
-    lp.columnLower(j) = centre(j);  // later slices keep w_j = c_j
-    lp.columnUpper(j) = centre(j);
-  }
-  return centre;
-}
-
 /// Rank of the rows of `unit` marked as equalities, and (when it is below d) the canonical unit vector of their null
 /// space (constraints/ConeGeometry.hpp).
 struct EqualitySpan {
@@ -182,11 +149,12 @@ void maxMarginChain(LearnerResult& result, const Matrix& unit, const LearnerOpti
     if (margin.objective > options.marginTolerance) {
       result.weights = margin.x.head(d);
       result.status = round == 0 ? LearnerStatus::Separated : LearnerStatus::ZeroMarginOnly;
-      // A unique ŵ: the centre of the optimal face, when the optimum is clear of the face's slack (else the LP's w,
-      // whose margin the slack could otherwise eat).
-      if (options.uniqueOptimum && margin.objective > 10.0 * tolerance::kOptimalFaceSlack) {
-        if (const std::optional<Vector> centre = optimalFaceCentre(unit, inequality, margin.objective, solve)) {
-          result.weights = *centre;
+      // A unique ŵ: the centre of the optimal face (else the LP's w).
+      if (options.uniqueOptimum) {
+        const detail::FaceCentre face = detail::optimalFaceCentre(unit, inequality, solve);
+        result.faceDimension = face.dimension;
+        if (face.centre) {
+          result.weights = *face.centre;
           result.centred = true;
         }
       }
@@ -221,7 +189,7 @@ void maxMarginChain(LearnerResult& result, const Matrix& unit, const LearnerOpti
   if (soft.status == LpStatus::Optimal) {
     const Vector w = soft.x.head(d);
     const double norm = w.lpNorm<1>();
-    if (norm > tolerance::kZeroRow) {
+    if (norm > tolerance::kUnitScaleZero) {
       result.weights = w / norm;
       result.status = LearnerStatus::SoftMargin;
       return;

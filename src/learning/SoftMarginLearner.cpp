@@ -31,7 +31,7 @@ LearnerResult learnSoftMargin(const Matrix& rows, LpSolver& solver, const Learne
     result.primaryObjective = soft.objective;
     const Vector w = soft.x.head(d);
     const double norm = w.lpNorm<1>();
-    if (norm > tolerance::kZeroRow) result.weights = w / norm;
+    if (norm > tolerance::kUnitScaleZero) result.weights = w / norm;
   }
   if (result.weights.lpNorm<1>() > 0.0) {
     detail::finishFit(result, unit, options);

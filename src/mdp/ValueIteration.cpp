@@ -83,6 +83,11 @@ std::vector<std::vector<ActionId>> optimalActionsFromQ(const Mdp& mdp, const Mat
   return actions;
 }
 
+double valueScale(const Mdp& mdp, const Vector& w) {
+  requireRewardWeights(mdp, w, "valueScale");
+  return mdp.stateRewards(w).cwiseAbs().maxCoeff() / (1.0 - mdp.gamma());
+}
+
 ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const ValueIterationOptions& options) {
   return solveValueIteration(mdp, w, options, Vector::Zero(mdp.numStates()));
 }
@@ -102,14 +107,21 @@ ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const 
   const auto S = static_cast<std::size_t>(mdp.numStates());
   const auto A = static_cast<std::size_t>(mdp.numActions());
   const double gamma = mdp.gamma();
-  const FlatBackup flat = flatten(mdp, mdp.stateRewards(w));
+  const Vector rewards = mdp.stateRewards(w);
+  const FlatBackup flat = flatten(mdp, rewards);
+  const double scale = rewards.cwiseAbs().maxCoeff() / (1.0 - gamma);  // ρ(w)
+  if (!std::isfinite(scale))
+    throwInvalid("solveValueIteration: the values of '{}' overflow a double: max|Φw|/(1 − γ) is infinite "
+                 "(|Φw| up to {:.3g}, γ = {}); scale the features or the weights down",
+                 mdp.name(), rewards.cwiseAbs().maxCoeff(), gamma);
   const double threshold =
-      gamma > 0.0 ? options.epsilon * (1.0 - gamma) / gamma : std::numeric_limits<double>::infinity();
+      gamma > 0.0 ? options.epsilon * scale * (1.0 - gamma) / gamma : std::numeric_limits<double>::infinity();
 
   std::vector<double> v(S, 0.0);
   std::vector<double> vNext(S, 0.0);
   for (const StateId s : flat.states) v[static_cast<std::size_t>(s)] = initialValues(s);  // V(terminal) stays 0
   ValueIterationResult result;
+  result.valueScale = scale;
   result.status = SolveStatus::IterationLimit;
   for (int k = 1; k <= options.maxIterations; ++k) {
     const double change = flat.deterministic ? sweep<true>(flat, A, v.data(), vNext.data(), gamma)
@@ -136,7 +148,7 @@ ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const 
     for (std::size_t a = 0; a < A; ++a)
       result.q(s, static_cast<Eigen::Index>(a)) = flat.deterministic ? backup<true>(flat, i++, v.data(), gamma)
                                                                      : backup<false>(flat, i++, v.data(), gamma);
-  result.optimalActions = optimalActionsFromQ(mdp, result.q, options.tieTolerance);
+  result.optimalActions = optimalActionsFromQ(mdp, result.q, options.tieTolerance * scale);
   return result;
 }
 

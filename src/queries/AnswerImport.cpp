@@ -3,6 +3,7 @@
 #include "hscot/queries/AnswerImport.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
+#include "hscot/core/Cancellation.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/JsonInput.hpp"
 #include "hscot/core/Rng.hpp"
@@ -70,8 +71,7 @@ std::vector<Vector> demonstratedRows(const QueryAnswer& answer, const Query& que
   for (const auto& [s, a] : demonstratedPairs(answer, query))
     for (ActionId b = 0; b < mdp.numActions(); ++b) {
       if (b == a) continue;
-      Vector v = (psi.at(s, a) - psi.at(s, b)).transpose();
-      if (v.norm() >= tolerance::kZeroRow) rows.push_back(std::move(v));
+      if (!isCancellationOf(psi.at(s, a), psi.at(s, b))) rows.push_back((psi.at(s, a) - psi.at(s, b)).transpose());
     }
   return rows;
 }

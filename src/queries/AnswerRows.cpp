@@ -2,6 +2,7 @@
 
 #include "hscot/queries/AnswerRows.hpp"
 
+#include "hscot/core/Cancellation.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Tolerances.hpp"
 #include "hscot/feedback/Demonstration.hpp"
@@ -21,7 +22,7 @@ std::vector<Vector> oneStepDemonstrationRows(const Mdp& mdp, StateId s, ActionId
   std::vector<Vector> rows;
   const Vector mine = next(a);
   for (ActionId b = 0; b < mdp.numActions(); ++b)
-    if (b != a && (mine - next(b)).norm() >= tolerance::kZeroRow) rows.push_back(mine - next(b));
+    if (b != a && !isCancellationOf(mine, next(b))) rows.push_back(mine - next(b));
   return rows;
 }
 
@@ -49,36 +50,44 @@ std::vector<Vector> answerRows(const QueryAnswer& answer, const Query& query, co
   using Kind = QueryAnswer::Kind;
   const Mdp& mdp = set.environmentOf(query).mdp;
   std::vector<Vector> rows;
-  const auto add = [&rows](Vector v) {
-    if (v.norm() >= tolerance::kZeroRow) rows.push_back(std::move(v));
+  const auto add = [&rows](Vector v, double operandNorm) {  // v = a − b with max(‖a‖, ‖b‖) = operandNorm
+    if (!isCancellation(v.norm(), operandNorm)) rows.push_back(std::move(v));
   };
   switch (query.modality) {
     case Modality::Demonstration: {
       if (!solved) throwInvalid("answer {}: demonstration rows need the demonstrator's solved environment", query.id);
       for (const auto& [s, a] : demonstratedPairs(answer, query))
-        for (Vector& v : demonstrationRows(mdp, *solved, s, a, set.settings.demoTieRows)) add(std::move(v));
+        for (Vector& v : demonstrationRows(mdp, *solved, s, a, set.settings.demoTieRows))
+          rows.push_back(std::move(v));  // demonstrationRows drops rounding noise itself
       break;
     }
     case Modality::Comparison: {
       const Vector phiA = discountedFeatureCount(mdp, query.trajectories[0].trajectory);
       const Vector phiB = discountedFeatureCount(mdp, query.trajectories[1].trajectory);
+      const double scale = std::max(phiA.norm(), phiB.norm());
       if (answer.choice == ComparisonChoice::A) {
-        add(phiA - phiB);
+        add(phiA - phiB, scale);
       } else if (answer.choice == ComparisonChoice::B) {
-        add(phiB - phiA);
+        add(phiB - phiA, scale);
       } else if (set.settings.equalAnswers == EqualAnswers::Pair) {
-        add(phiA - phiB);
-        add(phiB - phiA);
+        add(phiA - phiB, scale);
+        add(phiB - phiA, scale);
       }
       break;
     }
     case Modality::EStop:
-      if (answer.kind == Kind::Stop)
-        add(estopRow(mdp, query.trajectories[0].trajectory.states(), answer.stop, set.settings.estopHalt));
+      if (answer.kind == Kind::Stop) {
+        const auto states = query.trajectories[0].trajectory.states();
+        add(estopRow(mdp, states, answer.stop, set.settings.estopHalt),
+            estopRowOperandNorm(mdp, states, answer.stop, set.settings.estopHalt));
+      }
       break;
     case Modality::Correction:
-      if (answer.kind == Kind::Path)
-        add(discountedFeatureCount(mdp, *answer.path) - discountedFeatureCount(mdp, query.trajectories[0].trajectory));
+      if (answer.kind == Kind::Path) {
+        const Vector corrected = discountedFeatureCount(mdp, *answer.path);
+        const Vector shown = discountedFeatureCount(mdp, query.trajectories[0].trajectory);
+        add(corrected - shown, std::max(corrected.norm(), shown.norm()));
+      }
       break;
   }
   return rows;

@@ -5,6 +5,7 @@
 #include "hscot/core/Error.hpp"
 #include "hscot/core/ReferenceNumbers.hpp"
 #include "hscot/feedback/Modality.hpp"
+#include "hscot/report/LearnerOutcomes.hpp"
 #include "hscot/report/OracleComparison.hpp"
 #include "hscot/report/PlotScript.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
@@ -145,7 +146,7 @@ void qualifyLearners(std::vector<ResultRecord>& records) {
 
 std::size_t settingRank(const std::string& setting) { return rank(kSettingOrder, setting); }
 
-std::vector<ResultRecord> readResults(const std::filesystem::path& folder) {
+std::vector<ResultRecord> readResults(const std::filesystem::path& folder, LearnerOutcomes* outcomes) {
   std::error_code error;
   if (!std::filesystem::is_directory(folder, error)) throwInvalid("report: {}: no such folder", folder.string());
   std::vector<std::filesystem::path> files;
@@ -166,6 +167,7 @@ std::vector<ResultRecord> readResults(const std::filesystem::path& folder) {
     try {
       json = ParsedJson::parse(readTextFile(file));
       if (json.value("job", "") != "run") throwInvalid("not a result of hscot run");
+      if (outcomes != nullptr) outcomes->add(json);
       std::string setting;
       const ParsedJson& settings = json.at("config").at("settings");
       // The [feedback] table's modalities (files written before the echo took the config's key names: settings.modalities).
@@ -245,7 +247,7 @@ std::vector<AggregateRow> aggregateResults(const std::vector<ResultRecord>& reco
 
 ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) {
   ReportResult result;
-  result.records = readResults(folder);
+  result.records = readResults(folder, &result.outcomes);
   result.rows = aggregateResults(result.records);
 
   std::set<std::pair<std::string, std::uint64_t>> present;
@@ -330,6 +332,7 @@ ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) 
   metricTable(md, result.rows, index, "cosine_similarity", true, 4);
   md << "\n## Blind directions of the taught cone: dim of its lineality space (mean ± standard error)\n";
   metricTable(md, result.rows, index, "blind_directions", true, 2);
+  md << result.outcomes.section();
   if (drawFigures) {
     const std::filesystem::path figures = folder / "figures";
     std::string labels;  // the teachers' display names, from their registry

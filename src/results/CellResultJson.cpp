@@ -55,6 +55,7 @@ Json learnerResultJson(const LearnerResult& learned, std::size_t rows) {
   learner["rows"] = rows;
   learner["violated_rows"] = learned.violatedRows;
   learner["centred"] = learned.centred;
+  learner["face_dimension"] = learned.faceDimension;
   if (const auto& posterior = learned.posterior) {
     Json p;
     p["mean"] = vectorJson(posterior->mean);

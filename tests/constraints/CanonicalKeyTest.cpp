@@ -78,7 +78,8 @@ TEST(CanonicalKey, GridIsTwoToThe30) {
 
 TEST(CanonicalKey, RejectsZeroAndNonFiniteRows) {
   EXPECT_THROW((void)canonicalKey(Vector::Zero(3)), std::invalid_argument);
-  EXPECT_THROW((void)canonicalKey(Vector{{1e-13, 0.0}}), std::invalid_argument);
+  EXPECT_THROW((void)canonicalKey(Vector{{1e-160, 0.0}}), std::invalid_argument);
+  EXPECT_EQ(canonicalKey(Vector{{1e-13, 0.0}}), canonicalKey(Vector{{1.0, 0.0}}));  // short, but a direction
   EXPECT_THROW((void)canonicalKey(Vector{{1.0, std::nan("")}}), std::invalid_argument);
   EXPECT_THROW((void)canonicalKey(Vector{{1.0, INFINITY}}), std::invalid_argument);
 }

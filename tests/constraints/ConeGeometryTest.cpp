@@ -22,14 +22,18 @@ using testing::rowsOf;
 using Index = Eigen::Index;
 
 TEST(ConeGeometry, UnitRowsDropExactlyTheZeroRows) {
-  const Matrix V = rowsOf({{3.0, 4.0}, {0.0, 0.0}, {1e-13, 0.0}, {0.0, -2.0}});
+  // A short row is still a direction (rounding noise is judged where a row is formed, core/Cancellation.hpp); only
+  // rows too short to normalise (‖v‖₂ < kZeroRow = 1e-150) are dropped.
+  const Matrix V = rowsOf({{3.0, 4.0}, {0.0, 0.0}, {1e-160, 0.0}, {0.0, -2.0}, {1e-13, 0.0}});
   const UnitRows unit = unitRows(V);
-  EXPECT_EQ(unit.kept, (std::vector<Index>{0, 3}));
-  ASSERT_EQ(unit.rows.rows(), 2);
+  EXPECT_EQ(unit.kept, (std::vector<Index>{0, 3, 4}));
+  ASSERT_EQ(unit.rows.rows(), 3);
   EXPECT_NEAR(unit.rows(0, 0), 0.6, 1e-15);
   EXPECT_NEAR(unit.rows(1, 1), -1.0, 1e-15);
+  EXPECT_NEAR(unit.rows(2, 0), 1.0, 1e-15);
   EXPECT_TRUE(isZeroRow(V.row(2).transpose()));
   EXPECT_FALSE(isZeroRow(V.row(3).transpose()));
+  EXPECT_FALSE(isZeroRow(V.row(4).transpose()));
 }
 
 TEST(ConeGeometry, RowAndNullSpacesAreOrthonormalComplements) {

@@ -25,7 +25,7 @@ TEST(ConstraintSet, StoresUnitRowsWithProvenance) {
 TEST(ConstraintSet, DropsAndCountsZeroRows) {
   ConstraintSet set(2);
   EXPECT_FALSE(set.add(Vector::Zero(2), {}));
-  EXPECT_FALSE(set.add(Vector{{1e-14, 0.0}}, {}));
+  EXPECT_FALSE(set.add(Vector{{1e-160, 0.0}}, {}));
   EXPECT_TRUE(set.add(Vector{{1e-6, 0.0}}, {}));
   EXPECT_EQ(set.size(), 1U);
   EXPECT_EQ(set.droppedZeroRows(), 2U);

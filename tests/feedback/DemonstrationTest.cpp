@@ -3,6 +3,7 @@
 #include "FeedbackFixtures.hpp"
 
 #include "TestSeed.hpp"
+#include "hscot/core/Cancellation.hpp"
 #include "hscot/env/TwoMdpExample.hpp"
 #include "hscot/feedback/Demonstration.hpp"
 
@@ -71,9 +72,9 @@ TEST(Demonstration, TieRowsAreSatisfiedWithEquality) {
         std::size_t r = 0;
         for (ActionId b = 0; b < mdp.numActions(); ++b) {
           if (b == a) continue;
-          const Vector v =
-              (fixture.solved[k].successorFeatures.at(s, a) - fixture.solved[k].successorFeatures.at(s, b)).transpose();
-          if (v.norm() < tolerance::kZeroRow) continue;
+          const auto& psi = fixture.solved[k].successorFeatures;
+          if (isCancellationOf(psi.at(s, a), psi.at(s, b))) continue;  // equal ψ up to rounding: no row
+          const Vector v = (psi.at(s, a) - psi.at(s, b)).transpose();
           ASSERT_LT(r, atom.rows.size());
           EXPECT_TRUE(atom.rows[r].isApprox(v));
           const double margin = fixture.family.trueReward.dot(atom.rows[r]);

@@ -75,13 +75,18 @@ TEST(MaxMarginLearner, RandomConesAreSeparatedWithTheMaxMarginAndAgreeWithGlpk) 
       ASSERT_EQ(result.status, LearnerStatus::Separated);
       expectConsistentFit(result, rows);
       EXPECT_GT(result.margin, 0.0);
-      // ŵ is the centre of the optimal face: its margin is within the face's slack of t*, and the ball is tight
-      // (to the same slack) when t* > 0.
+      // ŵ is the centre of the optimal face: its margin is within the face's relative slack of t*, and the ball is
+      // tight (to the same slack) when t* > 0. The face lies on the ball's boundary, so dim O < d.
       EXPECT_TRUE(result.centred);
-      EXPECT_NEAR(result.margin, result.primaryObjective, tolerance::kOptimalFaceSlack + kLpSlack);
+      EXPECT_GE(result.faceDimension, 0);
+      EXPECT_LT(result.faceDimension, d);
+      EXPECT_NEAR(result.margin, result.primaryObjective,
+                  10.0 * tolerance::kOptimalFaceSlack * result.primaryObjective + kLpSlack);
       EXPECT_NEAR(result.weights.lpNorm<1>(), 1.0, 1e-6);
       EXPECT_EQ(result.primaryLpStatus, LpStatus::Optimal);
-      EXPECT_EQ(result.lpsSolved, 1U + 2U * static_cast<std::size_t>(d));
+      // The margin LP, 1/t*, at least one round of the tight rows, and two LPs per coordinate of the face at most.
+      EXPECT_GE(result.lpsSolved, 3U);
+      EXPECT_LE(result.lpsSolved, 2U + static_cast<std::size_t>(n + 2 * d + 1) + 2U * static_cast<std::size_t>(d));
       // w*/‖w*‖₁ is feasible, so the optimum is at least its margin.
       EXPECT_GE(result.margin, (unitRows(rows) * (wStar / wStar.lpNorm<1>())).minCoeff() - kLpSlack);
 

@@ -80,48 +80,69 @@ TEST(ValueIteration, SolvesTheNegatedChainByHand) {
   EXPECT_EQ(result.optimalActions[1], std::vector<ActionId>{1});
 }
 
-// A rewarded self-loop is worth r/(1−γ), to within ε (re-entering a state earns its reward again).
+// A rewarded self-loop is worth r/(1−γ), to within ε·ρ (re-entering a state earns its reward again; ρ = |r|/(1−γ)).
 TEST(ValueIteration, SelfLoopIsWorthRewardOverOneMinusGamma) {
   for (const double gamma : {0.5, 0.9, 0.99}) {
     SCOPED_TRACE("gamma " + std::to_string(gamma));
-    const double epsilon = 1e-6;
+    const double epsilon = 1e-8;
     const auto result = solveValueIteration(selfLoopMdp(2.0, gamma), kOne, {.epsilon = epsilon});
     EXPECT_EQ(result.status, SolveStatus::Converged);
-    EXPECT_NEAR(result.values(0), 2.0 / (1.0 - gamma), epsilon);
-    EXPECT_NEAR(result.q(0, 0), 2.0 / (1.0 - gamma), epsilon);
+    EXPECT_DOUBLE_EQ(result.valueScale, 2.0 / (1.0 - gamma));
+    EXPECT_NEAR(result.values(0), 2.0 / (1.0 - gamma), epsilon * result.valueScale);
+    EXPECT_NEAR(result.q(0, 0), 2.0 / (1.0 - gamma), epsilon * result.valueScale);
   }
 }
 
 // On the self-loop V_k = r(1 − γ^k)/(1 − γ), so sweep k changes V by r·γ^(k−1): the stopping rule
-// ‖V_k − V_{k−1}‖ ≤ ε(1−γ)/γ is first met at a sweep count we can compute, and the solver must stop exactly there.
+// ‖V_k − V_{k−1}‖ ≤ ε·ρ·(1−γ)/γ (ρ = r/(1−γ)) is first met at a sweep count we can compute, and the solver must stop
+// exactly there.
 TEST(ValueIteration, StopsAtTheFirstSweepMeetingTheRule) {
   const double r = 2.0;
   const double gamma = 0.9;
-  const double epsilon = 1e-4;
+  const double epsilon = 1e-6;
+  const double rho = r / (1.0 - gamma);
   int expectedSweeps = 1;
-  while (r * std::pow(gamma, expectedSweeps - 1) > epsilon * (1.0 - gamma) / gamma) ++expectedSweeps;
+  while (r * std::pow(gamma, expectedSweeps - 1) > epsilon * rho * (1.0 - gamma) / gamma) ++expectedSweeps;
   const auto result = solveValueIteration(selfLoopMdp(r, gamma), kOne, {.epsilon = epsilon});
   EXPECT_EQ(result.iterations, expectedSweeps);
   EXPECT_NEAR(result.residual, r * std::pow(gamma, expectedSweeps - 1), 1e-12);
 }
 
-// When converged: residual ≤ ε(1−γ)/γ, and the returned V is within ε of the closed-form V* (a loose ε, so the
+// When converged: residual ≤ ε·ρ·(1−γ)/γ, and the returned V is within ε·ρ of the closed-form V* (a loose ε, so the
 // bound is actually exercised, on two MDPs with slow convergence).
 TEST(ValueIteration, ConvergedResultIsWithinEpsilonOfTheClosedForm) {
   for (const double gamma : {0.9, 0.99}) {
-    for (const double epsilon : {1e-2, 1e-5}) {
+    for (const double epsilon : {1e-4, 1e-7}) {
       SCOPED_TRACE("gamma " + std::to_string(gamma) + ", epsilon " + std::to_string(epsilon));
       const auto cycle = solveValueIteration(cycleMdp(gamma), kOne, {.epsilon = epsilon});
       ASSERT_EQ(cycle.status, SolveStatus::Converged);
-      EXPECT_LE(cycle.residual, epsilon * (1.0 - gamma) / gamma);
-      EXPECT_NEAR(cycle.values(0), (3.0 + gamma) / (1.0 - gamma * gamma), epsilon);
-      EXPECT_NEAR(cycle.values(1), (1.0 + 3.0 * gamma) / (1.0 - gamma * gamma), epsilon);
+      const double bound = epsilon * cycle.valueScale;
+      EXPECT_LE(cycle.residual, bound * (1.0 - gamma) / gamma);
+      EXPECT_NEAR(cycle.values(0), (3.0 + gamma) / (1.0 - gamma * gamma), bound);
+      EXPECT_NEAR(cycle.values(1), (1.0 + 3.0 * gamma) / (1.0 - gamma * gamma), bound);
 
       const auto loop = solveValueIteration(selfLoopMdp(-3.0, gamma), kOne, {.epsilon = epsilon});
       ASSERT_EQ(loop.status, SolveStatus::Converged);
-      EXPECT_LE(loop.residual, epsilon * (1.0 - gamma) / gamma);
-      EXPECT_NEAR(loop.values(0), -3.0 / (1.0 - gamma), epsilon);
+      EXPECT_DOUBLE_EQ(loop.valueScale, 3.0 / (1.0 - gamma));
+      EXPECT_LE(loop.residual, epsilon * loop.valueScale * (1.0 - gamma) / gamma);
+      EXPECT_NEAR(loop.values(0), -3.0 / (1.0 - gamma), epsilon * loop.valueScale);
     }
+  }
+}
+
+// Scaling the reward by c > 0 scales V and Q by c and changes no tie (relative tolerances). A power of two scales
+// every number exactly, so even the sweeps are the same; another c rounds differently near the stopping threshold.
+TEST(ValueIteration, ScalingTheRewardChangesNoDecision) {
+  const auto base = solveValueIteration(cycleMdp(0.99), kOne);
+  for (const double c : {0x1p-40, 0x1p40})
+    EXPECT_EQ(solveValueIteration(cycleMdp(0.99), Vector(c * kOne)).iterations, base.iterations);
+  for (const double c : {1e-6, 1e-3, 1e3, 1e6}) {
+    SCOPED_TRACE("scale " + std::to_string(c));
+    const auto scaled = solveValueIteration(cycleMdp(0.99), Vector(c * kOne));
+    EXPECT_NEAR(scaled.iterations, base.iterations, 0.01 * base.iterations);
+    EXPECT_EQ(scaled.optimalActions, base.optimalActions);
+    EXPECT_NEAR(scaled.valueScale, c * base.valueScale, 1e-12 * c * base.valueScale);
+    EXPECT_LE((scaled.values - c * base.values).cwiseAbs().maxCoeff(), 1e-11 * c * base.valueScale);
   }
 }
 

@@ -7,14 +7,41 @@ namespace hscot::tolerance {
 /// |Σ_s' T(s'|s,a) − 1| and |Σ_s start(s) − 1| allowed when an Mdp is validated.
 inline constexpr double kProbabilitySum = 1e-9;
 
-/// ε of value iteration: it stops when ‖V_{k+1} − V_k‖∞ ≤ ε(1−γ)/γ, which guarantees ‖V_{k+1} − V*‖∞ ≤ ε.
-inline constexpr double kValueIteration = 1e-10;
+// --- Values, ties and rows: relative to the scale of what they compare ---
+// Rewards and features come in any unit (a user's MDP may have φ ~ 1e−6 or w ~ 1e6), so no cut on a value or on a
+// feature sum is absolute. Values are compared against the value scale of the reward,
+//     ρ(w) = max_s |w·φ(s)| / (1 − γ)   (mdp/ValueIteration.hpp valueScale: |V^π(s)|, |Q^π(s,a)| ≤ ρ for every π),
+// and a row formed as a difference v = a − b of two feature sums against max(‖a‖₂, ‖b‖₂). Scaling φ or w by c > 0
+// then scales every cut by c, and the decisions (ties, rows kept) do not change
+// (tests/run/ScaleInvarianceTest.cpp). The paper's GridWorld has ρ(w*) ≈ 96, so the relative values below equal the
+// absolute ones the library used before to within a factor of 1.1 there.
 
-/// An action a is optimal at s when Q(s,a) ≥ max_b Q(s,b) − kOptimalActionTie (absolute; Q is O(1/(1−γ))).
-inline constexpr double kOptimalActionTie = 1e-8;
+/// ε of value iteration, relative to ρ(w): it stops when ‖V_{k+1} − V_k‖∞ ≤ ε·ρ·(1−γ)/γ, which guarantees
+/// ‖V_{k+1} − V*‖∞ ≤ ε·ρ. Rounding in one sweep is a few ulp of ρ (2.2e-16·ρ each), so the residual can always
+/// reach the threshold for γ ≤ 0.999 (1e-15·ρ there).
+inline constexpr double kValueIteration = 1e-12;
 
-/// A constraint row v with ‖v‖₂ below this is treated as zero (it constrains nothing) and dropped.
-inline constexpr double kZeroRow = 1e-12;
+/// An action a is optimal at s when Q(s,a) ≥ max_b Q(s,b) − kOptimalActionTie·ρ(w): the values of value iteration
+/// are within kValueIteration·ρ of Q*, so two actions whose Q* are equal land within 2·kValueIteration·ρ of each
+/// other; the cut is 50 times that, and far below any difference a reward means (a tie-broken action costs at most
+/// kOptimalActionTie·ρ/(1 − γ) per state).
+inline constexpr double kOptimalActionTie = 1e-10;
+
+/// A row formed as a difference v = a − b of two discounted feature sums (ψ(s,a) − ψ(s,b), Φ(τ+) − Φ(τ−),
+/// Φ(ξ_corr) − Φ(ξ_R), Φ(halted) − Φ(ξ_R)) is rounding noise, not a direction, when
+///     ‖v‖₂ ≤ kCancellation · max(‖a‖₂, ‖b‖₂),
+/// and is dropped where it is formed (core/Cancellation.hpp). ψ comes from an LU solve of (I − γP_π)ψ = PΦ, whose
+/// relative error is about κ·ε_mach with κ ≤ (1 + γ)/(1 − γ) (≤ 2e3 for γ ≤ 0.999: 4.4e-13); a sum of L ≤ 1e4
+/// discounted terms rounds at ≤ L·ε_mach (2.2e-12). Noise therefore stays below 1e-10 relative, while two feature sums
+/// that really differ, differ by at least γ^L·min|φ_j − φ'_j| (γ = 0.99, L = 150: 0.2 of a feature). The paper's
+/// reference GridWorld cell has tied-action rows of norm 1.1–1.5e-12 beside ‖ψ‖ ≈ 30 (4e-14 relative): noise, which
+/// an absolute cut of 1e-12 used to keep as constraints that w* violates.
+inline constexpr double kCancellation = 1e-10;
+
+/// A row v with ‖v‖₂ below this has no direction that can be computed and is dropped (it constrains nothing):
+/// Eigen's ‖v‖₂ squares the entries, which underflow below 1e-154. Whether a row is rounding noise is decided where
+/// it is formed, relative to its operands (kCancellation), not here.
+inline constexpr double kZeroRow = 1e-150;
 
 /// Relative residual at which iterative linear solves (policy evaluation on large MDPs) stop.
 inline constexpr double kIterativeSolve = 1e-12;
@@ -60,23 +87,34 @@ inline constexpr double kLearnerMargin = 1e-8;
 /// implicit equalities, sit at ±1e-12 after the LP and must not count).
 inline constexpr double kLearnerViolation = 1e-8;
 
+/// A vector of unit-scale quantities (an LP's w on the ball ‖w‖₁ ≤ 1, a mean of unit vectors) whose norm is below
+/// this is zero: it has no direction (the LPs' own rounding is ~1e-15 here).
+inline constexpr double kUnitScaleZero = 1e-12;
+
 /// Target margin τ of the soft-margin fallback: maximise t − Σ ξ_i with v̂_i·w ≥ t − ξ_i, t ≥ τ, ‖w‖₁ ≤ 1
 /// (learning/MaxMarginLearner.hpp). Rows with margin below τ pay the hinge τ − v̂·w.
 inline constexpr double kSoftMarginTarget = 1e-3;
 
-/// The max-margin learner's optimal face is {w : every margin ≥ t* − kOptimalFaceSlack}: a little wider than the
-/// optimum, so that the rounding in t* cannot make it empty, and narrow enough that a unique optimum moves by about
-/// this much (when the face is empty to the backend, ŵ stays the backend's optimum).
-inline constexpr double kOptimalFaceSlack = 1e-9;
+/// The max-margin learner's optimal face is searched as {w : every margin ≥ (1 − kOptimalFaceSlack)·t*, ‖w‖₁ ≤ 1}
+/// (learning/OptimalFace.hpp): a little wider than the optimum, relative to t*, so that the rounding in t* cannot
+/// make it empty; ten times the LPs' tolerance, so that the slab this leaves around a face that is a point is not
+/// one that the backends call infeasible (at 1e-9 CLP did, in 5 of the identifiability sweep's learner runs).
+inline constexpr double kOptimalFaceSlack = 1e-8;
 
-/// Per-state regret V*(s) − V^π(s) in [−kRegretNegative, 0) is rounding (V* from value iteration is within
-/// kValueIteration of the optimum) and is clamped to 0; anything more negative means the solution passed in does
+/// A row of the max-margin optimal face (a margin row in units of t*, a sign of w = p − q, the ball;
+/// learning/OptimalFace.hpp) is tight when its slack cannot exceed this anywhere on the face. Tight rows become
+/// equalities of the face's affine hull, so the search never slices a slab as thin as kOptimalFaceSlack; a face
+/// thinner than this in some direction is centred as if it were flat there (ŵ moves by at most about this much).
+inline constexpr double kFaceTight = 1e-6;
+
+/// Per-state regret V*(s) − V^π(s) in [−kRegretNegative·ρ(w*), 0) is rounding (V* from value iteration is within
+/// kValueIteration·ρ of the optimum) and is clamped to 0; anything more negative means the solution passed in does
 /// not belong to the MDP and reward (the evaluation rejects it).
-inline constexpr double kRegretNegative = 1e-7;
+inline constexpr double kRegretNegative = 1e-9;
 
-/// Worst-case tie evaluation switches an action only when it lowers Q^π(s,·) by more than this (policy iteration for
-/// the minimising player; exact evaluation rounds at ~1e-13·|V|).
-inline constexpr double kPolicyImprovement = 1e-10;
+/// Worst-case tie evaluation switches an action only when it lowers Q^π(s,·) by more than kPolicyImprovement·ρ(w*)
+/// (policy iteration for the minimising player; exact evaluation rounds at ~1e-15·ρ).
+inline constexpr double kPolicyImprovement = 1e-12;
 
 // --- reward-ambiguity analysis (analysis/) ---
 

@@ -3,7 +3,7 @@
 //   regret_k(ŵ) = Σ_s μ(s) ( V*(s; w*) − V^{π(ŵ)}(s; w*) ),
 // where π(ŵ) is greedy in ŵ (value iteration under ŵ, mdp/ValueIteration.hpp) and V^{π(ŵ)}(·; w*) is its exact value
 // under the true reward (mdp/PolicyEvaluation.hpp, LU). V* = SolvedEnvironment::optimal.values (value iteration under
-// w*, within tolerance::kValueIteration of the optimum). The paper's Loss over a set of environments is the mean of
+// w*, within tolerance::kValueIteration·ρ(w*) of the optimum, ρ the value scale of mdp/ValueIteration.hpp). The paper's Loss over a set of environments is the mean of
 // regret_k over them (evaluateRegrets).
 //
 // Start distribution μ (RegretStart):
@@ -19,10 +19,10 @@
 //   worstTieRegret  the worst deterministic policy that is greedy in ŵ: π(s) ∈ T̂(s) (ŵ's tied set), minimising
 //                   V^π(·; w*). One such policy is worst at every state at once (see src/evaluation/Regret.cpp), so
 //                   worstTieRegret ≥ regret, with equality when ŵ has no ties.
-// Both are ≥ 0: per-state values within tolerance::kRegretNegative below 0 are rounding and are clamped to 0; a
+// Both are ≥ 0: per-state values within tolerance::kRegretNegative·ρ(w*) below 0 are rounding and are clamped to 0; a
 // larger negative means `solved` is not the solution of this MDP under w*, and throws std::invalid_argument.
-// ŵ = c·w* (c > 0) gives π(ŵ) optimal under w*, so regret = 0 (to ties within tieTolerance: a first-index action
-// within tieTolerance of the best costs at most tieTolerance/(1 − γ) per state).
+// ŵ = c·w* (c > 0) gives π(ŵ) optimal under w*, so regret = 0 (to ties within tieTolerance·ρ(ŵ): a first-index action
+// within δ = tieTolerance·ρ(ŵ) of the best under ŵ is taken as tied).
 
 #include "hscot/core/EnumNames.hpp"
 #include "hscot/core/Status.hpp"

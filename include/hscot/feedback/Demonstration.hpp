@@ -10,7 +10,7 @@
 //
 // Ties. b is tied with a* at s when
 //   a* is optimal (a* ∈ optimalActions(s)):  b is optimal too;
-//   a* is not optimal (a noisy teacher):     |Q*(s,a*) − Q*(s,b)| ≤ tolerance::kOptimalActionTie.
+//   a* is not optimal (a noisy teacher):     |Q*(s,a*) − Q*(s,b)| ≤ tolerance::kOptimalActionTie·ρ(w*).
 // So the rational teacher's rows are exactly ψ(s,a*) − ψ(s,b) for the non-optimal b, and w*·v_b > 0.
 //
 // The teacher's action: rational (β = +∞) uniform among the tied optimal actions (as the authors' GridWorld code);

@@ -50,6 +50,10 @@ namespace hscot {
 /// v = Φ(ξ_halted) − Φ(ξ_R) (see above; 0 ≤ t ≤ L, zero at t = L).
 [[nodiscard]] Vector estopRow(const Mdp& mdp, std::span<const StateId> states, int haltTime, EStopHalt halt);
 
+/// max(‖Φ(ξ_halted)‖₂, ‖Φ(ξ_R)‖₂): the scale of the two sums estopRow subtracts, against which a row that is
+/// rounding noise is recognised (core/Cancellation.hpp).
+[[nodiscard]] double estopRowOperandNorm(const Mdp& mdp, std::span<const StateId> states, int haltTime, EStopHalt halt);
+
 struct HaltChoice {
   int haltTime = 0;   ///< t*, the first maximiser of the halted return over t ∈ [0, L−1]
   double gain = 0.0;  ///< w·estopRow(t*) = R(ξ_halted) − R(ξ_R)

@@ -51,13 +51,17 @@
 //
 // A unique ŵ (LearnerOptions::uniqueOptimum, on by default). The max-margin optimum is often not a single point:
 // in 305 of the paper sweep's 1,960 runs the centre below differs from CLP's vertex, and in 124 the regret does. So
-// after step 1 (or 2a) ŵ is not the backend's optimal vertex but the centre of the optimal face
-//     O = { w : v̂_i·w ≥ t* − s (i ∈ I),  v̂_e·w = 0 (e ∈ E),  ‖w‖₁ ≤ 1 },     s = tolerance::kOptimalFaceSlack,
-// found by 2d more LPs: for j = 1..d in turn, c_j = the midpoint of [min w_j, max w_j] over O with w_1..w_{j−1}
-// fixed at c_1..c_{j−1}. Every slice is non-empty (O is convex), so c ∈ O (its margin is within s of t*); every
-// min and max is a unique number, so c is the same whatever optimal vertex a backend returns (to its tolerance;
-// MaxMarginLearner.AUniqueOptimumWhateverTheBackend checks CLP against GLPK). For a segment, c is its midpoint.
-// When t* ≤ 10 s, or an LP of the centring fails, ŵ stays the backend's optimum (LearnerResult::centred false).
+// after step 1 (or 2a) ŵ is not the backend's optimal vertex but the lexicographic centre of the optimal face
+//     O = { w : v̂_i·w ≥ t* (i ∈ I),  v̂_e·w = 0 (e ∈ E),  ‖w‖₁ ≤ 1 }:
+// for j = 1..d in turn, c_j = the midpoint of [min w_j, max w_j] over O with w_1..w_{j−1} fixed at c_1..c_{j−1}.
+// Every slice is non-empty (O is convex), so c ∈ O; every min and max is a unique number, so c is the same whatever
+// optimal vertex a backend returns (to its tolerance; MaxMarginLearner.AUniqueOptimumWhateverTheBackend checks CLP
+// against GLPK). For a segment, c is its midpoint. The search works in the face's own coordinates
+// (src/learning/OptimalFace.hpp): the rows tight on O become equalities of its affine hull first, so no slice is a
+// slab as thin as the LPs' tolerance (fixing coordinates inside {margin ≥ t* − 1e-9} failed in 90 of the
+// identifiability sweep's 2,100 runs). LearnerResult::faceDimension reports dim O (0: the optimum was unique).
+// When an LP of the search is not optimal, ŵ stays the backend's optimum and LearnerResult::centred is false; the
+// report counts such runs.
 //
 // Deterministic: the same V and options give the same ŵ. The reference objectives and the soft margin return the
 // backend's optimum, which is deterministic for a given backend and problem (CLP: dual simplex from the loaded model).
@@ -171,6 +175,7 @@ struct LearnerResult {
   std::size_t equalityRows = 0;  ///< implicit equalities found in step 2 (ZeroMarginOnly, or before SoftMargin)
   std::size_t lpsSolved = 0;
   bool centred = false;  ///< ŵ is the centre of the max-margin optimal face (LearnerOptions::uniqueOptimum)
+  int faceDimension = -1;  ///< dim of that face when it was found (0: a unique optimum), −1 otherwise
   std::optional<PosteriorSummary> posterior;  ///< set by a Bayesian learner
 
   /// True when ŵ satisfies every row (Separated or ZeroMarginOnly).

@@ -11,6 +11,8 @@
 // (as the paper: trials are averaged within a seed, seeds are the replicates). NaN (no held-out environment) is
 // left out of its group.
 
+#include "hscot/report/LearnerOutcomes.hpp"
+
 #include <filesystem>
 #include <map>
 #include <string>
@@ -61,6 +63,7 @@ struct ReportResult {
   std::vector<AggregateRow> rows;
   std::vector<std::string> missing;  ///< "<cell> seed <S>" expected by DIR/sweep.json but absent
   std::size_t files = 0;
+  LearnerOutcomes outcomes;  ///< the learner's statuses and centring, and the rational teachers' inconsistent atoms
 };
 
 /// A setting's place in the report's order (the paper's: demonstration, comparison, estop, correction, then
@@ -69,7 +72,9 @@ struct ReportResult {
 
 /// Reads every DIR/<cell>/seed_<S>.json. Throws std::invalid_argument naming a file that does not parse or lacks a
 /// field, or when DIR holds no result file.
-[[nodiscard]] std::vector<ResultRecord> readResults(const std::filesystem::path& folder);
+/// `outcomes`, when given, also tallies every file's learner outcomes.
+[[nodiscard]] std::vector<ResultRecord> readResults(const std::filesystem::path& folder,
+                                                    LearnerOutcomes* outcomes = nullptr);
 
 /// Groups by (domain, setting, method, metric); rows sorted by domain, then the paper's setting order, then method
 /// order (hscot, hscot-implication, uniform, scot-largest, scot-random), then metric order.
