@@ -3,6 +3,7 @@
 #include "Bindings.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/env/MdpJson.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
 #include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/FamilyPack.hpp"
@@ -182,6 +183,16 @@ relative to the working directory), as environment.family = "files" (docs/enviro
       .def(
           "save", [](const EnvironmentFamily& f, const std::filesystem::path& path) { writeFamilyPack(packFamily(f), path); },
           py::arg("path"), "Writes the family as one family file (as hscot env pack).")
+      .def(
+          "member_json",
+          [](const EnvironmentFamily& family, long k) {
+            const long size = static_cast<long>(family.size());
+            if (k < 0) k += size;
+            if (k < 0 || k >= size) throw py::index_error(fmt::format("family index {} out of range 0..{}", k, size - 1));
+            return toJson(memberDocument(family, static_cast<std::size_t>(k))).dump(1) + "\n";
+          },
+          py::arg("index"),
+          "Member k as MDP JSON with the family's true_reward, seed, index and layout, as hscot env export writes it.")
       .def("__len__", &EnvironmentFamily::size)
       .def(
           "__getitem__",

@@ -148,9 +148,15 @@ Raises HscotError naming the first problem.)")
           },
           py::arg("state"), "Whether state s is terminal (absorbing, V = 0).")
       .def("state_rewards", &Mdp::stateRewards, py::arg("w"), "Phi w: the reward of entering each state.")
-      .def("to_json",
-           [](const Mdp& mdp) { return toJson(MdpDocument{mdp, {}, {}, {}, {}, {}}).dump(2); },
-           "The MDP in hscot's JSON format (docs/mdp-json.md).")
+      .def(
+          "to_json",
+          [](const Mdp& mdp, const std::optional<Vector>& trueReward) {
+            if (trueReward) requireRewardWeights(mdp, *trueReward, "Mdp.to_json: true_reward");
+            return toJson(MdpDocument{mdp, trueReward, {}, {}, {}, {}}).dump(2);
+          },
+          py::arg("true_reward") = std::nullopt,
+          "The MDP in hscot's JSON format (docs/mdp-json.md), with true_reward when given. A family's member with its "
+          "w*, seed and layout: EnvironmentFamily.member_json(k).")
       .def_static("from_json",
                   [](const std::string& text) {
                     return mdpDocumentFromText(text, "Mdp.from_json").mdp;

@@ -85,12 +85,8 @@ void runExportAll(const MdpArgument& argument, const std::string& out) {
   const std::size_t digits = std::max<std::size_t>(2, fmt::format("{}", family.size() - 1).size());
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   for (std::size_t i = 0; i < family.size(); ++i) {
-    MdpDocument document{family.mdps[i], std::nullopt, std::nullopt, family.name, static_cast<int>(i), std::nullopt};
-    if (family.trueReward.size() > 0) document.trueReward = family.trueReward;
-    if (family.spec.kind != "files") document.seed = family.seed;
-    if (i < family.layouts.size() && family.layouts[i].width > 0) document.layout = family.layouts[i];
     files.emplace_back(std::filesystem::path(out) / fmt::format("{}-{:0{}}.json", family.name, i, digits),
-                       toJson(document).dump(1) + "\n");
+                       toJson(memberDocument(family, i)).dump(1) + "\n");
   }
   for (const auto& [path, text] : files) writeFileAtomically(path, text);
   fmt::print("wrote {} MDP JSON files to {} ({}-{:0{}}.json ... {}-{:0{}}.json)\n", files.size(), out, family.name, 0,

@@ -278,4 +278,13 @@ MdpDocument readMdpDocument(const std::filesystem::path& path) {
   return mdpDocumentFromText(readTextFile(path), path.string());
 }
 
+MdpDocument memberDocument(const EnvironmentFamily& family, std::size_t i) {
+  if (i >= family.size()) throwInvalid("family '{}': member {} is out of range [0, {})", family.name, i, family.size());
+  MdpDocument document{family.mdps[i], std::nullopt, std::nullopt, family.name, static_cast<int>(i), std::nullopt};
+  if (family.trueReward.size() > 0) document.trueReward = family.trueReward;
+  if (family.spec.kind != "files") document.seed = family.seed;
+  if (i < family.layouts.size() && family.layouts[i].width > 0) document.layout = family.layouts[i];
+  return document;
+}
+
 }  // namespace hscot

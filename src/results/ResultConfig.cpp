@@ -51,7 +51,9 @@ CellConfig cellConfigFromResult(const nlohmann::json& result, std::string_view s
     const EchoJson& echo = result.at("config");
     const EchoJson& family = echo.at("environment");
     if (family.at("kind") == "mdps")
-      throwInvalid("the family was built in memory; analyse it where it was built (Python)");
+      throwInvalid("the family was built in memory (Python) and the result file does not hold its members, so the "
+                   "cell cannot be made again from this file; save the family (EnvironmentFamily.save) and run it from "
+                   "that file to analyse it later");
     toml << "[cell]\nname = " << tomlValue(result.at("cell"), "cell") << "\n";
     toml << "[environment]\nfamily = " << tomlValue(family.at("kind"), "environment.kind")
          << "\nname = " << tomlValue(family.at("name"), "environment.name")

@@ -65,6 +65,20 @@ def bellman_q(mdp: hscot.Mdp, w: np.ndarray, values: np.ndarray) -> np.ndarray:
     return q
 
 
+def test_json_keeps_what_the_family_knows_of_a_member(gridworld):
+    import json
+    doc = json.loads(gridworld.member_json(3))
+    np.testing.assert_array_equal(doc["true_reward"], gridworld.true_reward)
+    assert doc["index"] == 3 and doc["seed"] == gridworld.seed and "layout" in doc
+    mdp = gridworld[3]
+    assert "true_reward" not in json.loads(mdp.to_json())
+    np.testing.assert_array_equal(json.loads(mdp.to_json(gridworld.true_reward))["true_reward"], gridworld.true_reward)
+    with pytest.raises(hscot.HscotError):
+        mdp.to_json(np.ones(len(gridworld.true_reward) + 1))
+    with pytest.raises(IndexError):
+        gridworld.member_json(len(gridworld))
+
+
 def test_value_iteration_satisfies_bellman_optimality(gridworld):
     w = gridworld.true_reward
     for mdp in gridworld.mdps[:3]:

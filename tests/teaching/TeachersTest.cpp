@@ -159,6 +159,7 @@ TEST_P(Teachers, ScotCoversItsOwnEnvironmentsUniverseOnly) {
 TEST_P(Teachers, CoverageIsOneDefinitionForEveryMethod) {
   const Cell& cell = smallCell(GetParam());
   const auto clp = makeDefaultLpSolver();
+  const auto glpk = testing::makeGlpkSolver();
   const TeachingSet empty;
   const CoverageResult none = measureCoverage(empty, Matrix(0, 4), cell.universe, *clp);
   EXPECT_EQ(none.exactFraction, 0.0);
@@ -171,6 +172,18 @@ TEST_P(Teachers, CoverageIsOneDefinitionForEveryMethod) {
                               coverage.exact.end()));
     EXPECT_LE(coverage.exactFraction, coverage.impliedFraction);
     EXPECT_TRUE(coverage.impliedUnknown.empty());
+    // The witnesses that skip LPs (the lineality space of C, earlier LPs' minimisers) decide as one implication LP
+    // per element would, here solved by the other backend.
+    const Matrix rows = teachingRows(set, cell.candidates, 4);
+    std::vector<int> byLp;
+    for (std::size_t e = 0; e < cell.universe.size(); ++e) {
+      const Vector u = cell.universe.rows.row(cell.universe.elements[e]).transpose();
+      if (std::binary_search(coverage.exact.begin(), coverage.exact.end(), static_cast<int>(e)) ||
+          coneImplies(rows, u, *glpk).implied())
+        byLp.push_back(static_cast<int>(e));
+    }
+    EXPECT_EQ(coverage.implied, byLp) << "trial " << trial;
+    EXPECT_LE(coverage.lpsSolved, cell.universe.size() - coverage.exact.size());
   }
 }
 

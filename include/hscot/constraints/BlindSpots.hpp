@@ -50,7 +50,9 @@ struct BlindSpots {
   int linealityDimension = -1;   ///< dim L: the blind directions
   Matrix lineality;              ///< d × dim L, orthonormal columns
   bool onlyZero = false;         ///< C = {0}: the rows contradict each other
-  bool constantShiftInvisible = false;  ///< 1 ∈ L
+  /// 1 = (1, …, 1) ∈ L: adding c·1 to w changes no row. That shifts every reward by c when every state has exactly
+  /// one feature equal to 1 (one-hot features); with a bias feature the constant shift is that coordinate's e_j.
+  bool constantShiftInvisible = false;
   // Relative to w* (when given):
   bool truthKnown = false;
   bool truthFeasible = false;   ///< min_i v̂_i·ŵ* ≥ −tolerance::kConeImplication

@@ -12,6 +12,7 @@
 // Numbers are written in the shortest form that reads back to the same double, so export → import is exact.
 
 #include "hscot/core/Types.hpp"
+#include "hscot/env/EnvironmentFamily.hpp"
 #include "hscot/env/GridLayout.hpp"
 #include "hscot/mdp/Mdp.hpp"
 
@@ -35,6 +36,10 @@ struct MdpDocument {
 };
 
 [[nodiscard]] nlohmann::ordered_json toJson(const MdpDocument& document);
+
+/// Member i of a family as a document with everything the family knows of it: w*, the family's name and seed (not
+/// for families read from files), the index and the layout (hscot env export; Python EnvironmentFamily.member_json).
+[[nodiscard]] MdpDocument memberDocument(const EnvironmentFamily& family, std::size_t i);
 /// Parses and validates; throws std::invalid_argument naming the JSON path of the problem (e.g. "transitions[3][1]").
 [[nodiscard]] MdpDocument mdpDocumentFromJson(const nlohmann::json& json);
 
