@@ -24,15 +24,6 @@ struct LiftedFace {
   Matrix equalities; ///< |E| × 2d
 };
 
-/// Solves lp; an answer that is not optimal is checked once from scratch (every LP here is feasible and bounded in
-/// exact arithmetic, so "infeasible" is a warm start's rounding: lp/LpSolver.hpp reset).
-LpResult solveChecked(const LpProblem& lp, LpSolver& solve) {
-  LpResult result = solve.solve(lp);
-  if (result.status == LpStatus::Optimal) return result;
-  solve.reset();
-  return solve.solve(lp);
-}
-
 /// 1/t* to the LP's relative accuracy: min { Σ_k x_k : [v̂_i, −v̂_i]·x ≥ 1 (i ∈ I), [v̂_e, −v̂_e]·x = 0, x ≥ 0 }, the
 /// max-margin LP in the scale y = w/t* (t* from the max-margin LP itself is accurate to 1e-9 absolute only, which is
 /// 1e-5 of a margin of 1e-4). NaN when the LP is not optimal.
@@ -47,7 +38,7 @@ double inverseMargin(const Matrix& unit, const std::vector<char>& inequality, Lp
     const bool margin = inequality[static_cast<std::size_t>(i)] != 0;
     lp.addRow(row, margin ? 1.0 : 0.0, margin ? kLpInfinity : 0.0);
   }
-  const LpResult result = solveChecked(lp, solve);
+  const LpResult result = solve.solve(lp);
   return result.status == LpStatus::Optimal && result.objective > 0.0 ? result.objective
                                                                       : std::numeric_limits<double>::quiet_NaN();
 }
@@ -110,7 +101,7 @@ bool findTightRows(const LiftedFace& face, std::vector<char>& tight, Vector& poi
       row.head(n) = face.equalities.row(e).transpose();
       lp.addRow(row, 0.0, 0.0);
     }
-    const LpResult result = solveChecked(lp, solve);
+    const LpResult result = solve.solve(lp);
     if (result.status != LpStatus::Optimal) return false;
     point = result.x.head(n);
     bool moved = false;
@@ -177,7 +168,7 @@ FaceCentre centreWithSlack(const Matrix& unit, const std::vector<char>& inequali
     Vector ends[2];
     for (const LpSense sense : {LpSense::Minimise, LpSense::Maximise}) {
       lp.sense = sense;
-      const LpResult end = solveChecked(lp, solve);
+      const LpResult end = solve.solve(lp);
       if (end.status != LpStatus::Optimal) {
         out.dimension = -1;
         return out;

@@ -70,6 +70,9 @@ double sweep(const FlatBackup& flat, std::size_t numActions, const double* v, do
   return change;
 }
 
+/// ρ = max_s |r(s)| / (1 − γ) for the state rewards r = Φw.
+double scaleOfRewards(const Vector& rewards, double gamma) { return rewards.cwiseAbs().maxCoeff() / (1.0 - gamma); }
+
 }  // namespace
 
 std::vector<std::vector<ActionId>> optimalActionsFromQ(const Mdp& mdp, const Matrix& q, double tieTolerance) {
@@ -85,7 +88,7 @@ std::vector<std::vector<ActionId>> optimalActionsFromQ(const Mdp& mdp, const Mat
 
 double valueScale(const Mdp& mdp, const Vector& w) {
   requireRewardWeights(mdp, w, "valueScale");
-  return mdp.stateRewards(w).cwiseAbs().maxCoeff() / (1.0 - mdp.gamma());
+  return scaleOfRewards(mdp.stateRewards(w), mdp.gamma());
 }
 
 ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const ValueIterationOptions& options) {
@@ -109,7 +112,7 @@ ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const 
   const double gamma = mdp.gamma();
   const Vector rewards = mdp.stateRewards(w);
   const FlatBackup flat = flatten(mdp, rewards);
-  const double scale = rewards.cwiseAbs().maxCoeff() / (1.0 - gamma);  // ρ(w)
+  const double scale = scaleOfRewards(rewards, gamma);
   if (!std::isfinite(scale))
     throwInvalid("solveValueIteration: the values of '{}' overflow a double: max|Φw|/(1 − γ) is infinite "
                  "(|Φw| up to {:.3g}, γ = {}); scale the features or the weights down",

@@ -13,7 +13,7 @@ inline constexpr double kProbabilitySum = 1e-9;
 //     ρ(w) = max_s |w·φ(s)| / (1 − γ)   (mdp/ValueIteration.hpp valueScale: |V^π(s)|, |Q^π(s,a)| ≤ ρ for every π),
 // and a row formed as a difference v = a − b of two feature sums against max(‖a‖₂, ‖b‖₂). Scaling φ or w by c > 0
 // then scales every cut by c, and the decisions (ties, rows kept) do not change
-// (tests/run/ScaleInvarianceTest.cpp). The paper's GridWorld has ρ(w*) ≈ 96, so the relative values below equal the
+// (tests/run/ScaleInvarianceTest.cpp). The paper's GridWorld has ρ(w*) = 96.4 at seed 1338, so the relative values below equal the
 // absolute ones the library used before to within a factor of 1.1 there.
 
 /// ε of value iteration, relative to ρ(w): it stops when ‖V_{k+1} − V_k‖∞ ≤ ε·ρ·(1−γ)/γ, which guarantees
@@ -34,8 +34,8 @@ inline constexpr double kOptimalActionTie = 1e-10;
 /// relative error is about κ·ε_mach with κ ≤ (1 + γ)/(1 − γ) (≤ 2e3 for γ ≤ 0.999: 4.4e-13); a sum of L ≤ 1e4
 /// discounted terms rounds at ≤ L·ε_mach (2.2e-12). Noise therefore stays below 1e-10 relative, while two feature sums
 /// that really differ, differ by at least γ^L·min|φ_j − φ'_j| (γ = 0.99, L = 150: 0.2 of a feature). The paper's
-/// reference GridWorld cell has tied-action rows of norm 1.1–1.5e-12 beside ‖ψ‖ ≈ 30 (4e-14 relative): noise, which
-/// an absolute cut of 1e-12 used to keep as constraints that w* violates.
+/// reference GridWorld cell has tied-action rows of norm up to 1.8e-12 beside ‖ψ‖ of 95–100 (at most 1.8e-14 relative,
+/// seeds 1337–1346): noise, whose largest an absolute cut of 1e-12 used to keep as constraints that w* violates.
 inline constexpr double kCancellation = 1e-10;
 
 /// A row v with ‖v‖₂ below this has no direction that can be computed and is dropped (it constrains nothing):
@@ -97,8 +97,9 @@ inline constexpr double kSoftMarginTarget = 1e-3;
 
 /// The max-margin learner's optimal face is searched as {w : every margin ≥ (1 − kOptimalFaceSlack)·t*, ‖w‖₁ ≤ 1}
 /// (learning/OptimalFace.hpp): a little wider than the optimum, relative to t*, so that the rounding in t* cannot
-/// make it empty; ten times the LPs' tolerance, so that the slab this leaves around a face that is a point is not
-/// one that the backends call infeasible (at 1e-9 CLP did, in 5 of the identifiability sweep's learner runs).
+/// make it empty; ten times the LPs' tolerance, so that the slab this leaves around a face that is a point is
+/// seldom one that the backend calls infeasible (where CLP still does, in a few of the identifiability sweep's
+/// learner runs, the search is repeated with a slab ten times wider: learning/OptimalFace.cpp).
 inline constexpr double kOptimalFaceSlack = 1e-8;
 
 /// A row of the max-margin optimal face (a margin row in units of t*, a sign of w = p − q, the ball;
