@@ -72,6 +72,10 @@ if(TARGET hscot_bench)
   add_test(NAME bench.smoke COMMAND hscot_bench --benchmark_filter=LavaWorldFamily --benchmark_min_time=0.01)
 endif()
 
+# Every results table and quoted figure of README.md and docs/ is a generated block that is fresh: not edited by hand,
+# generated after the golden results and its configs last changed (scripts/refresh-docs.sh regenerates them).
+add_test(NAME docs.freshness COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/freshness_test.py)
+
 # The Python module's tests (when it is built).
 if(HSCOT_BUILD_PYTHON)
   add_subdirectory(python)

@@ -19,4 +19,4 @@ for sweep in paper:sweep.toml ref:reference-sweep.toml; do
     rm -f "$here/expected/$name/$(basename "$cell")"/*.timings.json
   done
 done
-echo "regenerated $here/expected"
+echo "regenerated $here/expected; now run scripts/refresh-docs.sh (the docs quote the code's numbers)"
