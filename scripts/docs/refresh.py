@@ -43,7 +43,9 @@ def run_sweeps(hscot: Path, results: Path) -> None:
         out = results / name
         if out.exists():
             subprocess.run(["rm", "-rf", str(out)], check=True)
-        command = [str(hscot), "run", sweep.config, *sweep.args, "--out", str(out), "--quiet"]
+        command = [str(hscot), *sweep.command, sweep.config, *sweep.args, "--out", str(out)]
+        if sweep.command == ("run",):
+            command.append("--quiet")  # no progress lines
         print("refresh-docs:", " ".join(command), flush=True)
         start = time.monotonic()
         child = subprocess.Popen(command, cwd=renderers.ROOT, stdout=subprocess.DEVNULL)
@@ -51,7 +53,7 @@ def run_sweeps(hscot: Path, results: Path) -> None:
         wall = time.monotonic() - start
         if os.waitstatus_to_exitcode(status) != 0:
             sys.exit(f"refresh-docs: {' '.join(command)} failed")
-        timing = {"command": " ".join(["hscot", "run", sweep.config, *sweep.args]), "wall_seconds": wall,
+        timing = {"command": " ".join(["hscot", *sweep.command, sweep.config, *sweep.args]), "wall_seconds": wall,
                   "cpu_seconds": usage.ru_utime + usage.ru_stime, "peak_mib": usage.ru_maxrss / 1024.0,
                   "machine": machine(), "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")}
         (out / "timing.json").write_text(json.dumps(timing, indent=1) + "\n")

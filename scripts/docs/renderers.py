@@ -19,8 +19,10 @@ ROOT = Path(__file__).resolve().parents[2]
 
 @dataclass(frozen=True)
 class Sweep:
+    """`hscot COMMAND... CONFIG ARGS... --out FOLDER`."""
     config: str
     args: tuple[str, ...] = ()
+    command: tuple[str, ...] = ("run",)
 
 
 SWEEPS = {
@@ -28,6 +30,8 @@ SWEEPS = {
     "paper": Sweep("configs/paper/all.toml"),
     "paper-reference": Sweep("configs/paper-reference/all.toml"),
     "identifiability": Sweep("configs/identifiability/all.toml"),
+    "robustness": Sweep("configs/robustness/all.toml"),
+    "active-queries": Sweep("configs/queries/active.toml", ("--threads", "2"), ("queries", "benchmark")),
 }
 
 
@@ -38,6 +42,8 @@ class Results:
         self.folder = folder
         self.rows: dict[tuple[str, str, str, str], tuple[float, float]] = {}
         self.groups: list[tuple[str, str]] = []
+        if not (folder / "summary.csv").exists():  # not a folder of hscot run (hscot queries benchmark)
+            return
         with open(folder / "summary.csv", newline="") as f:
             for r in csv.DictReader(f):
                 key = (r["domain"], r["setting"], r["method"], r["metric"])
@@ -57,6 +63,16 @@ class Results:
 
     def timing(self) -> dict:
         return json.loads((self.folder / "timing.json").read_text())
+
+    def findings(self, family: str, title: str) -> str:
+        """The table or list under `**title...**` in the `## family` section of robustness.md (the noise findings of
+        python/hscot/plots/robustness.py)."""
+        text = (self.folder / "robustness.md").read_text()
+        section = text[text.index(f"\n## {family}\n"):]
+        section = section[:section.find("\n## ", 4)] if section.find("\n## ", 4) > 0 else section
+        start = section.index(f"**{title}")
+        body = section[section.index("\n\n", start) + 2:]
+        return body[:body.index("\n\n")] if "\n\n" in body else body.rstrip("\n")
 
     def report_section(self, heading: str) -> str:
         """The text of report.md's section `## heading`, without its heading."""
@@ -361,6 +377,108 @@ RENDERERS.update({
     "reference-lavaworld-estop-environments": Renderer(
         ("paper-reference",), lambda r: " against ".join(mean_only(r.value("lavaworld-open", "estop", m, "environments"))
                                                           for m in ("hscot", "uniform"))),
+})
+
+
+ROBUSTNESS_FAMILIES = ("gridworld", "lavaworld", "gridworld-sparse")
+ROBUSTNESS_SECTIONS = {"degrades": "Which modality degrades first", "recovers": "Which learner recovers",
+                       "k-costs": "What k costs in atoms"}
+for _family in ROBUSTNESS_FAMILIES:
+    for _key, _title in ROBUSTNESS_SECTIONS.items():
+        RENDERERS[f"robustness-{_family}-{_key}"] = Renderer(
+            ("robustness",), lambda r, f=_family, t=_title: "\n" + r.findings(f, t) + "\n")
+
+
+def findings_cell(r: Results, family: str, title: str, row: str, column: int) -> str:
+    """One number of a findings table: the row whose first cell is `row`, column `column` (1 = the first value)."""
+    for line in r.findings(family, title).splitlines():
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        if cells[0] == row:
+            return f"{float(cells[column]):.1f}"
+    raise KeyError(f"{family}: no row {row!r} in {title!r}")
+
+
+ROBUST_CELL = "comparison @mistake:0.1"
+ROBUST_METHODS = (("hscot", "HSCOT, k = 1"), ("hscot-kfold", "HSCOT, k = 3"), ("uniform", "uniform"))
+ROBUST_LEARNERS = ("max-margin", "soft-margin", "bayesian")
+
+
+def robustness_mistakes_table(r: Results) -> str:
+    """GridWorld comparisons at mistake rate 0.1: held-out regret per teacher and learner, with the atoms taught."""
+    lines = ["| | " + " | ".join(ROBUST_LEARNERS) + " |", "|---|---|---|---|"]
+    for method, label in ROBUST_METHODS:
+        atoms = mean_only(r.value("gridworld", f"{ROBUST_CELL} / max-margin", method, "atoms"))
+        cells = [plus_minus(r.value("gridworld", f"{ROBUST_CELL} / {learner}", method, "heldout_regret"), 1)
+                 for learner in ROBUST_LEARNERS]
+        lines.append(f"| {label} ({atoms} atoms) | " + " | ".join(cells) + " |")
+    return "\n" + "\n".join(lines) + "\n"
+
+
+def robustness_mistakes_epic(r: Results) -> str:
+    epic = lambda method, learner: plus_minus(r.value("gridworld", f"{ROBUST_CELL} / {learner}", method, "heldout_epic"), 2)
+    return (f"HSCOT {epic('hscot', 'max-margin')}, k = 3 {epic('hscot-kfold', 'max-margin')} (Bayesian "
+            f"{epic('hscot-kfold', 'bayesian')}), uniform {epic('uniform', 'max-margin')}")
+
+
+RENDERERS.update({
+    "robustness-timing": Renderer(("robustness",), sweep_timing),
+    "robustness-mistakes-table": Renderer(("robustness",), robustness_mistakes_table),
+    "robustness-mistakes-epic": Renderer(("robustness",), robustness_mistakes_epic),
+    "robustness-gridworld-hscot-noisy": Renderer(
+        ("robustness",), lambda r: findings_cell(r, "gridworld", ROBUSTNESS_SECTIONS["recovers"], "HSCOT", 1)),
+    "robustness-gridworld-uniform-noisy": Renderer(
+        ("robustness",), lambda r: findings_cell(r, "gridworld", ROBUSTNESS_SECTIONS["recovers"], "Uniform", 1)),
+    "robustness-gridworld-comparison-bayesian-rational": Renderer(
+        ("robustness",), lambda r: plus_minus(r.value("gridworld", "comparison / bayesian", "hscot", "heldout_regret"), 1)),
+    "robustness-gridworld-comparison-max-margin-rational": Renderer(
+        ("robustness",), lambda r: plus_minus(r.value("gridworld", "comparison / max-margin", "hscot", "heldout_regret"), 3)),
+})
+
+
+def active_queries_sections(r: Results) -> list[tuple[str, str, list[list[str]]]]:
+    """The sections of active-queries.md (hscot queries benchmark): (title, the HSCOT line, table rows as cells)."""
+    text = (r.folder / "active-queries.md").read_text()
+    sections = []
+    for part in text.split("\n## ")[1:]:
+        title, _, rest = part.partition("\n")
+        hscot_line = next(line for line in rest.splitlines() if line.startswith("HSCOT with w*"))
+        rows = [[c.strip() for c in line.strip("|").split("|")] for line in rest.splitlines()
+                if line.startswith("|") and not line.startswith("|---")]
+        sections.append((title, hscot_line, rows))
+    return sections
+
+
+def active_queries_summary(r: Results) -> str:
+    """Per modality and respondent: HSCOT's |D| and regret with w*, uniform's, and per strategy the questions to reach
+    the target with the regret after the last question in brackets, all read from active-queries.md."""
+    sections = active_queries_sections(r)
+    strategies = [row[0] for row in sections[0][2][1:]]
+    lines = ["| modality, respondent | HSCOT with w\\*: \\|D\\| (regret) | uniform at \\|D\\| | " + " | ".join(strategies) + " |",
+             "|" + "---|" * (3 + len(strategies))]
+    for title, hscot_line, rows in sections:
+        # "HSCOT with w*: |D| = 5.6, held-out regret 0.0019; uniform at |D|: 0.118 (5 seeds)."
+        atoms = hscot_line.split("|D| = ")[1].split(",")[0]
+        regret = hscot_line.split("held-out regret ")[1].split(";")[0]
+        uniform = hscot_line.split("uniform at |D|: ")[1].split(" ")[0]
+        header, body = rows[0], rows[1:]
+        cells = [f"{row[-1]} ({row[header.index('n = 30')]})" for row in body]
+        lines.append(f"| {title.replace(' respondent', '')} | {atoms} ({regret}) | {uniform} | " + " | ".join(cells) + " |")
+    return "\n" + "\n".join(lines) + "\n"
+
+
+def active_comparison_reach(r: Results) -> str:
+    """Rational comparisons: the questions the informed strategies need to reach the target, against HSCOT's |D|."""
+    title, hscot_line, rows = next(s for s in active_queries_sections(r) if s[0] == "comparison, respondent rational")
+    reach = [float(row[-1]) for row in rows[1:] if row[0] != "random" and row[-1] != "not reached"]
+    atoms = hscot_line.split("|D| = ")[1].split(",")[0]
+    return f"{min(reach):.1f}–{max(reach):.1f} answers (mean of the seeds), about the size of HSCOT's teaching set with " \
+           f"the true reward ({atoms} questions)"
+
+
+RENDERERS.update({
+    "active-queries-comparison-reach": Renderer(("active-queries",), active_comparison_reach),
+    "active-queries-summary": Renderer(("active-queries",), active_queries_summary),
+    "active-queries-timing": Renderer(("active-queries",), sweep_timing),
 })
 
 
