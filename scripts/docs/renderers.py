@@ -475,7 +475,24 @@ def active_comparison_reach(r: Results) -> str:
            f"the true reward ({atoms} questions)"
 
 
+def optimal_faces(r: Results) -> str:
+    """Over every max-margin run of a sweep: how many had an optimal face larger than a point."""
+    runs = wider = 0
+    for cell in r.cells():
+        for f in sorted(cell.glob("seed_*.json")):
+            if f.name.endswith(".timings.json"):
+                continue
+            for method in json.loads(f.read_text())["methods"].values():
+                for run in method.get("trials", [method.get("result")]):
+                    dimension = run["learner"].get("face_dimension", -1)
+                    if dimension >= 0:
+                        runs += 1
+                        wider += dimension > 0
+    return f"{wider} of the {runs} runs whose face was found"
+
+
 RENDERERS.update({
+    "paper-optimal-faces": Renderer(("paper",), optimal_faces),
     "active-queries-comparison-reach": Renderer(("active-queries",), active_comparison_reach),
     "active-queries-summary": Renderer(("active-queries",), active_queries_summary),
     "active-queries-timing": Renderer(("active-queries",), sweep_timing),

@@ -49,8 +49,8 @@
 // nothing learned"; callers decide what a zero reward means (with it every action ties). A matrix without columns,
 // or a non-finite entry, throws std::invalid_argument naming the place.
 //
-// A unique ŵ (LearnerOptions::uniqueOptimum, on by default). The max-margin optimum is often not a single point:
-// in 305 of the paper sweep's 1,960 runs the centre below differs from CLP's vertex, and in 124 the regret does. So
+// A unique ŵ (LearnerOptions::uniqueOptimum, on by default). The max-margin optimum is often not a single point
+// (docs/learning.md counts the paper sweep's runs), and then the backend's vertex decides ŵ and its regret. So
 // after step 1 (or 2a) ŵ is not the backend's optimal vertex but the lexicographic centre of the optimal face
 //     O = { w : v̂_i·w ≥ t* (i ∈ I),  v̂_e·w = 0 (e ∈ E),  ‖w‖₁ ≤ 1 }:
 // for j = 1..d in turn, c_j = the midpoint of [min w_j, max w_j] over O with w_1..w_{j−1} fixed at c_1..c_{j−1}.
