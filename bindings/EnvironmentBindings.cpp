@@ -4,6 +4,7 @@
 
 #include "hscot/core/Error.hpp"
 #include "hscot/env/MdpJson.hpp"
+#include "hscot/env/MemoryFamily.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
 #include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/FamilyPack.hpp"
@@ -58,32 +59,6 @@ EnvironmentFamily familyFromSpec(FamilySpec spec, std::uint64_t seed, const py::
   }
 }
 
-EnvironmentFamily familyFromMdps(const std::vector<Mdp>& mdps, const Vector& trueReward, const std::string& name) {
-  if (mdps.empty()) throwInvalid("from_mdps: no MDPs");
-  if (name.empty() || name.find_first_of("/\\") != std::string::npos)
-    throwInvalid("from_mdps: name \"{}\" is not a valid family name (it names results folders)", name);
-  const Mdp& first = mdps.front();
-  for (std::size_t i = 1; i < mdps.size(); ++i) {
-    if (mdps[i].featureDim() != first.featureDim())
-      throwInvalid("from_mdps: mdps[{}] has d = {} features, expected {} like mdps[0]", i, mdps[i].featureDim(),
-                   first.featureDim());
-    if (mdps[i].gamma() != first.gamma())
-      throwInvalid("from_mdps: mdps[{}] has gamma = {}, expected {} like mdps[0]", i, mdps[i].gamma(), first.gamma());
-  }
-  if (trueReward.size() != first.featureDim())
-    throwInvalid("from_mdps: true_reward has {} entries, expected d = {}", trueReward.size(), first.featureDim());
-  if (!trueReward.allFinite() || trueReward.cwiseAbs().maxCoeff() == 0.0)
-    throwInvalid("from_mdps: true_reward must be finite and not all zero");
-  EnvironmentFamily family;
-  family.name = name;
-  family.trueReward = trueReward;
-  family.mdps = mdps;
-  family.spec.name = name;
-  family.spec.kind = "mdps";
-  family.spec.trueReward = trueReward;
-  family.spec.dimension = first.featureDim();
-  return family;
-}
 
 /// P[s][a] = [(probability, next_state, reward, done), ...] from a dict or list of dicts or lists.
 TabularModel tabularModelFromPython(const py::object& P) {

@@ -3,12 +3,17 @@
 #include "hscot/results/ResultConfig.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/env/MdpJson.hpp"
+#include "hscot/env/MemoryFamily.hpp"
 #include "hscot/results/CellResultJson.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <memory>
 #include <sstream>
+#include <vector>
 
 namespace hscot {
 namespace {
@@ -41,27 +46,48 @@ void writeTable(std::ostringstream& toml, const std::string& name, const EchoJso
     if (value.is_object()) writeTable(toml, name + "." + key, value);
 }
 
+/// A family built in memory, made again from the members its record holds (env/FamilyKind.hpp familyRecordJson writes
+/// each as MDP JSON, with its layout when it has one).
+std::shared_ptr<const EnvironmentFamily> memoryFamilyOf(const EchoJson& record) {
+  std::vector<Mdp> mdps;
+  std::vector<GridLayout> layouts;
+  const EchoJson& members = record.at("members");
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    MdpDocument member = mdpDocumentFromJson(members[i]);
+    layouts.push_back(member.layout.value_or(GridLayout{}));
+    mdps.push_back(std::move(member.mdp));
+  }
+  const std::vector<double> w = record.at("true_reward").get<std::vector<double>>();
+  EnvironmentFamily family = familyFromMdps(mdps, Eigen::Map<const Vector>(w.data(), static_cast<Eigen::Index>(w.size())),
+                                            record.at("name").get<std::string>());
+  if (std::any_of(layouts.begin(), layouts.end(), [](const GridLayout& l) { return l.width > 0; }))
+    family.layouts = std::move(layouts);
+  return std::make_shared<const EnvironmentFamily>(std::move(family));
+}
+
 }  // namespace
 
 CellConfig cellConfigFromResult(const nlohmann::json& result, std::string_view source,
                                 const std::filesystem::path& folder) {
   std::ostringstream toml;
+  std::shared_ptr<const EnvironmentFamily> given;
   try {
     if (!result.is_object() || result.value("job", "") != "run") throwInvalid("not a result file of hscot run");
     const EchoJson& echo = result.at("config");
     const EchoJson& family = echo.at("environment");
-    if (family.at("kind") == "mdps")
-      throwInvalid("the family was built in memory (Python) and the result file does not hold its members, so the "
-                   "cell cannot be made again from this file; save the family (EnvironmentFamily.save) and run it from "
-                   "that file to analyse it later");
     toml << "[cell]\nname = " << tomlValue(result.at("cell"), "cell") << "\n";
-    toml << "[environment]\nfamily = " << tomlValue(family.at("kind"), "environment.kind")
-         << "\nname = " << tomlValue(family.at("name"), "environment.name")
-         << "\nseed = " << tomlValue(result.at("seed"), "seed") << "\n";
-    for (const auto& [key, value] : family.at("parameters").items())
-      toml << key << " = " << tomlValue(value, "environment.parameters." + key) << "\n";
-    if (!family.at("true_reward").is_null())
-      toml << "true_reward = " << tomlValue(family.at("true_reward"), "environment.true_reward") << "\n";
+    if (family.at("kind") == "mdps") {  // built in memory: the members are in the record, the family is given
+      given = memoryFamilyOf(family);
+      toml << "[environment]\nseed = " << tomlValue(result.at("seed"), "seed") << "\n";
+    } else {
+      toml << "[environment]\nfamily = " << tomlValue(family.at("kind"), "environment.kind")
+           << "\nname = " << tomlValue(family.at("name"), "environment.name")
+           << "\nseed = " << tomlValue(result.at("seed"), "seed") << "\n";
+      for (const auto& [key, value] : family.at("parameters").items())
+        toml << key << " = " << tomlValue(value, "environment.parameters." + key) << "\n";
+      if (!family.at("true_reward").is_null())
+        toml << "true_reward = " << tomlValue(family.at("true_reward"), "environment.true_reward") << "\n";
+    }
     for (const auto& [key, value] : echo.at("settings").at("environment").items())
       toml << key << " = " << tomlValue(value, "settings.environment." + key) << "\n";
     writeTable(toml, "feedback", echo.at("settings").at("feedback"));
@@ -75,6 +101,7 @@ CellConfig cellConfigFromResult(const nlohmann::json& result, std::string_view s
   CellConfig config;
   try {
     config = parseCellConfig(toml.str(), fmt::format("{} (its config)", source), folder);
+    config.base.given = std::move(given);
   } catch (const std::invalid_argument& e) {
     throwInvalid("{}", e.what());
   }

@@ -129,3 +129,18 @@ def test_blind_spot_analysis_of_a_config(tmp_path):
     assert analyses == hscot.blind_spot_analysis(str(config), threads=2)  # the thread count changes nothing
     with pytest.raises(hscot.HscotError, match="has no cell"):
         hscot.blind_spot_analysis(str(config), cell="nope")
+
+
+def test_blind_spot_analysis_of_a_family_built_in_memory(tmp_path, monkeypatch, gridworld):
+    # The result file holds the family's members, so the cell is made again wherever the analysis runs.
+    family = hscot.EnvironmentFamily.from_mdps([gridworld[k] for k in range(6)], gridworld.true_reward, name="mine")
+    hscot.run({"environment": {"family": family, "heldout_fraction": 0.34},
+               "feedback": {"modalities": ["estop"], "trajs_per_state": 5, "max_horizon": 25, "total_budget": 40},
+               "teaching": {"methods": ["hscot"]}}, out=tmp_path / "results")
+    result = tmp_path / "results" / "mine-estop" / "seed_1337.json"
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    monkeypatch.chdir(elsewhere)
+    [analysis] = hscot.blind_spot_analysis(str(result), threads=1)
+    assert analysis["cell"] == "mine-estop"
+    assert [s["method"] for s in analysis["sets"] if s["set"] == "teaching"] == ["hscot"]

@@ -4,7 +4,8 @@
 // (`hscot analyze blind-spots RESULT`). The echo uses the reader's key names (CellConfig.hpp, FeedbackConfig.hpp);
 // the family comes from its record ({"name", "kind", "seed", "parameters", "true_reward"}: family = kind, name = the
 // record's name, every parameter set). A family of MDP files resolves its paths against `folder` (the working
-// directory when empty); a family built in memory (Python) cannot be made again from a file and is an error.
+// directory when empty); a family built in memory (Python) is made again from the members its record holds
+// (env/MemoryFamily.hpp) and given to the config (FeedbackConfig::given).
 //
 // The rebuilt config's hash (results/CellResultJson.hpp cellConfigHash) must equal the file's "config_hash": anything
 // else means the file was written by another version of hscot or edited, and is an error naming the file.

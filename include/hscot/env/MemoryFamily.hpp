@@ -1,0 +1,18 @@
+#pragma once
+// A family of MDPs built in memory (Python's EnvironmentFamily.from_mdps), and the same family made again from the
+// members a result file records of it (results/ResultConfig.hpp): kind "mdps", no generator, no seed.
+
+#include "hscot/env/EnvironmentFamily.hpp"
+
+#include <string>
+#include <vector>
+
+namespace hscot {
+
+/// The family of `mdps` with true reward w* = trueReward, named `name` (it names results folders: no '/' or '\\').
+/// Throws std::invalid_argument for no MDPs, members of different d or γ, or a w* of the wrong size, non-finite or
+/// all zero.
+[[nodiscard]] EnvironmentFamily familyFromMdps(const std::vector<Mdp>& mdps, const Vector& trueReward,
+                                               const std::string& name);
+
+}  // namespace hscot

@@ -1,0 +1,34 @@
+#include "hscot/env/MemoryFamily.hpp"
+
+#include "hscot/core/Error.hpp"
+
+namespace hscot {
+
+EnvironmentFamily familyFromMdps(const std::vector<Mdp>& mdps, const Vector& trueReward, const std::string& name) {
+  if (mdps.empty()) throwInvalid("from_mdps: no MDPs");
+  if (name.empty() || name.find_first_of("/\\") != std::string::npos)
+    throwInvalid("from_mdps: name \"{}\" is not a valid family name (it names results folders)", name);
+  const Mdp& first = mdps.front();
+  for (std::size_t i = 1; i < mdps.size(); ++i) {
+    if (mdps[i].featureDim() != first.featureDim())
+      throwInvalid("from_mdps: mdps[{}] has d = {} features, expected {} like mdps[0]", i, mdps[i].featureDim(),
+                   first.featureDim());
+    if (mdps[i].gamma() != first.gamma())
+      throwInvalid("from_mdps: mdps[{}] has gamma = {}, expected {} like mdps[0]", i, mdps[i].gamma(), first.gamma());
+  }
+  if (trueReward.size() != first.featureDim())
+    throwInvalid("from_mdps: true_reward has {} entries, expected d = {}", trueReward.size(), first.featureDim());
+  if (!trueReward.allFinite() || trueReward.cwiseAbs().maxCoeff() == 0.0)
+    throwInvalid("from_mdps: true_reward must be finite and not all zero");
+  EnvironmentFamily family;
+  family.name = name;
+  family.trueReward = trueReward;
+  family.mdps = mdps;
+  family.spec.name = name;
+  family.spec.kind = "mdps";
+  family.spec.trueReward = trueReward;
+  family.spec.dimension = first.featureDim();
+  return family;
+}
+
+}  // namespace hscot
