@@ -302,11 +302,6 @@ RENDERERS: dict[str, Renderer] = {
         ("identifiability",), lambda r: regret_range(r, "gridworld-sparse", "scot-largest", "scot-random")),
     "benchmarks-blocked-scot-largest-range": Renderer(
         ("identifiability",), lambda r: regret_range(r, "gridworld-blocked", "scot-largest")),
-    "benchmarks-sparse-hscot-estop": Renderer(
-        ("identifiability",), lambda r: adaptive(r.value("gridworld-sparse", "estop", "hscot", "heldout_regret"))),
-    "benchmarks-sparse-hscot-demo-estop": Renderer(
-        ("identifiability",),
-        lambda r: adaptive(r.value("gridworld-sparse", "demonstration+estop", "hscot", "heldout_regret"))),
     "benchmarks-seed-by-seed": Renderer(
         ("identifiability",),
         lambda r: "\n" + r.report_section("HSCOT against the best single environment (oracle), seed by seed") + "\n"),
@@ -344,6 +339,9 @@ VALUES = {
                                                   "heldout_regret"),
     "paper-gridworld-demonstration-uniform-coverage": ("paper", "gridworld", "demonstration", "uniform",
                                                        "exact_coverage"),
+    "benchmarks-sparse-hscot-estop": ("identifiability", "gridworld-sparse", "estop", "hscot", "heldout_regret"),
+    "benchmarks-sparse-hscot-demo-estop": ("identifiability", "gridworld-sparse", "demonstration+estop", "hscot",
+                                           "heldout_regret"),
 }
 for _name, (_sweep, *_key) in VALUES.items():
     RENDERERS[_name] = Renderer((_sweep,), lambda r, key=tuple(_key): adaptive(r.value(*key)))
