@@ -93,7 +93,7 @@ def check(root: Path) -> list[str]:
     problems = []
     for path in blocks.markdown_files(root):
         for block in blocks.blocks_of(path):
-            place = f"{block.place}: block '{block.name}'"
+            place = f"{path.relative_to(root)}:{block.line}: block '{block.name}'"
             if block.name not in renderers.RENDERERS:
                 problems.append(f"{place}: no renderer of that name (scripts/docs/renderers.py)")
                 continue
