@@ -76,6 +76,13 @@ endif()
 # generated after the golden results and its configs last changed (scripts/refresh-docs.sh regenerates them).
 add_test(NAME docs.freshness COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/freshness_test.py)
 
+# The includes between the code's parts follow the architecture picture tests/architecture/architecture.json (every
+# file in one part, every include between parts an arrow of it, no "never" rule broken) and dispatch on the feedback
+# modality stays in the modality descriptors; the self-test shows the check failing on small trees.
+add_test(NAME architecture.layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layering_test.py)
+add_test(NAME architecture.selftest
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layering_selftest.py)
+
 # The Python module's tests (when it is built).
 if(HSCOT_BUILD_PYTHON)
   add_subdirectory(python)

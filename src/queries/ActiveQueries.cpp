@@ -5,11 +5,11 @@
 
 #include "hscot/core/Error.hpp"
 #include "hscot/env/SolvedFamily.hpp"
-#include "hscot/feedback/EStop.hpp"
 #include "hscot/lp/LpBackends.hpp"
 #include "hscot/queries/AnswerRows.hpp"
 #include "hscot/queries/QueryExport.hpp"
 #include "hscot/queries/QueryJson.hpp"
+#include "hscot/queries/QuestionDescriptor.hpp"
 #include "hscot/queries/SimulatedRespondent.hpp"
 
 #include <algorithm>
@@ -25,64 +25,9 @@ const std::array<QueryStrategyEntry, 4>& strategies() {
   return kStrategies;
 }
 
-/// The options of one query (header comment); `solved` is its environment solved for ŵ, or null while ŵ = 0.
+/// The options of one query (its question's); `solved` is its environment solved for ŵ, or null while ŵ = 0.
 std::vector<AnswerOption> queryOptions(const Query& q, const QuerySet& set, const SolvedEnvironment* solved) {
-  const Mdp& mdp = set.environmentOf(q).mdp;
-  std::vector<AnswerOption> out;
-  QueryAnswer a;
-  a.id = q.id;
-  switch (q.modality) {
-    case Modality::Demonstration:
-      a.kind = QueryAnswer::Kind::Action;
-      for (ActionId b = 0; b < mdp.numActions(); ++b) {
-        a.action = b;
-        Vector value = Vector::Zero(mdp.featureDim());
-        if (solved) {
-          value = solved->successorFeatures.at(q.state, b).transpose();
-        } else {
-          for (const Transition& t : mdp.transitions(q.state, b))
-            value += t.probability * mdp.features().row(t.next).transpose();
-        }
-        out.push_back({a, value, solved ? answerRows(a, q, set, solved) : oneStepDemonstrationRows(mdp, q.state, b)});
-      }
-      break;
-    case Modality::Comparison:
-      a.kind = QueryAnswer::Kind::Choice;
-      for (const ComparisonChoice c : {ComparisonChoice::A, ComparisonChoice::B}) {
-        a.choice = c;
-        const Trajectory& t = q.trajectories[c == ComparisonChoice::A ? 0 : 1].trajectory;
-        out.push_back({a, discountedFeatureCount(mdp, t), answerRows(a, q, set, nullptr)});
-      }
-      break;
-    case Modality::EStop: {
-      const Trajectory& rollout = q.trajectories[0].trajectory;
-      a.kind = QueryAnswer::Kind::Stop;
-      for (int t = 0; t < rollout.length(); ++t) {
-        a.stop = t;
-        out.push_back({a, haltedFeatureCount(mdp, rollout.states(), t, set.settings.estopHalt),
-                       answerRows(a, q, set, nullptr)});
-      }
-      a.kind = QueryAnswer::Kind::Never;
-      a.stop = 0;
-      out.push_back({a, discountedFeatureCount(mdp, rollout), {}});
-      break;
-    }
-    case Modality::Correction: {
-      const Trajectory& rollout = q.trajectories[0].trajectory;
-      a.kind = QueryAnswer::Kind::Keep;
-      out.push_back({a, discountedFeatureCount(mdp, rollout), {}});
-      if (solved) {
-        const Trajectory path = optimalPath(mdp, solved->optimal.optimalActions, rollout.start(), q.maxLength);
-        if (path.length() >= 1 && !(path == rollout)) {
-          a.kind = QueryAnswer::Kind::Path;
-          a.path = path;
-          out.push_back({a, discountedFeatureCount(mdp, path), answerRows(a, q, set, nullptr)});
-        }
-      }
-      break;
-    }
-  }
-  return out;
+  return questionDescriptor(q.modality).options(q, {set.environmentOf(q).mdp, set.settings, solved});
 }
 
 }  // namespace

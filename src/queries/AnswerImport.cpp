@@ -14,6 +14,7 @@
 #include "hscot/mdp/Policy.hpp"
 #include "hscot/mdp/SuccessorFeatures.hpp"
 #include "hscot/queries/AnswerRows.hpp"
+#include "hscot/queries/QuestionDescriptor.hpp"
 #include "hscot/queries/QueryExport.hpp"
 #include "hscot/queries/QueryJson.hpp"
 #include "hscot/results/CellResultJson.hpp"
@@ -28,6 +29,10 @@
 
 namespace hscot {
 namespace {
+
+/// Whether the query's answers demonstrate (s, a) pairs, whose rows are ψ(s,a) − ψ(s,b) under the demonstrator's
+/// policy (QuestionDescriptor::demonstrated).
+bool demonstrates(const Query& query) { return questionDescriptor(query.modality).demonstrated != nullptr; }
 
 /// ψ^{π_D} per environment, π_D the demonstrated policy: the demonstrated action at every state with an answer (the
 /// last one given), fill[e][s] elsewhere, uniform over the actions while there is no fill.
@@ -47,7 +52,7 @@ std::vector<SuccessorFeatures> demonstratedSuccessorFeatures(const QuerySet& set
     policies.push_back(std::move(p));
   }
   for (std::size_t i = 0; i < answers.size(); ++i) {
-    if (queries[i]->modality != Modality::Demonstration) continue;
+    if (!demonstrates(*queries[i])) continue;
     Matrix& policy = policies[set.environmentPosition(*queries[i])];
     for (const auto& [s, a] : demonstratedPairs(answers[i], *queries[i])) {
       policy.row(s).setZero();
@@ -112,6 +117,7 @@ bool sameAnswer(const QueryAnswer& a, const QueryAnswer& b) {
     case QueryAnswer::Kind::Path: return *a.path == *b.path;
     case QueryAnswer::Kind::Choice: return a.choice == b.choice;
     case QueryAnswer::Kind::Stop: return a.stop == b.stop;
+    case QueryAnswer::Kind::Order: return a.order == b.order;
     default: return true;
   }
 }
@@ -156,18 +162,18 @@ AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnsw
     const Query* q = set.find(a.id);
     if (!q) throwInvalid("answers: unknown query id \"{}\"", a.id);
     queries.push_back(q);
-    demonstrations = demonstrations || q->modality == Modality::Demonstration;
+    demonstrations = demonstrations || demonstrates(*q);
     out.answers.push_back({a, q->modality, {}, std::nullopt, std::nullopt});
   }
   // The rows of every answer but demonstrations, whose ψ depends on the demonstrator's policy (below).
   for (std::size_t i = 0; i < answers.size(); ++i)
-    if (queries[i]->modality != Modality::Demonstration)
+    if (!demonstrates(*queries[i]))
       out.answers[i].rows = answerRows(answers[i], *queries[i], set, nullptr);
   if (demonstrations && options.demonstratorKnowsTruth && out.trueReward) {
     const std::vector<SolvedEnvironment> solved =
         solveQueryEnvironments(set.environments, *out.trueReward, options.threads);
     for (std::size_t i = 0; i < answers.size(); ++i)
-      if (queries[i]->modality == Modality::Demonstration)
+      if (demonstrates(*queries[i]))
         out.answers[i].rows =
             answerRows(answers[i], *queries[i], set, &solved[set.environmentPosition(*queries[i])]);
   } else if (demonstrations) {
@@ -176,7 +182,7 @@ AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnsw
     for (int round = 0; round < kDemonstrationRounds; ++round) {
       const std::vector<SuccessorFeatures> psi = demonstratedSuccessorFeatures(set, queries, answers, fill);
       for (std::size_t i = 0; i < answers.size(); ++i)
-        if (queries[i]->modality == Modality::Demonstration)
+        if (demonstrates(*queries[i]))
           out.answers[i].rows =
               demonstratedRows(answers[i], *queries[i], set, psi[set.environmentPosition(*queries[i])]);
       out.demonstrationRounds = round + 1;

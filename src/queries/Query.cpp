@@ -6,16 +6,6 @@
 
 namespace hscot {
 
-std::string_view queryPrompt(Modality modality) {
-  switch (modality) {
-    case Modality::Demonstration: return "What would you do here?";
-    case Modality::Comparison: return "Which is better?";
-    case Modality::EStop: return "Where would you stop this?";
-    case Modality::Correction: return "Improve this";
-  }
-  return "";
-}
-
 std::size_t QuerySet::environmentPosition(const Query& query) const {
   for (std::size_t i = 0; i < environments.size(); ++i)
     if (environments[i].environment == query.environment) return i;

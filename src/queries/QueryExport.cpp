@@ -9,6 +9,7 @@
 #include "hscot/env/FamilyKind.hpp"
 #include "hscot/queries/QueryJson.hpp"
 #include "hscot/queries/QueryPage.hpp"
+#include "hscot/queries/QuestionDescriptor.hpp"
 #include "hscot/report/PlotScript.hpp"
 #include "hscot/results/CellInputs.hpp"
 
@@ -26,56 +27,9 @@ std::string queryId(std::size_t i, std::size_t count) {
   return fmt::format("q{:0{}}", i + 1, width);
 }
 
-struct DraftQuery {
-  Query query;
-  QueryAnswer designed;
-};
-
-/// The queries of one atom (one per demonstrated pair; one otherwise) with their designed answers.
-std::vector<DraftQuery> atomQueries(const Atom& atom, const EnvironmentCandidates& env, int maxLength, Rng order) {
-  std::vector<DraftQuery> out;
-  const auto rollout = [&](int poolIndex) { return env.pool.trajectory(poolIndex); };
-  std::visit(
-      [&](const auto& payload) {
-        using Payload = std::decay_t<decltype(payload)>;
-        DraftQuery draft;
-        draft.query.modality = Payload::kModality;
-        draft.query.environment = env.environment;
-        draft.query.prompt = std::string(queryPrompt(Payload::kModality));
-        if constexpr (std::is_same_v<Payload, DemonstrationAtom>) {
-          for (std::size_t k = 0; k < payload.states.size(); ++k) {
-            DraftQuery pair = draft;
-            pair.query.state = payload.states[k];
-            pair.query.maxLength = maxLength;
-            pair.designed.kind = QueryAnswer::Kind::Action;
-            pair.designed.action = payload.actions[k];
-            out.push_back(std::move(pair));
-          }
-          return;
-        } else if constexpr (std::is_same_v<Payload, ComparisonAtom>) {
-          // A "can't tell" pair keeps the teacher's order, so its rows come in the atom's order.
-          const bool preferredFirst = atom.answer == TeacherAnswer::Equal || order.below(2) == 0;
-          const int first = preferredFirst ? payload.preferred : payload.other;
-          const int second = preferredFirst ? payload.other : payload.preferred;
-          draft.query.trajectories = {{"A", rollout(first)}, {"B", rollout(second)}};
-          draft.designed.kind = QueryAnswer::Kind::Choice;
-          draft.designed.choice = atom.answer == TeacherAnswer::Equal ? ComparisonChoice::Equal
-                                  : preferredFirst                    ? ComparisonChoice::A
-                                                                      : ComparisonChoice::B;
-        } else if constexpr (std::is_same_v<Payload, EStopAtom>) {
-          draft.query.trajectories = {{"rollout", rollout(payload.rollout)}};
-          draft.designed.kind = QueryAnswer::Kind::Stop;
-          draft.designed.stop = payload.haltTime;
-        } else {
-          draft.query.trajectories = {{"rollout", rollout(payload.rollout)}};
-          draft.query.maxLength = std::max(maxLength, payload.corrected.length());
-          draft.designed.kind = QueryAnswer::Kind::Path;
-          draft.designed.path = payload.corrected;
-        }
-        out.push_back(std::move(draft));
-      },
-      atom.payload);
-  return out;
+/// The queries of one atom with their designed answers, by its question.
+std::vector<QuestionDraft> atomQueries(const Atom& atom, const EnvironmentCandidates& env, int maxLength, Rng order) {
+  return questionDescriptor(atom.modality()).drafts({atom, env.pool, env.environment, maxLength, order});
 }
 
 QueryEnvironment queryEnvironment(const CellResult& cell, int trainingIndex) {
@@ -111,10 +65,10 @@ QueryExport exportQueries(const CellResult& cell, const std::string& method, std
     out.design.teachingSetAtoms = chosen.size();
   }
   const Rng root(cell.config.base.seed);
-  std::vector<DraftQuery> drafts;
+  std::vector<QuestionDraft> drafts;
   for (std::size_t i = 0; i < chosen.size(); ++i) {
     const EnvironmentCandidates& env = cell.candidates.environments[static_cast<std::size_t>(chosen[i].environment)];
-    for (DraftQuery& d : atomQueries(atomOf(cell.candidates, chosen[i]), env, cell.config.base.feedback.maxHorizon,
+    for (QuestionDraft& d : atomQueries(atomOf(cell.candidates, chosen[i]), env, cell.config.base.feedback.maxHorizon,
                                      root.child("query-order", {i})))
       drafts.push_back(std::move(d));
   }
@@ -133,7 +87,7 @@ QueryExport exportQueries(const CellResult& cell, const std::string& method, std
   if (set.featureNames.empty())
     for (int k = 0; k < cell.family.mdps.front().featureDim(); ++k) set.featureNames.push_back(fmt::format("f{}", k));
   std::map<int, bool> used;
-  for (const DraftQuery& d : drafts) used[d.query.environment] = true;
+  for (const QuestionDraft& d : drafts) used[d.query.environment] = true;
   for (const auto& [environment, unused] : used) {
     (void)unused;
     set.environments.push_back(queryEnvironment(cell, environment));

@@ -7,6 +7,7 @@
 #include "hscot/core/JsonInput.hpp"
 #include "hscot/env/FamilySpec.hpp"
 #include "hscot/env/MdpJson.hpp"
+#include "hscot/queries/QuestionDescriptor.hpp"
 #include "hscot/results/ResultJson.hpp"
 
 #include <fmt/format.h>
@@ -163,26 +164,14 @@ QueryEnvironment environmentFromJson(const nlohmann::json& json, const std::stri
   return {environment, familyIndex, mdpFromJson(member(json, "mdp", where), where + ".mdp")};
 }
 
-nlohmann::ordered_json answerShapeJson(const Query& q) {
-  switch (q.modality) {
-    case Modality::Demonstration: return {{"kind", "action-or-path"}, {"max_length", q.maxLength}};
-    case Modality::Comparison: return {{"kind", "choice"}, {"choices", {"A", "B", "equal"}}};
-    case Modality::EStop:
-      return {{"kind", "stop"}, {"first", 0}, {"last", q.trajectories.front().trajectory.length() - 1},
-              {"never", true}};
-    case Modality::Correction:
-      return {{"kind", "path"}, {"start", q.trajectories.front().trajectory.start()}, {"max_length", q.maxLength}};
-  }
-  return {};
-}
-
 nlohmann::ordered_json queryJson(const Query& q) {
   nlohmann::ordered_json out;
   out["id"] = q.id;
   out["modality"] = toString(q.modality);
   out["environment"] = q.environment;
-  out["prompt"] = q.prompt.empty() ? std::string(queryPrompt(q.modality)) : q.prompt;
-  if (q.modality == Modality::Demonstration) out["state"] = q.state;
+  const QuestionDescriptor& question = questionDescriptor(q.modality);
+  out["prompt"] = q.prompt.empty() ? std::string(question.prompt) : q.prompt;
+  if (question.askedAtState) out["state"] = q.state;
   nlohmann::ordered_json trajectories = nlohmann::ordered_json::array();
   for (const LabelledTrajectory& t : q.trajectories) {
     nlohmann::ordered_json j;
@@ -192,17 +181,8 @@ nlohmann::ordered_json queryJson(const Query& q) {
     trajectories.push_back(std::move(j));
   }
   out["trajectories"] = std::move(trajectories);
-  out["answer"] = answerShapeJson(q);
+  out["answer"] = question.answerShape(q);
   return out;
-}
-
-/// The number of trajectories each modality's query shows, and their labels.
-std::vector<std::string_view> trajectoryLabels(Modality m) {
-  switch (m) {
-    case Modality::Demonstration: return {};
-    case Modality::Comparison: return {"A", "B"};
-    default: return {"rollout"};
-  }
 }
 
 Query queryFromJson(const nlohmann::json& json, const QuerySet& set, const std::string& where) {
@@ -220,22 +200,27 @@ Query queryFromJson(const nlohmann::json& json, const QuerySet& set, const std::
   q.prompt = stringMember(json, "prompt", where);
   if (q.prompt.size() > 1000) throwInvalid("{}.prompt: longer than 1,000 characters", where);
   const Mdp& mdp = set.environmentOf(q).mdp;
-  if (q.modality == Modality::Demonstration) {
+  const QuestionDescriptor& question = questionDescriptor(q.modality);
+  if (question.askedAtState) {
     q.state = static_cast<int>(jsonInteger(member(json, "state", where), where + ".state", 0, mdp.numStates() - 1));
     if (mdp.isTerminal(q.state)) throwInvalid("{}.state: {} is terminal: nothing to do there", where, q.state);
   }
   const nlohmann::json& trajectories = member(json, "trajectories", where);
-  const std::vector<std::string_view> labels = trajectoryLabels(q.modality);
-  if (!trajectories.is_array() || trajectories.size() != labels.size())
-    throwInvalid("{}.trajectories: a {} query shows {} trajectories", where, modality, labels.size());
+  if (!trajectories.is_array()) throwInvalid("{}.trajectories: expected an array", where);
+  std::vector<std::string> labels;
+  try {
+    labels = trajectoryLabels(q.modality, trajectories.size());
+  } catch (const std::invalid_argument& error) {
+    throwInvalid("{}.trajectories: {}", where, error.what());
+  }
   for (std::size_t i = 0; i < labels.size(); ++i) {
     const std::string at = fmt::format("{}.trajectories[{}]", where, i);
     Trajectory t = trajectoryFromJson(trajectories[i], mdp, at);
-    if (q.modality != Modality::Comparison && t.length() < 1) throwInvalid("{}: the rollout has no step", at);
-    q.trajectories.push_back({std::string(labels[i]), std::move(t)});
+    if (!question.letteredTrajectories && t.length() < 1) throwInvalid("{}: the rollout has no step", at);
+    q.trajectories.push_back({labels[i], std::move(t)});
   }
   const nlohmann::json& answer = member(json, "answer", where);
-  if (q.modality == Modality::Demonstration || q.modality == Modality::Correction)
+  if (question.maxLength)
     q.maxLength = static_cast<int>(jsonInteger(member(answer, "max_length", where + ".answer"),
                                                where + ".answer.max_length", 1, 100'000));
   return q;
@@ -335,6 +320,12 @@ nlohmann::ordered_json answerJson(const QueryAnswer& a) {
     case QueryAnswer::Kind::Stop: out["stop"] = a.stop; break;
     case QueryAnswer::Kind::Never: out["stop"] = "never"; break;
     case QueryAnswer::Kind::Keep: out["keep"] = true; break;
+    case QueryAnswer::Kind::Order: {
+      nlohmann::ordered_json order = nlohmann::ordered_json::array();
+      for (const int i : a.order) order.push_back(std::string(1, static_cast<char>('A' + i)));
+      out["order"] = std::move(order);
+      break;
+    }
   }
   if (a.seconds) out["seconds"] = *a.seconds;
   return out;
@@ -350,66 +341,24 @@ nlohmann::ordered_json answerSheetJson(const AnswerSheet& sheet) {
 }
 
 void validateAnswer(const QueryAnswer& a, const Query& q, const QuerySet& set, std::string_view where) {
-  using Kind = QueryAnswer::Kind;
-  const Mdp& mdp = set.environmentOf(q).mdp;
-  const auto kindError = [&](std::string_view expected) {
-    throwInvalid("{} ({}): a {} query takes {}", where, q.id, toString(q.modality), expected);
-  };
-  switch (q.modality) {
-    case Modality::Demonstration:
-      if (a.kind == Kind::Action) {
-        if (a.action < 0 || a.action >= mdp.numActions())
-          throwInvalid("{} ({}): action {} is not an action of the environment (0..{})", where, q.id, a.action,
-                       mdp.numActions() - 1);
-      } else if (a.kind == Kind::Path) {
-        if (a.path->start() != q.state)
-          throwInvalid("{} ({}): the path starts at state {}, the query asks about state {}", where, q.id,
-                       a.path->start(), q.state);
-      } else {
-        kindError("\"action\" or \"path\"");
-      }
-      break;
-    case Modality::Comparison:
-      if (a.kind != Kind::Choice) kindError("\"choice\": \"A\", \"B\" or \"equal\"");
-      break;
-    case Modality::EStop: {
-      const int last = q.trajectories.front().trajectory.length() - 1;
-      if (a.kind == Kind::Stop) {
-        if (a.stop < 0 || a.stop > last)
-          throwInvalid("{} ({}): stop step {} is out of range (0..{}, or \"never\")", where, q.id, a.stop, last);
-      } else if (a.kind != Kind::Never) {
-        kindError("\"stop\": a step or \"never\"");
-      }
-      break;
-    }
-    case Modality::Correction:
-      if (a.kind == Kind::Path) {
-        const StateId start = q.trajectories.front().trajectory.start();
-        if (a.path->start() != start)
-          throwInvalid("{} ({}): the corrected path starts at state {}, the rollout at {}", where, q.id,
-                       a.path->start(), start);
-      } else if (a.kind != Kind::Keep) {
-        kindError("\"path\" or \"keep\": true");
-      }
-      break;
-  }
-  if (a.kind == Kind::Path && (a.path->length() < 1 || a.path->length() > q.maxLength))
+  questionDescriptor(q.modality).validate(a, q, set.environmentOf(q).mdp, where);
+  if (a.kind == QueryAnswer::Kind::Path && (a.path->length() < 1 || a.path->length() > q.maxLength))
     throwInvalid("{} ({}): the path has {} steps (1..{} accepted)", where, q.id, a.path->length(), q.maxLength);
 }
 
 namespace {
 QueryAnswer answerFromJson(const nlohmann::json& json, const QuerySet& set, const std::string& where) {
   if (!json.is_object()) throwInvalid("{}: expected an object", where);
-  requireKnownKeys(json, {"id", "action", "path", "choice", "stop", "keep", "seconds"}, where);
+  requireKnownKeys(json, {"id", "action", "path", "choice", "stop", "keep", "order", "seconds"}, where);
   QueryAnswer a;
   a.id = stringMember(json, "id", where);
   const Query* q = set.find(a.id);
   if (!q) throwInvalid("{}: unknown query id \"{}\" (not in this export)", where, a.id);
   int keys = 0;
-  for (const char* key : {"action", "path", "choice", "stop", "keep"}) keys += json.contains(key) ? 1 : 0;
+  for (const char* key : {"action", "path", "choice", "stop", "keep", "order"}) keys += json.contains(key) ? 1 : 0;
   if (keys != 1)
-    throwInvalid("{} ({}): an answer has exactly one of \"action\", \"path\", \"choice\", \"stop\", \"keep\"", where,
-                 a.id);
+    throwInvalid("{} ({}): an answer has exactly one of \"action\", \"path\", \"choice\", \"stop\", \"keep\", "
+                 "\"order\"", where, a.id);
   const Mdp& mdp = set.environmentOf(*q).mdp;
   if (json.contains("action")) {
     a.kind = QueryAnswer::Kind::Action;
@@ -431,6 +380,18 @@ QueryAnswer answerFromJson(const nlohmann::json& json, const QuerySet& set, cons
       a.kind = QueryAnswer::Kind::Stop;
       a.stop = static_cast<int>(jsonInteger(s, where + " (" + a.id + ").stop", 0, 1'000'000));
     }
+  } else if (json.contains("order")) {
+    const auto& order = json["order"];
+    const std::string at = where + " (" + a.id + ").order";
+    if (!order.is_array() || order.size() > 26) throwInvalid("{}: expected an array of trajectory labels", at);
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const auto& label = order[i];
+      if (!label.is_string() || label.get<std::string>().size() != 1 || label.get<std::string>()[0] < 'A' ||
+          label.get<std::string>()[0] > 'Z')
+        throwInvalid("{}[{}]: expected a trajectory label \"A\", \"B\", …", at, i);
+      a.order.push_back(label.get<std::string>()[0] - 'A');
+    }
+    a.kind = QueryAnswer::Kind::Order;
   } else {
     if (!json["keep"].is_boolean() || !json["keep"].get<bool>())
       throwInvalid("{} ({}).keep: expected true", where, a.id);

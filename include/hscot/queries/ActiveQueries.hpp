@@ -7,9 +7,7 @@
 // without any known reward). Each unanswered pool query q has a finite set of answer options o, each with
 //   value_o  the features a respondent with reward w compares: the rational answer under w is argmax_o w·value_o
 //   rows_o   the rows the answer would add (queries/AnswerRows.hpp)
-// per modality: demonstration, each action a with value ψ(s,a) of ŵ's optimal policy (one-step features
-// E[φ(s')|s,a] while ŵ = 0); comparison, A and B with Φ(A), Φ(B); E-stop, each stop step t with Φ(ξ_halted,t) and
-// never with Φ(ξ_R); correction, keep with Φ(ξ_R) and ŵ's optimal path from the rollout's start (none while ŵ = 0).
+// as its question defines them (QuestionDescriptor::options; src/queries/<Name>Question.cpp says each).
 //
 // Strategies (a registry: a strategy is its own file plus one entry in kStrategies, src/queries/ActiveQueries.cpp):
 //   random          B unanswered queries uniformly (the "uniform queries" baseline)
@@ -28,6 +26,7 @@
 #include "hscot/core/Rng.hpp"
 #include "hscot/lp/LpSolver.hpp"
 #include "hscot/queries/AnswerImport.hpp"
+#include "hscot/queries/QuestionDescriptor.hpp"
 
 #include <filesystem>
 #include <span>
@@ -38,11 +37,6 @@ namespace hscot {
 
 inline constexpr int kVolumeSamples = 400;
 
-struct AnswerOption {
-  QueryAnswer answer;
-  Vector value;
-  std::vector<Vector> rows;
-};
 
 /// What a strategy sees.
 struct ActiveState {

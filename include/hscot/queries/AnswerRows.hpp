@@ -1,16 +1,9 @@
 #pragma once
-// The constraint rows an answer means (w·v ≥ 0), built as the teacher's atom of its modality builds them
-// (feedback/Demonstration.hpp, Comparison.hpp, EStop.hpp, Correction.hpp), so that the designed answers of an
-// exported teaching set give back exactly the rows it taught:
-//   demonstration  action a at s:  ψ(s,a) − ψ(s,b) for every b not tied with a;  a path: the same for every
-//                  distinct (s_t, a_t) of it, t < L
-//   comparison     A preferred: Φ(A) − Φ(B);  B: Φ(B) − Φ(A);  "equal": both (EqualAnswers::Pair) or none
-//   estop          stop at t: Φ(ξ_halted,t) − Φ(ξ_R) (the cell's halt semantics);  never: none (as the teacher
-//                  who lets a rollout run gives no atom)
-//   correction     a path ξ_c: Φ(ξ_c) − Φ(ξ_R);  keep: none
-// Rows with ‖v‖₂ < tolerance::kZeroRow are dropped. ψ(s,·) are the action successor features of the policy a
-// demonstrator is assumed to follow: the optimal policy of the reward the caller solved the environment for
-// (`solved`; required for demonstrations only).
+// The constraint rows an answer means (w·v ≥ 0), by its query's question (queries/QuestionDescriptor.hpp), built as
+// the teacher's atom of its modality builds them, so that the designed answers of an exported teaching set give back
+// exactly the rows it taught. Rounding noise (core/Cancellation.hpp) is never a row. ψ(s,·) of demonstrated pairs
+// are the action successor features of the policy a demonstrator is assumed to follow: the optimal policy of the
+// reward the caller solved the environment for (`solved`; required for questions whose answers demonstrate).
 
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/queries/Query.hpp"
@@ -20,7 +13,7 @@
 
 namespace hscot {
 
-/// The distinct (s, a) a demonstration answer shows, in visiting order: (state, action), or every (s_t, a_t) of a path.
+/// The distinct (s, a) an answer demonstrates, in visiting order (none for questions whose answers do not).
 [[nodiscard]] std::vector<std::pair<StateId, ActionId>> demonstratedPairs(const QueryAnswer& answer,
                                                                           const Query& query);
 

@@ -2,13 +2,10 @@
 // Queries for people (docs/queries.md): a question shown to a respondent, the answer they give, and the folder of
 // questions an export writes.
 //
-// A query asks, in one training environment of a cell:
-//   demonstration  "What would you do here?"   at `state`:    an action, or a path of 1..maxLength steps from it
-//   comparison     "Which is better?"          trajectories A, B:  A, B or "equal" (can't tell)
-//   estop          "Where would you stop this?" the rollout:  a stop step t ∈ [0, L−1] (the robot stays at s_t), never
-//   correction     "Improve this"              the rollout:  a new path from its start of 1..maxLength steps, or keep
-// Every answer turns into rows v (w·v ≥ 0) exactly as the teacher's atom of the same modality does
-// (queries/AnswerRows.hpp), so the designed answers of an exported teaching set give back its rows.
+// A query asks, in one training environment of a cell, its modality's question (queries/QuestionDescriptor.hpp and
+// src/queries/<Name>Question.cpp define each: what it shows, the answers it takes and the rows they mean). Every
+// answer turns into rows v (w·v ≥ 0) exactly as the teacher's atom of the same modality does, so the designed answers
+// of an exported teaching set give back its rows.
 
 #include "hscot/core/Types.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
@@ -46,15 +43,12 @@ struct Query {
   std::string id;  ///< unique in its file: letters, digits, '-' and '_'
   Modality modality = Modality::Comparison;
   int environment = 0;  ///< index into QuerySet::environments' `environment` values (a training environment)
-  std::string prompt;   ///< what the page asks (queryPrompt(modality) unless the file says otherwise)
-  StateId state = -1;   ///< demonstrations: the state asked about
-  std::vector<LabelledTrajectory> trajectories;  ///< comparisons: A then B; E-stops and corrections: the rollout
-  int maxLength = 0;  ///< demonstrations and corrections: the longest path accepted
+  std::string prompt;   ///< what the page asks (the question's prompt unless the file says otherwise)
+  StateId state = -1;   ///< questions asked at a state (QuestionDescriptor::askedAtState): that state
+  std::vector<LabelledTrajectory> trajectories;  ///< what it shows: lettered "A", "B", … or one "rollout"
+  int maxLength = 0;  ///< questions answered with a path (QuestionDescriptor::maxLength): the longest accepted
   bool operator==(const Query&) const = default;
 };
-
-/// The prompt a modality's query shows.
-[[nodiscard]] std::string_view queryPrompt(Modality modality);
 
 /// One environment the queries are asked in.
 struct QueryEnvironment {
@@ -95,15 +89,17 @@ struct QuerySet {
 [[nodiscard]] std::vector<SolvedEnvironment> solveQueryEnvironments(const std::vector<QueryEnvironment>& environments,
                                                                     const Vector& w, unsigned threads);
 
-/// An answer, as an answers file holds it.
+/// An answer, as an answers file holds it: one of the answer vocabulary's kinds (which a query takes, its question
+/// says).
 struct QueryAnswer {
-  enum class Kind { Action, Path, Choice, Stop, Never, Keep };
+  enum class Kind { Action, Path, Choice, Stop, Never, Keep, Order };
   std::string id;
   Kind kind = Kind::Choice;
   ActionId action = 0;               ///< Kind::Action
   std::optional<Trajectory> path;    ///< Kind::Path
   ComparisonChoice choice = ComparisonChoice::A;  ///< Kind::Choice
   int stop = 0;                      ///< Kind::Stop
+  std::vector<int> order;            ///< Kind::Order: the query's trajectory positions, best first, each once
   std::optional<double> seconds;     ///< the time the respondent took, when recorded
   bool operator==(const QueryAnswer&) const = default;
 };

@@ -3,16 +3,9 @@
 // known reward w* and a teacher model (feedback/TeacherModel.hpp), written in the answers file format, so the whole
 // loop of export, answer, import and ask-again runs in tests and benchmarks.
 //
-// Per query, with returns and Q* under w* (query i's draws come from Rng(seed).child("respondent", {i}) of the
-// query's place in the pool, so an answer does not depend on which other queries are asked):
-//   demonstration  rational: an optimal action at s, uniform among the tied; boltzmann:β: a ~ softmax(β Q*(s,·));
-//                  mistake:p: the rational action, replaced with probability p by another one, uniformly
-//   comparison     the binary decision of the model on g = R(A) − R(B) (a tie, g = 0, is "equal")
-//   estop          t*, the best halt time (feedback/EStop.hpp bestHalt) with gain g: stop at t* when the model
-//                  decides for halting on g, else never; mistake:p replaces the rational answer by one of the L others
-//   correction     the respondent's path: from the rollout's start, an optimal action at each state (the first of the
-//                  tied) and its most likely successor, until a terminal state or max_length steps; offered when the
-//                  model decides for it on g = R(path) − R(rollout), else "keep"
+// Per query, with returns and Q* under w*, the answer its question's respondent gives (QuestionDescriptor::simulate;
+// src/queries/<Name>Question.cpp says each); query i's draws come from Rng(seed).child("respondent", {i}) of the
+// query's place in the pool, so an answer does not depend on which other queries are asked.
 // Only rational, boltzmann:β and mistake:p are respondent models.
 
 #include "hscot/feedback/TeacherModel.hpp"
