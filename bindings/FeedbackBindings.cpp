@@ -5,6 +5,7 @@
 
 #include "hscot/config/FeedbackConfig.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"
+#include "hscot/feedback/ModalityTable.hpp"
 #include "hscot/results/FeedbackResultJson.hpp"
 #include "hscot/results/ResultJson.hpp"
 #include "hscot/run/FeedbackRun.hpp"
@@ -52,6 +53,10 @@ Build them with feedback_settings({...}) from the keys of a config's [feedback] 
       .def("to_dict",
            [](const FeedbackSettings& s) { return toPython(feedbackTableJson(s)); },
            "Every setting, as result files record them (beta None: the rational teacher).");
+
+  m.def("modalities", [] { return toPython(modalityListingJson()); },
+        "The feedback modalities of the table, in its order: [{'name', 'label', 'column', 'likelihood', "
+        "'always_listed'}, ...] (the names configs and result files use; figures read the same listing).");
 
   m.def(
       "feedback_settings_from_toml",

@@ -120,7 +120,7 @@ void printSweep(const BudgetSweepResult& r) {
   fmt::print("  order\n");
   for (std::size_t b = 0; b < r.cells.size(); ++b) {
     fmt::print("{:>3}", r.options.budgets[b]);
-    for (std::size_t k = 0; k < kModalityCount; ++k) {
+    for (std::size_t k = 0; k < kAppendixModalityCount; ++k) {
       const BudgetCell& c = r.cells[b][k];
       std::string cell = fmt::format("{:.4f} ± {:.4f} [{:.4f}]", c.mean, c.std, c.gridMean);
       if (authors && r.options.feedback.protocol == FeedbackProtocol::Reference)
@@ -171,7 +171,7 @@ void runHeatmap(const AnalyzeOptions& o) {
   fmt::print("\n");
   for (std::size_t b = 0; b < maps.budgets.size(); ++b) {
     fmt::print("{:>3}", maps.budgets[b]);
-    for (std::size_t k = 0; k < kModalityCount; ++k)
+    for (std::size_t k = 0; k < kAppendixModalityCount; ++k)
       fmt::print("  {:<26}", fmt::format("G {:.4f}, P(w*) {:.2f}", maps.sweep.cells[b][k].mean, maps.atTruth[b][k]));
     fmt::print("\n");
   }

@@ -56,13 +56,18 @@ void runFeedbackCommand(const FeedbackOptions& options) {
   }
   fmt::print("\n|U| = {}; per training environment |U_k| from {} to {}\n", universe.size(), minElements, maxElements);
   if (options.perEnvironment) {
-    fmt::print("\n{:<5} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}\n", "env", "family", "demo", "comp", "estop", "corr", "|U_k|");
+    // One column per modality the files list (feedback/Modality.hpp modalityListed).
+    std::vector<Modality> shown;
+    for (const Modality m : kAllModalities)
+      if (modalityListed(m, result.config.feedback.modalities)) shown.push_back(m);
+    fmt::print("\n{:<5} {:>6}", "env", "family");
+    for (const Modality m : shown) fmt::print(" {:>6}", modalityNames(m).column);
+    fmt::print(" {:>6}\n", "|U_k|");
     for (std::size_t k = 0; k < candidates.environments.size(); ++k) {
       const EnvironmentCandidates& env = candidates.environments[k];
-      fmt::print("{:<5} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}\n", k, env.familyIndex,
-                 env.atomsOf(Modality::Demonstration).size(), env.atomsOf(Modality::Comparison).size(),
-                 env.atomsOf(Modality::EStop).size(), env.atomsOf(Modality::Correction).size(),
-                 universe.environmentElements[k].size());
+      fmt::print("{:<5} {:>6}", k, env.familyIndex);
+      for (const Modality m : shown) fmt::print(" {:>6}", env.atomsOf(m).size());
+      fmt::print(" {:>6}\n", universe.environmentElements[k].size());
     }
   }
   fmt::print("\ntime: family {:.3f}s, solve {:.3f}s, pools + atoms {:.3f}s (pools {:.2f} thread-s), universe {:.3f}s\n",

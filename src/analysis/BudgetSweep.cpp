@@ -58,8 +58,8 @@ BudgetSweepResult summarizeBudgetSweep(const FeedbackDraws& draws, const BudgetS
   result.options.budgets = draws.budgets;
   result.options.repetitions = draws.repetitions;
   for (std::size_t b = 0; b < draws.budgets.size(); ++b) {
-    std::array<BudgetCell, kModalityCount> row;
-    for (std::size_t k = 0; k < kModalityCount; ++k) {
+    std::array<BudgetCell, kAppendixModalityCount> row;
+    for (std::size_t k = 0; k < kAppendixModalityCount; ++k) {
       const auto it = std::find(draws.modalities.begin(), draws.modalities.end(), result.modalities[k]);
       if (it == draws.modalities.end()) throwInvalid("budget sweep: the draws lack modality {}", toString(result.modalities[k]));
       const auto& sets = draws.sets[static_cast<std::size_t>(it - draws.modalities.begin())][b];
@@ -100,7 +100,7 @@ BudgetSweepResult summarizeBudgetSweep(const FeedbackDraws& draws, const BudgetS
   for (std::size_t b = 0; b < draws.budgets.size(); ++b)
     if (draws.budgets[b] == 3) result.demoAtThree = result.cells[b][0].mean;
   if (result.demoAtThree)
-    for (std::size_t k = 1; k < kModalityCount; ++k)
+    for (std::size_t k = 1; k < kAppendixModalityCount; ++k)
       for (std::size_t b = 0; b < draws.budgets.size(); ++b)
         if (result.cells[b][k].mean <= *result.demoAtThree) {
           result.crossover[k - 1] = draws.budgets[b];
@@ -114,7 +114,7 @@ BudgetSweepResult runBudgetSweep(const BudgetSweepOptions& options) {
   const EnvironmentFamily family = makeTwoMdpExample();
   const std::vector<SolvedEnvironment> solved = solveFamily(family, 1);
   const Rng root(options.seed);
-  const std::vector<Modality> modalities(kAllModalities.begin(), kAllModalities.end());
+  const std::vector<Modality> modalities(kPaperModalities.begin(), kPaperModalities.end());
   const FeedbackDraws draws = drawFeedbackSets(family.mdps[0], solved[0], family.trueReward, modalities, options.budgets,
                                                options.repetitions, options.feedback, root.child("budget-sweep"),
                                                options.threads);
@@ -138,7 +138,7 @@ nlohmann::ordered_json toJson(const BudgetSweepResult& result) {
   const bool withReference = defaultBudgets(result.options.budgets);
   Json cells = Json::array();
   for (std::size_t b = 0; b < result.cells.size(); ++b)
-    for (std::size_t k = 0; k < kModalityCount; ++k) {
+    for (std::size_t k = 0; k < kAppendixModalityCount; ++k) {
       const BudgetCell& c = result.cells[b][k];
       Json cj;
       cj["budget"] = result.options.budgets[b];
@@ -180,7 +180,7 @@ std::string toCsv(const BudgetSweepResult& result) {
   const bool withReference = defaultBudgets(result.options.budgets);
   std::string out = "budget,modality,mean,std,median,grid_mean,grid_std,mean_rows,authors_mean,authors_std\n";
   for (std::size_t b = 0; b < result.cells.size(); ++b)
-    for (std::size_t k = 0; k < kModalityCount; ++k) {
+    for (std::size_t k = 0; k < kAppendixModalityCount; ++k) {
       const BudgetCell& c = result.cells[b][k];
       out += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", result.options.budgets[b], toString(result.modalities[k]),
                          csvNumber(c.mean), csvNumber(c.std), csvNumber(c.median), csvNumber(c.gridMean),

@@ -37,7 +37,7 @@ FeasibilityHeatmaps computeFeasibilityHeatmaps(const HeatmapOptions& options) {
   const EnvironmentFamily family = makeTwoMdpExample();
   const std::vector<SolvedEnvironment> solved = solveFamily(family, 1);
   const Rng root(options.sweep.seed);
-  const std::vector<Modality> modalities(kAllModalities.begin(), kAllModalities.end());
+  const std::vector<Modality> modalities(kPaperModalities.begin(), kPaperModalities.end());
   const FeedbackDraws draws =
       drawFeedbackSets(family.mdps[0], solved[0], family.trueReward, modalities, options.sweep.budgets,
                        options.sweep.repetitions, options.sweep.feedback, root.child("budget-sweep"), options.sweep.threads);
@@ -90,7 +90,7 @@ nlohmann::ordered_json toJson(const FeasibilityHeatmaps& maps) {
   j["modalities"] = modalities;
   Json panels = Json::array();
   for (std::size_t b = 0; b < maps.budgets.size(); ++b)
-    for (std::size_t k = 0; k < kModalityCount; ++k) {
+    for (std::size_t k = 0; k < kAppendixModalityCount; ++k) {
       Json p;
       p["budget"] = maps.budgets[b];
       p["modality"] = std::string(toString(maps.modalities[k]));
@@ -108,7 +108,7 @@ std::string toCsv(const FeasibilityHeatmaps& maps) {
   using analysis_detail::csvNumber;
   std::string out = "budget,modality,mean_G,at_truth,majority_area\n";
   for (std::size_t b = 0; b < maps.budgets.size(); ++b)
-    for (std::size_t k = 0; k < kModalityCount; ++k)
+    for (std::size_t k = 0; k < kAppendixModalityCount; ++k)
       out += fmt::format("{},{},{},{},{}\n", maps.budgets[b], toString(maps.modalities[k]),
                          csvNumber(maps.sweep.cells[b][k].mean), csvNumber(maps.atTruth[b][k]),
                          csvNumber(majorityArea(maps.counts[b][k], maps.resolution, maps.repetitions)));

@@ -132,6 +132,8 @@ Matrix referenceRows(const Mdp& mdp, const SolvedEnvironment& solved, const Vect
         rows.push_back(v);
       }
       break;
+    default:  // the appendix analyses are the paper's: they cover its four modalities only
+      throwInvalid("the appendix analyses cover the paper's four modalities, not {}", toString(modality));
   }
   // Deduplicate by 6-decimal rounding of the unit rows, then remove redundant rows.
   Matrix unit = stackUnit(rows, w.size());

@@ -256,12 +256,14 @@ nlohmann::ordered_json feedbackTableJson(const FeedbackSettings& fb) {
   estop["rule"] = nameOf(kEStopRuleNames, fb.estopRule);
   estop["reference_beta"] = fb.estopReferenceBeta;
   table["estop"] = estop;
+  // The paper's four modalities always; one added later only where requested (feedback/Modality.hpp listedAlways).
   OrderedJson beta;
   for (const Modality m : kAllModalities)
-    beta[std::string(toString(m))] = std::isinf(fb.betaOf(m)) ? OrderedJson(nullptr) : OrderedJson(fb.betaOf(m));
+    if (modalityListed(m, fb.modalities)) beta[std::string(toString(m))] = std::isinf(fb.betaOf(m)) ? OrderedJson(nullptr) : OrderedJson(fb.betaOf(m));
   table["beta"] = beta;
   OrderedJson teacher;
-  for (const Modality m : kAllModalities) teacher[std::string(toString(m))] = toString(fb.teacher[m]);
+  for (const Modality m : kAllModalities)
+    if (modalityListed(m, fb.modalities)) teacher[std::string(toString(m))] = toString(fb.teacher[m]);
   table["teacher"] = teacher;
   return table;
 }

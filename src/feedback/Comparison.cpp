@@ -80,9 +80,14 @@ AtomPayload comparisonFromJson(const nlohmann::json& json, const PayloadSource& 
 
 }  // namespace
 
-const ModalityDescriptor& comparisonModality() {
-  static const ModalityDescriptor descriptor{Modality::Comparison, /*usesPool=*/true, /*budgeted=*/true,
-                                             &comparisonAtomsFromTable, &comparisonToJson, &comparisonFromJson};
+template <>
+const ModalityDescriptor& modalityDescriptorOf<ComparisonAtom>() {
+  static const ModalityDescriptor descriptor{.modality = Modality::Comparison,
+                                             .usesPool = true,
+                                             .budgeted = true,
+                                             .generate = &comparisonAtomsFromTable,
+                                             .payloadToJson = &comparisonToJson,
+                                             .payloadFromJson = &comparisonFromJson};
   return descriptor;
 }
 

@@ -202,9 +202,14 @@ AtomPayload correctionFromJson(const nlohmann::json& json, const PayloadSource& 
 
 }  // namespace
 
-const ModalityDescriptor& correctionModality() {
-  static const ModalityDescriptor descriptor{Modality::Correction, /*usesPool=*/true, /*budgeted=*/true,
-                                             &correctionAtomsFromTable, &correctionToJson, &correctionFromJson};
+template <>
+const ModalityDescriptor& modalityDescriptorOf<CorrectionAtom>() {
+  static const ModalityDescriptor descriptor{.modality = Modality::Correction,
+                                             .usesPool = true,
+                                             .budgeted = true,
+                                             .generate = &correctionAtomsFromTable,
+                                             .payloadToJson = &correctionToJson,
+                                             .payloadFromJson = &correctionFromJson};
   return descriptor;
 }
 

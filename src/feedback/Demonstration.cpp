@@ -251,9 +251,14 @@ AtomPayload demonstrationFromJson(const nlohmann::json& json, const PayloadSourc
 
 }  // namespace
 
-const ModalityDescriptor& demonstrationModality() {
-  static const ModalityDescriptor descriptor{Modality::Demonstration, /*usesPool=*/false, /*budgeted=*/false,
-                                             &demonstrationAtomsFromTable, &demonstrationToJson, &demonstrationFromJson};
+template <>
+const ModalityDescriptor& modalityDescriptorOf<DemonstrationAtom>() {
+  static const ModalityDescriptor descriptor{.modality = Modality::Demonstration,
+                                             .usesPool = false,
+                                             .budgeted = false,
+                                             .generate = &demonstrationAtomsFromTable,
+                                             .payloadToJson = &demonstrationToJson,
+                                             .payloadFromJson = &demonstrationFromJson};
   return descriptor;
 }
 

@@ -216,9 +216,14 @@ AtomPayload estopFromJson(const nlohmann::json& json, const PayloadSource& sourc
 
 }  // namespace
 
-const ModalityDescriptor& estopModality() {
-  static const ModalityDescriptor descriptor{Modality::EStop, /*usesPool=*/true, /*budgeted=*/true,
-                                             &estopAtomsFromTable, &estopToJson, &estopFromJson};
+template <>
+const ModalityDescriptor& modalityDescriptorOf<EStopAtom>() {
+  static const ModalityDescriptor descriptor{.modality = Modality::EStop,
+                                             .usesPool = true,
+                                             .budgeted = true,
+                                             .generate = &estopAtomsFromTable,
+                                             .payloadToJson = &estopToJson,
+                                             .payloadFromJson = &estopFromJson};
   return descriptor;
 }
 

@@ -1,21 +1,24 @@
 #include "hscot/feedback/ModalityTable.hpp"
 
 #include "hscot/core/Error.hpp"
-#include "hscot/feedback/Comparison.hpp"
-#include "hscot/feedback/Correction.hpp"
-#include "hscot/feedback/Demonstration.hpp"
-#include "hscot/feedback/EStop.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <utility>
+#include <variant>
 
 namespace hscot {
 namespace {
 
-/// One descriptor per modality, in Modality's order (each defined in its modality's source file).
-constexpr std::array kDescriptors{&demonstrationModality, &comparisonModality, &estopModality, &correctionModality};
-static_assert(kDescriptors.size() == kModalityCount, "every modality needs its descriptor in kDescriptors");
+template <std::size_t... I>
+constexpr std::array<const ModalityDescriptor& (*)(), sizeof...(I)> descriptorTable(std::index_sequence<I...>) {
+  return {&modalityDescriptorOf<std::variant_alternative_t<I, AtomPayload>>...};
+}
+
+/// One descriptor per modality, in Modality's order as AtomPayload's alternatives are (each defined in its modality's
+/// source file: a modality without one does not link).
+constexpr auto kDescriptors = descriptorTable(std::make_index_sequence<std::variant_size_v<AtomPayload>>{});
 
 }  // namespace
 
@@ -34,6 +37,18 @@ nlohmann::ordered_json payloadJson(const AtomPayload& payload, std::set<int>& re
 
 AtomPayload payloadFromJson(Modality modality, const nlohmann::json& json, const PayloadSource& source) {
   return modalityDescriptor(modality).payloadFromJson(json, source);
+}
+
+nlohmann::ordered_json modalityListingJson() {
+  constexpr std::array kLikelihoodNames{"bradley-terry", "softmax", "plackett-luce"};
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const ModalityNames& m : kModalityNames)
+    out.push_back({{"name", m.name},
+                   {"label", m.label},
+                   {"column", m.column},
+                   {"likelihood", kLikelihoodNames[static_cast<std::size_t>(m.likelihood)]},
+                   {"always_listed", m.listedAlways}});
+  return out;
 }
 
 nlohmann::ordered_json trajectoryJson(std::span<const StateId> states, std::span<const ActionId> actions) {

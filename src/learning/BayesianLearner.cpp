@@ -27,12 +27,12 @@ constexpr double kCredibleMass = 0.9;
 /// log σ(x), stable for every x.
 double logSigmoid(double x) { return x >= 0.0 ? -std::log1p(std::exp(-x)) : x - std::log1p(std::exp(x)); }
 
-/// One likelihood factor: the rows [begin, end) of `rows`, read as a softmax choice (demonstration) or as
-/// Bradley–Terry rows.
+/// One likelihood factor: the rows [begin, end) of `rows`, one atom's answer, read as its modality's likelihood says
+/// (feedback/Modality.hpp ModalityLikelihood); rows without sources are Bradley–Terry rows each.
 struct Factor {
   Index begin = 0;
   Index end = 0;
-  bool softmax = false;
+  ModalityLikelihood likelihood = ModalityLikelihood::BradleyTerry;
 };
 
 std::vector<Factor> factorsOf(const LearnerInput& input) {
@@ -44,16 +44,28 @@ std::vector<Factor> factorsOf(const LearnerInput& input) {
     const auto atomOf = [&](Index r) { return input.sources[static_cast<std::size_t>(r)].atom; };
     if (grouped)
       while (j < n && atomOf(j) == atomOf(i)) ++j;
-    const bool softmax = grouped && input.sources[static_cast<std::size_t>(i)].modality == Modality::Demonstration;
-    factors.push_back({i, j, softmax});
+    const ModalityLikelihood likelihood =
+        grouped ? modalityNames(input.sources[static_cast<std::size_t>(i)].modality).likelihood
+                : ModalityLikelihood::BradleyTerry;
+    factors.push_back({i, j, likelihood});
     i = j;
   }
   return factors;
 }
 
+/// −log(1 + Σ_{i ∈ [begin, end)} e^{−y_i}) = −logsumexp(0, −y_begin, …), from the largest exponent; y_i = prefix(i).
+template <typename Prefix>
+double logChoice(Index begin, Index end, const Prefix& prefix) {
+  double top = 0.0;
+  for (Index i = begin; i < end; ++i) top = std::max(top, -prefix(i));
+  double sum = std::exp(-top);
+  for (Index i = begin; i < end; ++i) sum += std::exp(-prefix(i) - top);
+  return -(top + std::log(sum));
+}
+
 /// ℓ(w) = Σ over factors of the log-likelihood (header comment), with x_i = β w·v_i precomputed in `scores` and the
-/// mistake rate ε: a factor's probability P becomes ε/m + (1 − ε)·P over its m answers (a Bradley–Terry row: m = 2;
-/// a demonstration with m − 1 rows: m actions).
+/// mistake rate ε: a choice's probability P becomes ε/m + (1 − ε)·P over its m answers (a Bradley–Terry row: m = 2;
+/// a demonstration with m − 1 rows: m actions; each stage of a Plackett–Luce order: the options still unplaced).
 double logLikelihood(const std::vector<Factor>& factors, const Vector& scores, double mistakeRate) {
   double total = 0.0;
   const auto mixed = [&](double logP, double answers) {
@@ -65,16 +77,25 @@ double logLikelihood(const std::vector<Factor>& factors, const Vector& scores, d
     return top + std::log(std::exp(a - top) + std::exp(b - top));
   };
   for (const Factor& f : factors) {
-    if (!f.softmax) {
-      for (Index i = f.begin; i < f.end; ++i) total += mixed(logSigmoid(scores(i)), 2.0);
-      continue;
+    switch (f.likelihood) {
+      case ModalityLikelihood::BradleyTerry:
+        for (Index i = f.begin; i < f.end; ++i) total += mixed(logSigmoid(scores(i)), 2.0);
+        break;
+      case ModalityLikelihood::Softmax:
+        total += mixed(logChoice(f.begin, f.end, [&](Index i) { return scores(i); }),
+                       static_cast<double>(f.end - f.begin + 1));
+        break;
+      case ModalityLikelihood::PlackettLuce:
+        // Stage i places option i against options i+1..m+1: their gaps are the partial sums x_i + … + x_{j−1}.
+        for (Index i = f.begin; i < f.end; ++i) {
+          Vector gaps(f.end - i);
+          double sum = 0.0;
+          for (Index j = i; j < f.end; ++j) gaps(j - i) = sum += scores(j);
+          total += mixed(logChoice(0, gaps.size(), [&](Index k) { return gaps(k); }),
+                         static_cast<double>(f.end - i + 1));
+        }
+        break;
     }
-    // −log(1 + Σ_b e^{−x_b}) = −logsumexp(0, −x_1, …, −x_m), from the largest exponent.
-    double top = 0.0;
-    for (Index i = f.begin; i < f.end; ++i) top = std::max(top, -scores(i));
-    double sum = std::exp(-top);
-    for (Index i = f.begin; i < f.end; ++i) sum += std::exp(-scores(i) - top);
-    total += mixed(-(top + std::log(sum)), static_cast<double>(f.end - f.begin + 1));
   }
   return total;
 }

@@ -2,6 +2,7 @@
 
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Interruption.hpp"
+#include "hscot/feedback/ModalityTable.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -91,7 +92,8 @@ PlotScriptResult runPlotScript(std::string_view module, const std::vector<std::s
     return result;
   }
   const std::filesystem::path dir = plotPythonDir(options);
-  const std::vector<std::string> env = {"PYTHONPATH=" + dir.string(), "MPLBACKEND=Agg", "PYTHONDONTWRITEBYTECODE=1"};
+  const std::vector<std::string> env = {"PYTHONPATH=" + dir.string(), "MPLBACKEND=Agg", "PYTHONDONTWRITEBYTECODE=1",
+                                        "HSCOT_MODALITIES=" + modalityListingJson().dump()};
   if (runProcess({options.interpreter, "-c", "import matplotlib, numpy"}, env, "") != 0) {
     result.message = fmt::format("figures skipped: matplotlib or numpy is missing for {}", options.interpreter);
     return result;

@@ -338,11 +338,8 @@ ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) 
     std::string labels;  // the teachers' display names, from their registry
     for (const TeacherEntry& teacher : teacherRegistry())
       labels += fmt::format("{}{}={}", labels.empty() ? "" : ";", teacher.name, teacher.label);
-    std::string modalityLabels;  // the modalities' display names, from their table
-    for (const ModalityNames& modality : kModalityNames)
-      modalityLabels += fmt::format("{}{}={}", modalityLabels.empty() ? "" : ";", modality.name, modality.label);
     const PlotScriptResult plot = runPlotScript("report", {folder.string(), "--out", figures.string(), "--method-labels",
-                                                           labels, "--modality-labels", modalityLabels});
+                                                           labels});
     result.figures = plot.drawn ? fmt::format("figures in {}", figures.string()) : plot.message;
     // A robustness sweep (cells that vary the teacher model or the learner) also gets its noise curves and
     // findings (python/hscot/plots/robustness.py writes robustness.md and figures/robustness_<domain>.*).

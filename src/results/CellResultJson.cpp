@@ -251,8 +251,9 @@ Json toJson(const CellResult& result, const CellResultJsonOptions& options) {
   for (Eigen::Index e = 0; e < rows.rows(); ++e) elements.push_back(vectorJson(rows.row(e).transpose()));
   universe["elements"] = elements;
   Json counts;
+  const std::vector<Modality>& requested = result.config.base.feedback.modalities;
   for (const Modality m : kAllModalities)
-    counts[std::string(toString(m))] = countsJson(result.universe.perModality[m]);
+    if (modalityListed(m, requested)) counts[std::string(toString(m))] = countsJson(result.universe.perModality[m]);
   counts["all"] = countsJson(result.universe.total);
   universe["counts"] = counts;
   Json perEnvironment = Json::object();
@@ -264,6 +265,7 @@ Json toJson(const CellResult& result, const CellResultJsonOptions& options) {
 
   Json candidates;
   for (const Modality m : kAllModalities) {
+    if (!modalityListed(m, requested)) continue;
     Json c;
     c["atoms"] = result.candidates.atoms[m];
     c["rows"] = result.candidates.rows[m];

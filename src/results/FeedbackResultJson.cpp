@@ -84,7 +84,8 @@ Json toJson(const FeedbackRunResult& result) {
   u["kept_because_lp_failed"] = universe.keptBecauseLpFailed;
   Json counts;
   for (const Modality m : kAllModalities)
-    counts[std::string(toString(m))] = countsJson(universe.perModality[m]);
+    if (modalityListed(m, config.feedback.modalities))
+      counts[std::string(toString(m))] = countsJson(universe.perModality[m]);
   counts["all"] = countsJson(universe.total);
   u["counts"] = std::move(counts);
   out["universe"] = std::move(u);

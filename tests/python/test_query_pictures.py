@@ -191,6 +191,62 @@ def test_oriented_states_share_cells(tmp_path):
     assert "step that stays in its cell" in texts
 
 
+def order_document(count: int) -> dict:
+    """An order question (modality "ranking", answer kind "order") of `count` trajectories from one start."""
+    document = queries_document()
+    env = document["environments"][0]
+    right, down, left, up = range(4)
+    walks = [[right, right, right, down, down, down], [down, down, right, right, right, down],
+             [right, down, down, right, right, down], [down, down, down, right, right, right],
+             [right, right, down, down, right, down]]
+    labels = [chr(ord("A") + k) for k in range(count)]
+    document["queries"] = [
+        {"id": "r1", "modality": "ranking", "environment": 3, "prompt": "Put these in order, best first",
+         "trajectories": [walk(env, label, 0, walks[k % len(walks)]) for k, label in enumerate(labels)],
+         "answer": {"kind": "order", "labels": labels}}]
+    return document
+
+
+@pytest.mark.parametrize("count", [3, 5])
+def test_order_query_draws_every_trajectory_in_its_colour(tmp_path, count):
+    document = order_document(count)
+    folder = write_folder(tmp_path / f"order{count}", document)
+    written = queries.draw_query_pictures(folder)
+    assert [p.name for p in written] == ["r1.png", "r1.svg"]
+    width, height = png_size(folder / "pictures" / "r1.png")
+    assert 400 <= width <= 3000 and 300 <= height <= 3000, (width, height)
+    texts = svg_texts(folder / "pictures" / "r1.svg")
+    joined = " ".join(texts)
+    labels = document["queries"][0]["answer"]["labels"]
+    assert "r1 · ranking · grid[3]" in texts  # the modality as given
+    assert f"answer: an order of {', '.join(labels)}, each once, best first" in joined
+    for label in labels:  # a panel caption and a legend entry per label
+        assert label in texts and f"path {label}" in texts
+    steps = sorted(int(text) for text in texts if text.isdigit())
+    assert steps == sorted(n for traj in document["queries"][0]["trajectories"]
+                           for n in range(1, len(traj["actions"]) + 1))
+    svg = (folder / "pictures" / "r1.svg").read_text()
+    for colour in queries.PATH_COLOURS[:count]:  # each trajectory in its own colour
+        assert colour in svg
+    if count > queries.PANELS_PER_ROW:  # wrapped onto a second row of panels
+        three = write_folder(tmp_path / "order3", order_document(3))
+        queries.draw_query_pictures(three)
+        assert png_size(folder / "pictures" / "r1.png")[1] > png_size(three / "pictures" / "r1.png")[1]
+
+
+def test_any_modality_is_drawn_by_its_answer_kind(tmp_path):
+    document = queries_document()
+    renamed = {"q01": "at-a-state", "q02": "pairwise", "q03": "halt", "q04": "fix"}
+    for query in document["queries"]:
+        query["modality"] = renamed[query["id"]]
+    folder = write_folder(tmp_path / "renamed", document)
+    queries.draw_query_pictures(folder)
+    check_pictures(folder, document)  # drawn as before: A and B side by side, the E-stop's span
+    for query in document["queries"]:
+        assert f"{query['id']} · {query['modality']} · grid[3]" in svg_texts(folder / "pictures" /
+                                                                          f"{query['id']}.svg")
+
+
 def test_texts_are_taken_literally(tmp_path):
     document = queries_document()
     document["queries"][0]["prompt"] = "Worth $5 & <more> than $x^2$?"
@@ -210,9 +266,14 @@ def bad_documents() -> dict:
     bad_state["queries"][1]["trajectories"][1]["states"][3] = 99
     duplicate = queries_document()
     duplicate["queries"][3]["id"] = "q01"
+    lone_order = order_document(3)
+    del lone_order["queries"][0]["trajectories"][1:]
+    no_modality = queries_document()
+    del no_modality["queries"][2]["modality"]
     full = json.dumps(queries_document())
     return {"wrong version": json.dumps(wrong_version), "wrong format": json.dumps(wrong_format),
             "state out of range": json.dumps(bad_state), "duplicate id": json.dumps(duplicate),
+            "order of one trajectory": json.dumps(lone_order), "no modality": json.dumps(no_modality),
             "truncated": full[: len(full) // 2], "not an object": "[1, 2]"}
 
 

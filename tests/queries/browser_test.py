@@ -7,9 +7,10 @@ Usage:
                                                 hscot (no run, export or import)
 Option: --all-screenshots also saves a picture of every question in WORKDIR/shots/<id>.png.
 
-Every question is answered with the designed answer of design.json through the page's own controls (mouse clicks
-and key presses, a mix across modalities), the page is reloaded midway (answers must persist), answers.json is
-downloaded and compared with the design, and (with hscot) imported: the learnt reward's held-out regret must be 0.
+Every question is answered with the designed answer of design.json through the page's own controls (mouse clicks,
+key presses and dragging, a mix across the questions of each answer kind), the page is reloaded midway (answers must
+persist) and at the end (saved orders must come back as the list's order), answers.json is downloaded and compared
+with the design, and (with hscot) imported: the learnt reward's held-out regret must be 0.
 
 Exit status: 0 passed, 1 failed, 77 skipped (no selenium, chromium or chromedriver, or Chromium does not start).
 Runs with Debian's /usr/bin/python3 (python3-selenium), /usr/bin/chromium and /usr/bin/chromedriver.
@@ -30,6 +31,7 @@ CHROMEDRIVER = "/usr/bin/chromedriver"
 REGRET_TOLERANCE = 1e-9
 ARROWS = {(1, 0): "ARROW_RIGHT", (0, 1): "ARROW_DOWN", (-1, 0): "ARROW_LEFT", (0, -1): "ARROW_UP"}
 CHOICE_KEYS = {"A": "a", "B": "b", "equal": "e"}
+ORDER_METHODS = ("buttons", "keys", "drag")  # how an order question's moves are made, in turn
 
 
 class Failure(Exception):
@@ -76,6 +78,18 @@ def run(command, timeout):
 
 def without_seconds(entry):
     return {k: v for k, v in entry.items() if k != "seconds"}
+
+
+def answer_kind(query):
+    """The query's answer kind ("action-or-path", "choice", "stop", "path", "order"): what the page answers by."""
+    answer = query.get("answer")
+    return answer.get("kind", "") if isinstance(answer, dict) else ""
+
+
+def order_labels(query):
+    """The labels an order question puts in order: answer.labels, else the trajectories' labels."""
+    labels = query.get("answer", {}).get("labels")
+    return list(labels) if isinstance(labels, list) else [t.get("label") for t in query.get("trajectories", [])]
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -192,11 +206,85 @@ class Page:
         else:
             self.click("#confirm")
 
+    def order_shown(self):
+        """The labels of the order list, top (best) first."""
+        items = self.driver.find_elements(self.By.CSS_SELECTOR, "#order-list li.order-item")
+        return [item.get_attribute("data-label") for item in items]
+
+    def move_in_order(self, query, label, by, method):
+        """Move label one place up (by -1) or down (+1) in the list: its button, its key and an arrow, or a drag."""
+        qid, before = query["id"], self.order_shown()
+        at = before.index(label)
+        want = list(before)
+        want.insert(at + by, want.pop(at))
+        item = '#order-list li[data-label="%s"]' % label
+        if method == "keys" and order_labels(query).index(label) >= 9:
+            method = "buttons"  # only the first nine paths have a number key
+        if method == "buttons":
+            button = self.find('%s button[data-move="%s"]' % (item, "up" if by < 0 else "down"))
+            name = button.get_attribute("aria-label") or ""
+            check("path %s" % label in name and "place %d of %d" % (at + 1, len(before)) in name,
+                  "%s: the move button of %s is labelled %r" % (qid, label, name))
+            check(button.is_enabled(), "%s: the move button of %s is disabled" % (qid, label))
+            button.click()
+        elif method == "keys":
+            k = order_labels(query).index(label)
+            self.key(str(k + 1))
+            check(self.find(item).get_attribute("aria-current") == "true",
+                  "%s: key %d did not pick path %s" % (qid, k + 1, label))
+            self.key(self.Keys.ARROW_UP if by < 0 else self.Keys.ARROW_DOWN)
+        else:  # drag by the grip, let go beyond the middle of the neighbour
+            grip = self.find(item + " .grip")
+            neighbour = self.find('#order-list li[data-label="%s"]' % before[at + by])
+            beyond = int(round(neighbour.rect["height"] * 0.25)) * (1 if by > 0 else -1)
+            (self.ActionChains(self.driver).click_and_hold(grip).move_by_offset(0, 8 * by)
+             .move_to_element_with_offset(neighbour, 0, beyond).release().perform())
+        shown = self.order_shown()
+        check(shown == want, "%s: moving %s %s by %s gives %s, not %s"
+              % (qid, label, "up" if by < 0 else "down", method, shown, want))
+        said = self.find("#announce").get_attribute("textContent") or ""
+        check("Path %s moved" % label in said and "place %d" % (at + by + 1) in said,
+              "%s: the move was announced as %r" % (qid, said))
+
+    def order(self, query, order, turn):
+        """Put the list in the designed order (a move down, then up moves into place; the methods take turns) and
+        save it: the button on even turns, Enter on odd ones."""
+        qid, labels, before = query["id"], order_labels(query), self.answered()
+        check(self.order_shown() == labels, "%s: the list starts as %s, not %s" % (qid, self.order_shown(), labels))
+        check(sorted(order) == sorted(labels), "%s: the designed order %s is not of %s" % (qid, order, labels))
+        step = 0
+
+        def move(label, by):
+            nonlocal step
+            self.move_in_order(query, label, by, ORDER_METHODS[(turn + step) % len(ORDER_METHODS)])
+            step += 1
+
+        move(labels[0], 1)  # both directions are used
+        for place, label in enumerate(order):
+            while self.order_shown().index(label) > place:
+                move(label, -1)
+        check(self.order_shown() == order, "%s: the list reads %s, not %s" % (qid, self.order_shown(), order))
+        check(self.answered() == before, "%s: moving the paths saved an answer" % qid)
+        check(self.attribute("answer-status", "data-draft") == "true",
+              "%s: the moved order is not shown as unsaved: %r" % (qid, self.text("answer-status")))
+        if turn % 2 == 0:
+            self.click("#save-order")
+        else:
+            self.key(self.Keys.ENTER)
+        self.check_order_shown(query, order)
+
+    def check_order_shown(self, query, order):
+        """The saved order in the list and in words."""
+        said = "Your answer: %s (best first)." % ", ".join(order)
+        check(self.order_shown() == order and self.text("answer-status").startswith(said),
+              "%s: the page shows the order %s and %r, not %s" % (query["id"], self.order_shown(),
+                                                                 self.text("answer-status"), said))
+
     def answer(self, query, designed, turn):
         """Answer query with the designed entry; turn alternates mouse and keyboard between questions of a kind."""
-        m = query["modality"]
+        m = answer_kind(query)
         even = turn % 2 == 0
-        if m == "demonstration" and "action" in designed:
+        if m == "action-or-path" and "action" in designed:
             if self.pressed("#mode-path"):
                 self.click("#mode-action")
             a = designed["action"]
@@ -204,7 +292,7 @@ class Page:
                 self.click('button[data-action="%d"]' % a)
             else:
                 self.key(str(a + 1))
-        elif m == "demonstration" and "path" in designed:
+        elif m == "action-or-path" and "path" in designed:
             if not self.pressed("#mode-path"):
                 if even:
                     self.key("p")
@@ -213,13 +301,13 @@ class Page:
             check(self.pressed("#mode-path"), "%s: the path mode did not switch on" % query["id"])
             self.walk(query, designed["path"], use_arrows=not even)
             self.confirm(by_key=even)
-        elif m == "comparison":
+        elif m == "choice":
             c = designed["choice"]
             if even:
                 self.key(CHOICE_KEYS[c])
             else:
                 self.click('button[data-choice="%s"]' % c)
-        elif m == "estop":
+        elif m == "stop":
             t = designed["stop"]
             if t == "never" and even:
                 self.click("#stop-never")
@@ -234,17 +322,19 @@ class Page:
                 check(marked == "Marked: stop before step %d." % (t + 1),
                       "%s: the stop marker reads %r" % (query["id"], marked))
                 self.key(self.Keys.ENTER)
-        elif m == "correction" and designed.get("keep") is True:
+        elif m == "path" and designed.get("keep") is True:
             if even:
                 self.key("k")
             else:
                 self.click("#keep")
-        elif m == "correction" and "path" in designed:
+        elif m == "path" and "path" in designed:
             self.walk(query, designed["path"], use_arrows=True)
             self.confirm(by_key=not even)
+        elif m == "order" and "order" in designed:
+            self.order(query, designed["order"], turn)
         else:
-            raise Failure("%s: no way to give the designed answer %s to a %s question"
-                          % (query["id"], json.dumps(designed), m))
+            raise Failure("%s: no way to give the designed answer %s to a %s question (answer kind %r)"
+                          % (query["id"], json.dumps(designed), query.get("modality"), m))
 
     def next(self, turn):
         """Go to the next question: the button, PageDown or ]."""
@@ -287,7 +377,7 @@ def answer_everything(page, queries, design, workdir, all_screenshots):
     for i, q in enumerate(questions):
         check(page.text("query-id") == q["id"], "question %d shows %r, not %s" % (i + 1, page.text("query-id"),
                                                                                    q["id"]))
-        kind = q["modality"] + ("-path" if "path" in designed[q["id"]] else "")
+        kind = answer_kind(q) + ("-path" if "path" in designed[q["id"]] else "")
         turn = turns.get(kind, 0)
         turns[kind] = turn + 1
         before = page.answered()
@@ -325,6 +415,16 @@ def answer_everything(page, queries, design, workdir, all_screenshots):
     page.driver.switch_to.alert.dismiss()
     check(page.answered() == len(questions), "dismissing \"Clear answers\" cleared answers")
     page.driver.save_screenshot(str(workdir / "screenshot.png"))
+
+    # After a reload, a saved order is the list's order again.
+    ordered = [i for i, q in enumerate(questions) if answer_kind(q) == "order"]
+    if ordered:
+        page.reload()
+        check(page.answered() == len(questions), "after the last reload the progress is %r" % page.text("progress"))
+        for i in ordered:
+            page.click('#query-list button[data-index="%d"]' % i)
+            check(page.text("query-id") == questions[i]["id"], "the list did not go to %s" % questions[i]["id"])
+            page.check_order_shown(questions[i], designed[questions[i]["id"]]["order"])
 
 
 def download_answers(page, downloads, timeout=20):

@@ -5,8 +5,9 @@ Usage: make_fixture.py DIR [--template src/queries/page/index.html]
 
 The export has a 4x4 four-move grid (actions right, down, left, up; two walls; a goal) and a 3x3 oriented grid
 (turn left, turn right, forward; the robot faces a direction, so four states share each cell), with questions of
-every modality and every answer kind. index.html is filled from the template the way the exporter fills it: the
-placeholder replaced by the JSON text, every "</" written as "<\\/".
+every modality and every answer kind. index.html is filled from the template the way the exporter fills it: one
+placeholder replaced by the queries.json text, the other by the listing of question kinds (QUESTION_KINDS), every
+"<" written as "\\u003c".
 """
 
 import argparse
@@ -16,6 +17,36 @@ import sys
 from pathlib import Path
 
 PLACEHOLDER = "__HSCOT_QUERIES_JSON__"
+KINDS_PLACEHOLDER = "__HSCOT_QUESTION_KINDS_JSON__"
+# The listing of question kinds the exporter embeds (per modality: label, title, instructions, answer kind).
+QUESTION_KINDS = {
+    "demonstration": {
+        "label": "Demo", "title": "What would you do",
+        "instructions": "Show what the robot should do from where it is: choose one action, or \"Walk a path\" to "
+                        "show several steps.",
+        "answer": "action-or-path"},
+    "comparison": {
+        "label": "Comparison", "title": "Comparison",
+        "instructions": "Two paths of the robot, A and B. Which is better? Choose \"Can't tell\" if you cannot "
+                        "decide.",
+        "answer": "choice"},
+    "estop": {
+        "label": "E-stop", "title": "Stop",
+        "instructions": "The robot follows the numbered steps. Would you stop it, and before which step? Click a step "
+                        "number, or \"Never stop it\" if the whole path is fine.",
+        "answer": "stop"},
+    "correction": {
+        "label": "Correction", "title": "Correction",
+        "instructions": "The robot's path is dashed. Show a better one from its start, step by step, or keep it as "
+                        "it is.",
+        "answer": "path"},
+    "ranking": {
+        "label": "Ranking", "title": "Ranking",
+        "instructions": "Several paths of the robot. Put them in order, best first: drag a path in the list, use "
+                        "its Move up / Move down buttons, or press its number and the arrow keys. Then press "
+                        "\"Save this order\".",
+        "answer": "order"},
+}
 DEFAULT_TEMPLATE = Path(__file__).resolve().parents[2] / "src" / "queries" / "page" / "index.html"
 
 
@@ -125,6 +156,11 @@ def build():
          "trajectories": [dict(label="rollout", **turn.walk(turn.state(2, 0, 2), [F, TL, TL]))],
          "answer": {"kind": "path", "start": turn.state(2, 0, 2), "max_length": 10}},
         path_answer(turn, turn.state(2, 0, 2), [TL, TL, TR, F, F]))
+    add({"modality": "ranking", "environment": 0, "prompt": "Put these in order, best first",
+         "trajectories": [dict(label="A", **grid.walk(g(0, 3), [U, U, U, R, R, R])),
+                          dict(label="B", **grid.walk(g(0, 3), [R, R, R, U, U, U])),
+                          dict(label="C", **grid.walk(g(0, 3), [R, U, R, R, U, U]))],
+         "answer": {"kind": "order", "labels": ["A", "B", "C"]}}, {"order": ["C", "A", "B"]})
 
     for q in queries:  # the key order of queries.json
         q.update({k: q.pop(k) for k in ["modality", "environment", "prompt", "state", "trajectories", "answer"]
@@ -147,11 +183,17 @@ def build():
     return body, design
 
 
-def fill_template(template_text, queries_json_text):
-    """The page: the placeholder (exactly once in the template) replaced by the JSON, with "</" as "<\\/"."""
-    if template_text.count(PLACEHOLDER) != 1:
-        raise ValueError("the template must contain the placeholder exactly once")
-    return template_text.replace(PLACEHOLDER, queries_json_text.replace("</", "<\\/"))
+def fill_template(template_text, queries_json_text, kinds_json_text):
+    """The page: each placeholder (exactly once in the template) replaced by its JSON, with every "<" as "\\u003c"
+    (the same string in JSON; no "</script>" or "<!--" reaches the HTML)."""
+    for placeholder in (PLACEHOLDER, KINDS_PLACEHOLDER):
+        if template_text.count(placeholder) != 1:
+            raise ValueError("the template must contain %s exactly once" % placeholder)
+    at = template_text.index(PLACEHOLDER)
+    head, tail = template_text[:at], template_text[at + len(PLACEHOLDER):]
+    kinds = kinds_json_text.replace("<", "\\u003c")
+    head, tail = head.replace(KINDS_PLACEHOLDER, kinds), tail.replace(KINDS_PLACEHOLDER, kinds)
+    return head + queries_json_text.replace("<", "\\u003c") + tail
 
 
 def write_fixture(out_dir, template=DEFAULT_TEMPLATE):
@@ -162,7 +204,8 @@ def write_fixture(out_dir, template=DEFAULT_TEMPLATE):
     text = json.dumps(queries, ensure_ascii=False)
     (out / "queries.json").write_text(json.dumps(queries, ensure_ascii=False, indent=2) + "\n", encoding="utf-8")
     (out / "design.json").write_text(json.dumps(design, indent=2) + "\n", encoding="utf-8")
-    page = fill_template(Path(template).read_text(encoding="utf-8"), text)
+    kinds = json.dumps(QUESTION_KINDS, ensure_ascii=False)
+    page = fill_template(Path(template).read_text(encoding="utf-8"), text, kinds)
     (out / "index.html").write_text(page, encoding="utf-8")
     return out
 

@@ -37,17 +37,20 @@ struct BudgetCell {
   std::vector<double> values;                                         ///< G of each repetition
 };
 
+/// The appendix analyses cover the paper's four modalities, and only them (a modality added since is not in the
+/// appendix; the ordering check and the cross-over below compare the four by name).
+inline constexpr std::size_t kAppendixModalityCount = 4;
+/// The paper's four in the enumerators' order: the order their feedback is drawn in.
+inline constexpr std::array<Modality, kAppendixModalityCount> kPaperModalities{
+    Modality::Demonstration, Modality::Comparison, Modality::EStop, Modality::Correction};
 /// The appendix's order of the modalities (its figures, tables and the authors' stored table).
-inline constexpr std::array<Modality, kModalityCount> kAppendixModalityOrder{
+inline constexpr std::array<Modality, kAppendixModalityCount> kAppendixModalityOrder{
     Modality::Demonstration, Modality::Comparison, Modality::Correction, Modality::EStop};
-static_assert(isModalityOrder(kAppendixModalityOrder), "the appendix's order must list every modality once");
-// The ordering check and the cross-over below compare the paper's four modalities by name.
-static_assert(kModalityCount == 4, "extend the budget sweep's ordering and cross-over for a new modality");
 
 struct BudgetSweepResult {
   BudgetSweepOptions options;
-  std::array<Modality, kModalityCount> modalities = kAppendixModalityOrder;
-  std::vector<std::array<BudgetCell, kModalityCount>> cells;  ///< per budget, per modality (order above)
+  std::array<Modality, kAppendixModalityCount> modalities = kAppendixModalityOrder;
+  std::vector<std::array<BudgetCell, kAppendixModalityCount>> cells;  ///< per budget, per modality (order above)
   std::vector<std::array<bool, 3>> ordering;          ///< per budget: demo ≤ comp, comp ≤ corr, corr ≤ estop
   /// Cross-over: per modality (comp, corr, estop) the first budget whose mean ≤ the demonstration mean at B = 3.
   std::array<std::optional<int>, 3> crossover;
@@ -63,8 +66,8 @@ struct BudgetSweepResult {
 /// The authors' stored means and stds (docs/reference-behaviour.md §13.1): [modality in the order above][budget 1..20 as in the
 /// default list]; empty when the budgets are not the default ones.
 struct ReferenceTable {
-  std::array<std::array<double, 8>, kModalityCount> mean;  ///< [modality, appendix order][budget]
-  std::array<std::array<double, 8>, kModalityCount> std;
+  std::array<std::array<double, 8>, kAppendixModalityCount> mean;  ///< [modality, appendix order][budget]
+  std::array<std::array<double, 8>, kAppendixModalityCount> std;
 };
 [[nodiscard]] const ReferenceTable& authorsBudgetTable();
 

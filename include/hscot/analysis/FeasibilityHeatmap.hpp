@@ -25,11 +25,11 @@ struct FeasibilityHeatmaps {
   int resolution = 0;
   int repetitions = 0;
   std::vector<int> budgets;
-  std::array<Modality, kModalityCount> modalities = kAppendixModalityOrder;
+  std::array<Modality, kAppendixModalityCount> modalities = kAppendixModalityOrder;
   /// counts[b][k][j·n + i]: sets feasible at (x_i, y_j) for budget b and modality k (order above).
-  std::vector<std::array<std::vector<std::uint16_t>, kModalityCount>> counts;
+  std::vector<std::array<std::vector<std::uint16_t>, kAppendixModalityCount>> counts;
   /// Fraction of the sets feasible at w* (per budget and modality): 1 for the rational teacher.
-  std::vector<std::array<double, kModalityCount>> atTruth;
+  std::vector<std::array<double, kAppendixModalityCount>> atTruth;
   Vector trueReward;
   BudgetSweepResult sweep;  ///< G statistics of the same draws
 };

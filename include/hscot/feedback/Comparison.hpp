@@ -25,8 +25,4 @@ namespace hscot {
                                                         int environment, int queries, const TeacherModel& teacher,
                                                         EqualAnswers equalAnswers, Rng& rng);
 
-struct ModalityDescriptor;
-/// The comparison entry of the modality table (feedback/ModalityTable.hpp).
-[[nodiscard]] const ModalityDescriptor& comparisonModality();
-
 }  // namespace hscot

@@ -40,8 +40,4 @@ namespace hscot {
                                                         const Vector& trueReward, int environment, int queries,
                                                         const FeedbackSettings& settings, Rng& rng);
 
-struct ModalityDescriptor;
-/// The correction entry of the modality table (feedback/ModalityTable.hpp).
-[[nodiscard]] const ModalityDescriptor& correctionModality();
-
 }  // namespace hscot

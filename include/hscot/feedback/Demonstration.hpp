@@ -51,8 +51,4 @@ namespace hscot {
                                                            const Vector& trueReward, int environment,
                                                            const FeedbackSettings& settings, Rng& rng);
 
-struct ModalityDescriptor;
-/// The demonstration entry of the modality table (feedback/ModalityTable.hpp).
-[[nodiscard]] const ModalityDescriptor& demonstrationModality();
-
 }  // namespace hscot

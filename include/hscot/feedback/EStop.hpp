@@ -72,8 +72,4 @@ struct HaltChoice {
                                                    int environment, int queries, const FeedbackSettings& settings,
                                                    Rng& rng);
 
-struct ModalityDescriptor;
-/// The E-stop entry of the modality table (feedback/ModalityTable.hpp).
-[[nodiscard]] const ModalityDescriptor& estopModality();
-
 }  // namespace hscot

@@ -1,11 +1,12 @@
 #pragma once
 // The feedback modalities (paper §2.2), and PerModality<T>: one T per modality, indexed by the modality itself.
 //
-// The modalities are an open set with one table: adding one is its own files (feedback/<Name>.hpp/.cpp: payload,
-// generator, payload JSON, descriptor) plus one entry in each of three lists that are checked against each other at
-// compile time: the enumerator below with its names in kModalityNames, the payload alternative of AtomPayload
-// (feedback/Atom.hpp, same order: a mismatch fails a static_assert there), and its descriptor in
-// src/feedback/ModalityTable.cpp (a missing one fails a static_assert there). docs/development.md walks through it.
+// The modalities are an open set: adding one is its own files plus one entry in each of two lists checked against
+// each other at compile time, the enumerator below with its names in kModalityNames, and the payload alternative
+// of AtomPayload (feedback/Atom.hpp, same order: a mismatch fails a static_assert there). Its own files are
+// src/feedback/<Name>.cpp (generator, rows, payload JSON: modalityDescriptorOf<Payload>, feedback/ModalityTable.hpp)
+// and src/queries/<Name>Question.cpp (the question people answer: questionDescriptorOf<Payload>,
+// queries/QuestionDescriptor.hpp); a modality without either does not link. docs/development.md walks through it.
 
 #include <array>
 #include <cstddef>
@@ -16,18 +17,35 @@ namespace hscot {
 
 enum class Modality { Demonstration, Comparison, EStop, Correction };
 
+/// How a likelihood reads the rows of one answer of the modality (the Bayesian learner's factor per atom, with
+/// x_i = β w·v_i of its rows v_1..v_m):
+///   BradleyTerry  each row its own binary choice:        Π_i σ(x_i)
+///   Softmax       one choice among m + 1 options, the chosen one against each other:  1 / (1 + Σ_i e^{−x_i})
+///   PlackettLuce  an order of m + 1 options, row i = option i minus option i + 1 (best first):
+///                 Π_i 1 / (1 + Σ_{j>i} e^{−(x_i + … + x_{j−1})})
+enum class ModalityLikelihood { BradleyTerry, Softmax, PlackettLuce };
+
 /// The names of each modality, in the enumerators' order.
 struct ModalityNames {
   Modality modality;
-  std::string_view name;   ///< in configs and result files: "demonstration"
-  std::string_view label;  ///< in figures, short as the paper's: "Demo" (settings read "Demo+E-stop")
+  std::string_view name;    ///< in configs and result files: "demonstration"
+  std::string_view label;   ///< in figures, short as the paper's: "Demo" (settings read "Demo+E-stop")
+  std::string_view column;  ///< a table column of at most 6 characters: "demo"
+  ModalityLikelihood likelihood = ModalityLikelihood::BradleyTerry;
+  /// Listed in every result file's per-modality tables (the paper's four). A modality added later is listed only
+  /// where a cell requests it, so that adding one leaves existing files' bytes and hashes unchanged.
+  bool listedAlways = false;
 };
 
 inline constexpr std::array kModalityNames{
-    ModalityNames{Modality::Demonstration, "demonstration", "Demo"},
-    ModalityNames{Modality::Comparison, "comparison", "Comparison"},
-    ModalityNames{Modality::EStop, "estop", "E-stop"},
-    ModalityNames{Modality::Correction, "correction", "Correction"},
+    ModalityNames{.modality = Modality::Demonstration, .name = "demonstration", .label = "Demo", .column = "demo",
+                  .likelihood = ModalityLikelihood::Softmax, .listedAlways = true},
+    ModalityNames{.modality = Modality::Comparison, .name = "comparison", .label = "Comparison", .column = "comp",
+                  .likelihood = ModalityLikelihood::BradleyTerry, .listedAlways = true},
+    ModalityNames{.modality = Modality::EStop, .name = "estop", .label = "E-stop", .column = "estop",
+                  .likelihood = ModalityLikelihood::BradleyTerry, .listedAlways = true},
+    ModalityNames{.modality = Modality::Correction, .name = "correction", .label = "Correction", .column = "corr",
+                  .likelihood = ModalityLikelihood::BradleyTerry, .listedAlways = true},
 };
 
 inline constexpr std::size_t kModalityCount = kModalityNames.size();
@@ -72,6 +90,21 @@ inline constexpr std::array<Modality, kModalityCount> kAllModalities = detail::a
 [[nodiscard]] constexpr std::string_view modalityLabel(Modality modality) {
   const std::size_t i = modalityIndex(modality);
   return i < kModalityCount ? kModalityNames[i].label : std::string_view("unknown");
+}
+
+/// The names of `modality`.
+[[nodiscard]] constexpr const ModalityNames& modalityNames(Modality modality) {
+  return kModalityNames[modalityIndex(modality)];
+}
+
+/// The modalities a file lists for a cell that requests `requested`: every listedAlways one and the requested others,
+/// in the enumerators' order.
+template <typename Requested>
+[[nodiscard]] constexpr bool modalityListed(Modality modality, const Requested& requested) {
+  if (modalityNames(modality).listedAlways) return true;
+  for (const Modality m : requested)
+    if (m == modality) return true;
+  return false;
 }
 
 /// The modality called `name`, or nothing.

@@ -62,6 +62,10 @@ struct ModalityDescriptor {
   AtomPayload (*payloadFromJson)(const nlohmann::json& json, const PayloadSource& source) = nullptr;
 };
 
+/// The descriptor of the modality whose payload is `Payload` (defined in src/feedback/<Name>.cpp).
+template <typename Payload>
+[[nodiscard]] const ModalityDescriptor& modalityDescriptorOf();
+
 /// The descriptor of `modality`.
 [[nodiscard]] const ModalityDescriptor& modalityDescriptor(Modality modality);
 
@@ -70,6 +74,10 @@ struct ModalityDescriptor {
 
 /// The payload of modality `modality` read from JSON. Throws std::invalid_argument naming source.where.
 [[nodiscard]] AtomPayload payloadFromJson(Modality modality, const nlohmann::json& json, const PayloadSource& source);
+
+/// Every modality of the table, in its order: [{"name", "label", "column", "likelihood", "always_listed"}, ...]. What
+/// figures read (python/hscot/plots/modalities.py, passed by report/PlotScript.hpp) and Python's hscot.modalities().
+[[nodiscard]] nlohmann::ordered_json modalityListingJson();
 
 /// {"states": [...], "actions": [...]}
 [[nodiscard]] nlohmann::ordered_json trajectoryJson(std::span<const StateId> states, std::span<const ActionId> actions);

@@ -4,7 +4,8 @@
 //
 // Prior: uniform on the unit sphere ‖w‖₂ = 1 (only directions matter). Likelihood, one factor per atom of D, with β
 // the rationality the learner assumes (LearnerOptions::bayesBeta, for a reward of norm 1) and the atom's rows v as
-// the teacher gave them (return and action-value gaps, not normalised; LearnerEntry::atomRows):
+// the teacher gave them (return and action-value gaps, not normalised; LearnerEntry::atomRows), read as the atom's
+// modality says (feedback/Modality.hpp ModalityLikelihood):
 //   demonstration (rows v_b = ψ(s,a*) − ψ(s,b))   log P = −log(1 + Σ_b exp(−β w·v_b))
 //       BIRL's action likelihood exp(β Q_w(s,a*)) / Σ_c exp(β Q_w(s,c)) with Q_w(s,·) = w·ψ(s,·) the values under w of
 //       the demonstrator's successor features (the rows carry nothing else; Ramachandran & Amir 2007 re-solve the MDP
@@ -13,10 +14,13 @@
 //       Bradley–Terry on the preferred-minus-other row: the comparison's two trajectories, the halted against the
 //       full rollout, the correction against the original (an "equal" answer's pair v, −v gives log σ(x) + log σ(−x),
 //       largest at w·v = 0).
+//   ranking (rows v_i = Φ(τ_i) − Φ(τ_{i+1}), best first)   log P = Σ_i −log(1 + Σ_{j>i} exp(−β w·(v_i + … + v_{j−1})))
+//       Plackett–Luce: the best of the K, then the best of the rest, …; β w·(v_i + … + v_{j−1}) = β(R_i − R_j).
 // (With sources empty, every row is one Bradley–Terry factor.) A teacher who makes mistakes regardless of the gap
 // (mistake:p) is not Boltzmann: a wrong answer with a large gap is a confident one to Bradley–Terry. With a mistake
 // rate ε (LearnerOptions::bayesMistakeRate, default 0) every factor's probability P becomes ε/m + (1 − ε) P over its
-// m possible answers (2 for a row, the actions for a demonstration): any answer may be a uniform mistake.
+// m possible answers (2 for a row, the actions for a demonstration, the options still unplaced at each stage of a
+// ranking): any answer may be a uniform mistake.
 //
 // Sampler: random-walk Metropolis on the sphere, w' = (w + s ε)/‖w + s ε‖ with ε ~ N(0, I_d): the proposal density is
 // a function of the angle between w and w' alone, hence symmetric, and w' is accepted with probability

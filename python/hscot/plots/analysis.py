@@ -17,18 +17,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-MODALITY_COLOURS = {
-    "demonstration": "tab:blue",
-    "comparison": "tab:orange",
-    "correction": "tab:green",
-    "estop": "tab:red",
-}
-MODALITY_LABELS = {
-    "demonstration": "Demonstration",
-    "comparison": "Comparison",
-    "correction": "Correction",
-    "estop": "E-stop",
-}
+from hscot.plots import modalities as modality_table  # noqa: E402
+
 # Action order of the grid worlds: UP, DOWN, LEFT, RIGHT (dx, dy with y downwards).
 ACTION_DELTAS = [(0, -1), (0, 1), (-1, 0), (1, 0)]
 
@@ -167,8 +157,8 @@ def plot_budget_sweep(directory, name):
         cells = [c for c in data["cells"] if c["modality"] == m]
         mean = np.array([c["mean"] for c in cells])
         std = np.array([c["std"] for c in cells])
-        colour = MODALITY_COLOURS[m]
-        ax.plot(budgets, mean, "-o", color=colour, ms=3, label=MODALITY_LABELS[m])
+        colour = modality_table.colour(m)
+        ax.plot(budgets, mean, "-o", color=colour, ms=3, label=modality_table.label(m))
         ax.fill_between(budgets, mean - std, mean + std, color=colour, alpha=0.18)
         if data["protocol"] == "reference" and "authors_mean" in cells[0]:
             ax.plot(budgets, [c["authors_mean"] for c in cells], "--", color=colour, lw=0.9)
@@ -206,7 +196,7 @@ def plot_heatmap(directory, name):
         for j, m in enumerate(mods):
             p = panels[(b, m)]
             heat_panel(axes[i][j], p, n, reps, w)
-            axes[i][j].set_title("%s, B=%d (G=%.3f)" % (MODALITY_LABELS[m], b, p["mean_G"]), fontsize=7)
+            axes[i][j].set_title("%s, B=%d (G=%.3f)" % (modality_table.label(m), b, p["mean_G"]), fontsize=7)
     fig.suptitle("Feasibility probability over %d random feedback sets (darker = feasible more often; * = w*)" % reps,
                  fontsize=9)
     out = [save(fig, directory, name)]
@@ -215,7 +205,7 @@ def plot_heatmap(directory, name):
         for j, m in enumerate(mods):
             p = panels[(5, m)]
             heat_panel(axes[j], p, n, reps, w)
-            axes[j].set_title("%s (B=5)" % MODALITY_LABELS[m], fontsize=8)
+            axes[j].set_title("%s (B=5)" % modality_table.label(m), fontsize=8)
         out.append(save(fig, directory, name + "-b5"))
     return out
 
@@ -230,7 +220,7 @@ def plot_unlimited(directory, name):
             r = m["regions"][region]
             rows = r["rows"]
             if rows and len(rows[0]) == 2:
-                draw_region(axes[i][j], rows, None, title="%s\n%s, G = %.4f" % (m["name"], MODALITY_LABELS[region],
+                draw_region(axes[i][j], rows, None, title="%s\n%s, G = %.4f" % (m["name"], modality_table.label(region),
                                                                                 r["G"]["value"]))
             else:
                 axes[i][j].axis("off")

@@ -8,9 +8,11 @@ in the answering page's conventions: the environment's grid (walls dark, each ce
 i.e. terminal cells, outlined with a "G"), the robot at the query's start (a triangle shows where it faces in
 oriented worlds), the trajectories as arrows from cell centre to cell centre with their steps numbered from 1 (the
 arrow from states[t] to states[t+1] reads t + 1; repeated moves are offset, a step that stays in its cell is a ring),
-comparisons as panels A and B side by side, an E-stop's stoppable steps in bold, the prompt as the title, the query
-id and the expected answer below it, and a legend of the colours (named by feature_names). The same input gives the
-same bytes. Each file is written under a temporary name and renamed, so a failure leaves no half-written picture.
+lettered trajectories (a choice between A and B, an order of A, B, C, ...) as panels side by side in their own
+colours, an E-stop's stoppable steps in bold, the prompt as the title, the query id, its modality and the expected
+answer below it, and a legend of the colours (named by feature_names) and of the panels' labels. What is drawn
+follows the query's answer kind (answer.kind) and its trajectories, so any modality is drawn. The same input gives
+the same bytes. Each file is written under a temporary name and renamed, so a failure leaves no half-written picture.
 Prints "drew N query pictures in DIR/pictures". Exit status 0; 2 when queries.json is missing or invalid (one line
 on stderr, no picture written); 3 when matplotlib cannot be imported; 1 when a picture cannot be written.
 """
@@ -39,15 +41,17 @@ except Exception as error:  # pragma: no cover - depends on the machine
     MPL_ERROR = f"{type(error).__name__}: {error}"
 
 FORMAT, VERSION = "hscot-queries", 1
-MODALITIES = ("demonstration", "comparison", "estop", "correction")
-MODALITY_LABELS = {"demonstration": "demonstration", "comparison": "comparison", "estop": "E-stop",
-                   "correction": "correction"}
+# Answer kinds (queries.json answer.kind) whose trajectories are lettered panels side by side: a choice between A
+# and B, an order of A, B, C, ... Every other query shows its state or its one trajectory.
+LETTERED_KINDS = ("choice", "order")
 # The answering page's colours (src/queries/page/index.html), so that its pictures and these agree: the feature
 # colours (index = color; larger indices take colour index mod 10, hatched), floor, walls, grid, the traces.
 PALETTE = ["#E69F00", "#56B4E9", "#009E73", "#F0E442", "#0072B2", "#D55E00", "#CC79A7", "#8C6D46", "#A6D854",
            "#8E8E8E"]
 FLOOR, WALL, GRID_LINE, BORDER = "#f4f2ec", "#34363b", "#c8c4b8", "#77736a"
-PATH_COLOURS = ["#1f4fd1", "#c2185b", "#2a7d2e", "#6a3d9a"]  # panel A (or the rollout), B, then any further ones
+# Panel A (or the rollout), B, then any further ones (as the answering page's trace colours).
+PATH_COLOURS = ["#1f4fd1", "#c2185b", "#2a7d2e", "#6a3d9a", "#b45309", "#0e7490", "#4d7c0f", "#9f1239"]
+PANELS_PER_ROW = 3  # more panels than this wrap onto further rows
 MUTED = "#9a9a9a"  # steps an E-stop cannot stop at
 LEGEND_MARK = "#444444"
 ARROW_HALO = [patheffects.Stroke(linewidth=4.2, foreground="white", alpha=0.85), patheffects.Normal()] \
@@ -151,9 +155,8 @@ def _check_query(query: Any, where: str, environments: Dict[int, Dict[str, Any]]
                              "'-')")
     where = f"query {qid}"
     modality = _str(query.get("modality"), f"{where}: modality")
-    if modality not in MODALITIES:
-        raise QueryFileError(f"{where}: unknown modality {json.dumps(modality[:40])} (expected one of "
-                             f"{', '.join(MODALITIES)})")
+    if not modality:
+        raise QueryFileError(f"{where}: empty modality")
     env_index = _int(query.get("environment"), f"{where}: environment", 0)
     if env_index not in environments:
         raise QueryFileError(f"{where}: environment {env_index} is not in environments")
@@ -163,15 +166,22 @@ def _check_query(query: Any, where: str, environments: Dict[int, Dict[str, Any]]
                     for k, t in enumerate(_list(query.get("trajectories", []), f"{where}: trajectories"))]
     answer = query.get("answer", {})
     answer = answer if isinstance(answer, dict) else {}
-    checked = {"id": qid, "modality": modality, "env": env, "prompt": _str(query.get("prompt", ""), f"{where}: prompt"),
-               "trajectories": trajectories, "answer": answer}
-    if modality == "demonstration":
+    kind = answer.get("kind") if isinstance(answer.get("kind"), str) else ""
+    checked = {"id": qid, "modality": modality, "kind": kind, "env": env,
+               "prompt": _str(query.get("prompt", ""), f"{where}: prompt"), "trajectories": trajectories,
+               "answer": answer}
+    # Asked at a state (an action or a path from it), or about its trajectories.
+    checked["at_state"] = kind == "action-or-path" or (kind not in LETTERED_KINDS and not trajectories and
+                                                       "state" in query)
+    if checked["at_state"]:
         checked["start"] = _int(query.get("state"), f"{where}: state", 0, count - 1)
     else:
         if not trajectories:
-            raise QueryFileError(f"{where}: a {modality} query needs a trajectory")
-        if modality == "comparison" and len(trajectories) < 2:
-            raise QueryFileError(f"{where}: a comparison needs two trajectories")
+            raise QueryFileError(f"{where}: a {modality[:40]} query (answer kind {json.dumps(kind[:40])}) "
+                                 "needs a trajectory")
+        if kind in LETTERED_KINDS and len(trajectories) < 2:
+            raise QueryFileError(f"{where}: a {modality[:40]} query (answer kind {json.dumps(kind)}) needs two "
+                                 "trajectories or more")
         checked["start"] = trajectories[0]["states"][0]
     return checked
 
@@ -415,33 +425,47 @@ def _draw_trajectory(ax: Any, env: Dict[str, Any], traj: Dict[str, Any], colour:
                                 linewidth=0.8, zorder=5.5))
 
 
+def _lettered(query: Dict[str, Any]) -> bool:
+    """Whether the query's trajectories are panels side by side, each with its label: a choice between them, an
+    order of them, or any other kind of answer about several trajectories."""
+    return not query["at_state"] and (query["kind"] in LETTERED_KINDS or
+                                      (query["kind"] not in ("stop", "path") and len(query["trajectories"]) > 1))
+
+
 def _panels(query: Dict[str, Any]) -> List[Tuple[str, Optional[Dict[str, Any]]]]:
-    """(caption, trajectory) of each panel: one, or one per trajectory for a comparison."""
+    """(caption, trajectory) of each panel: the start state, the one trajectory, or one panel per trajectory."""
     trajs = query["trajectories"]
-    if query["modality"] == "demonstration":
+    if query["at_state"]:
         return [("start", None)]
-    if query["modality"] == "comparison":
-        return [(t["label"] or ("AB"[k] if k < 2 else str(k + 1)), t) for k, t in enumerate(trajs)]
+    if _lettered(query):
+        return [(t["label"] or (chr(ord("A") + k) if k < 26 else str(k + 1)), t) for k, t in enumerate(trajs)]
     return [(trajs[0]["label"] or "rollout", trajs[0])]
 
 
 def _answer_hint(query: Dict[str, Any]) -> str:
-    answer, modality = query["answer"], query["modality"]
+    answer, kind = query["answer"], query["kind"]
     limit = answer.get("max_length")
     upto = f" of up to {limit} steps" if isinstance(limit, int) else ""
-    if modality == "demonstration":
+    if kind == "action-or-path" or (not kind and query["at_state"]):
         actions = query["env"]["action_names"]
         named = f" ({', '.join(actions)})" if actions else ""
         return f"answer: an action{named} or a path{upto} from here"
-    if modality == "comparison":
+    if kind == "choice":
         choices = answer.get("choices") or ["A", "B", "equal"]
         return "answer: " + " / ".join(str(c) for c in choices)
-    if modality == "estop":
+    if kind == "stop":
         span = _stop_span(query)
         never = ", or never" if answer.get("never", True) else ""
         return (f"answer: stop before step {span[0] + 1}–{span[1] + 1} (the robot stays where that step starts)"
                 f"{never}")
-    return f"answer: keep the robot's path or give a better one{upto} from the start"
+    if kind == "path":
+        return f"answer: keep the robot's path or give a better one{upto} from the start"
+    if kind == "order":
+        labels = answer.get("labels")
+        if not (isinstance(labels, list) and labels and all(isinstance(x, str) for x in labels)):
+            labels = [label for label, _ in _panels(query)]
+        return f"answer: an order of {', '.join(labels)}, each once, best first"
+    return f"answer kind: {kind}" if kind else "answer: as the answering page asks"
 
 
 def _stop_span(query: Dict[str, Any]) -> Tuple[int, int]:
@@ -451,9 +475,10 @@ def _stop_span(query: Dict[str, Any]) -> Tuple[int, int]:
     return (first, last) if ok else (0, steps - 1)
 
 
-def _legend_entries(env: Dict[str, Any], names: List[str], oriented: bool, stays: bool,
-                    paths: bool) -> List[Tuple[str, str, str]]:
-    """(kind, colour, label) of every legend entry: the colours that occur, walls, terminals, the marks."""
+def _legend_entries(env: Dict[str, Any], names: List[str], oriented: bool, stays: bool, paths: bool,
+                    traces: Sequence[Tuple[str, str]] = ()) -> List[Tuple[str, str, str]]:
+    """(kind, colour, label) of every legend entry: the colours that occur, walls, terminals, the marks, and the
+    (label, colour) of each panel's trajectory in `traces`."""
     cells = _cells(env).values()
     entries = []
     for c in sorted({c for (c, _) in cells}):
@@ -469,6 +494,7 @@ def _legend_entries(env: Dict[str, Any], names: List[str], oriented: bool, stays
         entries.append(("end", LEGEND_MARK, "end of the path"))
     if stays:
         entries.append(("ring", LEGEND_MARK, "step that stays in its cell"))
+    entries += [("trace", colour, f"path {label}") for label, colour in traces]
     return entries
 
 
@@ -512,6 +538,9 @@ def _draw_legend(fig: Any, entries: List[Tuple[str, str, str]], widths: List[flo
                 ax.add_artist(Circle((key_x, y), 0.022, facecolor="#111111", edgecolor="none"))
         elif kind == "end":
             ax.add_artist(Rectangle((key_x - 0.035, y - 0.035), 0.07, 0.07, facecolor=colour, linewidth=0))
+        elif kind == "trace":
+            ax.add_artist(FancyArrowPatch((x, y), (x + 0.22, y), arrowstyle="-|>", mutation_scale=7.0, shrinkA=0,
+                                          shrinkB=0, color=colour, linewidth=1.8))
         else:
             ax.add_artist(Circle((key_x, y), 0.06, facecolor="white", edgecolor=colour, linewidth=1.2))
         ax.text(x + LEGEND_KEY, y, label, ha="left", va="center", fontsize=LEGEND_FONT, parse_math=False)
@@ -535,22 +564,28 @@ def draw_query(query: Dict[str, Any], names: List[str]) -> "Figure":
     cell_in = max(0.3, min(0.75, 4.8 / max(w, h)))
     cell_points = cell_in * 72.0
     panels = _panels(query)
-    comparison = query["modality"] == "comparison"
-    margin, gap, caption = 0.3, 0.4, 0.3 if comparison else 0.25
-    panels_w = len(panels) * w * cell_in + (len(panels) - 1) * gap
+    lettered = _lettered(query)  # captions A, B, ... large, in the colour of their trajectory
+    margin, gap, caption = 0.3, 0.4, 0.3 if lettered else 0.25
+    # Panels side by side, PANELS_PER_ROW at most in a row; further rows below, the last one centred.
+    columns = min(len(panels), PANELS_PER_ROW)
+    panel_rows = math.ceil(len(panels) / columns)
+    panels_w = columns * w * cell_in + (columns - 1) * gap
+    row_step = caption + h * cell_in + gap  # from one row of panels to the next
     fig_w = max(4.2, panels_w + 2 * margin)
     title = _wrap(query["prompt"] or "(no prompt)", fig_w - 0.3, 12)
-    meta = f"{query['id']} · {MODALITY_LABELS[query['modality']]} · {env['name']}"
+    meta = f"{query['id']} · {query['modality']} · {env['name']}"
     hint = _wrap(_answer_hint(query), fig_w - 0.3, 8.5)
     states = env["states"]
     drawn = [t for _, t in panels if t is not None]
     paths = [PATH_COLOURS[k % len(PATH_COLOURS)] for k in range(len(panels))]
-    entries = _legend_entries(env, names, states[query["start"]][4] >= 0, _has_stays(env, drawn), bool(drawn))
+    traces = [(label, paths[k]) for k, (label, _) in enumerate(panels)] if query["kind"] == "order" else []
+    entries = _legend_entries(env, names, states[query["start"]][4] >= 0, _has_stays(env, drawn), bool(drawn),
+                              traces)
     widths, rows = _legend_layout(entries, fig_w - 0.3)
     top = 0.12 + 0.24 * len(title) + 0.22 + 0.18 * len(hint) + 0.08
     legend_bottom = 0.08
     panels_bottom = legend_bottom + rows * LEGEND_ROW + 0.2
-    fig_h = top + caption + h * cell_in + panels_bottom
+    fig_h = top + caption + h * cell_in + panels_bottom + (panel_rows - 1) * row_step
     fig = Figure(figsize=(fig_w, fig_h), dpi=DPI)
     y = fig_h - 0.12  # texts from the file are never read as mathtext ("$5" stays "$5")
     for line in title:
@@ -562,23 +597,26 @@ def draw_query(query: Dict[str, Any], names: List[str]) -> "Figure":
         fig.text(0.5, y / fig_h, line, ha="center", va="top", fontsize=8.5, color="#444444", style="italic",
                  parse_math=False)
         y -= 0.18
-    left = (fig_w - panels_w) / 2
     for k, (label, traj) in enumerate(panels):
-        x_in = left + k * (w * cell_in + gap)
-        ax = fig.add_axes((x_in / fig_w, panels_bottom / fig_h, w * cell_in / fig_w, h * cell_in / fig_h))
+        row, column = divmod(k, columns)
+        in_row = min(columns, len(panels) - row * columns)
+        left = (fig_w - (in_row * w * cell_in + (in_row - 1) * gap)) / 2
+        x_in = left + column * (w * cell_in + gap)
+        y_in = panels_bottom + (panel_rows - 1 - row) * row_step
+        ax = fig.add_axes((x_in / fig_w, y_in / fig_h, w * cell_in / fig_w, h * cell_in / fig_h))
         ax.set_xlim(-0.5, w - 0.5)
         ax.set_ylim(h - 0.5, -0.5)
         ax.set_axis_off()
         _draw_grid(ax, env, cell_points)
         start = query["start"] if traj is None else traj["states"][0]
         if traj is not None:
-            span = _stop_span(query) if query["modality"] == "estop" else None
+            span = _stop_span(query) if query["kind"] == "stop" else None
             _draw_trajectory(ax, env, traj, paths[k], _Labels(ax, cell_points), span, cell_points)
         _draw_agent(ax, states[start], cell_points)
         # The caption as an annotation: an axes title would make matplotlib lay out the (hidden) tick labels.
         ax.annotate(label, (0.5, 1.0), xycoords="axes fraction", xytext=(0, 4), textcoords="offset points",
-                    ha="center", va="bottom", fontsize=13 if comparison else 9.5, parse_math=False,
-                    fontweight="bold" if comparison else "normal", color=paths[k] if traj is not None else "black")
+                    ha="center", va="bottom", fontsize=13 if lettered else 9.5, parse_math=False,
+                    fontweight="bold" if lettered else "normal", color=paths[k] if traj is not None else "black")
     _draw_legend(fig, entries, widths, fig_w, fig_h, legend_bottom)
     return fig
 

@@ -28,6 +28,8 @@ import re
 import sys
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
+from hscot.plots import modalities as modality_table
+
 try:
     import matplotlib
 
@@ -42,8 +44,6 @@ try:
 except Exception as error:  # pragma: no cover - depends on the machine
     MPL_ERROR = f"{type(error).__name__}: {error}"
 
-SINGLE_SETTINGS = ["demonstration", "comparison", "estop", "correction"]
-MIXED_SETTINGS = ["demonstration+comparison", "demonstration+estop", "demonstration+correction"]
 # The teachers come from the results: their order is summary.csv's (the C++ report writes it in the teacher
 # registry's order), their labels are passed by `hscot report` (--method-labels, from the registry); a teacher
 # without a label is shown by its name.
@@ -52,10 +52,8 @@ METHOD_LABELS: Dict[str, str] = {}
 METHOD_STYLES = {"hscot": ("", "solid"), "uniform": ("///", "dashed"), "hscot-implication": ("...", "solid"),
                  "scot-largest": ("xx", "dotted"), "scot-random": ("\\\\\\", "dashdot")}
 EXTRA_HATCHES = ["++", "oo", "--", "||", "**"]
-MODALITY_COLOURS = {"demonstration": "tab:blue", "comparison": "tab:orange", "correction": "tab:green",
-                    "estop": "tab:red"}
-# The modalities' labels, passed by `hscot report` (--modality-labels, from the modality table); a modality without
-# one is shown by its name.
+# The modalities' labels: the modality table's (hscot/plots/modalities.py), or passed by --modality-labels; a
+# modality without one is shown by its name.
 MODALITY_LABELS: Dict[str, str] = {}
 DOMAIN_LABELS = {"gridworld": "GridWorld", "lavaworld": "LavaWorld (LavaMiniGrid)",
                  "lavaworld-open": "LavaWorld (open)"}
@@ -110,12 +108,12 @@ def ordered(items: Sequence[str], preferred: Sequence[str]) -> List[str]:
 
 def setting_label(setting: str) -> str:
     """'demonstration+estop' -> 'Demo+E-stop'."""
-    return "+".join(MODALITY_LABELS.get(part, part) for part in setting.split("+"))
+    return "+".join(MODALITY_LABELS.get(part, modality_table.label(part)) for part in setting.split("+"))
 
 
 def setting_colour(setting: str) -> str:
     """The colour of a setting's bars: its last modality's colour (demo+X takes X's)."""
-    return MODALITY_COLOURS.get(setting.split("+")[-1], "tab:gray")
+    return modality_table.colour(setting.split("+")[-1])
 
 
 def methods_in_order(table: Summary) -> List[str]:
@@ -140,14 +138,26 @@ def method_style(method: str) -> Tuple[str, str]:
     return EXTRA_HATCHES[sum(map(ord, method)) % len(EXTRA_HATCHES)], "solid"
 
 
+def expected_settings() -> Tuple[List[str], List[str]]:
+    """The paper's settings: each of its modalities alone, and the first (demonstrations) with each other one."""
+    paper = modality_table.paper_names()
+    return paper, [paper[0] + "+" + m for m in paper[1:]]
+
+
+def setting_key(setting: str) -> Tuple[int, ...]:
+    """Settings in the modality table's order of their parts."""
+    return tuple(modality_table.order_key(part) for part in setting.split("+"))
+
+
 def panel_settings(table: Summary, domain: str, metric: str) -> Tuple[List[str], List[str]]:
-    """The single-modality and mixed settings of a domain that have rows for `metric`; absent known ones warned."""
+    """The single-modality and mixed settings of a domain that have rows for `metric`; absent paper ones warned."""
     have = {s for (d, s, _, m) in table if d == domain and m == metric}
-    for setting in SINGLE_SETTINGS + MIXED_SETTINGS:
+    single_expected, mixed_expected = expected_settings()
+    for setting in single_expected + mixed_expected:
         if setting not in have:
             warn(f"{metric} {domain}/{setting}: no rows in summary.csv")
-    single = ordered([s for s in have if "+" not in s], SINGLE_SETTINGS)
-    mixed = ordered([s for s in have if "+" in s], MIXED_SETTINGS)
+    single = sorted([s for s in have if "+" not in s], key=lambda s: (setting_key(s), s))
+    mixed = sorted([s for s in have if "+" in s], key=lambda s: (setting_key(s), s))
     return single, mixed
 
 

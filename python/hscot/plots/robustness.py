@@ -25,6 +25,8 @@ import re
 import sys
 from typing import Dict, List, Optional, Tuple
 
+from hscot.plots import modalities as modality_table
+
 try:
     import matplotlib
 
@@ -36,7 +38,6 @@ except Exception as error:  # pragma: no cover - depends on the machine
     MPL_ERROR = f"{type(error).__name__}: {error}"
 
 SETTING = re.compile(r"^(?P<modalities>[a-z+]+)(?: @(?P<teacher>\S+))?(?: / (?P<learner>\S+))?$")
-MODALITIES = ["demonstration", "comparison", "estop", "correction"]
 LEARNER_COLOURS = {"max-margin": "tab:blue", "soft-margin": "tab:orange", "bayesian": "tab:green"}
 METHOD_STYLES = {"hscot": "solid", "hscot-kfold": "dashed", "uniform": "dotted", "uniform-kfold": "dashdot"}
 METHOD_LABELS = {"hscot": "HSCOT", "hscot-kfold": "HSCOT k-fold", "uniform": "Uniform", "uniform-kfold": "Uniform (k-fold size)"}
@@ -94,7 +95,8 @@ def is_robustness(summary: Dict[Key, Dict[str, Tuple[float, float, int]]]) -> bo
 def axes_values(summary, domain: str) -> Tuple[List[str], List[str], List[str], List[str]]:
     keys = [key for key in summary if key[0] == domain]
     teachers = sorted({key[2] for key in keys}, key=noise_order)
-    modalities = [m for m in MODALITIES if any(key[1] == m for key in keys)]
+    modalities = modality_table.names(sorted({key[1] for key in keys}))
+    modalities = [m for m in modalities if any(key[1] == m for key in keys)]
     learners = [l for l in LEARNER_COLOURS if any(key[3] == l for key in keys)]
     learners += sorted({key[3] for key in keys} - set(learners))
     methods = [m for m in METHOD_STYLES if any(key[4] == m for key in keys)]
