@@ -15,6 +15,12 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/queries/QueryPage.cpp.in
 add_library(hscot STATIC ${HSCOT_LIBRARY_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/ReferenceNumbersData.cpp
                          ${CMAKE_CURRENT_BINARY_DIR}/generated/QueryPage.cpp)
 add_library(hscot::hscot ALIAS hscot)
+# The two modality tables take each modality's descriptor by its payload type (modalityDescriptorOf<P>,
+# questionDescriptorOf<P>), defined in the modality's own files: a table compiled in a batch after them would see
+# the definitions after its use, so the tables are compiled on their own.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/feedback/ModalityTable.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/queries/QuestionTable.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 set_target_properties(hscot PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also linked into the Python module
 target_include_directories(hscot PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(hscot PUBLIC HSCOT_VERSION="${PROJECT_VERSION}")

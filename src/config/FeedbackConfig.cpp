@@ -1,5 +1,6 @@
 #include "hscot/config/FeedbackConfig.hpp"
 
+
 #include "FeedbackSections.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
@@ -7,6 +8,7 @@
 #include "hscot/core/Parallel.hpp"
 #include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/Registry.hpp"
+#include "hscot/feedback/ModalityTable.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -140,9 +142,12 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config, const std:
   readEnvironment(top, config, folder);
 
   FeedbackSettings& fb = config.feedback;
-  const Section feedback(top.table("feedback"), "feedback", src,
-                         {"modalities", "always_add_demonstrations", "trajs_per_state", "max_horizon", "total_budget",
-                          "correction_trials", "equal_answers", "demonstration", "estop", "beta", "teacher"});
+  std::set<std::string> feedbackKeys{"modalities",   "always_add_demonstrations", "trajs_per_state", "max_horizon",
+                                     "total_budget", "correction_trials", "equal_answers", "demonstration", "estop",
+                                     "beta",         "teacher"};
+  for (const Modality m : kAllModalities)  // [feedback.<modality>]: the options a modality declares
+    if (!modalityDescriptor(m).options.empty()) feedbackKeys.insert(std::string(toString(m)));
+  const Section feedback(top.table("feedback"), "feedback", src, feedbackKeys);
   if (const toml::node* node = feedback.find("modalities")) {
     const toml::array* list = node->as_array();
     if (list == nullptr) feedback.fail("modalities", "expected an array of modality names");
@@ -221,6 +226,22 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config, const std:
     }
   }
 
+  for (const Modality m : kAllModalities) {
+    const std::span<const ModalityOption> options = modalityDescriptor(m).options;
+    if (options.empty()) continue;
+    const std::string name(toString(m));
+    std::set<std::string> keys;
+    for (const ModalityOption& option : options) keys.insert(std::string(option.name));
+    const Section own(feedback.table(name), "feedback." + name, src, keys);
+    for (const ModalityOption& option : options) {
+      const std::string key(option.name);
+      if (own.find(key) == nullptr) continue;
+      int value = option.defaultValue;
+      own.read(key, value, option.minimum, option.maximum);
+      fb.modalityOptions[name + "." + key] = value;
+    }
+  }
+
   const Section run(top.table("run"), "run", src, {"threads"});
   int threads = 0;
   run.read("threads", threads, 0, static_cast<int>(kMaxThreads));
@@ -265,6 +286,13 @@ nlohmann::ordered_json feedbackTableJson(const FeedbackSettings& fb) {
   for (const Modality m : kAllModalities)
     if (modalityListed(m, fb.modalities)) teacher[std::string(toString(m))] = toString(fb.teacher[m]);
   table["teacher"] = teacher;
+  for (const Modality m : kAllModalities) {  // a modality's own options, where it is listed
+    if (modalityDescriptor(m).options.empty() || !modalityListed(m, fb.modalities)) continue;
+    OrderedJson own;
+    for (const ModalityOption& option : modalityDescriptor(m).options)
+      own[std::string(option.name)] = fb.modalityOption(m, option.name);
+    table[std::string(toString(m))] = std::move(own);
+  }
   return table;
 }
 

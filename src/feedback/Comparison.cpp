@@ -85,6 +85,7 @@ const ModalityDescriptor& modalityDescriptorOf<ComparisonAtom>() {
   static const ModalityDescriptor descriptor{.modality = Modality::Comparison,
                                              .usesPool = true,
                                              .budgeted = true,
+                                             .options = {},
                                              .generate = &comparisonAtomsFromTable,
                                              .payloadToJson = &comparisonToJson,
                                              .payloadFromJson = &comparisonFromJson};

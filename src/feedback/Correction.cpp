@@ -207,6 +207,7 @@ const ModalityDescriptor& modalityDescriptorOf<CorrectionAtom>() {
   static const ModalityDescriptor descriptor{.modality = Modality::Correction,
                                              .usesPool = true,
                                              .budgeted = true,
+                                             .options = {},
                                              .generate = &correctionAtomsFromTable,
                                              .payloadToJson = &correctionToJson,
                                              .payloadFromJson = &correctionFromJson};

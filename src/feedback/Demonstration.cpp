@@ -256,6 +256,7 @@ const ModalityDescriptor& modalityDescriptorOf<DemonstrationAtom>() {
   static const ModalityDescriptor descriptor{.modality = Modality::Demonstration,
                                              .usesPool = false,
                                              .budgeted = false,
+                                             .options = {},
                                              .generate = &demonstrationAtomsFromTable,
                                              .payloadToJson = &demonstrationToJson,
                                              .payloadFromJson = &demonstrationFromJson};

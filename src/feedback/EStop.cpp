@@ -221,6 +221,7 @@ const ModalityDescriptor& modalityDescriptorOf<EStopAtom>() {
   static const ModalityDescriptor descriptor{.modality = Modality::EStop,
                                              .usesPool = true,
                                              .budgeted = true,
+                                             .options = {},
                                              .generate = &estopAtomsFromTable,
                                              .payloadToJson = &estopToJson,
                                              .payloadFromJson = &estopFromJson};

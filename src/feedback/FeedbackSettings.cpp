@@ -1,6 +1,7 @@
 #include "hscot/feedback/FeedbackSettings.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/feedback/ModalityTable.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +11,21 @@ namespace hscot {
 bool FeedbackSettings::requested(Modality m) const {
   if (m == Modality::Demonstration && alwaysAddDemonstrations) return true;
   return std::find(modalities.begin(), modalities.end(), m) != modalities.end();
+}
+
+namespace {
+const ModalityOption* declaredOption(Modality m, std::string_view name) {
+  for (const ModalityOption& option : modalityDescriptor(m).options)
+    if (option.name == name) return &option;
+  return nullptr;
+}
+}  // namespace
+
+int FeedbackSettings::modalityOption(Modality m, std::string_view name) const {
+  const ModalityOption* option = declaredOption(m, name);
+  if (option == nullptr) throwInvalid("FeedbackSettings: the {} modality has no option \"{}\"", toString(m), name);
+  const auto it = modalityOptions.find(std::string(toString(m)) + "." + std::string(name));
+  return it == modalityOptions.end() ? option->defaultValue : it->second;
 }
 
 void FeedbackSettings::validate() const {
@@ -52,6 +68,16 @@ void FeedbackSettings::validate() const {
     } catch (const std::invalid_argument& error) {
       throwInvalid("FeedbackSettings.teacher[{}]: {}", toString(m), error.what());
     }
+  }
+  for (const auto& [key, value] : modalityOptions) {
+    const std::size_t dot = key.find('.');
+    const auto m = modalityFromString(std::string_view(key).substr(0, dot));
+    const ModalityOption* option =
+        m && dot != std::string::npos ? declaredOption(*m, std::string_view(key).substr(dot + 1)) : nullptr;
+    if (option == nullptr) throwInvalid("FeedbackSettings.modalityOptions: \"{}\" is not a modality's option", key);
+    if (value < option->minimum || value > option->maximum)
+      throwInvalid("FeedbackSettings.modalityOptions[{}]: got {}, expected {}..{}", key, value, option->minimum,
+                   option->maximum);
   }
   const TeacherModelKind estopTeacher = teacher[Modality::EStop].kind;
   if (estopRule == EStopRule::Reference && estopTeacher != TeacherModelKind::Rational &&

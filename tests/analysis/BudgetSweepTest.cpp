@@ -14,7 +14,7 @@ namespace {
 TEST(FiniteFeedback, RationalRowsHoldAtTheTruthAndDrawsIgnoreThreads) {
   const EnvironmentFamily two = makeTwoMdpExample();
   const std::vector<SolvedEnvironment> solved = solveFamily(two, 1);
-  const std::vector<Modality> all(kAllModalities.begin(), kAllModalities.end());
+  const std::vector<Modality> all(kPaperModalities.begin(), kPaperModalities.end());
   for (const FeedbackProtocol protocol : {FeedbackProtocol::Paper, FeedbackProtocol::Reference}) {
     FiniteFeedbackOptions options;
     options.protocol = protocol;

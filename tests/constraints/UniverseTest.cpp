@@ -27,15 +27,26 @@ CandidateAtoms smallCandidates(const std::string& family, std::uint64_t seed, En
   return generateCandidateAtoms(out, solved, training, settings, seed, 2);
 }
 
+/// A default payload of the modality (its contents do not matter here).
+template <typename Payload>
+Payload defaultPayload() {
+  if constexpr (std::is_same_v<Payload, CorrectionAtom>) return CorrectionAtom{0, Trajectory({0}, {}, false), -1};
+  else return Payload{};
+}
+
+template <std::size_t... I>
+AtomPayload payloadOf(Modality modality, std::index_sequence<I...>) {
+  AtomPayload out;
+  (void)((modalityIndex(modality) == I ? (out = defaultPayload<std::variant_alternative_t<I, AtomPayload>>(), true)
+                                       : false) ||
+         ...);
+  return out;
+}
+
 Atom atomWithRows(int environment, Modality modality, std::vector<Vector> rows) {
   Atom atom;
   atom.environment = environment;
-  switch (modality) {  // a payload of the modality (its contents do not matter here)
-    case Modality::Demonstration: atom.payload = DemonstrationAtom{}; break;
-    case Modality::Comparison: atom.payload = ComparisonAtom{}; break;
-    case Modality::EStop: atom.payload = EStopAtom{}; break;
-    case Modality::Correction: atom.payload = CorrectionAtom{0, Trajectory({0}, {}, false), -1}; break;
-  }
+  atom.payload = payloadOf(modality, std::make_index_sequence<std::variant_size_v<AtomPayload>>{});
   atom.rows = std::move(rows);
   return atom;
 }

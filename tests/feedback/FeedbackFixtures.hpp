@@ -55,7 +55,7 @@ inline Mdp oneHotGridMdp(int width, int height, int goalX, int goalY, double sli
 /// Settings small enough for debug-build tests: trajsPerState 20, maxHorizon 60, every modality.
 inline FeedbackSettings smallSettings(int totalBudget) {
   FeedbackSettings settings;
-  settings.modalities = {Modality::Demonstration, Modality::Comparison, Modality::EStop, Modality::Correction};
+  settings.modalities = std::vector<Modality>(kAllModalities.begin(), kAllModalities.end());
   settings.trajsPerState = 20;
   settings.maxHorizon = 60;
   settings.totalBudget = totalBudget;

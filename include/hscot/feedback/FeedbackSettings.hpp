@@ -8,6 +8,9 @@
 
 #include <cstdint>
 #include <limits>
+#include <map>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace hscot {
@@ -95,6 +98,13 @@ struct FeedbackSettings {
   PerModality<TeacherModel> teacher = PerModality<TeacherModel>::filled(TeacherModel::rational());
   /// What "can't tell" answers of an equal:δ teacher become.
   EqualAnswers equalAnswers = EqualAnswers::Pair;
+
+  /// The settings modalities declare themselves (ModalityDescriptor::options), "<modality>.<option>" → value; an
+  /// option not set here has its declared default.
+  std::map<std::string, int> modalityOptions;
+  /// The value of modality m's option `name` (its default when unset). Throws std::invalid_argument for an option
+  /// the modality does not declare.
+  [[nodiscard]] int modalityOption(Modality m, std::string_view name) const;
 
   /// β of modality m's teacher: its Boltzmann β, +∞ for every other model.
   [[nodiscard]] double betaOf(Modality m) const { return teacher[m].beta(); }

@@ -10,6 +10,7 @@
 //   generate        its candidate atoms in one environment (the modality's header defines them exactly)
 //   payloadToJson   its payload as result files record it (docs/feedback-json.md); adds the pool indices it refers
 //                   to (their trajectories are written beside the atoms)
+//   options         its own integer settings ([feedback.<modality>] keys), e.g. a ranking's size
 //   payloadFromJson reads that JSON back, checked against the environment's MDP (indices in range, trajectories
 //                   possible); pool trajectories it refers to come from PayloadSource::poolTrajectory. Throws
 //                   std::invalid_argument naming `where` and the key
@@ -53,10 +54,21 @@ struct PayloadSource {
   std::string_view where;  ///< names the payload in error messages, e.g. "atoms[3].payload"
 };
 
+/// An integer setting a modality declares: read from the config's [feedback.<modality>] table, echoed there in the
+/// result files where the modality is listed, FeedbackSettings::modalityOption(m, name) to a generator.
+struct ModalityOption {
+  std::string_view name;
+  int defaultValue = 0;
+  int minimum = 0;
+  int maximum = 0;
+  std::string_view doc;  ///< one line
+};
+
 struct ModalityDescriptor {
   Modality modality = Modality::Demonstration;
   bool usesPool = false;
   bool budgeted = false;
+  std::span<const ModalityOption> options;  ///< its own settings (none for the paper's four)
   std::vector<Atom> (*generate)(const ModalityInput& input, Rng& rng) = nullptr;
   nlohmann::ordered_json (*payloadToJson)(const AtomPayload& payload, std::set<int>& referenced) = nullptr;
   AtomPayload (*payloadFromJson)(const nlohmann::json& json, const PayloadSource& source) = nullptr;
