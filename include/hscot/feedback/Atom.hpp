@@ -12,6 +12,7 @@
 //   Comparison     (preferred, other) pool indices;                  row  Φ(τ+) − Φ(τ−)
 //   EStop          pool index of ξ_R, halt time t, halt semantics;   row  Φ(ξ_halted) − Φ(ξ_R)
 //   Correction     pool index of ξ_R and the corrected trajectory;   row  Φ(ξ_corr) − Φ(ξ_R)
+//   Ranking        K pool indices, best first;                        rows Φ(τ_i) − Φ(τ_{i+1}), i < K
 // (feedback/Demonstration.hpp, Comparison.hpp, EStop.hpp and Correction.hpp define the rows exactly.)
 
 #include "hscot/core/Types.hpp"
@@ -66,8 +67,15 @@ struct CorrectionAtom {
   bool operator==(const CorrectionAtom&) const = default;
 };
 
+/// K ≥ 2 distinct pool trajectories in the teacher's order, best first (src/feedback/Ranking.cpp).
+struct RankingAtom {
+  static constexpr Modality kModality = Modality::Ranking;
+  std::vector<int> order;
+  bool operator==(const RankingAtom&) const = default;
+};
+
 /// One alternative per modality, in Modality's order: the payload says which modality an atom is.
-using AtomPayload = std::variant<DemonstrationAtom, ComparisonAtom, EStopAtom, CorrectionAtom>;
+using AtomPayload = std::variant<DemonstrationAtom, ComparisonAtom, EStopAtom, CorrectionAtom, RankingAtom>;
 
 namespace detail {
 template <std::size_t... I>

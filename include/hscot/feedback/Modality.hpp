@@ -15,7 +15,7 @@
 
 namespace hscot {
 
-enum class Modality { Demonstration, Comparison, EStop, Correction };
+enum class Modality { Demonstration, Comparison, EStop, Correction, Ranking };
 
 /// How a likelihood reads the rows of one answer of the modality (the Bayesian learner's factor per atom, with
 /// x_i = β w·v_i of its rows v_1..v_m):
@@ -46,6 +46,8 @@ inline constexpr std::array kModalityNames{
                   .likelihood = ModalityLikelihood::BradleyTerry, .listedAlways = true},
     ModalityNames{.modality = Modality::Correction, .name = "correction", .label = "Correction", .column = "corr",
                   .likelihood = ModalityLikelihood::BradleyTerry, .listedAlways = true},
+    ModalityNames{.modality = Modality::Ranking, .name = "ranking", .label = "Ranking", .column = "rank",
+                  .likelihood = ModalityLikelihood::PlackettLuce, .listedAlways = false},
 };
 
 inline constexpr std::size_t kModalityCount = kModalityNames.size();
