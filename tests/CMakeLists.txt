@@ -51,6 +51,13 @@ if(NOT HSCOT_SANITIZE)
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/queries/gridworld.toml ${CMAKE_CURRENT_BINARY_DIR}/queries-browser)
   set_tests_properties(queries.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
                        ENVIRONMENT "HSCOT_PYTHON_DIR=${PROJECT_SOURCE_DIR}/python")
+  # Rankings with demonstrations: the order widget answered with buttons, keys and drags.
+  add_test(NAME queries.browser.ranking
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/queries/browser_test.py $<TARGET_FILE:hscot_cli>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/queries/gridworld-ranking.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/queries-browser-ranking)
+  set_tests_properties(queries.browser.ranking PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                       ENVIRONMENT "HSCOT_PYTHON_DIR=${PROJECT_SOURCE_DIR}/python")
 endif()
 
 # The bad-input table (tests/cli/hardening_test.sh): one test per class of hostile input.

@@ -261,6 +261,15 @@ LearnerResult bayesianFromInput(const LearnerInput& input, LpSolver& /*solver*/,
 
 }  // namespace
 
+double bayesianLogLikelihood(const LearnerInput& input, const Vector& w, const LearnerOptions& options) {
+  if (w.size() != input.rows.cols() || !w.allFinite() || w.norm() == 0.0)
+    throwInvalid("bayesianLogLikelihood: w must be a finite non-zero {}-vector", input.rows.cols());
+  if (!input.sources.empty() && input.sources.size() != static_cast<std::size_t>(input.rows.rows()))
+    throwInvalid("bayesianLogLikelihood: {} sources for {} rows", input.sources.size(), input.rows.rows());
+  return logLikelihood(factorsOf(input), options.bayesBeta * (input.rows * (w / w.norm())),
+                       options.bayesMistakeRate);
+}
+
 LearnerEntry bayesianLearner() {
   LearnerEntry entry{"bayesian", "posterior mean direction under a Boltzmann teacher, by Metropolis on the sphere",
                      /*irredundantRows=*/false, kBayesianKeys, &bayesianFromInput};

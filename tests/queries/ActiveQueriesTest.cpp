@@ -21,14 +21,14 @@ using hscot::testing::queriesTestPool;
 TEST(ActiveQueries, EveryStrategyPicksDistinctUnansweredQueriesReproducibly) {
   const QueryExport& exported = queriesTestPool();
   const Vector& w = *exported.design.trueReward;
-  // Every fourth question of the pool: all four modalities, a quarter of the work.
+  // Every fourth question of the pool: every modality, a quarter of the work.
   QuerySet sample = exported.queries;
   sample.queries.clear();
   for (std::size_t i = 0; i < exported.queries.queries.size(); i += 4)
     sample.queries.push_back(exported.queries.queries[i]);
   std::set<Modality> modalities;
   for (const Query& q : sample.queries) modalities.insert(q.modality);
-  ASSERT_EQ(modalities.size(), 4u);
+  ASSERT_EQ(modalities.size(), kModalityCount);
   for (const QueryStrategyEntry& strategy : queryStrategyRegistry()) {
     SCOPED_TRACE(std::string(strategy.name));
     QuestionPool pool{sample, {}, std::nullopt};

@@ -26,10 +26,12 @@ TEST(AnswerImport, TheDesignedAnswersTeachTheCellsOwnReward) {
   const AnswerLearning learned =
       learnFromAnswers(exported.queries, exported.design.answers, &exported.design, options);
   const MethodRun& hscot = cell.methods.front().runs.front();
-  EXPECT_EQ(learned.learned.weights, hscot.learned.weights);
+  // The answers' rows are recomputed from the trajectories shown (Φ summed again): equal to rounding.
+  ASSERT_EQ(learned.learned.weights.size(), hscot.learned.weights.size());
+  EXPECT_LE((learned.learned.weights - hscot.learned.weights).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_EQ(learned.learned.status, hscot.learned.status);
   ASSERT_TRUE(learned.heldOutRegret);
-  EXPECT_EQ(learned.heldOutRegret->meanRegret, hscot.heldOut.meanRegret);
+  EXPECT_NEAR(learned.heldOutRegret->meanRegret, hscot.heldOut.meanRegret, 1e-9);
   EXPECT_FALSE(learned.contradictory);
   for (const LearnedAnswer& a : learned.answers) {
     EXPECT_TRUE(a.agreesWithDesign && *a.agreesWithDesign) << a.answer.id;

@@ -1,5 +1,5 @@
-// Answers become rows exactly as the teacher's atoms do: the designed answer of every candidate atom (all four
-// modalities, rational and "can't tell" answers) gives back the atom's rows.
+// Answers become rows exactly as the teacher's atoms do: the designed answer of every candidate atom (every
+// modality, rational and "can't tell" answers) gives back the atom's rows.
 
 #include "hscot/queries/AnswerRows.hpp"
 

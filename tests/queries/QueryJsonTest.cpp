@@ -28,12 +28,12 @@ std::string errorOf(const std::function<void()>& f) {
 }
 
 TEST(QueryJson, AnExportReadsBackAsTheSameQueriesAnswersAndDesign) {
-  const QueryExport exported = exportQueries(queriesTestCell(), "hscot", 0, {{"kind", "test"}});
+  const QueryExport& exported = hscot::testing::queriesTestPool();  // every candidate of the test cell
   const QuerySet& set = exported.queries;
   ASSERT_FALSE(set.queries.empty());
   std::set<Modality> modalities;
   for (const Query& q : set.queries) modalities.insert(q.modality);
-  EXPECT_EQ(modalities.size(), 4u) << "the test cell's HSCOT set teaches every modality";
+  EXPECT_EQ(modalities.size(), kModalityCount) << "the test cell's candidates hold every modality";
   EXPECT_EQ(set.exportId, queriesExportId(set));
   EXPECT_EQ(set.exportId.size(), 16u);
 
@@ -47,7 +47,9 @@ TEST(QueryJson, AnExportReadsBackAsTheSameQueriesAnswersAndDesign) {
   EXPECT_EQ(design.answers, exported.design.answers);
   EXPECT_EQ(*design.trueReward, queriesTestCell().family.trueReward);
   EXPECT_EQ(design.heldOut.size(), queriesTestCell().split.heldOut.size());
-  EXPECT_EQ(design.teachingSetAtoms, queriesTestCell().methods.front().runs.front().teaching.size());
+  EXPECT_EQ(design.teachingSetAtoms, 0u) << "a candidate pool is no teaching set";
+  const QueryExport taught = exportQueries(queriesTestCell(), "hscot", 0, {{"kind", "test"}});
+  EXPECT_EQ(taught.design.teachingSetAtoms, queriesTestCell().methods.front().runs.front().teaching.size());
 
   const AnswerSheet sheet{set.exportId, "tester", exported.design.answers};
   const AnswerSheet read = answerSheetFromJson(parsed(answerSheetJson(sheet)), "answers.json", back);
@@ -56,7 +58,7 @@ TEST(QueryJson, AnExportReadsBackAsTheSameQueriesAnswersAndDesign) {
 }
 
 TEST(QueryJson, BadAnswersFilesNameTheProblemAndTheQuery) {
-  const QueryExport exported = exportQueries(queriesTestCell(), "hscot", 0, {{"kind", "test"}});
+  const QueryExport& exported = hscot::testing::queriesTestPool();
   const QuerySet& set = exported.queries;
   const nlohmann::ordered_json good = answerSheetJson({set.exportId, "", exported.design.answers});
   const auto read = [&](const std::function<void(nlohmann::json&)>& edit) {

@@ -1,5 +1,5 @@
 #pragma once
-// Small cells for the queries tests: the GridWorld cell of tests/data/queries/gridworld.toml (all four modalities),
+// Small cells for the queries tests: the GridWorld cell of tests/data/queries/gridworld.toml (every modality),
 // run once per test binary, and its question pool.
 
 #include "hscot/config/CellConfig.hpp"
@@ -18,7 +18,7 @@ count = 8
 heldout_fraction = 0.25
 seed = 3
 [feedback]
-modalities = ["demonstration", "comparison", "estop", "correction"]
+modalities = ["demonstration", "comparison", "estop", "correction", "ranking"]
 trajs_per_state = 6
 max_horizon = 30
 total_budget = 40

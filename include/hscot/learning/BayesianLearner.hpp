@@ -54,6 +54,10 @@ inline constexpr long long kMaxBayesDraws = 1'000'000;
 /// non-finite entry, sources of the wrong length, or chain settings out of range.
 [[nodiscard]] LearnerResult learnBayesian(const LearnerInput& input, const LearnerOptions& options = {});
 
+/// ℓ(w), the log-likelihood the sampler uses (the header comment), of the direction w/‖w‖₂ with the input's rows and
+/// sources, β = options.bayesBeta and ε = options.bayesMistakeRate.
+[[nodiscard]] double bayesianLogLikelihood(const LearnerInput& input, const Vector& w, const LearnerOptions& options);
+
 /// "bayesian" in the learner registry (learning/LearnerRegistry.hpp).
 [[nodiscard]] LearnerEntry bayesianLearner();
 
