@@ -6,6 +6,8 @@
 //   - bad input raises hscot.HscotError (a ValueError) with the library's message;
 //   - calls that can take long (solving, feedback generation, LPs, whole cells) release the GIL.
 
+#include "hscot/core/Error.hpp"
+#include "hscot/core/OptionTable.hpp"
 #include "hscot/core/Types.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"
 #include "hscot/feedback/Modality.hpp"
@@ -14,6 +16,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -52,6 +55,41 @@ using DenseArray = py::array_t<double, py::array::c_style | py::array::forcecast
 /// The modality called `name`; throws std::invalid_argument listing the names.
 [[nodiscard]] Modality modalityNamed(std::string_view name);
 
+/// A Python value given for an option (core/OptionTable.hpp): None (unset), a bool, an int (or anything with
+/// __index__; beyond 64 bits an error "<what>: N is out of range"), a float; nullopt for any other type.
+[[nodiscard]] std::optional<OptionValue> optionArgument(py::handle value, std::string_view what);
+
+/// The Python type's name of a value, for errors: "str", "list", "None".
+[[nodiscard]] std::string pythonTypeName(py::handle value);
+
+/// Sets the option `name` of `list` in `target` from a Python value, checked as a config's value is. Throws
+/// std::invalid_argument "<where>: <name>: <problem>", or "<where>: unknown keyword ..." for a name that is not a
+/// keyword option of the list.
+template <typename Options>
+void applyKeyword(const OptionList<Options>& list, const std::string& name, py::handle value, Options& target,
+                  std::string_view where) {
+  const DeclaredOption<Options>* option = findOption(list, name);
+  if (option == nullptr || !option->spec.keyword)
+    throw std::invalid_argument(unknownKeywordMessage(where, name, optionStates(list, target)));
+  const std::optional<OptionValue> given = optionArgument(value, fmt::format("{}: {}", where, name));
+  const bool unsetNotAllowed = value.is_none() && option->spec.info().type != OptionType::OptionalDouble;
+  if (!given || unsetNotAllowed)
+    throwInvalid("{}: {}: expected {}, got {}", where, name, optionExpectation(option->spec.info().type),
+                 pythonTypeName(value));
+  if (const std::string problem = assignOption(option->spec, *given, target); !problem.empty())
+    throwInvalid("{}: {}: {}", where, name, problem);
+}
+
+/// Every keyword of `keywords` applied by applyKeyword.
+template <typename Options>
+void applyKeywords(const OptionList<Options>& list, const py::kwargs& keywords, Options& target,
+                   std::string_view where) {
+  for (const auto& [key, value] : keywords) applyKeyword(list, py::str(key).cast<std::string>(), value, target, where);
+}
+
+/// "  name=default in range (owners): doc" for each keyword option, one line each: a docstring's list of keywords.
+[[nodiscard]] std::string keywordLines(std::span<const OptionState> options);
+
 void bindMdp(py::module_& module);
 void bindEnvironments(py::module_& module);
 void bindFeedback(py::module_& module);
@@ -60,5 +98,6 @@ void bindTeaching(py::module_& module);
 void bindLearning(py::module_& module);
 void bindExperiment(py::module_& module);
 void bindQueries(py::module_& module);
+void bindOptions(py::module_& module);
 
 }  // namespace hscot::python

@@ -64,32 +64,8 @@ void bindLearning(py::module_& m) {
       .def("__repr__", [](const LearnerResult& r) {
         return fmt::format("<hscot.LearnerResult {} margin={:.6g}>", toString(r.status), r.margin);
       });
-  m.def(
-      "learn_reward",
-      [](const DenseArray& rowsArray, const std::string& objective, double epsilon, bool zeroOnFailure, bool unique,
-         double penalty, double beta, int samples, int burnIn, int chains, std::uint64_t seed, unsigned threads) {
-        const Matrix rows = matrixArgument(rowsArray, "learn_reward: rows");
-        const LearnerEntry* learner = findLearner(objective);
-        if (learner == nullptr)
-          throwInvalid("learn_reward: objective \"{}\" is not a learner (known: {})", objective, learnerNames());
-        LearnerOptions options;
-        options.referenceEpsilon = epsilon;
-        options.referenceZeroOnFailure = zeroOnFailure;
-        options.uniqueOptimum = unique;
-        options.softMarginPenalty = penalty;
-        options.bayesBeta = beta;
-        options.bayesSamples = samples;
-        options.bayesBurnIn = burnIn;
-        options.bayesChains = chains;
-        const auto solver = makeDefaultLpSolver();
-        return learner->learn(LearnerInput{rows, {}, seed, std::max(1U, threads)}, *solver, options);
-      },
-      py::arg("rows"), py::arg("objective") = "max-margin", py::arg("epsilon") = kReferenceEpsilon,
-      py::arg("zero_on_failure") = false, py::arg("unique") = true,
-      py::arg("penalty") = LearnerOptions{}.softMarginPenalty,
-      py::arg("beta") = LearnerOptions{}.bayesBeta, py::arg("samples") = LearnerOptions{}.bayesSamples,
-      py::arg("burn_in") = LearnerOptions{}.bayesBurnIn, py::arg("chains") = LearnerOptions{}.bayesChains,
-      py::arg("seed") = 0, py::arg("threads") = 1, ReleaseGil(),
+  // The learners' options are keywords (learnerOptions(): the [learner] keys of configs, with the same bounds).
+  static const std::string learnDoc =
       R"(Learns w-hat from an (n, d) array of rows (w . v >= 0 each).
 
 objective "max-margin" (the paper's): maximise t s.t. v_i . w >= t, |w|_1 <= 1, w-hat the centre of the optimal face
@@ -97,7 +73,27 @@ objective "max-margin" (the paper's): maximise t s.t. v_i . w >= t, |w|_1 <= 1, 
 then a soft margin (see status). "soft-margin": at most a fraction 1/penalty of the rows inside the margin.
 "bayesian": the posterior mean direction with every row a Bradley-Terry answer at rationality beta, by seeded
 Metropolis chains (samples, burn_in, chains, seed; the same samples at any thread count); see .posterior.
-docs/learning.md has the definitions.)");
+docs/learning.md has the definitions.
+
+The options are keywords, the [learner] keys of configs with the same defaults and bounds (hscot.learner_options();
+an unknown keyword or a value out of range is an HscotError); each is read by the learners named:
+)" + keywordLines(optionStates(learnerOptions(), LearnerOptions{}));
+  m.def(
+      "learn_reward",
+      [](const DenseArray& rowsArray, const std::string& objective, std::uint64_t seed, unsigned threads,
+         const py::kwargs& keywords) {
+        const Matrix rows = matrixArgument(rowsArray, "learn_reward: rows");
+        const LearnerEntry* learner = findLearner(objective);
+        if (learner == nullptr)
+          throwInvalid("learn_reward: objective \"{}\" is not a learner (known: {})", objective, learnerNames());
+        LearnerOptions options;
+        applyKeywords(learnerOptions(), keywords, options, "learn_reward");
+        const py::gil_scoped_release release;  // the keywords are read: the learner runs without the GIL
+        const auto solver = makeDefaultLpSolver();
+        return learner->learn(LearnerInput{rows, {}, seed, std::max(1U, threads)}, *solver, options);
+      },
+      py::arg("rows"), py::arg("objective") = "max-margin", py::kw_only(), py::arg("seed") = 0, py::arg("threads") = 1,
+      learnDoc.c_str());
 
   py::class_<RegretResult>(m, "RegretResult", "Regret of a learned reward in one environment.")
       .def_readonly("regret", &RegretResult::regret, "First-index tie-breaking among w-hat's tied actions.")
@@ -137,7 +133,7 @@ docs/learning.md has the definitions.)");
           entry["description"] = learner.description;
           entry["irredundant_rows"] = learner.irredundantRows;
           py::list keys;
-          for (const std::string_view key : learner.keys) keys.append(std::string(key));
+          for (const LearnerOption& option : learner.options) keys.append(std::string(option.name));
           entry["keys"] = keys;
           out.append(entry);
         }

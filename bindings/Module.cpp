@@ -105,4 +105,5 @@ PYBIND11_MODULE(_hscot, module) {
   bindLearning(module);
   bindExperiment(module);
   bindQueries(module);
+  bindOptions(module);
 }

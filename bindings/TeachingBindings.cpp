@@ -51,6 +51,9 @@ void bindTeaching(py::module_& m) {
           entry["description"] = teacher.description;
           entry["repeated"] = teacher.repeated;
           entry["sized_by"] = teacher.sizedBy.empty() ? py::object(py::none()) : py::object(py::str(teacher.sizedBy));
+          py::list keys;
+          for (const TeacherOption& option : teacher.options) keys.append(std::string(option.name));
+          entry["keys"] = keys;
           out.append(entry);
         }
         return out;
@@ -59,19 +62,24 @@ void bindTeaching(py::module_& m) {
   m.def(
       "teach",
       [](const std::string& name, const CandidateAtoms& candidates, const ConstraintUniverse& universe,
-         std::uint64_t seed, std::size_t trial, std::size_t atomCount, int coverMultiplicity) {
+         std::uint64_t seed, std::size_t trial, std::size_t atomCount, const py::object& coverMultiplicity) {
         const TeacherEntry& teacher = teacherNamed(name);
         if (!teacher.sizedBy.empty() && atomCount == 0)
           throwInvalid("teach: \"{}\" draws as many atoms as \"{}\" chose: pass atom_count", name, teacher.sizedBy);
-        if (coverMultiplicity < 1 || coverMultiplicity > kMaxCoverMultiplicity)
-          throwInvalid("teach: cover_multiplicity is {}, expected 1..{}", coverMultiplicity, kMaxCoverMultiplicity);
+        TeacherOptions options;  // checked as teaching.cover_multiplicity of a config is
+        applyKeyword(teacherOptions(), "cover_multiplicity", coverMultiplicity, options, "teach");
         const auto solver = makeDefaultLpSolver();
-        TeacherOutput out = teacher.teach(
-            TeacherInput{candidates, universe, *solver, seed, trial, atomCount, nullptr, coverMultiplicity});
+        TeacherOutput out = teacher.teach(TeacherInput{.candidates = candidates,
+                                                       .universe = universe,
+                                                       .solver = *solver,
+                                                       .seed = seed,
+                                                       .trial = trial,
+                                                       .atomCount = atomCount,
+                                                       .options = options});
         return py::make_tuple(out.teaching, toPython(out.facts));
       },
       py::arg("name"), py::arg("candidates"), py::arg("universe"), py::arg("seed") = 1337, py::arg("trial") = 0,
-      py::arg("atom_count") = 0, py::arg("cover_multiplicity") = 3,
+      py::arg("atom_count") = 0, py::arg("cover_multiplicity") = TeacherOptions{}.coverMultiplicity,
       "Runs the registry's teacher `name` as a cell does (seed: the cell's; trial: of a repeated teacher; atom_count: "
       "for a teacher sized by another; cover_multiplicity: k of hscot-kfold): (TeachingSet, its facts as a dict).");
   m.def(

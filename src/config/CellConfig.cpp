@@ -2,11 +2,11 @@
 
 #include "CellConfigTable.hpp"
 #include "FeedbackSections.hpp"
+#include "OptionSection.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/FolderName.hpp"
 #include "hscot/learning/BayesianLearner.hpp"
 #include "hscot/learning/LearnerRegistry.hpp"
-#include "hscot/teaching/KFoldHscot.hpp"
 #include "hscot/teaching/TeacherRegistry.hpp"
 
 #include <nlohmann/json.hpp>
@@ -17,6 +17,8 @@
 namespace hscot {
 namespace {
 
+using config::optionKeys;
+using config::readOptions;
 using config::Section;
 
 }  // namespace
@@ -29,27 +31,14 @@ std::string cellName(const CellConfig& config) {
   return name;
 }
 
-nlohmann::ordered_json cellTablesJson(const CellConfig& config) {
-  using OrderedJson = nlohmann::ordered_json;
-  OrderedJson tables;
+CellOptionLists registryOptionLists() { return {&teacherOptions(), &learnerOptions()}; }
+
+nlohmann::ordered_json cellTablesJson(const CellConfig& config, const CellOptionLists& options) {
+  nlohmann::ordered_json tables;
   tables["teaching"]["methods"] = config.methods;
-  tables["teaching"]["uniform_trials"] = config.uniformTrials;
-  tables["teaching"]["cover_multiplicity"] = config.coverMultiplicity;
-  tables["teaching"]["support_degrees"] = config.supportDegrees;
-  tables["teaching"]["expected_mistake_rate"] =
-      config.expectedMistakeRate ? OrderedJson(*config.expectedMistakeRate) : OrderedJson(nullptr);
-  OrderedJson& learner = tables["learner"];
-  learner["objective"] = config.learnerName;
-  learner["epsilon"] = config.learner.referenceEpsilon;
-  learner["uniform_epsilon"] = config.uniformEpsilon ? OrderedJson(*config.uniformEpsilon) : OrderedJson(nullptr);
-  learner["zero_on_failure"] = config.learner.referenceZeroOnFailure;
-  learner["unique"] = config.learner.uniqueOptimum;
-  learner["penalty"] = config.learner.softMarginPenalty;
-  learner["beta"] = config.learner.bayesBeta;
-  learner["mistake_rate"] = config.learner.bayesMistakeRate;
-  learner["samples"] = config.learner.bayesSamples;
-  learner["burn_in"] = config.learner.bayesBurnIn;
-  learner["chains"] = config.learner.bayesChains;
+  echoOptions(optionStates(*options.teaching, config.teaching), tables["teaching"]);
+  tables["learner"]["objective"] = config.learnerName;
+  echoOptions(optionStates(*options.learner, config.learner), tables["learner"]);
   tables["evaluation"]["start"] = nameOf(kRegretStartNames, config.evaluation.start);
   tables["evaluation"]["worst_case_ties"] = config.evaluation.worstCaseTies;
   tables["evaluation"]["single_flips"] = config.singleFlips;
@@ -58,7 +47,7 @@ nlohmann::ordered_json cellTablesJson(const CellConfig& config) {
 }
 
 CellConfig parseCellConfigTable(const toml::table& root, const std::string& src, bool allowSweep,
-                                const std::filesystem::path& folder) {
+                                const std::filesystem::path& folder, const CellOptionLists& options) {
   CellConfig config;
   std::set<std::string> topKeys{"cell",    "environment", "feedback", "teaching", "learner",
                                 "evaluation", "constraints", "run"};
@@ -75,9 +64,7 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
 
   readFeedbackSections(top, config.base, folder);
 
-  const Section teaching(top.table("teaching"), "teaching", src,
-                         {"methods", "uniform_trials", "cover_multiplicity", "expected_mistake_rate",
-                          "support_degrees"});
+  const Section teaching(top.table("teaching"), "teaching", src, optionKeys(*options.teaching, {"methods"}));
   if (const toml::node* node = teaching.find("methods")) {
     const toml::array* list = node->as_array();
     if (list == nullptr) teaching.fail("methods", "expected an array of method names");
@@ -93,20 +80,11 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
     }
     if (config.methods.empty()) teaching.fail("methods", "is empty: list at least one teaching method");
   }
-  teaching.read("uniform_trials", config.uniformTrials, 1, 1'000'000);
-  teaching.read("cover_multiplicity", config.coverMultiplicity, 1, kMaxCoverMultiplicity);
-  teaching.read("support_degrees", config.supportDegrees);
-  if (!(config.supportDegrees >= 0.0 && config.supportDegrees < 90.0))
-    teaching.fail("support_degrees", fmt::format("{} is not an angle in [0, 90)", config.supportDegrees));
-  if (teaching.find("expected_mistake_rate") != nullptr) {
-    if (teaching.find("cover_multiplicity") != nullptr)
-      teaching.fail("expected_mistake_rate", "and cover_multiplicity both choose k: set one of them");
-    double p = 0.0;
-    teaching.read("expected_mistake_rate", p);
-    if (!(p >= 0.0 && p < 0.5))
-      teaching.fail("expected_mistake_rate", fmt::format("{} is not in [0, 0.5) (a majority of answers right)", p));
-    config.expectedMistakeRate = p;
-  }
+  // expected_mistake_rate chooses k instead of cover_multiplicity: a config sets one of them.
+  if (teaching.find("expected_mistake_rate") != nullptr && teaching.find("cover_multiplicity") != nullptr)
+    teaching.fail("expected_mistake_rate", "and cover_multiplicity both choose k: set one of them");
+  readOptions(teaching, *options.teaching, config.teaching);
+  // A teacher sized by another draws as many atoms as that one chose: it needs it listed.
   for (const std::string& method : config.methods) {
     const TeacherEntry& teacher = teacherNamed(method);
     if (!teacher.sizedBy.empty() &&
@@ -115,42 +93,16 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
                                            teacher.sizedBy, teacher.sizedBy));
   }
 
-  const Section learner(top.table("learner"), "learner", src,
-                        {"objective", "epsilon", "uniform_epsilon", "zero_on_failure", "unique", "penalty", "beta",
-                         "mistake_rate", "samples", "burn_in", "chains"});
+  const Section learner(top.table("learner"), "learner", src, optionKeys(*options.learner, {"objective"}));
   learner.read("objective", config.learnerName);
   if (findLearner(config.learnerName) == nullptr)
     learner.fail("objective", fmt::format("unknown learner \"{}\" (known: {})", config.learnerName, learnerNames()));
-  learner.read("epsilon", config.learner.referenceEpsilon);
-  if (!(config.learner.referenceEpsilon > 0.0 && config.learner.referenceEpsilon < 1.0))
-    learner.fail("epsilon", fmt::format("{} is not in (0, 1)", config.learner.referenceEpsilon));
-  learner.read("zero_on_failure", config.learner.referenceZeroOnFailure);
-  LearnerOptions& options = config.learner;
-  learner.read("unique", options.uniqueOptimum);
-  learner.read("penalty", options.softMarginPenalty);
-  if (!(std::isfinite(options.softMarginPenalty) && options.softMarginPenalty >= 1.0 &&
-        options.softMarginPenalty <= 1e12))
-    learner.fail("penalty", fmt::format("{} is not a number in [1, 1e12] (at most a fraction 1/penalty of the rows "
-                                        "lies inside the margin)",
-                                        options.softMarginPenalty));
-  learner.read("beta", options.bayesBeta);
-  if (!(options.bayesBeta > 0.0 && options.bayesBeta <= kMaxBayesBeta))
-    learner.fail("beta", fmt::format("{} is not in (0, {:g}]", options.bayesBeta, kMaxBayesBeta));
-  learner.read("mistake_rate", options.bayesMistakeRate);
-  if (!(options.bayesMistakeRate >= 0.0 && options.bayesMistakeRate < 1.0))
-    learner.fail("mistake_rate", fmt::format("{} is not in [0, 1)", options.bayesMistakeRate));
-  learner.read("chains", options.bayesChains, 1, kMaxBayesChains);
-  learner.read("samples", options.bayesSamples, 1, static_cast<int>(kMaxBayesDraws));
-  learner.read("burn_in", options.bayesBurnIn, 0, static_cast<int>(kMaxBayesDraws));
-  if (static_cast<long long>(options.bayesSamples) * options.bayesChains > kMaxBayesDraws)
-    learner.fail("samples", fmt::format("samples × chains = {} × {} exceeds {} kept draws", options.bayesSamples,
-                                        options.bayesChains, kMaxBayesDraws));
-  if (learner.find("uniform_epsilon") != nullptr) {
-    double epsilon = 0.0;
-    learner.read("uniform_epsilon", epsilon);
-    if (!(epsilon > 0.0 && epsilon < 1.0)) learner.fail("uniform_epsilon", fmt::format("{} is not in (0, 1)", epsilon));
-    config.uniformEpsilon = epsilon;
-  }
+  readOptions(learner, *options.learner, config.learner);
+  // The Bayesian chains keep samples × chains draws in all: at most kMaxBayesDraws (learning/BayesianLearner.hpp).
+  const LearnerOptions& chain = config.learner;
+  if (static_cast<long long>(chain.bayesSamples) * chain.bayesChains > kMaxBayesDraws)
+    learner.fail("samples", fmt::format("samples × chains = {} × {} exceeds {} kept draws", chain.bayesSamples,
+                                        chain.bayesChains, kMaxBayesDraws));
 
   const Section evaluation(top.table("evaluation"), "evaluation", src, {"start", "worst_case_ties", "single_flips"});
   evaluation.readChoice("start", config.evaluation.start, kRegretStartNames);
@@ -162,8 +114,9 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
   return config;
 }
 
-CellConfig parseCellConfig(std::string_view text, std::string_view source, const std::filesystem::path& folder) {
-  return parseCellConfigTable(config::parseToml(text, source), std::string(source), false, folder);
+CellConfig parseCellConfig(std::string_view text, std::string_view source, const std::filesystem::path& folder,
+                           const CellOptionLists& options) {
+  return parseCellConfigTable(config::parseToml(text, source), std::string(source), false, folder, options);
 }
 
 CellConfig readCellConfig(const std::filesystem::path& path) {

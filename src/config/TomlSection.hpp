@@ -94,6 +94,19 @@ class Section {
     out = *value;
   }
 
+  /// How errors name a TOML value's type: "a string", "an integer", "a floating-point number", "a boolean", ...
+  static std::string typeName(const toml::node& node) {
+    switch (node.type()) {
+      case toml::node_type::string: return "a string";
+      case toml::node_type::integer: return "an integer";
+      case toml::node_type::floating_point: return "a floating-point number";
+      case toml::node_type::boolean: return "a boolean";
+      case toml::node_type::array: return "an array";
+      case toml::node_type::table: return "a table";
+      default: return "a date or time";
+    }
+  }
+
   /// A string naming one entry of an enum's name table (core/EnumNames.hpp); absent: `out` is kept.
   template <typename Enum, std::size_t N>
   void readChoice(const std::string& key, Enum& out, const std::array<EnumName<Enum>, N>& names) const {
@@ -110,18 +123,6 @@ class Section {
   }
 
  private:
-  static std::string typeName(const toml::node& node) {
-    switch (node.type()) {
-      case toml::node_type::string: return "a string";
-      case toml::node_type::integer: return "an integer";
-      case toml::node_type::floating_point: return "a floating-point number";
-      case toml::node_type::boolean: return "a boolean";
-      case toml::node_type::array: return "an array";
-      case toml::node_type::table: return "a table";
-      default: return "a date or time";
-    }
-  }
-
   const toml::table* table_;
   std::string name_;
   std::string source_;

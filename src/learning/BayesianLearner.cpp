@@ -232,7 +232,40 @@ LearnerResult learnBayesian(const LearnerInput& input, const LearnerOptions& opt
 
 namespace {
 
-constexpr std::array<std::string_view, 5> kBayesianKeys{"beta", "mistake_rate", "samples", "burn_in", "chains"};
+/// The chain settings are bounded so that a config cannot ask for unbounded memory; samples × chains ≤ kMaxBayesDraws
+/// is checked beside (config/CellConfig.cpp, and learnBayesian).
+constexpr std::array<LearnerOption, 5> kBayesianOptions{{
+    {.name = "beta",
+     .field = &LearnerOptions::bayesBeta,
+     .doc = "the rationality assumed of a teacher whose reward has ‖w‖₂ = 1",
+     .min = exclusive(0.0),
+     .max = inclusive(kMaxBayesBeta),
+     .echo = OptionEcho::Always},
+    {.name = "mistake_rate",
+     .field = &LearnerOptions::bayesMistakeRate,
+     .doc = "ε, the chance that an answer is a uniform mistake (B-Pref's mistake teacher)",
+     .min = inclusive(0.0),
+     .max = exclusive(1.0),
+     .echo = OptionEcho::Always},
+    {.name = "samples",
+     .field = &LearnerOptions::bayesSamples,
+     .doc = "kept steps per chain; the draws kept in all, samples × chains, have the same upper bound",
+     .min = inclusive(1.0),
+     .max = inclusive(static_cast<double>(kMaxBayesDraws)),
+     .echo = OptionEcho::Always},
+    {.name = "burn_in",
+     .field = &LearnerOptions::bayesBurnIn,
+     .doc = "burn-in steps per chain",
+     .min = inclusive(0.0),
+     .max = inclusive(static_cast<double>(kMaxBayesDraws)),
+     .echo = OptionEcho::Always},
+    {.name = "chains",
+     .field = &LearnerOptions::bayesChains,
+     .doc = "Metropolis chains, run in parallel (the same samples at any thread count)",
+     .min = inclusive(1.0),
+     .max = inclusive(kMaxBayesChains),
+     .echo = OptionEcho::Always},
+}};
 
 LearnerResult bayesianFromInput(const LearnerInput& input, LpSolver& /*solver*/, const LearnerOptions& options) {
   return learnBayesian(input, options);
@@ -241,10 +274,11 @@ LearnerResult bayesianFromInput(const LearnerInput& input, LpSolver& /*solver*/,
 }  // namespace
 
 LearnerEntry bayesianLearner() {
-  LearnerEntry entry{"bayesian", "posterior mean direction under a Boltzmann teacher, by Metropolis on the sphere",
-                     /*irredundantRows=*/false, kBayesianKeys, &bayesianFromInput};
-  entry.atomRows = true;
-  return entry;
+  return {.name = "bayesian",
+          .description = "posterior mean direction under a Boltzmann teacher, by Metropolis on the sphere",
+          .atomRows = true,
+          .options = kBayesianOptions,
+          .learn = &bayesianFromInput};
 }
 
 }  // namespace hscot

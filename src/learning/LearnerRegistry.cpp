@@ -6,6 +6,8 @@
 #include "hscot/learning/SoftMarginLearner.hpp"
 
 #include <array>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace hscot {
@@ -14,6 +16,23 @@ namespace {
 /// The learners, the default first (each entry is defined in its learner's source file).
 constexpr std::array kLearners{&maxMarginLearner, &softMarginLearner, &bayesianLearner, &referenceMeanMarginLearner,
                                &referenceMaximinLearner};
+
+/// Every learner once, in the order their options are collected: the order of the config echo, which result files
+/// record and config_hash hashes. The echo has always begun with the reference objectives' options, so they come
+/// first; a new learner goes at the end.
+constexpr std::array<std::string_view, kLearners.size()> kOptionOrder{
+    "reference-mean-margin", "reference-maximin", "max-margin", "soft-margin", "bayesian"};
+
+OptionList<LearnerOptions> collectLearnerOptions() {
+  std::vector<OptionOwner<LearnerOptions>> owners;
+  for (const std::string_view name : kOptionOrder) {
+    const LearnerEntry& learner = learnerNamed(name);
+    for (const OptionOwner<LearnerOptions>& earlier : owners)
+      if (earlier.name == name) throw std::logic_error("kOptionOrder lists " + std::string(name) + " twice");
+    owners.push_back({learner.name, learner.options});
+  }
+  return collectOptions<LearnerOptions>(owners);
+}
 
 }  // namespace
 
@@ -31,5 +50,10 @@ const LearnerEntry& learnerNamed(std::string_view name) {
 }
 
 std::string learnerNames() { return joinNames(learnerRegistry()); }
+
+const OptionList<LearnerOptions>& learnerOptions() {
+  static const OptionList<LearnerOptions> options = collectLearnerOptions();
+  return options;
+}
 
 }  // namespace hscot

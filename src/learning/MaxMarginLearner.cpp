@@ -235,8 +235,6 @@ LearnerResult learnReward(const Matrix& rows, LpSolver& solver, const LearnerOpt
 
 namespace {
 
-constexpr std::array<std::string_view, 2> kReferenceKeys{"epsilon", "zero_on_failure"};
-
 template <LearnerObjective Objective>
 LearnerResult learnWith(const LearnerInput& input, LpSolver& solver, const LearnerOptions& options) {
   LearnerOptions chosen = options;
@@ -244,25 +242,59 @@ LearnerResult learnWith(const LearnerInput& input, LpSolver& solver, const Learn
   return learnReward(input.rows, solver, chosen);
 }
 
-constexpr std::array<std::string_view, 1> kMaxMarginKeys{"unique"};
+/// The reference objectives' options (both read the same ones).
+constexpr std::array<LearnerOption, 3> kReferenceOptions{{
+    {.name = "epsilon",
+     .field = &LearnerOptions::referenceEpsilon,
+     .doc = "ε of the two reference objectives",
+     .min = exclusive(0.0),
+     .max = exclusive(1.0),
+     .echo = OptionEcho::Always},
+    {.name = "uniform_epsilon",
+     .field = &LearnerOptions::uniformEpsilon,
+     .doc = "ε of the reference objectives for the uniform baseline only (the authors' GridWorld baseline: 1e-3, "
+            "§12.3); unset = the same learner for every method",
+     .min = exclusive(0.0),
+     .max = exclusive(1.0),
+     .echo = OptionEcho::Always,
+     .keyword = false},
+    {.name = "zero_on_failure",
+     .field = &LearnerOptions::referenceZeroOnFailure,
+     .doc = "the authors' rule: a failed reference LP gives ŵ = 0 (for reproducing their figures only)",
+     .echo = OptionEcho::Always},
+}};
+
+constexpr std::array<LearnerOption, 1> kMaxMarginOptions{{
+    {.name = "unique",
+     .field = &LearnerOptions::uniqueOptimum,
+     .doc = "ŵ is the centre of the optimal face (the same whatever the LP backend), not the backend's vertex",
+     .echo = OptionEcho::Always},
+}};
 
 }  // namespace
 
 LearnerEntry maxMarginLearner() {
-  return {toString(LearnerObjective::MaxMargin),
-          "the paper's max-margin LP (ŵ the centre of its optimal face), with the zero-margin and soft-margin chain",
-          /*irredundantRows=*/false, kMaxMarginKeys, &learnWith<LearnerObjective::MaxMargin>};
+  return {.name = toString(LearnerObjective::MaxMargin),
+          .description = "the paper's max-margin LP (ŵ the centre of its optimal face), with the zero-margin and "
+                         "soft-margin chain",
+          .options = kMaxMarginOptions,
+          .learn = &learnWith<LearnerObjective::MaxMargin>};
 }
 
 LearnerEntry referenceMeanMarginLearner() {
-  return {toString(LearnerObjective::ReferenceMeanMargin),
-          "the authors' GridWorld LP: mean margin subject to every margin ≥ ε", /*irredundantRows=*/true,
-          kReferenceKeys, &learnWith<LearnerObjective::ReferenceMeanMargin>};
+  return {.name = toString(LearnerObjective::ReferenceMeanMargin),
+          .description = "the authors' GridWorld LP: mean margin subject to every margin ≥ ε",
+          .irredundantRows = true,
+          .options = kReferenceOptions,
+          .learn = &learnWith<LearnerObjective::ReferenceMeanMargin>};
 }
 
 LearnerEntry referenceMaximinLearner() {
-  return {toString(LearnerObjective::ReferenceMaximin), "the authors' LavaWorld LP: max-min margin m with m ≥ ε",
-          /*irredundantRows=*/true, kReferenceKeys, &learnWith<LearnerObjective::ReferenceMaximin>};
+  return {.name = toString(LearnerObjective::ReferenceMaximin),
+          .description = "the authors' LavaWorld LP: max-min margin m with m ≥ ε",
+          .irredundantRows = true,
+          .options = kReferenceOptions,
+          .learn = &learnWith<LearnerObjective::ReferenceMaximin>};
 }
 
 }  // namespace hscot

@@ -42,7 +42,15 @@ LearnerResult learnSoftMargin(const Matrix& rows, LpSolver& solver, const Learne
 
 namespace {
 
-constexpr std::array<std::string_view, 1> kSoftMarginKeys{"penalty"};
+constexpr std::array<LearnerOption, 1> kSoftMarginOptions{{
+    {.name = "penalty",
+     .field = &LearnerOptions::softMarginPenalty,
+     .doc = "C: at most a fraction 1/C of the rows lies inside the margin",
+     .min = inclusive(1.0),
+     .max = inclusive(1e12),
+     .note = "at most a fraction 1/penalty of the rows lies inside the margin",
+     .echo = OptionEcho::Always},
+}};
 
 LearnerResult softMarginFromInput(const LearnerInput& input, LpSolver& solver, const LearnerOptions& options) {
   return learnSoftMargin(input.rows, solver, options);
@@ -51,8 +59,10 @@ LearnerResult softMarginFromInput(const LearnerInput& input, LpSolver& solver, c
 }  // namespace
 
 LearnerEntry softMarginLearner() {
-  return {"soft-margin", "an LP with slack: at most a fraction 1/penalty of the rows inside the margin",
-          /*irredundantRows=*/false, kSoftMarginKeys, &softMarginFromInput};
+  return {.name = "soft-margin",
+          .description = "an LP with slack: at most a fraction 1/penalty of the rows inside the margin",
+          .options = kSoftMarginOptions,
+          .learn = &softMarginFromInput};
 }
 
 }  // namespace hscot

@@ -206,23 +206,23 @@ Json summaryJson(const MethodSummary& s) {
 
 }  // namespace
 
-Json cellConfigJson(const CellConfig& config) {
+Json cellConfigJson(const CellConfig& config, const CellOptionLists& options) {
   Json echo;
   echo["family"] = familyName(config.base);
   echo["environment"] = familyRecordJson(config.base);
   echo["settings"] = feedbackSettingsJson(config.base);
-  const Json tables = cellTablesJson(config);  // teaching, learner, evaluation
+  const Json tables = cellTablesJson(config, options);  // teaching, learner, evaluation
   for (const auto& [table, value] : tables.items()) echo[table] = value;
   return echo;
 }
 
-std::string cellConfigHash(const CellConfig& config) {
+std::string cellConfigHash(const CellConfig& config, const CellOptionLists& options) {
   // FNV-1a (64 bit) of the version, the layout of the result file, the cell, the seed and the config echo: any change
   // of a setting, of hscot or of the file's layout changes it, so a resumed folder never mixes layouts. Layout 2:
   // trajectories stored once per cell (the "trajectories" list).
   constexpr int kResultLayout = 2;
   return contentDigest(fmt::format("{}\nlayout {}\n{}\n{}\n{}", HSCOT_VERSION, kResultLayout, cellName(config),
-                                   config.base.seed, cellConfigJson(config).dump()));
+                                   config.base.seed, cellConfigJson(config, options).dump()));
 }
 
 Json toJson(const CellResult& result, const CellResultJsonOptions& options) {

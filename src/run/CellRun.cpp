@@ -39,7 +39,7 @@ struct CellContext {
   int dimension;
   const LearnerEntry& learner;
   KeySign keySign;  ///< constraints.merge_opposite_rows
-  int coverMultiplicity;  ///< k of hscot-kfold: teaching.cover_multiplicity, or the rule for expected_mistake_rate
+  TeacherOptions teaching;  ///< the [teaching] options, k chosen (cover_multiplicity, or from expected_mistake_rate)
 };
 
 /// The rows the learner sees: D's rows deduplicated, and for a learner that asks for it their non-redundant subset.
@@ -181,9 +181,14 @@ MethodRun runTeacher(const TeacherEntry& teacher, const CellContext& cell, std::
     return evaluateRegrets(cell.family, cell.solved, cell.split.heldOut, learned.weights, cell.config.evaluation, threads)
         .meanRegret;
   };
-  TeacherOutput taught = teacher.teach(TeacherInput{cell.candidates, cell.universe, solver, cell.config.base.seed, trial,
-                                                    atomCount, teacher.oracle ? &heldOutRegret : nullptr,
-                                                    cell.coverMultiplicity, cell.config.supportDegrees});
+  TeacherOutput taught = teacher.teach(TeacherInput{.candidates = cell.candidates,
+                                                    .universe = cell.universe,
+                                                    .solver = solver,
+                                                    .seed = cell.config.base.seed,
+                                                    .trial = trial,
+                                                    .atomCount = atomCount,
+                                                    .heldOutRegret = teacher.oracle ? &heldOutRegret : nullptr,
+                                                    .options = cell.teaching});
   run.teaching = std::move(taught.teaching);
   run.teacherFacts = std::move(taught.facts);
   run.teacherLps = taught.lpsSolved;
@@ -197,9 +202,9 @@ std::vector<MethodRun> runsOf(const TeacherEntry& teacher, const CellContext& ce
                               LpSolver& solver, unsigned threads) {
   LearnerOptions learner = cell.config.learner;
   // learner.uniform_epsilon: ε of the reference objectives for the uniform baseline only (the reference profile).
-  if (teacher.name == "uniform" && cell.config.uniformEpsilon) learner.referenceEpsilon = *cell.config.uniformEpsilon;
+  if (teacher.name == "uniform" && learner.uniformEpsilon) learner.referenceEpsilon = *learner.uniformEpsilon;
   if (!teacher.repeated) return {runTeacher(teacher, cell, 0, atomCount, learner, solver, threads)};
-  std::vector<MethodRun> runs(static_cast<std::size_t>(cell.config.uniformTrials));
+  std::vector<MethodRun> runs(static_cast<std::size_t>(cell.teaching.uniformTrials));
   parallelFor(runs.size(), threads, [&](std::size_t t) {
     const auto trialSolver = makeDefaultLpSolver();
     runs[t] = runTeacher(teacher, cell, t, atomCount, learner, *trialSolver, 1);
@@ -251,11 +256,11 @@ CellResult runCell(const CellConfig& config) {
   result.universe = buildConstraintUniverse(result.candidates, d, *solver, keySign);
   result.seconds.universe = secondsSince(start);
 
-  const int multiplicity = config.expectedMistakeRate
-                               ? coverMultiplicityFor(*config.expectedMistakeRate, result.universe.size())
-                               : config.coverMultiplicity;
+  TeacherOptions teaching = config.teaching;
+  if (teaching.expectedMistakeRate)
+    teaching.coverMultiplicity = coverMultiplicityFor(*teaching.expectedMistakeRate, result.universe.size());
   const CellContext cell{config,          result.family, solved,  result.split, result.candidates, result.universe,
-                         d,               learnerNamed(config.learnerName), keySign, multiplicity};
+                         d,               learnerNamed(config.learnerName), keySign, teaching};
   // A teacher sized by another (uniform draws as many atoms as HSCOT chose) needs that one's runs: a listed size
   // reference runs first, whatever its place in the list (the LP solver's warm starts make the order part of the
   // result); each teacher runs once.

@@ -71,8 +71,10 @@ HscotResult teachHscot(const CandidateAtoms& candidates, const ConstraintUnivers
 }
 
 TeacherEntry hscotTeacher() {
-  return {"hscot", "HSCOT", "HSCOT, exact coverage: greedy environment cover, then atom cover (the paper's)",
-          /*repeated=*/false, /*sizedBy=*/"", [](const TeacherInput& in) {
+  return {.name = "hscot",
+          .label = "HSCOT",
+          .description = "HSCOT, exact coverage: greedy environment cover, then atom cover (the paper's)",
+          .teach = [](const TeacherInput& in) {
             TeacherOutput out;
             out.teaching = teachHscot(in.candidates, in.universe).teaching;
             return out;

@@ -392,9 +392,10 @@ ImplicationHscotResult teachHscotByImplication(const CandidateAtoms& candidates,
 }
 
 TeacherEntry implicationHscotTeacher() {
-  return {"hscot-implication", "HSCOT (implication)",
-          "HSCOT with implication coverage and reverse-delete pruning (beyond the paper)", /*repeated=*/false,
-          /*sizedBy=*/"", [](const TeacherInput& in) {
+  return {.name = "hscot-implication",
+          .label = "HSCOT (implication)",
+          .description = "HSCOT with implication coverage and reverse-delete pruning (beyond the paper)",
+          .teach = [](const TeacherInput& in) {
             const ImplicationHscotResult result = teachHscotByImplication(in.candidates, in.universe, in.solver);
             TeacherOutput out;
             out.teaching = result.teaching;

@@ -6,6 +6,7 @@
 #include "hscot/teaching/TeacherRegistry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -96,16 +97,48 @@ int coverMultiplicityFor(double mistakeRate, std::size_t elements, double risk) 
                kMaxCoverMultiplicity, elements, risk, mistakeRate);
 }
 
+namespace {
+
+/// k and θ. expected_mistake_rate chooses k instead of cover_multiplicity (a config sets one of them: checked beside,
+/// config/CellConfig.cpp); the cell turns it into k by coverMultiplicityFor once |U| is known.
+constexpr std::array<TeacherOption, 3> kKFoldOptions{{
+    {.name = "cover_multiplicity",
+     .field = &TeacherOptions::coverMultiplicity,
+     .doc = "k: every element of U covered by k distinct atoms (docs/teaching.md)",
+     .min = inclusive(1.0),
+     .max = inclusive(kMaxCoverMultiplicity),
+     .echo = OptionEcho::Always},
+    {.name = "support_degrees",
+     .field = &TeacherOptions::supportDegrees,
+     .doc = "an atom also attests the elements of U within this angle of ± its rows (0: only the elements it produces)",
+     .min = inclusive(0.0),
+     .max = exclusive(90.0),
+     .note = "an angle in degrees",
+     .echo = OptionEcho::Always},
+    {.name = "expected_mistake_rate",
+     .field = &TeacherOptions::expectedMistakeRate,
+     .doc = "instead of k: the expected rate p of wrong answers; the cell takes the smallest odd k with "
+            "|U|·P(Bin(k, p) ≥ ⌈k/2⌉) ≤ 0.05",
+     .min = inclusive(0.0),
+     .max = exclusive(0.5),
+     .note = "a majority of answers right",
+     .echo = OptionEcho::Always},
+}};
+
+}  // namespace
+
 TeacherEntry kFoldHscotTeacher() {
-  return {"hscot-kfold", "HSCOT k-fold",
-          "HSCOT with every element of U covered by k distinct atoms (teaching.cover_multiplicity)",
-          /*repeated=*/false, /*sizedBy=*/"", [](const TeacherInput& in) {
-            const KFoldHscotResult taught =
-                teachKFoldHscot(in.candidates, in.universe, in.coverMultiplicity, in.supportDegrees);
+  return {.name = "hscot-kfold",
+          .label = "HSCOT k-fold",
+          .description = "HSCOT with every element of U covered by k distinct atoms (teaching.cover_multiplicity)",
+          .options = kKFoldOptions,
+          .teach = [](const TeacherInput& in) {
+            const KFoldHscotResult taught = teachKFoldHscot(in.candidates, in.universe, in.options.coverMultiplicity,
+                                                            in.options.supportDegrees);
             TeacherOutput out;
             out.teaching = taught.teaching;
             out.facts["cover_multiplicity"] = taught.multiplicity;
-            out.facts["support_degrees"] = in.supportDegrees;
+            out.facts["support_degrees"] = in.options.supportDegrees;
             out.facts["short_elements"] = taught.shortElements;
             out.facts["missing_covers"] = taught.missingCovers;
             return out;

@@ -39,9 +39,10 @@ TeachingSet teachLargestFirst(const CandidateAtoms& candidates, const Constraint
 }
 
 TeacherEntry largestFirstTeacher() {
-  return {"largest-first", "Largest-first",
-          "HSCOT's atom cover within the environments taken in decreasing |U_k| until U is covered",
-          /*repeated=*/false, /*sizedBy=*/"", [](const TeacherInput& in) {
+  return {.name = "largest-first",
+          .label = "Largest-first",
+          .description = "HSCOT's atom cover within the environments taken in decreasing |U_k| until U is covered",
+          .teach = [](const TeacherInput& in) {
             TeacherOutput out;
             out.teaching = teachLargestFirst(in.candidates, in.universe);
             out.facts["largest_first_environments"] = out.teaching.selectedEnvironments.size();

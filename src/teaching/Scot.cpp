@@ -120,20 +120,25 @@ TeacherOutput scotBest(const TeacherInput& in) {
 }  // namespace
 
 TeacherEntry scotBestTeacher() {
-  return {"scot-best", "Best single env. (oracle)",
-          "oracle: SCOT in every training environment, the one with the lowest held-out regret kept",
-          /*repeated=*/false, /*sizedBy=*/"", &scotBest, /*oracle=*/true};
+  return {.name = "scot-best",
+          .label = "Best single env. (oracle)",
+          .description = "oracle: SCOT in every training environment, the one with the lowest held-out regret kept",
+          .oracle = true,
+          .teach = &scotBest};
 }
 
 TeacherEntry scotLargestTeacher() {
-  return {"scot-largest", "SCOT (largest env.)",
-          "single-environment SCOT in the training environment with the largest U_k", /*repeated=*/false,
-          /*sizedBy=*/"", [](const TeacherInput& in) { return scotIn(in, largestUniverseEnvironment(in.universe)); }};
+  return {.name = "scot-largest",
+          .label = "SCOT (largest env.)",
+          .description = "single-environment SCOT in the training environment with the largest U_k",
+          .teach = [](const TeacherInput& in) { return scotIn(in, largestUniverseEnvironment(in.universe)); }};
 }
 
 TeacherEntry scotRandomTeacher() {
-  return {"scot-random", "SCOT (random env.)", "single-environment SCOT in a uniformly drawn training environment",
-          /*repeated=*/false, /*sizedBy=*/"", [](const TeacherInput& in) {
+  return {.name = "scot-random",
+          .label = "SCOT (random env.)",
+          .description = "single-environment SCOT in a uniformly drawn training environment",
+          .teach = [](const TeacherInput& in) {
             Rng rng = Rng(in.seed).child("scot-environment");
             return scotIn(in, randomTrainingEnvironment(in.candidates, rng));
           }};

@@ -37,6 +37,15 @@ const TeacherEntry& teacherNamed(std::string_view name) {
 
 std::string teacherNames() { return joinNames(teacherRegistry()); }
 
+const OptionList<TeacherOptions>& teacherOptions() {
+  static const OptionList<TeacherOptions> options = [] {
+    std::vector<OptionOwner<TeacherOptions>> owners;
+    for (const TeacherEntry& teacher : teacherRegistry()) owners.push_back({teacher.name, teacher.options});
+    return collectOptions<TeacherOptions>(owners);
+  }();
+  return options;
+}
+
 std::size_t teacherRank(std::string_view name) {
   const auto all = teacherRegistry();
   const TeacherEntry* entry = findNamed(all, name);

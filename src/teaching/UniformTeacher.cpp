@@ -4,6 +4,7 @@
 #include "hscot/teaching/TeacherRegistry.hpp"
 
 #include <algorithm>
+#include <array>
 
 namespace hscot {
 
@@ -24,9 +25,28 @@ TeachingSet teachUniform(const CandidateAtoms& candidates, std::size_t count, Rn
   return set;
 }
 
+namespace {
+
+/// The options of a repeated baseline (both uniform teachers).
+constexpr std::array<TeacherOption, 1> kRepeatedOptions{{
+    {.name = "uniform_trials",
+     .field = &TeacherOptions::uniformTrials,
+     .doc = "R, the trials of a repeated baseline (trial t of `uniform`: stream `uniform/t`)",
+     .min = inclusive(1.0),
+     .max = inclusive(1'000'000.0),
+     .echo = OptionEcho::Always},
+}};
+
+}  // namespace
+
 TeacherEntry uniformTeacher() {
-  return {"uniform", "Uniform", "as many atoms as HSCOT chose, uniformly from every training environment, R trials",
-          /*repeated=*/true, /*sizedBy=*/"hscot", [](const TeacherInput& in) {
+  return {.name = "uniform",
+          .label = "Uniform",
+          .description = "as many atoms as HSCOT chose, uniformly from every training environment, R trials",
+          .repeated = true,
+          .sizedBy = "hscot",
+          .options = kRepeatedOptions,
+          .teach = [](const TeacherInput& in) {
             Rng rng = Rng(in.seed).child("uniform", {static_cast<std::uint64_t>(in.trial)});
             TeacherOutput out;
             out.teaching = teachUniform(in.candidates, in.atomCount, rng);
@@ -35,8 +55,13 @@ TeacherEntry uniformTeacher() {
 }
 
 TeacherEntry uniformKFoldTeacher() {
-  return {"uniform-kfold", "Uniform (k-fold size)", "as many atoms as k-fold HSCOT chose, uniformly, R trials",
-          /*repeated=*/true, /*sizedBy=*/"hscot-kfold", [](const TeacherInput& in) {
+  return {.name = "uniform-kfold",
+          .label = "Uniform (k-fold size)",
+          .description = "as many atoms as k-fold HSCOT chose, uniformly, R trials",
+          .repeated = true,
+          .sizedBy = "hscot-kfold",
+          .options = kRepeatedOptions,
+          .teach = [](const TeacherInput& in) {
             Rng rng = Rng(in.seed).child("uniform-kfold", {static_cast<std::uint64_t>(in.trial)});
             TeacherOutput out;
             out.teaching = teachUniform(in.candidates, in.atomCount, rng);

@@ -32,7 +32,7 @@ TEST(CellConfig, DefaultIsThePapersGridWorldDemonstrationCell) {
   EXPECT_EQ(config.base.environments, 0);
   EXPECT_EQ(config.base.feedback.modalities, std::vector<Modality>{Modality::Demonstration});
   EXPECT_EQ(config.methods, (std::vector<std::string>{"hscot", "uniform"}));
-  EXPECT_EQ(config.uniformTrials, 10);
+  EXPECT_EQ(config.teaching.uniformTrials, 10);
   EXPECT_EQ(config.learnerName, "max-margin");
   EXPECT_EQ(config.evaluation.start, RegretStart::UniformNonTerminal);
 
@@ -45,7 +45,7 @@ TEST(CellConfig, DefaultIsThePapersGridWorldDemonstrationCell) {
   EXPECT_EQ(shipped.base.feedback.maxHorizon, config.base.feedback.maxHorizon);
   EXPECT_EQ(shipped.base.feedback.totalBudget, config.base.feedback.totalBudget);
   EXPECT_EQ(shipped.methods, config.methods);
-  EXPECT_EQ(shipped.uniformTrials, config.uniformTrials);
+  EXPECT_EQ(shipped.teaching.uniformTrials, config.teaching.uniformTrials);
   EXPECT_EQ(shipped.learnerName, config.learnerName);
   EXPECT_EQ(shipped.evaluation.start, config.evaluation.start);
 }
@@ -79,7 +79,7 @@ threads = 2
   EXPECT_EQ(config.base.heldoutFraction, 0.25);
   EXPECT_EQ(config.methods.size(), 5U);
   EXPECT_EQ(config.methods.front(), "scot-random");
-  EXPECT_EQ(config.uniformTrials, 3);
+  EXPECT_EQ(config.teaching.uniformTrials, 3);
   EXPECT_EQ(config.learnerName, "reference-maximin");
   EXPECT_EQ(config.learner.referenceEpsilon, 1e-4);
   EXPECT_TRUE(config.learner.referenceZeroOnFailure);
@@ -197,9 +197,9 @@ uniform_epsilon = 1e-3
   EXPECT_TRUE(config.base.feedback.requested(Modality::Demonstration));
   EXPECT_EQ(cellName(config), "gridworld-comparison");  // the setting stays the requested modalities
   EXPECT_EQ(config.base.feedback.estopReferenceBeta, 2.0);
-  ASSERT_TRUE(config.uniformEpsilon.has_value());
-  EXPECT_EQ(*config.uniformEpsilon, 1e-3);
-  EXPECT_FALSE(parseCellConfig("", "e.toml").uniformEpsilon.has_value());
+  ASSERT_TRUE(config.learner.uniformEpsilon.has_value());
+  EXPECT_EQ(*config.learner.uniformEpsilon, 1e-3);
+  EXPECT_FALSE(parseCellConfig("", "e.toml").learner.uniformEpsilon.has_value());
   EXPECT_NE(cellConfigError("[learner]\nuniform_epsilon = 2\n").find("learner.uniform_epsilon"), std::string::npos);
   EXPECT_NE(cellConfigError("[feedback.estop]\nreference_beta = inf\n").find("feedback.estop.reference_beta"),
             std::string::npos);

@@ -172,7 +172,7 @@ TEST(LearnerRegistry, EachEntryRunsItsObjectiveWhateverTheOptionsSay) {
   EXPECT_TRUE(learnerNamed("reference-mean-margin").irredundantRows);
   EXPECT_TRUE(learnerNamed("reference-maximin").irredundantRows);
   EXPECT_FALSE(learnerNamed("max-margin").irredundantRows);
-  EXPECT_EQ(learnerNamed("max-margin").keys.size(), 1U);
+  EXPECT_EQ(learnerNamed("max-margin").options.size(), 1U);
   EXPECT_TRUE(learnerNamed("bayesian").atomRows);
   EXPECT_EQ(findLearner("birl"), nullptr);
   try {

@@ -44,7 +44,7 @@ TEST(SoftMarginLearner, WithoutRoomToGiveUpItIsTheMaxMarginFit) {
   EXPECT_NEAR(soft.margin, 2.0 / 3.0, 1e-9);
   // Through the registry, with the key it reads.
   const LearnerEntry& entry = learnerNamed("soft-margin");
-  EXPECT_EQ(entry.keys.front(), "penalty");
+  EXPECT_EQ(entry.options.front().name, "penalty");
   EXPECT_NEAR(entry.learn(LearnerInput{rows, {}, 0, 1}, *clp, options).margin, 2.0 / 3.0, 1e-9);
 }
 

@@ -176,7 +176,7 @@ def test_noise_learners_from_python():
     b = hscot.learn_reward(rows, objective="bayesian", samples=200, burn_in=100, seed=3, threads=2)
     assert a.status == "posterior" and a.posterior["samples"] == 800
     assert list(a.weights) == list(b.weights) and a.posterior["seed"] == 3
-    with pytest.raises(hscot.HscotError, match="penalty is 0.5"):
+    with pytest.raises(hscot.HscotError, match=r"learn_reward: penalty: 0.5 is not in \[1, 1e\+12\]"):
         hscot.learn_reward(rows, objective="soft-margin", penalty=0.5)
-    with pytest.raises(hscot.HscotError, match="chains is 0"):
+    with pytest.raises(hscot.HscotError, match=r"learn_reward: chains: 0 is out of range \[1, 64\]"):
         hscot.learn_reward(rows, objective="bayesian", chains=0)

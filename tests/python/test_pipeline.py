@@ -94,7 +94,7 @@ def test_registries(pipeline):
     kfold, facts = hscot.teach("hscot-kfold", candidates, universe, cover_multiplicity=2)
     assert facts["cover_multiplicity"] == 2 and len(kfold) >= len(hscot_set)
     assert hscot.teach("hscot-kfold", candidates, universe, cover_multiplicity=1)[0].atoms == hscot_set.atoms
-    with pytest.raises(hscot.HscotError, match="cover_multiplicity is 0"):
+    with pytest.raises(hscot.HscotError, match=r"teach: cover_multiplicity: 0 is out of range \[1, 99\]"):
         hscot.teach("hscot-kfold", candidates, universe, cover_multiplicity=0)
     largest_first, facts = hscot.teach("largest-first", candidates, universe)
     assert largest_first.complete and facts["largest_first_environments"] >= 1

@@ -152,7 +152,7 @@ TEST(Sweep, ResumeSkipsFinishedCellsAndResultsEqualSingleCellRuns) {
   // A changed setting changes the hash: that cell is recomputed; a corrupt file is recomputed too.
   std::filesystem::remove(first.cells[0].file);
   writeFileAtomically(first.cells[1].file, "{\"truncated\": ");
-  sweep.cells[2].uniformTrials = 3;
+  sweep.cells[2].teaching.uniformTrials = 3;
   const SweepResult third = runSweep(sweep, options);
   EXPECT_EQ(third.computed, 3U);
   EXPECT_EQ(readTextFile(first.cells[3].file), resultOfCell);

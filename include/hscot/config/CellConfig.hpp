@@ -7,18 +7,19 @@
 //   [cell]        name = "" (derived: "<family>-<modality>+<modality>...")
 //   [environment] family, seed, count, heldout_fraction, name, true_reward, the family's parameters (FeedbackConfig)
 //   [feedback]    ...                                            (FeedbackConfig)
-//   [teaching]    methods = ["hscot", "uniform"] (teachers' names), uniform_trials = 10, cover_multiplicity = 3,
-//                 expected_mistake_rate (unset), support_degrees = 0
-//   [learner]     objective = "max-margin" (a learner's name), epsilon = 1e-6, uniform_epsilon (unset),
-//                 zero_on_failure = false, unique = true (max-margin), penalty = 4 (soft-margin), beta = 10,
-//                 mistake_rate = 0, samples = 1000, burn_in = 1000, chains = 4 (bayesian)
+//   [teaching]    methods = ["hscot", "uniform"] (teachers' names), and every teacher's options (teacherOptions():
+//                 uniform_trials, cover_multiplicity, support_degrees, expected_mistake_rate)
+//   [learner]     objective = "max-margin" (a learner's name), and every learner's options (learnerOptions():
+//                 epsilon, uniform_epsilon, zero_on_failure, unique, penalty, beta, mistake_rate, samples, ...)
 //   [evaluation]  start = "non-terminal" | "all-states" | "mdp-start", worst_case_ties = true, single_flips = false
 //   [constraints] merge_opposite_rows = false (true: the authors' canonical key, v and −v one row; reproduction only)
 //   [run]         threads = 0
 
 #include "hscot/config/FeedbackConfig.hpp"
+#include "hscot/core/OptionTable.hpp"
 #include "hscot/evaluation/Regret.hpp"
 #include "hscot/learning/MaxMarginLearner.hpp"
+#include "hscot/teaching/TeacherOptions.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -34,17 +35,9 @@ struct CellConfig {
   std::string name;  ///< empty: cellName() derives it
   FeedbackConfig base;
   std::vector<std::string> methods{"hscot", "uniform"};  ///< teachers by name (teaching/TeacherRegistry.hpp)
-  int uniformTrials = 10;  ///< R, the trials of a repeated teacher
-  int coverMultiplicity = 3;  ///< k of hscot-kfold (teaching.cover_multiplicity)
-  double supportDegrees = 0.0;  ///< θ of hscot-kfold (teaching.support_degrees): attested elements
-  /// teaching.expected_mistake_rate: when set, hscot-kfold takes k = coverMultiplicityFor(p, |U|) instead
-  /// (teaching/KFoldHscot.hpp).
-  std::optional<double> expectedMistakeRate;
+  TeacherOptions teaching;  ///< the rest of [teaching]: the teachers' options
   std::string learnerName = "max-margin";  ///< learner.objective, by name (learning/LearnerRegistry.hpp)
-  LearnerOptions learner;  ///< the learner's options (its `objective` is set from learnerName when it runs)
-  /// ε of the reference objectives for the uniform baseline only: the authors' GridWorld baseline hard-codes 1e-3
-  /// (docs/reference-behaviour.md §8.2, §12.3; reference profile). Unset: the same learner as every other method.
-  std::optional<double> uniformEpsilon;
+  LearnerOptions learner;  ///< the rest of [learner] (its `objective` is set from learnerName when it runs)
   RegretOptions evaluation;
   /// evaluation.single_flips: for every run, relearn with each atom's answer flipped in turn and report how many of
   /// D's atoms a single wrong answer makes the learned reward depend on (run/SingleFlips.hpp).
@@ -55,9 +48,22 @@ struct CellConfig {
   bool mergeOppositeRows = false;
 };
 
-/// The [teaching], [learner], [evaluation] and [constraints] tables as JSON, with the reader's key names
-/// (uniform_epsilon: null when unset): {"teaching": {...}, "learner": {...}, "evaluation": {...}, "constraints": {...}}.
-[[nodiscard]] nlohmann::ordered_json cellTablesJson(const CellConfig& config);
+/// The options the [teaching] and [learner] tables hold besides "methods" and "objective": every teacher's and every
+/// learner's (registryOptionLists()). A test passes lists with an option added, to see that a config which does not
+/// set it reads, echoes and hashes as before (the echo rule, core/OptionTable.hpp).
+struct CellOptionLists {
+  const OptionList<TeacherOptions>* teaching = nullptr;
+  const OptionList<LearnerOptions>* learner = nullptr;
+};
+
+/// teacherOptions() and learnerOptions().
+[[nodiscard]] CellOptionLists registryOptionLists();
+
+/// The [teaching], [learner], [evaluation] and [constraints] tables as JSON, with the reader's key names:
+/// {"teaching": {...}, "learner": {...}, "evaluation": {...}, "constraints": {...}}. The options of the first two
+/// follow the echo rule of core/OptionTable.hpp (an unset optional one, e.g. uniform_epsilon, is null).
+[[nodiscard]] nlohmann::ordered_json cellTablesJson(const CellConfig& config,
+                                                    const CellOptionLists& options = registryOptionLists());
 
 /// The configured name, or "<family>-<modalities joined by '+'>" (e.g. "gridworld-demonstration").
 [[nodiscard]] std::string cellName(const CellConfig& config);
@@ -65,7 +71,8 @@ struct CellConfig {
 /// Parses TOML text; `source` names it in error messages, `folder` resolves relative environment.paths (empty: the
 /// working directory). Throws std::invalid_argument.
 [[nodiscard]] CellConfig parseCellConfig(std::string_view text, std::string_view source,
-                                         const std::filesystem::path& folder = {});
+                                         const std::filesystem::path& folder = {},
+                                         const CellOptionLists& options = registryOptionLists());
 /// Reads and parses a file. Throws std::invalid_argument naming the file.
 [[nodiscard]] CellConfig readCellConfig(const std::filesystem::path& path);
 

@@ -10,11 +10,14 @@
 //   atomRows         it sees every row of every atom as the teacher gave it (not normalised, not deduplicated: a
 //                    likelihood counts a repeated answer twice and reads return gaps), with each row's source
 //                    (LearnerInput::sources); irredundantRows is then ignored
-//   keys             the [learner] keys besides "objective" it reads (a config that sets another is still valid: the
-//                    key is recorded, and documented as ignored by this learner)
-// Adding a learner is its own files (learning/<Name>.hpp/.cpp, defining its entry) plus one line in kLearners
-// (src/learning/LearnerRegistry.cpp).
+//   options          its table: the [learner] options besides "objective" it reads (core/OptionTable.hpp), each
+//                    declared once, with its bounds and doc. A config may set any learner's option (it is recorded,
+//                    and documented as read by the learners that declare it).
+// Entries are written with designated initialisers (.name = ..., .learn = ...), so a field added here never shifts
+// another. Adding a learner is its own files (learning/<Name>.hpp/.cpp, defining its entry and its table) plus one
+// line in kLearners and one in kOptionOrder (src/learning/LearnerRegistry.cpp).
 
+#include "hscot/core/OptionTable.hpp"
 #include "hscot/core/Types.hpp"
 #include "hscot/feedback/Modality.hpp"
 #include "hscot/learning/MaxMarginLearner.hpp"
@@ -42,13 +45,16 @@ struct LearnerInput {
   unsigned threads = 1;                        ///< a learner may use this many; its result must not depend on it
 };
 
+/// An option of the [learner] table (LearnerOptions holds its value).
+using LearnerOption = OptionSpec<LearnerOptions>;
+
 struct LearnerEntry {
-  std::string_view name;         ///< e.g. "max-margin"
-  std::string_view description;  ///< one line
+  std::string_view name{};         ///< e.g. "max-margin"
+  std::string_view description{};  ///< one line
   bool irredundantRows = false;
-  std::span<const std::string_view> keys;
-  LearnerResult (*learn)(const LearnerInput& input, LpSolver& solver, const LearnerOptions& options) = nullptr;
   bool atomRows = false;
+  std::span<const LearnerOption> options{};
+  LearnerResult (*learn)(const LearnerInput& input, LpSolver& solver, const LearnerOptions& options) = nullptr;
 };
 
 /// Every learner, the default ("max-margin") first.
@@ -62,5 +68,10 @@ struct LearnerEntry {
 
 /// "max-margin, ...": the names, for error messages.
 [[nodiscard]] std::string learnerNames();
+
+/// Every learner's options, each once, with the learners that read it: the [learner] table's keys besides
+/// "objective", in the order of its echo (cellTablesJson) and its docs. Throws std::logic_error, the first time, when
+/// two learners declare one name differently.
+[[nodiscard]] const OptionList<LearnerOptions>& learnerOptions();
 
 }  // namespace hscot

@@ -119,6 +119,10 @@ struct LearnerOptions {
   int bayesSamples = 1'000;
   int bayesBurnIn = 1'000;
   int bayesChains = 4;
+  /// ε of the reference objectives for a cell's uniform baseline only (learner.uniform_epsilon; the authors'
+  /// GridWorld baseline hard-codes 1e-3: docs/reference-behaviour.md §8.2, §12.3). Unset: the same learner for every
+  /// method. No learner reads it: the cell runner sets referenceEpsilon from it for that teacher.
+  std::optional<double> uniformEpsilon{};
 };
 
 enum class LearnerStatus {

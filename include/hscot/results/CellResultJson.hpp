@@ -36,12 +36,14 @@ struct CellResultJsonOptions {
 [[nodiscard]] nlohmann::ordered_json toJson(const CellResult& result, const CellResultJsonOptions& options = {});
 
 /// The config as recorded in the result file: family, seed-independent settings, methods, learner, evaluation.
-/// (The seed is recorded beside it.)
-[[nodiscard]] nlohmann::ordered_json cellConfigJson(const CellConfig& config);
+/// (The seed is recorded beside it.) `options`: as for cellTablesJson (config/CellConfig.hpp).
+[[nodiscard]] nlohmann::ordered_json cellConfigJson(const CellConfig& config,
+                                                    const CellOptionLists& options = registryOptionLists());
 
 /// A hash of the hscot version, the cell name, the seed and cellConfigJson: a result file whose "config_hash"
 /// equals it was computed from this config (a sweep skips such cells when resumed).
-[[nodiscard]] std::string cellConfigHash(const CellConfig& config);
+[[nodiscard]] std::string cellConfigHash(const CellConfig& config,
+                                         const CellOptionLists& options = registryOptionLists());
 
 /// The pieces of a method run's record, shared with other result files (queries/AnswerImport.hpp): regrets per
 /// environment and their means; the blind-spot summary; the learner's status, ŵ, margin and posterior.

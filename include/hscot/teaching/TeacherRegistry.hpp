@@ -10,12 +10,16 @@
 //              (TeacherInput::heldOutRegret), e.g. the best single environment
 //   teach      the teacher itself; `facts` are its own result fields, written into its run's JSON (after
 //              "uncovered_elements"), e.g. SCOT's environment
-// Adding a teacher is its own files (teaching/<Name>.hpp/.cpp, defining its entry) plus one line in kTeachers
+//   options    its table: the [teaching] options besides "methods" it reads (teaching/TeacherOptions.hpp,
+//              core/OptionTable.hpp), each declared once, with its bounds and doc
+// Entries are written with designated initialisers (.name = ..., .teach = ...), so a field added here never shifts
+// another. Adding a teacher is its own files (teaching/<Name>.hpp/.cpp, defining its entry) plus one line in kTeachers
 // (src/teaching/TeacherRegistry.cpp); docs/development.md walks through an example.
 
 #include "hscot/constraints/Universe.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"
 #include "hscot/lp/LpSolver.hpp"
+#include "hscot/teaching/TeacherOptions.hpp"
 #include "hscot/teaching/TeachingSet.hpp"
 
 #include <nlohmann/json.hpp>
@@ -42,8 +46,8 @@ struct TeacherInput {
   std::size_t trial = 0;        ///< repeated teachers: the trial, 0 ≤ trial < uniform_trials
   std::size_t atomCount = 0;    ///< teachers with sizedBy: |D| of that teacher
   const HeldOutRegretOracle* heldOutRegret = nullptr;  ///< set for teachers with `oracle`
-  int coverMultiplicity = 1;    ///< k of a k-fold cover (teaching.cover_multiplicity, or from expected_mistake_rate)
-  double supportDegrees = 0.0;  ///< θ of a k-fold cover: an atom attests the elements within θ of ±its rows
+  /// The [teaching] options, coverMultiplicity already chosen (a cell takes it from expectedMistakeRate when set).
+  TeacherOptions options{};
 };
 
 struct TeacherOutput {
@@ -53,13 +57,14 @@ struct TeacherOutput {
 };
 
 struct TeacherEntry {
-  std::string_view name;         ///< in configs and result files, e.g. "hscot"
-  std::string_view label;        ///< in reports and figures, e.g. "HSCOT"
-  std::string_view description;  ///< one line, for docs and error messages
+  std::string_view name{};         ///< in configs and result files, e.g. "hscot"
+  std::string_view label{};        ///< in reports and figures, e.g. "HSCOT"
+  std::string_view description{};  ///< one line, for docs and error messages
   bool repeated = false;
-  std::string_view sizedBy;      ///< empty: none
+  std::string_view sizedBy{};      ///< empty: none
+  bool oracle = false;             ///< it consults TeacherInput::heldOutRegret (a baseline, not a teacher)
+  std::span<const TeacherOption> options{};
   TeacherOutput (*teach)(const TeacherInput& input) = nullptr;
-  bool oracle = false;           ///< it consults TeacherInput::heldOutRegret (a baseline, not a teacher)
 };
 
 /// Every teacher, in the order of reports.
@@ -76,5 +81,10 @@ struct TeacherEntry {
 
 /// The teacher's place in teacherRegistry() (unknown names after every known one).
 [[nodiscard]] std::size_t teacherRank(std::string_view name);
+
+/// Every teacher's options, each once, with the teachers that read it, in registry order: the [teaching] table's keys
+/// besides "methods", in the order of its echo (cellTablesJson) and its docs. Throws std::logic_error, the first time,
+/// when two teachers declare one name differently.
+[[nodiscard]] const OptionList<TeacherOptions>& teacherOptions();
 
 }  // namespace hscot
