@@ -3,8 +3,14 @@
     python3 scripts/docs/refresh.py --run [--hscot BIN] [--results DIR]   run every sweep the docs quote, timed, then
                                                                          rewrite every block (scripts/refresh-docs.sh)
     python3 scripts/docs/refresh.py [--results DIR]                      rewrite every block from existing results
+    python3 scripts/docs/refresh.py --blocks NAME...                     rewrite only the named blocks (the option
+                                                                         tables need no sweep: --blocks
+                                                                         teaching-options learner-options)
     python3 scripts/docs/refresh.py --check [--root DIR]                 exit 1, naming each block, when one is not
                                                                          fresh (tests/docs/freshness_test.py)
+
+The option tables are read from the compiled module: --python DIR, the build's package folder (default
+build/release/python).
 """
 
 from __future__ import annotations
@@ -64,13 +70,16 @@ def commit(root: Path) -> str:
     return head.stdout.strip() or "unknown"
 
 
-def rewrite(root: Path, results: Path) -> int:
+def rewrite(root: Path, results: Path, only: list[str] | None = None) -> int:
+    """Rewrites every block (only those named in `only`, when given); returns how many."""
     golden = blocks.tree_fingerprint(root, GOLDEN)
     head = commit(root)
     count = 0
     for path in blocks.markdown_files(root):
         text = path.read_text(encoding="utf-8")
         found = blocks.blocks_of(path, text)
+        if only is not None:
+            found = [b for b in found if b.name in only]
         if not found:
             continue
         pieces, last = [], 0
@@ -115,6 +124,9 @@ def main() -> None:
     parser.add_argument("--root", type=Path, default=renderers.ROOT, help="the checkout (default: this one)")
     parser.add_argument("--results", type=Path, default=renderers.ROOT / "results/docs", help="the sweeps' folders")
     parser.add_argument("--hscot", type=Path, default=renderers.ROOT / "build/release/bin/hscot")
+    parser.add_argument("--python", type=Path, default=renderers.ROOT / "build/release/python",
+                        help="the build's package folder, for the option tables")
+    parser.add_argument("--blocks", nargs="+", metavar="NAME", help="rewrite only these blocks")
     args = parser.parse_args()
     if args.check:
         problems = check(args.root)
@@ -123,9 +135,15 @@ def main() -> None:
         count = sum(len(blocks.blocks_of(p)) for p in blocks.markdown_files(args.root))
         print(f"docs freshness: {count} generated blocks, {len(problems)} problems")
         sys.exit(1 if problems else 0)
+    sys.path.insert(0, str(args.python.resolve()))  # the module the option tables come from
+    if args.blocks:
+        unknown = sorted(set(args.blocks) - set(renderers.RENDERERS))
+        if unknown:
+            sys.exit(f"refresh-docs: no renderer for {', '.join(unknown)} (scripts/docs/renderers.py)")
     if args.run:
         run_sweeps(args.hscot.resolve(), args.results.resolve())
-    print(f"refresh-docs: rewrote {rewrite(args.root, args.results.resolve())} generated blocks")
+    rewritten = rewrite(args.root, args.results.resolve(), args.blocks)
+    print(f"refresh-docs: rewrote {rewritten} generated blocks")
 
 
 if __name__ == "__main__":

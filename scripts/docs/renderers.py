@@ -2,7 +2,9 @@
 
 SWEEPS names every sweep the docs quote (its config and arguments of `hscot run`); RENDERERS maps a block name to
 the sweeps it reads, the configs whose fingerprint it records, and the function that renders it. Every number comes
-from summary.csv, report.md, a result file or the run's timing.json of a sweep folder: none is typed.
+from summary.csv, report.md, a result file or the run's timing.json of a sweep folder: none is typed. The option
+tables of docs/configs.md read no sweep: they are the compiled module's listing of the learners' and teachers'
+options (scripts/docs/options.py).
 """
 
 from __future__ import annotations
@@ -13,6 +15,8 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
+
+import options
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -494,6 +498,13 @@ RENDERERS.update({
     "active-queries-comparison-reach": Renderer(("active-queries",), active_comparison_reach),
     "active-queries-summary": Renderer(("active-queries",), active_queries_summary),
     "active-queries-timing": Renderer(("active-queries",), sweep_timing),
+})
+
+
+# The [teaching] and [learner] options of docs/configs.md, from the option tables of the teachers and learners.
+RENDERERS.update({
+    "teaching-options": Renderer((), lambda: options.markdown("teaching")),
+    "learner-options": Renderer((), lambda: options.markdown("learner")),
 })
 
 
