@@ -8,42 +8,50 @@ namespace hscot {
 namespace {
 
 RegistryEntry lavaGapEntry(int size) {
-  return {fmt::format("lavagap-s{}", size),
-          fmt::format("Minigrid LavaGapS{}: {}×{} room, one lava column with one gap; states (x, y, dir)", size, size,
-                      size),
-          "minigrid-lava",
-          {{"kind", std::string("lavagap")}, {"size", std::int64_t{size}}}};
+  return {.name = fmt::format("lavagap-s{}", size),
+          .description = fmt::format(
+              "Minigrid LavaGapS{}: {}×{} room, one lava column with one gap; states (x, y, dir)", size, size, size),
+          .kind = "minigrid-lava",
+          .preset = {{"kind", std::string("lavagap")}, {"size", std::int64_t{size}}}};
 }
 
 RegistryEntry lavaCrossingEntry(int size, int crossings) {
-  return {fmt::format("lavacrossing-s{}n{}", size, crossings),
-          fmt::format("Minigrid LavaCrossingS{}N{}: {}×{} room, {} lava river(s) with one opening each; states (x, y, dir)",
-                      size, crossings, size, size, crossings),
-          "minigrid-lava",
-          {{"kind", std::string("lavacrossing")}, {"size", std::int64_t{size}}, {"crossings", std::int64_t{crossings}}}};
+  return {.name = fmt::format("lavacrossing-s{}n{}", size, crossings),
+          .description = fmt::format(
+              "Minigrid LavaCrossingS{}N{}: {}×{} room, {} lava river(s) with one opening each; states (x, y, dir)",
+              size, crossings, size, size, crossings),
+          .kind = "minigrid-lava",
+          .preset = {{"kind", std::string("lavacrossing")},
+                     {"size", std::int64_t{size}},
+                     {"crossings", std::int64_t{crossings}}}};
 }
 
 std::vector<RegistryEntry> buildRegistry() {
   std::vector<RegistryEntry> entries;
-  entries.push_back(
-      {"gridworld", "paper GridWorld: 50 layouts, 6×6, 4 one-hot colours, one terminal, γ = 0.99", "gridworld", {}});
-  entries.push_back({"lavaworld",
-                     "paper LavaMiniGrid: 50 layouts, 8×8 with outer walls (36 states), passable lava, 4 lava features",
-                     "lavaworld",
-                     {}});
-  entries.push_back({"lavaworld-open", "LavaMiniGrid as the authors ran it: 8×8 without walls (64 states)", "lavaworld",
-                     {{"walls", false}}});
+  entries.push_back({.name = "gridworld",
+                     .description = "paper GridWorld: 50 layouts, 6×6, 4 one-hot colours, one terminal, γ = 0.99",
+                     .kind = "gridworld"});
+  entries.push_back({.name = "lavaworld",
+                     .description = "paper LavaMiniGrid: 50 layouts, 8×8 with outer walls (36 states), passable "
+                                    "lava, 4 lava features",
+                     .kind = "lavaworld"});
+  entries.push_back({.name = "lavaworld-open",
+                     .description = "LavaMiniGrid as the authors ran it: 8×8 without walls (64 states)",
+                     .kind = "lavaworld",
+                     .preset = {{"walls", false}}});
   for (const int size : {5, 6, 7}) entries.push_back(lavaGapEntry(size));
   for (const int crossings : {1, 2, 3}) entries.push_back(lavaCrossingEntry(9, crossings));
   entries.push_back(lavaCrossingEntry(11, 5));
-  entries.push_back({"two-mdp", "the paper's Fig. 4 example: two 2×3 GridWorlds with red and blue cells", "two-mdp", {}});
-  entries.push_back({"gridworld-sparse", "feature-sparse GridWorld: 50 layouts, 6×6, 8 colours, 2–4 per layout",
-                     "feature-sparse-gridworld",
-                     {}});
-  entries.push_back({"gridworld-blocked",
-                     "blocked GridWorld: 50 layouts, 6×6, 6 colours, the cells of 1–2 of them walls in each layout",
-                     "blocked-gridworld",
-                     {}});
+  entries.push_back({.name = "two-mdp",
+                     .description = "the paper's Fig. 4 example: two 2×3 GridWorlds with red and blue cells",
+                     .kind = "two-mdp"});
+  entries.push_back({.name = "gridworld-sparse",
+                     .description = "feature-sparse GridWorld: 50 layouts, 6×6, 8 colours, 2–4 per layout",
+                     .kind = "feature-sparse-gridworld"});
+  entries.push_back({.name = "gridworld-blocked",
+                     .description = "blocked GridWorld: 50 layouts, 6×6, 6 colours, the cells of 1–2 of them walls in "
+                                    "each layout",
+                     .kind = "blocked-gridworld"});
   return entries;
 }
 

@@ -15,7 +15,9 @@ namespace hscot {
 namespace {
 
 constexpr std::array kLpBackends{
-    LpBackend{"clp", "COIN-OR CLP, dual and primal simplex with warm starts", &makeClpSolver},
+    LpBackend{.name = "clp",
+              .description = "COIN-OR CLP, dual and primal simplex with warm starts",
+              .make = &makeClpSolver},
 };
 
 std::string knownBackends() { return joinNames(lpBackends()); }

@@ -18,10 +18,10 @@ namespace hscot {
 inline constexpr std::uint64_t kDefaultSeed = 1337;
 
 struct RegistryEntry {
-  std::string name;         ///< e.g. "lavacrossing-s9n1"
-  std::string description;  ///< one line
-  std::string kind;         ///< the family kind
-  std::vector<std::pair<std::string, ParameterValue>> preset;  ///< the parameters it sets; the rest keep defaults
+  std::string name{};         ///< e.g. "lavacrossing-s9n1"
+  std::string description{};  ///< one line
+  std::string kind{};         ///< the family kind
+  std::vector<std::pair<std::string, ParameterValue>> preset{};  ///< the parameters it sets; the rest keep defaults
 
   /// The preset's resolved spec.
   [[nodiscard]] FamilySpec spec() const;
