@@ -2,6 +2,7 @@
 
     python3 scripts/docs/refresh.py --run [--hscot BIN] [--results DIR]   run every sweep the docs quote, timed, then
                                                                          rewrite every block (scripts/refresh-docs.sh)
+    python3 scripts/docs/refresh.py --run --sweeps NAME...              run only the named sweeps, then rewrite every block
     python3 scripts/docs/refresh.py [--results DIR]                      rewrite every block from existing results
     python3 scripts/docs/refresh.py --blocks NAME...                     rewrite only the named blocks (the option
                                                                          tables need no sweep: --blocks
@@ -44,8 +45,10 @@ def machine() -> str:
     return f"{os.cpu_count()}-core {model}"
 
 
-def run_sweeps(hscot: Path, results: Path) -> None:
+def run_sweeps(hscot: Path, results: Path, only: list[str] | None = None) -> None:
     for name, sweep in renderers.SWEEPS.items():
+        if only is not None and name not in only:
+            continue
         out = results / name
         if out.exists():
             subprocess.run(["rm", "-rf", str(out)], check=True)
@@ -127,6 +130,7 @@ def main() -> None:
     parser.add_argument("--python", type=Path, default=renderers.ROOT / "build/release/python",
                         help="the build's package folder, for the option tables")
     parser.add_argument("--blocks", nargs="+", metavar="NAME", help="rewrite only these blocks")
+    parser.add_argument("--sweeps", nargs="+", metavar="NAME", help="with --run: run only these sweeps")
     args = parser.parse_args()
     if args.check:
         problems = check(args.root)
@@ -140,8 +144,12 @@ def main() -> None:
         unknown = sorted(set(args.blocks) - set(renderers.RENDERERS))
         if unknown:
             sys.exit(f"refresh-docs: no renderer for {', '.join(unknown)} (scripts/docs/renderers.py)")
+    if args.sweeps:
+        unknown = sorted(set(args.sweeps) - set(renderers.SWEEPS))
+        if unknown:
+            sys.exit(f"refresh-docs: no sweep {', '.join(unknown)} (scripts/docs/renderers.py SWEEPS)")
     if args.run:
-        run_sweeps(args.hscot.resolve(), args.results.resolve())
+        run_sweeps(args.hscot.resolve(), args.results.resolve(), args.sweeps)
     rewritten = rewrite(args.root, args.results.resolve(), args.blocks)
     print(f"refresh-docs: rewrote {rewritten} generated blocks")
 

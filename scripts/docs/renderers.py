@@ -36,6 +36,7 @@ SWEEPS = {
     "identifiability": Sweep("configs/identifiability/all.toml"),
     "robustness": Sweep("configs/robustness/all.toml"),
     "active-queries": Sweep("configs/queries/active.toml", ("--threads", "2"), ("queries", "benchmark")),
+    "rankings": Sweep("configs/rankings/gridworld.toml"),
 }
 
 
@@ -434,6 +435,33 @@ RENDERERS.update({
         ("robustness",), lambda r: plus_minus(r.value("gridworld", "comparison / bayesian", "hscot", "heldout_regret"), 1)),
     "robustness-gridworld-comparison-max-margin-rational": Renderer(
         ("robustness",), lambda r: plus_minus(r.value("gridworld", "comparison / max-margin", "hscot", "heldout_regret"), 3)),
+})
+
+
+RANKING_SETTINGS = ("comparison", "ranking", "demonstration+comparison", "demonstration+ranking")
+RANKING_CELLS = (("rational", "", "max-margin"), ("rational", "", "bayesian"), ("mistake:0.1", " @mistake:0.1", "max-margin"),
+                 ("mistake:0.1", " @mistake:0.1", "bayesian"))
+
+
+def rankings_table(r: Results) -> str:
+    """GridWorld comparisons and rankings (K = 3): HSCOT's held-out regret and |D|, uniform's regret, per teacher and
+    learner."""
+    lines = ["| setting | teacher | learner | HSCOT held-out | HSCOT \\|D\\| | HSCOT envs | uniform held-out |",
+             "|---|---|---|---|---|---|---|"]
+    for setting in RANKING_SETTINGS:
+        for teacher, suffix, learner in RANKING_CELLS:
+            cell = f"{setting}{suffix} / {learner}"
+            lines.append(f"| {setting} | {teacher} | {learner} | "
+                         f"{plus_minus(r.value('gridworld', cell, 'hscot', 'heldout_regret'), 3)} | "
+                         f"{plus_minus(r.value('gridworld', cell, 'hscot', 'atoms'), 1)} | "
+                         f"{plus_minus(r.value('gridworld', cell, 'hscot', 'environments'), 1)} | "
+                         f"{plus_minus(r.value('gridworld', cell, 'uniform', 'heldout_regret'), 3)} |")
+    return "\n" + "\n".join(lines) + "\n"
+
+
+RENDERERS.update({
+    "rankings-table": Renderer(("rankings",), rankings_table),
+    "rankings-timing": Renderer(("rankings",), sweep_timing),
 })
 
 

@@ -138,5 +138,44 @@ TEST(BayesianLearner, BadInputThrowsAndEmptyInputLearnsNothing) {
   EXPECT_EQ(learnBayesian(LearnerInput{zero, {}, 1, 1}).status, LearnerStatus::EmptyInput);
 }
 
+TEST(BayesianLearner, ARankingIsOnePlackettLuceFactorAndTwoOfThemAComparison) {
+  // Three options with returns R = w·Φ; the ranking's rows are Φ_1 − Φ_2 and Φ_2 − Φ_3 (best first).
+  const Vector phi1 = (Vector(3) << 1.0, 0.2, -0.5).finished();
+  const Vector phi2 = (Vector(3) << 0.3, 0.9, 0.1).finished();
+  const Vector phi3 = (Vector(3) << -0.4, 0.1, 0.8).finished();
+  Matrix rows(2, 3);
+  rows.row(0) = (phi1 - phi2).transpose();
+  rows.row(1) = (phi2 - phi3).transpose();
+  const std::vector<LearnerRowSource> ranking{{0, Modality::Ranking}, {0, Modality::Ranking}};
+  LearnerOptions options;
+  options.bayesBeta = 2.0;
+  for (const std::uint64_t seed : testSeeds(3)) {
+    SCOPED_TRACE(seedTrace(seed));
+    Rng rng(seed);
+    Vector w(3);
+    for (Eigen::Index j = 0; j < 3; ++j) w(j) = rng.normal();
+    const Vector u = w.normalized();
+    const double r1 = options.bayesBeta * u.dot(phi1), r2 = options.bayesBeta * u.dot(phi2),
+                 r3 = options.bayesBeta * u.dot(phi3);
+    // P(1 ≻ 2 ≻ 3) = e^{r1}/(e^{r1} + e^{r2} + e^{r3}) · e^{r2}/(e^{r2} + e^{r3}).
+    const double direct = r1 - std::log(std::exp(r1) + std::exp(r2) + std::exp(r3)) + r2 -
+                          std::log(std::exp(r2) + std::exp(r3));
+    EXPECT_NEAR(bayesianLogLikelihood(LearnerInput{rows, ranking, 1, 1}, w, options), direct, 1e-12);
+    // Two options ranked: the Bradley–Terry likelihood of the comparison row.
+    const Matrix one = rows.topRows(1);
+    const std::vector<LearnerRowSource> pair{{0, Modality::Ranking}};
+    const std::vector<LearnerRowSource> comparison{{0, Modality::Comparison}};
+    EXPECT_NEAR(bayesianLogLikelihood(LearnerInput{one, pair, 1, 1}, w, options),
+                bayesianLogLikelihood(LearnerInput{one, comparison, 1, 1}, w, options), 1e-12);
+    // The mistake mixture mixes each stage over the options still unplaced: 3, then 2.
+    options.bayesMistakeRate = 0.2;
+    const double p1 = std::exp(r1) / (std::exp(r1) + std::exp(r2) + std::exp(r3));
+    const double p2 = std::exp(r2) / (std::exp(r2) + std::exp(r3));
+    EXPECT_NEAR(bayesianLogLikelihood(LearnerInput{rows, ranking, 1, 1}, w, options),
+                std::log(0.2 / 3 + 0.8 * p1) + std::log(0.2 / 2 + 0.8 * p2), 1e-12);
+    options.bayesMistakeRate = 0.0;
+  }
+}
+
 }  // namespace
 }  // namespace hscot

@@ -1,6 +1,6 @@
 #pragma once
-// Small cells for the queries tests: the GridWorld cell of tests/data/queries/gridworld.toml (every modality),
-// run once per test binary, and its question pool.
+// Small cells for the queries tests: the GridWorld cell of tests/data/queries/gridworld.toml with rankings added
+// (every modality), run once per test binary, and its question pool.
 
 #include "hscot/config/CellConfig.hpp"
 #include "hscot/queries/QueryExport.hpp"
