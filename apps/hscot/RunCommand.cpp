@@ -15,6 +15,7 @@
 #include "hscot/run/CellRun.hpp"
 #include "hscot/sweep/Sweep.hpp"
 #include "hscot/sweep/SweepShard.hpp"
+#include "hscot/teaching/TeacherRegistry.hpp"
 
 #include <fmt/format.h>
 
@@ -120,22 +121,53 @@ void runSweepCommand(const SweepConfig& sweep, const RunOptions& options, const 
     return;
   }
   const ReportResult report = writeReport(options.out, /*drawFigures=*/true);
-  fmt::print("\n{:<10} {:<25} {:>17} {:>17} {:>11} {:>11}\n", "domain", "setting", "HSCOT held-out", "uniform held-out",
-             "HSCOT envs", "unif. envs");
   const AggregateIndex index(report.rows);
   std::vector<std::pair<std::string, std::string>> groups;
-  for (const AggregateRow& row : report.rows)
+  std::vector<std::string> methods;
+  for (const AggregateRow& row : report.rows) {
     if (std::find(groups.begin(), groups.end(), std::make_pair(row.domain, row.setting)) == groups.end())
       groups.emplace_back(row.domain, row.setting);
-  const auto cell = [&](const std::string& d, const std::string& s, const char* m, const char* metric, int decimals) {
+    if (std::find(methods.begin(), methods.end(), row.method) == methods.end()) methods.push_back(row.method);
+  }
+  // The two teachers compared: the first of the registry that ran, and its same-size random control (the teacher
+  // sized by it, e.g. HSCOT and uniform), else the next one that ran.
+  std::sort(methods.begin(), methods.end(),
+            [](const std::string& a, const std::string& b) { return teacherRank(a) < teacherRank(b); });
+  std::vector<std::string> compared;
+  if (!methods.empty()) compared.push_back(methods.front());
+  for (const std::string& m : methods)
+    if (compared.size() == 1 && findTeacher(m) != nullptr && findTeacher(m)->sizedBy == compared.front()) compared.push_back(m);
+  for (const std::string& m : methods)
+    if (compared.size() < 2 && m != compared.front()) compared.push_back(m);
+  const auto label = [](const std::string& m) {
+    const TeacherEntry* entry = findTeacher(m);
+    return entry == nullptr ? m : std::string(entry->label);
+  };
+  std::vector<std::pair<std::string, std::size_t>> columns;  // header, width
+  for (const char* what : {" held-out", " envs"})
+    for (const std::string& m : compared) {
+      const std::string header = label(m) + what;
+      columns.emplace_back(header, std::max<std::size_t>(header.size(), what[1] == 'h' ? 17 : 11));
+    }
+  fmt::print("\n{:<10} {:<25}", "domain", "setting");
+  for (const auto& [header, width] : columns) fmt::print(" {:>{}}", header, width);
+  fmt::print("\n");
+  const auto cell = [&](const std::string& d, const std::string& s, const std::string& m, const char* metric,
+                        int decimals) {
     const AggregateRow* row = index.find(d, s, m, metric);
     if (row == nullptr || row->n == 0) return std::string("-");
     return fmt::format("{:.{}f} ± {:.{}f}", row->mean, decimals, row->se, decimals);
   };
-  for (const auto& [d, s] : groups)
-    fmt::print("{:<10} {:<25} {:>17} {:>17} {:>11} {:>11}\n", d, s, cell(d, s, "hscot", "heldout_regret", 4),
-               cell(d, s, "uniform", "heldout_regret", 4), cell(d, s, "hscot", "environments", 1),
-               cell(d, s, "uniform", "environments", 1));
+  for (const auto& [d, s] : groups) {
+    fmt::print("{:<10} {:<25}", d, s);
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const std::string& m = compared[c % compared.size()];
+      const bool regret = c < compared.size();
+      fmt::print(" {:>{}}", cell(d, s, m, regret ? "heldout_regret" : "environments", regret ? 4 : 1),
+                 columns[c].second);
+    }
+    fmt::print("\n");
+  }
   fmt::print("\n(mean ± standard error over seeds) wrote {}/summary.csv and {}/report.md; {}\n", options.out,
              options.out, report.figures);
   if (!report.missing.empty()) fmt::print("{} expected cells are missing (listed in report.md)\n", report.missing.size());

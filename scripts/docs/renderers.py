@@ -118,13 +118,15 @@ def published(domain: str, setting: str, method: str, metric: str) -> str:
 # --- renderers ----------------------------------------------------------------------------------------------------
 
 def run_summary(r: Results) -> str:
-    """The summary table `hscot run` prints (apps/hscot/RunCommand.cpp), from summary.csv."""
-    lines = [f"{'domain':<10} {'setting':<25} {'HSCOT held-out':>17} {'uniform held-out':>17} {'HSCOT envs':>11} "
-             f"{'unif. envs':>11}"]
+    """The summary table `hscot run` prints (apps/hscot/RunCommand.cpp), from summary.csv: HSCOT and its same-size
+    control, uniform teaching, each column as wide as its header or the numbers."""
+    compared = (("hscot", "HSCOT"), ("uniform", "Uniform"))
+    columns = [(f"{label} held-out", max(17, len(label) + 9), m, "heldout_regret", 4) for m, label in compared]
+    columns += [(f"{label} envs", max(11, len(label) + 5), m, "environments", 1) for m, label in compared]
+    lines = [f"{'domain':<10} {'setting':<25}" + "".join(f" {h:>{w}}" for h, w, *_ in columns)]
     for d, s in r.groups:
-        cells = [plus_minus(r.value(d, s, "hscot", "heldout_regret")), plus_minus(r.value(d, s, "uniform", "heldout_regret")),
-                 plus_minus(r.value(d, s, "hscot", "environments"), 1), plus_minus(r.value(d, s, "uniform", "environments"), 1)]
-        lines.append(f"{d:<10} {s:<25} {cells[0]:>17} {cells[1]:>17} {cells[2]:>11} {cells[3]:>11}")
+        lines.append(f"{d:<10} {s:<25}" +
+                     "".join(f" {plus_minus(r.value(d, s, m, metric), decimals):>{w}}" for _, w, m, metric, decimals in columns))
     return "\n```\n" + "\n".join(lines) + "\n```\n"
 
 
