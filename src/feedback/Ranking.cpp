@@ -19,6 +19,7 @@
 #include "hscot/core/Cancellation.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/feedback/ModalityTable.hpp"
+#include "hscot/feedback/Teacher.hpp"
 #include "hscot/feedback/TrajectoryPool.hpp"
 
 #include <algorithm>
@@ -66,19 +67,9 @@ std::vector<Atom> generate(const ModalityInput& in, Rng& rng) {
     const std::vector<int> rational = byValue(picks, returns);
     std::vector<int> order = byValue(picks, judged);
     if (teacher.kind == TeacherModelKind::Boltzmann) {
-      // Plackett–Luce: the best of the remaining with probability ∝ exp(β R), from the largest exponent.
       order.clear();
-      std::vector<int> left = picks;
-      std::vector<double> value = returns;
-      while (!left.empty()) {
-        const double top = *std::max_element(value.begin(), value.end());
-        std::vector<double> weights;
-        for (const double r : value) weights.push_back(std::exp(teacher.beta() * (r - top)));
-        const std::size_t c = rng.categorical(weights);
-        order.push_back(left[c]);
-        left.erase(left.begin() + static_cast<std::ptrdiff_t>(c));
-        value.erase(value.begin() + static_cast<std::ptrdiff_t>(c));
-      }
+      for (const int place : samplePlackettLuceOrder(teacher.beta(), returns, rng))
+        order.push_back(picks[static_cast<std::size_t>(place)]);
     } else if (teacher.kind == TeacherModelKind::Mistake) {
       if (mistakeStrikes(teacher, rng)) {
         const auto at = static_cast<std::size_t>(rng.below(static_cast<std::uint64_t>(k - 1)));

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace hscot {
 namespace {
@@ -70,6 +71,20 @@ ActionId sampleDemonstratorAction(double beta, std::span<const double> q, std::s
   }
   const std::vector<double> p = boltzmannProbabilities(beta, q);
   return static_cast<ActionId>(rng.categorical(p));
+}
+
+std::vector<int> samplePlackettLuceOrder(double beta, std::span<const double> values, Rng& rng) {
+  std::vector<int> left(values.size());
+  std::iota(left.begin(), left.end(), 0);
+  std::vector<double> remaining(values.begin(), values.end());
+  std::vector<int> order;
+  while (!left.empty()) {
+    const std::size_t c = rng.categorical(boltzmannProbabilities(beta, remaining));
+    order.push_back(left[c]);
+    left.erase(left.begin() + static_cast<std::ptrdiff_t>(c));
+    remaining.erase(remaining.begin() + static_cast<std::ptrdiff_t>(c));
+  }
+  return order;
 }
 
 }  // namespace hscot

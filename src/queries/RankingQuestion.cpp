@@ -10,6 +10,7 @@
 //            mistake:p: the rational order with, with probability p, one adjacent pair swapped
 
 #include "hscot/core/Error.hpp"
+#include "hscot/feedback/Teacher.hpp"
 #include "hscot/queries/QuestionDescriptor.hpp"
 
 #include <algorithm>
@@ -108,17 +109,7 @@ QueryAnswer simulate(const Query& q, const RespondentInput& in, Rng& rng) {
   a.order.resize(k);
   std::iota(a.order.begin(), a.order.end(), 0);
   if (in.teacher.kind == TeacherModelKind::Boltzmann) {
-    std::vector<int> left = a.order;
-    a.order.clear();
-    while (!left.empty()) {
-      double top = -INFINITY;
-      for (const int i : left) top = std::max(top, returns[static_cast<std::size_t>(i)]);
-      std::vector<double> weights;
-      for (const int i : left) weights.push_back(std::exp(in.teacher.beta() * (returns[static_cast<std::size_t>(i)] - top)));
-      const std::size_t c = rng.categorical(weights);
-      a.order.push_back(left[c]);
-      left.erase(left.begin() + static_cast<std::ptrdiff_t>(c));
-    }
+    a.order = samplePlackettLuceOrder(in.teacher.beta(), returns, rng);
     return a;
   }
   std::stable_sort(a.order.begin(), a.order.end(), [&](int x, int y) {

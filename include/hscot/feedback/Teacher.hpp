@@ -33,6 +33,11 @@ namespace hscot {
 /// to the maximum. Throws for an empty or non-finite `values` or a bad β.
 [[nodiscard]] std::vector<double> boltzmannProbabilities(double beta, std::span<const double> values);
 
+/// A Plackett–Luce order of the options with `values` (positions 0..n−1, best first): the first with probability
+/// boltzmannProbabilities(β, values), then the next among the rest, …; one Rng::categorical per place (rankings:
+/// src/feedback/Ranking.cpp, src/queries/RankingQuestion.cpp).
+[[nodiscard]] std::vector<int> samplePlackettLuceOrder(double beta, std::span<const double> values, Rng& rng);
+
 /// The teacher's answer to a binary query "first or second?".
 enum class BinaryChoice { First, Second, Indifferent };
 
