@@ -10,6 +10,16 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/core/ReferenceNumbersData.cpp.in
 set(HSCOT_QUERY_PAGE_FILE ${CMAKE_CURRENT_SOURCE_DIR}/queries/page/index.html)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HSCOT_QUERY_PAGE_FILE})
 file(READ ${HSCOT_QUERY_PAGE_FILE} HSCOT_QUERY_PAGE_HTML)
+# A string literal is bounded (Clang: 65,536 characters), so the page is embedded as raw-string pieces of at most
+# 30,000 bytes, joined when the page is written.
+string(LENGTH "${HSCOT_QUERY_PAGE_HTML}" HSCOT_QUERY_PAGE_LENGTH)
+set(HSCOT_QUERY_PAGE_PIECES "")
+set(HSCOT_QUERY_PAGE_OFFSET 0)
+while(HSCOT_QUERY_PAGE_OFFSET LESS HSCOT_QUERY_PAGE_LENGTH)
+  string(SUBSTRING "${HSCOT_QUERY_PAGE_HTML}" ${HSCOT_QUERY_PAGE_OFFSET} 30000 HSCOT_QUERY_PAGE_PIECE)
+  string(APPEND HSCOT_QUERY_PAGE_PIECES "    R\"HSCOTPAGE(${HSCOT_QUERY_PAGE_PIECE})HSCOTPAGE\",\n")
+  math(EXPR HSCOT_QUERY_PAGE_OFFSET "${HSCOT_QUERY_PAGE_OFFSET} + 30000")
+endwhile()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/queries/QueryPage.cpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/QueryPage.cpp @ONLY)
 add_library(hscot STATIC ${HSCOT_LIBRARY_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/ReferenceNumbersData.cpp

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -28,19 +29,24 @@ using ParsedJson = nlohmann::json;
 
 constexpr std::size_t kMetrics = std::size(kReportMetrics);
 
-constexpr const char* kSettingOrder[] = {"demonstration",
-                                         "comparison",
-                                         "estop",
-                                         "correction",
-                                         "demonstration+comparison",
-                                         "demonstration+estop",
-                                         "demonstration+correction"};
-
-template <std::size_t N>
-std::size_t rank(const char* const (&order)[N], const std::string& value) {
-  for (std::size_t i = 0; i < N; ++i)
-    if (value == order[i]) return i;
-  return N;
+/// A setting's place in reports: the single modalities in the modality table's order, then demonstrations with another
+/// one (the paper's mixed settings), … — by the number of modalities, then each one's place in the table (so rankings
+/// come after the paper's four). A setting that is not modality names joined by '+' (a teacher or learner suffix)
+/// comes after every one that is.
+std::size_t modalitySettingRank(const std::string& setting) {
+  constexpr std::size_t kUnknown = std::numeric_limits<std::size_t>::max();
+  std::vector<std::size_t> places;
+  std::size_t start = 0;
+  while (start <= setting.size()) {
+    const std::size_t end = std::min(setting.find('+', start), setting.size());
+    const auto modality = modalityFromString(std::string_view(setting).substr(start, end - start));
+    if (!modality || places.size() == 4) return kUnknown;
+    places.push_back(modalityIndex(*modality) + 1);
+    start = end + 1;
+  }
+  std::size_t rank = places.size();
+  for (std::size_t i = 0; i < 4; ++i) rank = rank * 100 + (i < places.size() ? places[i] : 0);
+  return rank;
 }
 
 double numberOrNan(const ParsedJson& value) { return value.is_number() ? value.get<double>() : std::nan(""); }
@@ -144,7 +150,7 @@ void qualifyLearners(std::vector<ResultRecord>& records) {
 
 }  // namespace
 
-std::size_t settingRank(const std::string& setting) { return rank(kSettingOrder, setting); }
+std::size_t settingRank(const std::string& setting) { return modalitySettingRank(setting); }
 
 std::vector<ResultRecord> readResults(const std::filesystem::path& folder, LearnerOutcomes* outcomes) {
   std::error_code error;
@@ -216,7 +222,7 @@ std::vector<AggregateRow> aggregateResults(const std::vector<ResultRecord>& reco
   std::map<Key, std::vector<double>> groups;
   for (const ResultRecord& r : records) {
     for (std::size_t m = 0; m < kMetrics && m < r.values.size(); ++m) {
-      const Key key{r.domain, rank(kSettingOrder, r.setting), r.setting, teacherRank(r.method), r.method, m};
+      const Key key{r.domain, modalitySettingRank(r.setting), r.setting, teacherRank(r.method), r.method, m};
       auto& values = groups[key];
       if (!std::isnan(r.values[m])) values.push_back(r.values[m]);
     }
@@ -290,7 +296,7 @@ ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) 
   md << " aggregate HSCOT | aggregate uniform |\n|---|";
   for (std::size_t i = 0; i < domains.size(); ++i) md << "---|---|---|---|";
   md << "---|---|\n";
-  for (const char* setting : {"demonstration", "correction", "comparison", "estop"}) {
+  for (const char* setting : {"demonstration", "correction", "comparison", "estop"}) {  // the paper's Table 1 rows
     bool any = false;
     for (const std::string& d : domains) any = any || index.find(d, setting, "hscot", "environments") != nullptr;
     if (!any) continue;
