@@ -61,7 +61,8 @@ if(NOT HSCOT_SANITIZE)
 endif()
 
 # The bad-input table (tests/cli/hardening_test.sh): one test per class of hostile input.
-foreach(hardening_class overflow silent-acceptance output-after-error memory messages concurrency signals)
+foreach(hardening_class overflow silent-acceptance output-after-error memory messages concurrency signals
+                        escaping)
   add_test(NAME cli.hardening.${hardening_class}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hardening_test.sh $<TARGET_FILE:hscot_cli> ${hardening_class})
 endforeach()

@@ -4,6 +4,7 @@
 #include "hscot/analysis/Gbec.hpp"
 #include "hscot/analysis/LayoutSweep.hpp"
 #include "hscot/constraints/ConeGeometry.hpp"
+#include "hscot/core/CsvField.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/core/Tolerances.hpp"
@@ -276,7 +277,8 @@ std::string toCsv(const IdentifiabilityResult& result) {
   std::string out = "family,environment,d,trajectory_rank,demonstration_rank\n";
   for (const FamilyIdentifiability& f : result.families)
     for (std::size_t k = 0; k < f.trajectoryRanks.size(); ++k)
-      out += fmt::format("\"{}\",{},{},{},{}\n", f.family, k, f.dimension, f.trajectoryRanks[k], f.demonstrationRanks[k]);
+      out += fmt::format("{},{},{},{},{}\n", quotedCsvField(f.family), k, f.dimension, f.trajectoryRanks[k],
+                         f.demonstrationRanks[k]);
   return out;
 }
 

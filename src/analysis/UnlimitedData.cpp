@@ -5,6 +5,7 @@
 #include "hscot/constraints/ConeGeometry.hpp"
 #include "hscot/constraints/ConeImplication.hpp"
 #include "hscot/constraints/Redundancy.hpp"
+#include "hscot/core/CsvField.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/core/Tolerances.hpp"
@@ -290,8 +291,9 @@ std::string toCsv(const UnlimitedSuiteResult& result) {
       "mdp,d,episodes,G_comparison,G_demo,G_correction,G_estop,incl_demo,incl_corr,incl_estop,strict_demo,"
       "strict_corr,strict_estop,assumption_demo,assumption_corr,assumption_estop,corr_in_demo,figure3_order\n";
   for (const UnlimitedDataResult& r : result.mdps) {
-    out += fmt::format("\"{}\",{},{},{},{},{},{}", r.name, r.rows[0].cols(), r.episodes, csvNumber(r.volume[0].value),
-                       csvNumber(r.volume[1].value), csvNumber(r.volume[2].value), csvNumber(r.volume[3].value));
+    out += fmt::format("{},{},{},{},{},{},{}", quotedCsvField(r.name), r.rows[0].cols(), r.episodes,
+                       csvNumber(r.volume[0].value), csvNumber(r.volume[1].value), csvNumber(r.volume[2].value),
+                       csvNumber(r.volume[3].value));
     for (const auto& c : r.checks) out += fmt::format(",{}", c.inclusion ? 1 : 0);
     for (const auto& c : r.checks) out += fmt::format(",{}", c.strict ? 1 : 0);
     for (const auto& c : r.checks) out += fmt::format(",{}", c.assumption ? 1 : 0);

@@ -2,6 +2,7 @@
 
 #include "AnalysisJson.hpp"
 #include "hscot/analysis/Gbec.hpp"
+#include "hscot/core/CsvField.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Stopwatch.hpp"
 #include "hscot/env/Registry.hpp"
@@ -142,10 +143,10 @@ std::string toCsv(const VolumeValidationResult& result) {
       "case,d,rows,reference,sampling,sampling_lower,sampling_upper,sampling_status,hit_and_run,har_lower,har_upper,"
       "har_status\n";
   for (const VolumeCase& c : result.cases)
-    out += fmt::format("\"{}\",{},{},{},{},{},{},{},{},{},{},{}\n", c.name, c.dimension, c.rows, csvNumber(c.reference),
-                       csvNumber(c.sampling.value), csvNumber(c.sampling.lower), csvNumber(c.sampling.upper),
-                       toString(c.sampling.status), csvNumber(c.hitAndRun.value), csvNumber(c.hitAndRun.lower),
-                       csvNumber(c.hitAndRun.upper), toString(c.hitAndRun.status));
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", quotedCsvField(c.name), c.dimension, c.rows,
+                       csvNumber(c.reference), csvNumber(c.sampling.value), csvNumber(c.sampling.lower),
+                       csvNumber(c.sampling.upper), toString(c.sampling.status), csvNumber(c.hitAndRun.value),
+                       csvNumber(c.hitAndRun.lower), csvNumber(c.hitAndRun.upper), toString(c.hitAndRun.status));
   return out;
 }
 

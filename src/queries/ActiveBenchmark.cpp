@@ -3,8 +3,10 @@
 #include "hscot/queries/ActiveBenchmark.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
+#include "hscot/core/CsvField.hpp"
 #include "hscot/core/CsvNumber.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/core/MarkdownText.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/feedback/TeacherModel.hpp"
 #include "hscot/queries/ActiveQueries.hpp"
@@ -118,9 +120,9 @@ std::string activeBenchmarkCsv(const ActiveBenchmark& benchmark) {
                     "uniform_heldout_regret\n";
   for (const ActiveRun& run : benchmark.runs)
     for (const ActiveCurvePoint& p : run.curve)
-      out += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", run.cell, run.modality, run.seed, run.respondent,
-                         run.strategy, p.questions, csvNumber(p.heldOutRegret), run.hscotAtoms,
-                         csvNumber(run.hscotHeldOutRegret), csvNumber(run.uniformHeldOutRegret));
+      out += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", csvField(run.cell), run.modality, run.seed,
+                         csvField(run.respondent), csvField(run.strategy), p.questions, csvNumber(p.heldOutRegret),
+                         run.hscotAtoms, csvNumber(run.hscotHeldOutRegret), csvNumber(run.uniformHeldOutRegret));
   return out;
 }
 
@@ -169,14 +171,14 @@ std::string activeBenchmarkMarkdown(const ActiveBenchmark& benchmark) {
     }
     const auto n = static_cast<double>(cells);
     out += fmt::format("\n## {}, respondent {}\n\nHSCOT with w*: |D| = {:.1f}, held-out regret {}; uniform at |D|: {} "
-                       "({} seeds).\n\n| strategy |", key.first, key.second, hscotAtoms / n, number(hscotRegret / n),
-                       number(uniformRegret / n), cells);
+                       "({} seeds).\n\n| strategy |", markdownText(key.first), markdownText(key.second),
+                       hscotAtoms / n, number(hscotRegret / n), number(uniformRegret / n), cells);
     for (const std::size_t c : checkpoints) out += fmt::format(" n = {} |", c);
     out += fmt::format(" to ≤ {} |\n|---|", benchmark.options.regretTarget);
     for (std::size_t i = 0; i <= checkpoints.size(); ++i) out += "---|";
     out += "\n";
     for (const std::string& strategy : benchmark.options.strategies) {
-      out += "| " + strategy + " |";
+      out += "| " + markdownText(strategy) + " |";
       for (const std::size_t c : checkpoints) {
         double sum = 0.0;
         std::size_t count = 0;

@@ -1,5 +1,7 @@
 #include "hscot/report/LearnerOutcomes.hpp"
 
+#include "hscot/core/MarkdownText.hpp"
+
 #include <fmt/format.h>
 
 #include <set>
@@ -59,12 +61,12 @@ std::string LearnerOutcomes::section() const {
     for (const auto& [status, count] : method.statuses) statusNames.insert(status);
   std::ostringstream md;
   md << "\n## Learner outcomes (runs over all cells and seeds)\n\n| method | runs |";
-  for (const std::string& status : statusNames) md << " " << status << " |";
+  for (const std::string& status : statusNames) md << " " << markdownText(status) << " |";
   md << " not centred | unique optimum |\n|---|---|";
   for (std::size_t i = 0; i < statusNames.size(); ++i) md << "---|";
   md << "---|---|\n";
   for (const auto& [name, method] : methods) {
-    md << "| " << name << " | " << method.runs << " |";
+    md << "| " << markdownText(name) << " | " << method.runs << " |";
     for (const std::string& status : statusNames) {
       const auto it = method.statuses.find(status);
       md << " " << (it == method.statuses.end() ? std::size_t{0} : it->second) << " |";

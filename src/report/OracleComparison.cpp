@@ -1,5 +1,7 @@
 #include "hscot/report/OracleComparison.hpp"
 
+#include "hscot/core/MarkdownText.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -62,7 +64,7 @@ std::string oracleComparisonSection(const std::vector<ResultRecord>& records, co
     const std::set<std::uint64_t>& seeds = seedsOf[d];
     if (d != domain) {
       domain = d;
-      md << "\n**" << domain << "**\n\n| setting | HSCOT | oracle | win / tie / loss |";
+      md << "\n**" << markdownText(domain) << "**\n\n| setting | HSCOT | oracle | win / tie / loss |";
       for (const std::uint64_t seed : seeds) md << " " << seed << " |";
       md << "\n|---|---|---|---|";
       for (std::size_t i = 0; i < seeds.size(); ++i) md << "---|";
@@ -83,7 +85,7 @@ std::string oracleComparisonSection(const std::vector<ResultRecord>& records, co
       else ++ties;
       cells << fmt::format(" {:.4f} / {:.4f} |", h, o);
     }
-    md << "| " << setting << " | " << meanAndError(index, d, setting, "hscot") << " | "
+    md << "| " << markdownText(setting) << " | " << meanAndError(index, d, setting, "hscot") << " | "
        << meanAndError(index, d, setting, "scot-best") << " | " << wins << " / "
        << ties << " / " << losses << " |" << cells.str() << "\n";
   }

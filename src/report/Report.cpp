@@ -1,8 +1,10 @@
 #include "hscot/report/Report.hpp"
 
 #include "hscot/core/AtomicFile.hpp"
+#include "hscot/core/CsvField.hpp"
 #include "hscot/core/CsvNumber.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/core/MarkdownText.hpp"
 #include "hscot/core/ReferenceNumbers.hpp"
 #include "hscot/feedback/Modality.hpp"
 #include "hscot/report/LearnerOutcomes.hpp"
@@ -14,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -96,16 +99,16 @@ void metricTable(std::ostringstream& md, const std::vector<AggregateRow>& rows, 
     for (const std::string& setting : settingsOf(rows, domain))
       for (const char* m : {"hscot", "uniform"}) paperDomain = paperDomain || !published(domain, setting, m, metric).empty();
     const auto withPaper = [&](const std::string& m) { return paperDomain && (m == "hscot" || m == "uniform"); };
-    md << "\n**" << domain << "**\n\n| setting |";
+    md << "\n**" << markdownText(domain) << "**\n\n| setting |";
     for (const std::string& m : methods) {
-      md << " " << m << " |";
-      if (withPaper(m)) md << " " << m << " (paper) |";
+      md << " " << markdownText(m) << " |";
+      if (withPaper(m)) md << " " << markdownText(m) << " (paper) |";
     }
     md << "\n|---|";
     for (const std::string& m : methods) md << (withPaper(m) ? "---|---|" : "---|");
     md << "\n";
     for (const std::string& setting : settingsOf(rows, domain)) {
-      md << "| " << setting << " |";
+      md << "| " << markdownText(setting) << " |";
       for (const std::string& m : methods) {
         md << " " << meanPlusMinus(index.find(domain, setting, m, metric), standardError, decimals) << " |";
         if (withPaper(m)) {
@@ -151,6 +154,24 @@ void qualifyLearners(std::vector<ResultRecord>& records) {
 }  // namespace
 
 std::size_t settingRank(const std::string& setting) { return modalitySettingRank(setting); }
+
+std::vector<std::pair<std::string, std::uint64_t>> parseSweepManifest(std::string_view text) {
+  std::vector<std::pair<std::string, std::uint64_t>> entries;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string_view line = text.substr(start, end - start);
+    start = end + 1;
+    const std::size_t space = line.rfind(' ');
+    if (space == std::string_view::npos || space == 0) continue;
+    const std::string_view digits = line.substr(space + 1);
+    std::uint64_t seed = 0;
+    const auto [last, error] = std::from_chars(digits.data(), digits.data() + digits.size(), seed);
+    if (error != std::errc() || last != digits.data() + digits.size() || digits.empty()) continue;
+    entries.emplace_back(std::string(line.substr(0, space)), seed);
+  }
+  return entries;
+}
 
 std::vector<ResultRecord> readResults(const std::filesystem::path& folder, LearnerOutcomes* outcomes) {
   std::error_code error;
@@ -262,18 +283,15 @@ ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) 
   const std::filesystem::path manifest = folder / kSweepManifest;
   std::error_code error;
   if (std::filesystem::is_regular_file(manifest, error)) {
-    std::istringstream in(readTextFile(manifest));
-    std::string cell;
-    std::uint64_t seed = 0;
-    while (in >> cell >> seed)
+    for (const auto& [cell, seed] : parseSweepManifest(readTextFile(manifest)))
       if (!present.count({cell, seed})) result.missing.push_back(fmt::format("{} seed {}", cell, seed));
   }
 
   std::ostringstream csv;
   csv << "domain,setting,method,metric,mean,std,se,n\n";
   for (const AggregateRow& r : result.rows)
-    csv << r.domain << ',' << r.setting << ',' << r.method << ',' << r.metric << ',' << csvNumber(r.mean) << ','
-        << csvNumber(r.std) << ',' << csvNumber(r.se) << ',' << r.n << '\n';
+    csv << csvField(r.domain) << ',' << csvField(r.setting) << ',' << csvField(r.method) << ',' << r.metric << ','
+        << csvNumber(r.mean) << ',' << csvNumber(r.std) << ',' << csvNumber(r.se) << ',' << r.n << '\n';
   writeFileAtomically(folder / "summary.csv", csv.str());
 
   const AggregateIndex index(result.rows);
@@ -286,13 +304,14 @@ ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) 
         "published bar charts).\n";
   if (!result.missing.empty()) {
     md << "\n**Missing** (expected by " << kSweepManifest << "): ";
-    for (std::size_t i = 0; i < result.missing.size(); ++i) md << (i ? ", " : "") << result.missing[i];
+    for (std::size_t i = 0; i < result.missing.size(); ++i) md << (i ? ", " : "") << markdownText(result.missing[i]);
     md << "\n";
   }
 
   md << "\n## Table 1: environments activated (mean ± std over seeds)\n\n| setting |";
   const std::vector<std::string> domains = domainsOf(result.rows);
-  for (const std::string& d : domains) md << " " << d << " HSCOT | (paper) | " << d << " uniform | (paper) |";
+  for (const std::string& d : domains)
+    md << " " << markdownText(d) << " HSCOT | (paper) | " << markdownText(d) << " uniform | (paper) |";
   md << " aggregate HSCOT | aggregate uniform |\n|---|";
   for (std::size_t i = 0; i < domains.size(); ++i) md << "---|---|---|---|";
   md << "---|---|\n";
@@ -365,7 +384,8 @@ ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures) 
       for (const auto& entry : std::filesystem::directory_iterator(figures))
         if (entry.path().extension() == ".png") names.push_back(entry.path().filename().string());
       std::sort(names.begin(), names.end());
-      for (const std::string& name : names) md << "![" << name << "](figures/" << name << ")\n";
+      for (const std::string& name : names)
+        md << "![" << markdownText(name) << "](figures/" << markdownLinkTarget(name) << ")\n";
     } else {
       md << "\n(Figures were not drawn: " << plot.message << ")\n";
     }

@@ -2,6 +2,7 @@
 
 #include "hscot/results/BlindSpotJson.hpp"
 
+#include "hscot/core/CsvField.hpp"
 #include "hscot/core/CsvNumber.hpp"
 #include "hscot/results/ResultJson.hpp"
 
@@ -69,8 +70,9 @@ std::string toCsv(const std::vector<BlindSpotAnalysis>& analyses) {
     for (const BlindSpotRow& row : analysis.rows) {
       const BlindSpots& s = row.spots;
       const double angle = s.largest < 0 ? 0.0 : s.extremes[static_cast<std::size_t>(s.largest)].angleDegrees;
-      csv << analysis.cell << ',' << analysis.seed << ',' << row.set << ',' << row.modality << ','
-          << (row.environment < 0 ? std::string() : std::to_string(row.environment)) << ',' << row.method << ','
+      csv << csvField(analysis.cell) << ',' << analysis.seed << ',' << csvField(row.set) << ',' << row.modality << ','
+          << (row.environment < 0 ? std::string() : std::to_string(row.environment)) << ','
+          << csvField(row.method) << ','
           << s.rows << ',' << s.coneDimension << ',' << s.linealityDimension << ','
           << (s.pinned ? "true" : "false") << ',' << (s.constantShiftInvisible ? "true" : "false") << ','
           << csvNumber(angle) << ',' << csvNumber(row.largestRegret) << ',' << csvNumber(row.worstRegret) << '\n';

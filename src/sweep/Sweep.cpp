@@ -46,10 +46,7 @@ void addToManifest(const std::filesystem::path& out, const std::vector<CellConfi
   std::set<std::pair<std::string, std::uint64_t>> manifest;
   const std::filesystem::path manifestFile = out / kSweepManifest;
   if (std::error_code error; std::filesystem::is_regular_file(manifestFile, error)) {
-    std::istringstream in(readTextFile(manifestFile));
-    std::string name;
-    std::uint64_t seed = 0;
-    while (in >> name >> seed) manifest.emplace(name, seed);
+    for (const auto& entry : parseSweepManifest(readTextFile(manifestFile))) manifest.insert(entry);
   }
   for (const CellConfig& cell : selected) manifest.emplace(cellName(cell), cell.base.seed);
   std::string manifestText;

@@ -194,6 +194,54 @@ JSON
     rerun=$("$hscot" run "$work/sweep.toml" --threads 2 --quiet --out "$work/run-TERM") || fail "rerun after SIGTERM"
     grep -q "already finished (skipped)" <<<"$rerun" || fail "the rerun did not resume: $rerun"
     ;;
+  escaping)
+    # The worst names a family may have (one printable path component: anything but '/', '\' and control bytes) end
+    # up in cell folders, summary.csv and report.md: HTML stays text, '|' does not split a table cell, a ',' or '"'
+    # does not shift a CSV column.
+    name='<b>x<b>|<svg onload=alert(1)>,"q"*_[y]'
+    cat >"$work/names.toml" <<TOML
+[environment]
+family = "gridworld"
+name = '$name'
+count = 4
+[feedback]
+trajs_per_state = 5
+max_horizon = 10
+total_budget = 20
+[teaching]
+methods = ["hscot", "uniform"]
+uniform_trials = 1
+[sweep]
+modalities = [["estop"]]
+seeds = [1, 2]
+TOML
+    # Shard 0 of 2 runs seed 1; seed 2 stays missing, so report.md also names a cell.
+    "$hscot" run "$work/names.toml" --shard 0/2 --threads 1 --quiet --out "$work/r" >"$work/run.log" 2>&1 ||
+      fail "run with a hostile family name: $(cat "$work/run.log")"
+    [ -s "$work/r/$name-estop/seed_1.json" ] || fail "no result in the cell folder named after the family"
+    "$hscot" report "$work/r" >"$work/report.log" 2>&1 || fail "report of a hostile family name: $(cat "$work/report.log")"
+    ! grep -qF '<b>' "$work/r/report.md" || fail "report.md holds raw HTML: $(grep -F '<b>' "$work/r/report.md" | head -3)"
+    ! grep -qF '<svg' "$work/r/report.md" || fail "report.md holds raw HTML"
+    /usr/bin/python3 - "$work/r" "$name" <<'PY' || fail "report.md or summary.csv does not keep the name"
+import csv, re, sys
+folder, name = sys.argv[1], sys.argv[2]
+escaped = "&lt;b&gt;x&lt;b&gt;\\|&lt;svg onload=alert(1)&gt;,\"q\"\\*\\_\\[y\\]"
+md = open(f"{folder}/report.md", encoding="utf-8").read()
+assert f"**{escaped}**" in md, "no escaped domain heading"
+assert f"{escaped}-estop seed 2" in md, "the missing cell is not named, escaped"
+# Every row of every table has its header's number of cells (a '\|' is not a separator).
+table = []
+for line in md.splitlines() + [""]:
+    if line.startswith("|"):
+        table.append(len(re.split(r"(?<!\\)\|", line)))
+        continue
+    assert len(set(table)) <= 1, f"a table's rows have {table} cells"
+    table = []
+rows = list(csv.DictReader(open(f"{folder}/summary.csv", newline="", encoding="utf-8")))
+assert rows and all(r["domain"] == name and r["setting"] == "estop" for r in rows), rows[:2]
+assert all(None not in r and len(r) == 8 for r in rows), "a row has more or fewer fields than the header"
+PY
+    ;;
   *)
     fail "unknown class"
     ;;

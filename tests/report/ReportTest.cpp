@@ -68,6 +68,31 @@ std::string resultFile(const std::string& cell, const std::string& family, const
          "}, \"uniform\": {\"summary\": " + summary(uniformRegret, 6.0) + "}}}\n";
 }
 
+TEST(Report, ManifestEntriesKeepCellNamesWithSpaces) {
+  using Entries = std::vector<std::pair<std::string, std::uint64_t>>;
+  EXPECT_EQ(parseSweepManifest("gridworld-estop 1\n<svg onload=x> a-estop 18446744073709551615\n"),
+            (Entries{{"gridworld-estop", 1}, {"<svg onload=x> a-estop", 18446744073709551615ULL}}));
+  EXPECT_EQ(parseSweepManifest("no-seed\n 3\ncell x\ncell 2"), (Entries{{"cell", 2}}));  // malformed lines skipped
+  EXPECT_TRUE(parseSweepManifest("").empty());
+}
+
+TEST(Report, EscapesNamesInReportAndQuotesThemInSummary) {
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "hscot-report-names-test";
+  std::filesystem::remove_all(folder);
+  const std::string family = "<b>x|y,\\\"z\\\"";  // <b>x|y,\"z\" inside the JSON text: <b>x|y,"z"
+  writeFileAtomically(folder / "c" / "seed_1.json", resultFile("c", family, "estop", 1, 0.0, 2.0));
+  writeFileAtomically(folder / kSweepManifest, "c 1\n<i>a b 2\n");
+  (void)writeReport(folder);
+  const std::string md = readTextFile(folder / "report.md");
+  EXPECT_EQ(md.find("<b>"), std::string::npos);
+  EXPECT_EQ(md.find("<i>"), std::string::npos);
+  EXPECT_NE(md.find("**&lt;b&gt;x\\|y,\"z\"**"), std::string::npos);
+  EXPECT_NE(md.find("&lt;i&gt;a b seed 2"), std::string::npos);  // the missing cell, its space kept
+  const std::string csv = readTextFile(folder / "summary.csv");
+  EXPECT_NE(csv.find("\n\"<b>x|y,\"\"z\"\"\",estop,hscot,heldout_regret,"), std::string::npos);
+  std::filesystem::remove_all(folder);
+}
+
 TEST(Report, WritesSummaryAndReportFromResultFilesAndListsMissingCells) {
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / "hscot-report-test";
   std::filesystem::remove_all(folder);

@@ -13,9 +13,12 @@
 
 #include "hscot/report/LearnerOutcomes.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace hscot {
@@ -89,5 +92,10 @@ ReportResult writeReport(const std::filesystem::path& folder, bool drawFigures =
 /// The file listing the cells of a sweep (written by `hscot run` into the results folder): one "<cell> <seed>" per
 /// line. `report` compares it with what is there.
 inline constexpr const char* kSweepManifest = "sweep-cells.txt";
+
+/// The (cell, seed) entries of a manifest's text. The seed is the line's last word and the cell everything before the
+/// space ahead of it, so a cell name with spaces (a folder name may have them) reads back whole; a line without a
+/// seed is skipped.
+[[nodiscard]] std::vector<std::pair<std::string, std::uint64_t>> parseSweepManifest(std::string_view text);
 
 }  // namespace hscot

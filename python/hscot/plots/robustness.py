@@ -153,12 +153,29 @@ def value(summary, key: Key, metric: str) -> float:
     return summary.get(key, {}).get(metric, (math.nan, math.nan, 0))[0]
 
 
+def markdown_text(text: str) -> str:
+    """A name from the results (a family's) as literal Markdown, as the C++ report writes it (core/MarkdownText.hpp):
+    & < > as entities, | and inline markup backslash-escaped, control characters as escapes."""
+    out = []
+    for c in text:
+        if ord(c) < 0x20 or ord(c) == 0x7F:
+            c = {"\n": "\\n", "\r": "\\r", "\t": "\\t"}.get(c, f"\\x{ord(c):02x}")
+            out.append(c.replace("\\", "\\\\"))
+        elif c in "&<>":
+            out.append({"&": "&amp;", "<": "&lt;", ">": "&gt;"}[c])
+        elif c in "|\\`*_[]~$":
+            out.append("\\" + c)
+        else:
+            out.append(c)
+    return "".join(out)
+
+
 def findings(summary) -> str:
     """The markdown findings: degradation by modality, the recovering learner, the cost of k, the full table."""
     lines = ["# Robustness: what noisy teachers do to teaching and learning", ""]
     for domain in sorted({key[0] for key in summary}):
         teachers, modalities, learners, methods = axes_values(summary, domain)
-        lines += [f"## {domain}", ""]
+        lines += [f"## {markdown_text(domain)}", ""]
         noisy = [t for t in teachers if t != "rational"]
         # Degradation: held-out regret of HSCOT with the max-margin learner at the mildest level of each noise family
         # (the largest β, the smallest p), against the rational teacher's; the modality worst there degrades first.
