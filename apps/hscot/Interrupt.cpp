@@ -32,7 +32,7 @@ extern "C" void onInterruptSignal(int signal) {
   const std::unique_lock<std::shared_mutex> writes(outputWriteLock());
   for (const pid_t child : registeredChildProcesses()) ::kill(child, SIGTERM);
   const std::size_t total = cellsTotal.load();
-  const char* name = signal == SIGINT ? "SIGINT" : "SIGTERM";
+  const char* name = signal == SIGINT ? "SIGINT" : signal == SIGHUP ? "SIGHUP" : "SIGTERM";
   if (total > 0)
     fmt::print(stderr, "\nhscot: interrupted ({}): {} of {} cells done; rerun to resume\n", name, cellsDone.load(),
                total);
@@ -53,6 +53,7 @@ void handleInterrupts() {
   action.sa_flags = SA_RESTART;
   ::sigaction(SIGINT, &action, nullptr);
   ::sigaction(SIGTERM, &action, nullptr);
+  ::sigaction(SIGHUP, &action, nullptr);  // the terminal or the ssh session closed: a stop like SIGTERM's
   std::thread([] {
     unsigned char number = 0;
     ssize_t got = 0;

@@ -1,8 +1,8 @@
 #pragma once
-// SIGINT and SIGTERM: hscot stops cleanly. The signal handler only wakes a watcher thread (a self-pipe); the watcher
+// SIGINT, SIGTERM and SIGHUP: hscot stops cleanly. The signal handler only wakes a watcher thread (a self-pipe); the watcher
 // waits for the output files being written to be whole (core/Interruption.hpp), stops the child processes (the
 // figures' interpreter), prints one line ("interrupted: 12 of 140 cells done; rerun to resume" in a sweep) and
-// exits with 128 + the signal's number: 130 for SIGINT, 143 for SIGTERM. Finished cells stay; a rerun resumes.
+// exits with 128 + the signal's number: 130 for SIGINT, 143 for SIGTERM, 129 for SIGHUP. Finished cells stay; a rerun resumes.
 
 #include <cstddef>
 

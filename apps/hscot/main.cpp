@@ -1,6 +1,6 @@
 // hscot: machine teaching of reward functions across many environments and feedback modalities.
-// Exit status: 0 success, 2 bad input or failure (one line on stderr naming the problem), 130 or 143 when interrupted
-// by SIGINT or SIGTERM (Interrupt.hpp).
+// Exit status: 0 success, 2 bad input or failure (one line on stderr naming the problem), 130, 143 or 129 when
+// interrupted by SIGINT, SIGTERM or SIGHUP (Interrupt.hpp).
 #include "Commands.hpp"
 #include "Interrupt.hpp"
 

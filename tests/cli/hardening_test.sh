@@ -169,7 +169,7 @@ JSON
     ;;
   signals)
     small_sweep "$work/sweep.toml"
-    for signal in TERM INT; do
+    for signal in TERM INT HUP; do
       out="$work/run-$signal"
       # setsid: a background job of a script ignores SIGINT; its own session does not.
       setsid "$hscot" run "$work/sweep.toml" --threads 1 --quiet --out "$out" >"$work/stdout" 2>"$work/stderr" &
@@ -181,7 +181,7 @@ JSON
       kill -"$signal" "$pid"
       wait "$pid"
       status=$?
-      expected=$([ "$signal" = TERM ] && echo 143 || echo 130)
+      case $signal in TERM) expected=143 ;; INT) expected=130 ;; HUP) expected=129 ;; esac
       [ "$status" -eq "$expected" ] || fail "SIG$signal: exit status $status, expected $expected ($(cat "$work/stderr"))"
       grep -qE "^hscot: interrupted \(SIG$signal\): [0-9]+ of 12 cells done; rerun to resume$" "$work/stderr" ||
         fail "SIG$signal: stderr '$(cat "$work/stderr")'"

@@ -1,6 +1,6 @@
 #pragma once
-// What a process must know to stop cleanly when it is interrupted (SIGINT, SIGTERM) in the middle of its work: the
-// child processes it waits for, and whether an output file is being written. The CLI's signal handling
+// What a process must know to stop cleanly when it is interrupted (SIGINT, SIGTERM, SIGHUP) in the middle of its
+// work: the child processes it waits for, and whether an output file is being written. The CLI's signal handling
 // (apps/hscot/Interrupt.hpp) uses both; the library only registers into them, so it never exits by itself.
 
 #include <sys/types.h>
