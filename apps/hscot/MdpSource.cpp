@@ -3,6 +3,7 @@
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/core/InputFile.hpp"
 #include "hscot/env/FamilyFiles.hpp"
 #include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/FamilyPack.hpp"
@@ -67,8 +68,7 @@ bool looksLikeFile(const std::string& argument) {
   if (findRegistryEntry(argument) != nullptr) return false;
   for (const FamilyKind& kind : familyKinds())
     if (kind.name == argument) return false;
-  std::error_code error;
-  return std::filesystem::exists(argument, error) || argument.find('/') != std::string::npos ||
+  return isPresent(argument) || argument.find('/') != std::string::npos ||
          argument.ends_with(".json") || argument.ends_with(".txt") || argument.ends_with(".layout") ||
          argument.find_first_of("*?[") != std::string::npos;
 }
@@ -102,8 +102,7 @@ void addMdpArgument(CLI::App& command, MdpArgument& argument, const char* what) 
 EnvironmentFamily loadFamily(const MdpArgument& argument) {
   FamilySpec spec;
   if (looksLikeFile(argument.name)) {
-    std::error_code error;
-    if (argument.name.find_first_of("*?[") == std::string::npos && !std::filesystem::exists(argument.name, error))
+    if (argument.name.find_first_of("*?[") == std::string::npos && !isPresent(argument.name))
       throwInvalid("{}: no such file or folder", argument.name);
     if (!argument.set.empty()) throwInvalid("--set: parameters belong to named families, not to files");
     spec = namedFamilySpec("files");

@@ -1,5 +1,6 @@
 #include "hscot/core/AtomicFile.hpp"
 
+#include "hscot/core/InputFile.hpp"
 #include "hscot/core/Interruption.hpp"
 
 #include <fmt/format.h>
@@ -88,16 +89,6 @@ void writeFilesAtomically(const std::vector<std::pair<std::filesystem::path, std
   }
 }
 
-std::string readTextFile(const std::filesystem::path& path) {
-  std::error_code error;
-  if (!std::filesystem::exists(path, error)) throw std::invalid_argument(fmt::format("{}: no such file", path.string()));
-  if (std::filesystem::is_directory(path, error))
-    throw std::invalid_argument(fmt::format("{}: is a folder, expected a file", path.string()));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(fmt::format("{}: cannot open for reading", path.string()));
-  std::ostringstream content;
-  content << in.rdbuf();
-  return content.str();
-}
+std::string readTextFile(const std::filesystem::path& path) { return readInputFile(path); }
 
 }  // namespace hscot

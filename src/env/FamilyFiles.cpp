@@ -2,6 +2,7 @@
 
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/core/InputFile.hpp"
 #include "hscot/core/JsonInput.hpp"
 #include "hscot/env/FamilyPack.hpp"
 #include "hscot/env/LayoutMdp.hpp"
@@ -200,8 +201,15 @@ std::vector<FamilyFile> resolveFamilyPaths(const std::vector<std::string>& paths
       if (found.empty()) throwInvalid("{}: the folder holds no .json, .txt or .layout file", where);
     } else if (fs::is_regular_file(full, error)) {
       found.push_back(full);
-    } else {
+    } else if (fs::symlink_status(full, error).type() == fs::file_type::not_found) {
       throwInvalid("{}: no such file or folder", where);
+    } else {
+      try {  // something that is neither (a FIFO, a device, a symlink loop): the true reason
+        (void)requireInputFile(full);
+      } catch (const std::invalid_argument& e) {
+        throwInvalid("{}: {}", where, e.what());
+      }
+      found.push_back(full);
     }
     for (const fs::path& path : found) {
       const fs::path canonical = fs::weakly_canonical(path, error);

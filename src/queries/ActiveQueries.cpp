@@ -4,6 +4,7 @@
 #include "hscot/queries/ActiveQueries.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/core/InputFile.hpp"
 #include "hscot/env/SolvedFamily.hpp"
 #include "hscot/lp/LpBackends.hpp"
 #include "hscot/queries/AnswerRows.hpp"
@@ -124,7 +125,7 @@ NextQueries nextQueries(const QuestionPool& pool, std::string_view strategy, std
 
 NextQueries askNextQueries(const std::filesystem::path& folder, std::string_view strategy, std::size_t batch,
                            std::uint64_t seed, bool pictures, std::vector<std::string>* lines) {
-  if (!std::filesystem::exists(folder / "candidates.json"))
+  if (!isPresent(folder / "candidates.json"))
     throwInvalid("queries next: {} is not a question pool (no candidates.json; make one with hscot queries export "
                  "... --method candidates)", folder.string());
   NextQueries next = nextQueries(readQuestionPool(folder), strategy, batch, seed);

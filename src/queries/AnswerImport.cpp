@@ -5,6 +5,7 @@
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Cancellation.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/core/InputFile.hpp"
 #include "hscot/core/JsonInput.hpp"
 #include "hscot/core/Rng.hpp"
 #include "hscot/env/SolvedFamily.hpp"
@@ -315,11 +316,11 @@ nlohmann::ordered_json toJson(const AnswerLearning& learning) {
 QuestionPool readQuestionPool(const std::filesystem::path& folder) {
   QuestionPool pool{readQuerySet(folder / "candidates.json"), {}, std::nullopt};
   const std::filesystem::path answered = folder / "answered.json";
-  if (std::filesystem::exists(answered))
+  if (isPresent(answered))
     pool.answered = answerSheetFromJson(parseJsonDocument(readTextFile(answered), answered.string()),
                                         answered.string(), pool.candidates).answers;
   const std::filesystem::path design = folder / "design.json";
-  if (std::filesystem::exists(design))
+  if (isPresent(design))
     pool.design = designFromJson(parseJsonDocument(readTextFile(design), design.string()), design.string(),
                                  pool.candidates);
   return pool;
@@ -328,14 +329,15 @@ QuestionPool readQuestionPool(const std::filesystem::path& folder) {
 AnswerLearning importAnswers(const std::filesystem::path& folder, const std::filesystem::path& answersFile,
                              const std::filesystem::path& out, const AnswerLearningOptions& options) {
   namespace fs = std::filesystem;
-  if (!fs::exists(folder / "queries.json"))
+  (void)requireInputFile(answersFile);  // a FIFO, a device or a huge file is refused before any work
+  if (!isPresent(folder / "queries.json"))
     throwInvalid("answers import: {} has no queries.json (export queries first: hscot queries export)",
                  folder.string());
   const QuerySet shown = readQuerySet(folder / "queries.json");
   const AnswerSheet sheet =
       answerSheetFromJson(parseJsonDocument(readTextFile(answersFile), answersFile.string()), answersFile.string(),
                           shown);
-  if (fs::exists(folder / "candidates.json")) {
+  if (isPresent(folder / "candidates.json")) {
     QuestionPool pool = readQuestionPool(folder);
     std::set<std::string> before;
     for (const QueryAnswer& a : pool.answered) before.insert(a.id);
@@ -357,7 +359,7 @@ AnswerLearning importAnswers(const std::filesystem::path& folder, const std::fil
     return learning;
   }
   std::optional<QueryDesign> design;
-  if (fs::exists(folder / "design.json")) {
+  if (isPresent(folder / "design.json")) {
     const fs::path file = folder / "design.json";
     design = designFromJson(parseJsonDocument(readTextFile(file), file.string()), file.string(), shown);
   }

@@ -2,11 +2,12 @@
 
 #include "hscot/queries/SimulatedRespondent.hpp"
 
+#include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
+#include "hscot/core/InputFile.hpp"
+#include "hscot/core/JsonInput.hpp"
 #include "hscot/core/Rng.hpp"
 #include "hscot/env/SolvedFamily.hpp"
-#include "hscot/core/AtomicFile.hpp"
-#include "hscot/core/JsonInput.hpp"
 #include "hscot/queries/QueryExport.hpp"
 #include "hscot/queries/QueryJson.hpp"
 #include "hscot/queries/QuestionDescriptor.hpp"
@@ -64,10 +65,10 @@ AnswerSheet simulateAnswerFile(const std::filesystem::path& folder, const Teache
   namespace fs = std::filesystem;
   const QuerySet shown = readQuerySet(folder / "queries.json");
   // The design belongs to the pool in a question pool, to the queries otherwise.
-  const bool pool = fs::exists(folder / "candidates.json");
+  const bool pool = isPresent(folder / "candidates.json");
   const QuerySet reference = pool ? readQuerySet(folder / "candidates.json") : shown;
   const fs::path designFile = folder / "design.json";
-  if (!fs::exists(designFile))
+  if (!isPresent(designFile))
     throwInvalid("answers simulate: {} has no design.json (no known reward)", folder.string());
   const QueryDesign design =
       designFromJson(parseJsonDocument(readTextFile(designFile), designFile.string()), designFile.string(), reference);

@@ -19,6 +19,11 @@ print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss // 1024)
 PY
 }
 
+# bounded ARGS...: hscot ARGS killed after 10 s (exit status 124), for expect_error on files that could block or never
+# end: hscot=bounded expect_error ...
+bounded() { timeout 10 "$binary" "$@"; }
+binary=$hscot
+
 # mdp_json FILE EXTRA: a valid 2-state MDP file with the JSON members EXTRA (", key: value" …) added at the end.
 mdp_json() {
   cat >"$1" <<JSON
@@ -124,6 +129,20 @@ JSON
     grep -q "shard 0/100000000: 1 of 1 selected cells" <<<"$out" || fail "shard 0/100000000: $out"
     rss=$(peak_rss_mb run "$work/sweep.toml" --shard 5/100000000 --out "$work/s2")
     [ "$rss" -lt 400 ] || fail "--shard 5/100000000 peaked at $rss MB"
+    # An endless file: refused from its stat(), before one byte is read (it was read until memory ran out).
+    hscot=bounded expect_error "/dev/zero: not a regular file (a character device)" \
+      answers import "$work/q" /dev/zero --out "$work/l.json"
+    hscot=bounded expect_error "/dev/zero: not a regular file (a character device)" run /dev/zero --out "$work/r"
+    hscot=bounded expect_error "/dev/zero: not a regular file (a character device)" env import /dev/zero
+    rss=$(peak_rss_mb answers import "$work/q" /dev/zero --out "$work/l.json")
+    [ "$rss" -lt 100 ] || fail "answers import /dev/zero peaked at $rss MB"
+    # A file above the 256 MiB an input file may have: refused before it is read (a sparse file: no disk used).
+    truncate -s 300M "$work/huge.json"
+    expect_error "huge.json: 314572800 bytes, more than the 268435456 bytes (256 MiB) an input file may have" \
+      answers import "$work/q" "$work/huge.json" --out "$work/l.json"
+    rss=$(peak_rss_mb env import "$work/huge.json")
+    [ "$rss" -lt 100 ] || fail "env import of a 300 MB file peaked at $rss MB"
+    expect_nothing_at "$work/l.json"
     ;;
   messages)
     mdp_json "$work/big.json" ', "seed": 1e999'
@@ -137,6 +156,32 @@ JSON
     printf '[cell]\nname = "a\\u0000b"\n' >"$work/name.toml"
     expect_error 'name.toml: cell.name: "a\x00b" is not a valid folder name' run "$work/name.toml" --out "$work/r"
     expect_nothing_at "$work/r"
+    # Files that are not regular files, a symlink loop and a missing file: the path and the true reason, at once (a
+    # FIFO without a writer would block an open(): the check is a stat() before it; bounded to 10 s all the same).
+    mkfifo "$work/fifo.json"
+    for command in "env import" "run" "feedback"; do
+      # shellcheck disable=SC2086 # the command's words
+      hscot=bounded expect_error "fifo.json: not a regular file (a FIFO)" $command "$work/fifo.json"
+    done
+    hscot=bounded expect_error "fifo.json: not a regular file (a FIFO)" \
+      answers import "$work/q" "$work/fifo.json" --out "$work/l.json"
+    hscot=bounded expect_error "/dev/null: not a regular file (a character device)" run /dev/null --out "$work/r"
+    hscot=bounded expect_error "/dev/null: not a regular file (a character device)" \
+      answers import "$work/q" /dev/null --out "$work/l.json"
+    mkdir "$work/folder.toml"
+    expect_error "folder.toml: not a regular file (a directory)" run "$work/folder.toml" --out "$work/r"
+    expect_error "folder.toml: not a regular file (a directory)" answers import "$work/q" "$work/folder.toml" --out "$work/l.json"
+    ln -s "$work/loop-b.json" "$work/loop-a.json"
+    ln -s "$work/loop-a.json" "$work/loop-b.json"
+    for command in "env import" "run" "feedback"; do
+      # shellcheck disable=SC2086
+      expect_error "loop-a.json: too many levels of symbolic links" $command "$work/loop-a.json"
+    done
+    expect_error "loop-a.json: too many levels of symbolic links" answers import "$work/q" "$work/loop-a.json" --out "$work/l.json"
+    ! grep -q "filesystem error" "$work/err" || fail "a raw filesystem error: $(cat "$work/err")"
+    expect_error "missing.json: no such file" answers import "$work/q" "$work/missing.json" --out "$work/l.json"
+    expect_nothing_at "$work/r"
+    expect_nothing_at "$work/l.json"
     ;;
   concurrency)
     small_sweep "$work/sweep.toml"

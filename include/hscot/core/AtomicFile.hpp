@@ -19,7 +19,8 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
 /// done). A failure (a full disk) removes every temporary file and replaces none of the files.
 void writeFilesAtomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
-/// The whole content of a file. Throws std::invalid_argument naming the path when it cannot be read.
+/// The whole content of an input file: readInputFile (core/InputFile.hpp: a regular file of at most 256 MiB), the
+/// one reader of every file a user gives. Throws std::invalid_argument naming the path when it cannot be read.
 [[nodiscard]] std::string readTextFile(const std::filesystem::path& path);
 
 }  // namespace hscot
