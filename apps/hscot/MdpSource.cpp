@@ -12,6 +12,7 @@
 #include <charconv>
 #include <filesystem>
 #include <limits>
+#include <map>
 
 namespace hscot::cli {
 namespace {
@@ -118,11 +119,14 @@ EnvironmentFamily loadFamily(const MdpArgument& argument) {
       throwInvalid("--format {}: {} is a JSON file", argument.format, argument.name);
   } else {
     spec = namedFamilySpec(argument.name);
+    std::map<std::string, std::string> given;  // a key set twice is an error, not "the last one wins"
     for (const std::string& assignment : argument.set) {
       const std::size_t equals = assignment.find('=');
       if (equals == std::string::npos || equals == 0)
         throwInvalid("--set '{}': expected KEY=VALUE, e.g. --set size=10", assignment);
       const std::string key = assignment.substr(0, equals);
+      if (const auto [earlier, added] = given.emplace(key, assignment); !added)
+        throwInvalid("--set: '{}' is set twice ('{}', then '{}')", key, earlier->second, assignment);
       try {
         spec.parameters.set(key, parseSetValue(spec.parameters, key, assignment.substr(equals + 1)));
       } catch (const std::invalid_argument& error) {

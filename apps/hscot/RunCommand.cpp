@@ -60,14 +60,14 @@ std::string clock(double seconds) {
 /// Many cells: run (or resume) them in parallel, with a progress line on a terminal, then print the aggregate table.
 /// A shard (--shard) runs its part only and leaves the aggregation to `hscot report` once every shard is done.
 void runSweepCommand(const SweepConfig& sweep, const RunOptions& options, const std::optional<Shard>& shard) {
-  // A whole sweep ends with the report, so it has the folder to itself; the shards of one sweep share it.
-  const FolderLock lock(options.out, kRunLockFile, shard ? FolderLockMode::Shared : FolderLockMode::Exclusive,
-                        /*wait=*/false, shard ? "hscot run --shard" : "hscot run");
   SweepOptions sweepOptions;
   sweepOptions.out = options.out;
   sweepOptions.only = options.only;
   sweepOptions.resultFile = options.resultFile();
-  if (!options.seeds.empty()) sweepOptions.seeds = parseSeedList(options.seeds);
+  if (!options.seeds.empty()) sweepOptions.seeds = parseSeedList(options.seeds);  // before the lock makes the folder
+  // A whole sweep ends with the report, so it has the folder to itself; the shards of one sweep share it.
+  const FolderLock lock(options.out, kRunLockFile, shard ? FolderLockMode::Shared : FolderLockMode::Exclusive,
+                        /*wait=*/false, shard ? "hscot run --shard" : "hscot run");
   if (shard) sweepOptions.shard = *shard;
   const unsigned threads = options.threads ? *options.threads : sweep.cells.front().base.threads;
   sweepOptions.threads = threads;

@@ -173,11 +173,15 @@ SweepConfig readSweepConfig(const std::filesystem::path& path) {
 
 std::vector<std::uint64_t> parseSeedList(std::string_view text) {
   std::vector<std::uint64_t> seeds;
-  const auto number = [&](std::string_view part) {
+  // An entry is a seed or a range FIRST-LAST; an error names the whole value and the entry ("-1": a range without its
+  // first seed, not a negative seed).
+  const auto number = [&](std::string_view digits, std::string_view entry) {
     std::uint64_t value = 0;
-    const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
-    if (error != std::errc() || end != part.data() + part.size() || part.empty())
-      throwInvalid("--seeds: '{}' is not a seed (expected e.g. 1337,1340 or 1337-1346)", part);
+    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (error != std::errc() || end != digits.data() + digits.size() || digits.empty())
+      throwInvalid("--seeds '{}': '{}' is not a seed or a range of seeds (expected integers in [0, 2^64 - 1] and "
+                   "ranges FIRST-LAST separated by commas, e.g. 1337,1340 or 1337-1346)",
+                   text, entry);
     return value;
   };
   std::size_t start = 0;
@@ -186,10 +190,10 @@ std::vector<std::uint64_t> parseSeedList(std::string_view text) {
     const std::string_view part = text.substr(start, comma - start);
     const std::size_t dash = part.find('-');
     if (dash == std::string_view::npos) {
-      seeds.push_back(number(part));
+      seeds.push_back(number(part, part));
     } else {
-      const std::uint64_t first = number(part.substr(0, dash));
-      const std::uint64_t last = number(part.substr(dash + 1));
+      const std::uint64_t first = number(part.substr(0, dash), part);
+      const std::uint64_t last = number(part.substr(dash + 1), part);
       if (last < first || last - first > 1'000'000) throwInvalid("--seeds: '{}' is not an increasing range", part);
       for (std::uint64_t s = first; s <= last; ++s) seeds.push_back(s);
     }

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 namespace hscot {
 namespace {
@@ -71,7 +72,11 @@ ActiveBenchmark runActiveBenchmark(const SweepConfig& config, const ActiveBenchm
   out.options = given;
   if (out.options.strategies.empty())
     for (const QueryStrategyEntry& s : queryStrategyRegistry()) out.options.strategies.emplace_back(s.name);
-  for (const std::string& s : out.options.strategies) (void)queryStrategyNamed(s);
+  std::set<std::string> strategies;  // a strategy named twice would run its loops twice
+  for (const std::string& s : out.options.strategies) {
+    (void)queryStrategyNamed(s);
+    if (!strategies.insert(s).second) throwInvalid("queries benchmark: --strategies: '{}' is given twice", s);
+  }
   std::vector<TeacherModel> respondents;
   for (const std::string& r : out.options.respondents) respondents.push_back(parseTeacherModel(r));
   if (respondents.empty()) throwInvalid("queries benchmark: name at least one respondent");

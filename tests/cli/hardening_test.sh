@@ -97,6 +97,16 @@ JSON
     expect_error "index.json: index: 4294967296 is out of range" env import "$work/index.json"
     mdp_json "$work/nested.json" ', "labels": [[0, 0, -1], [1, 0, -1]], "x": {"a": 1, "a": 2}'
     expect_error "nested.json: x: duplicate key \"a\"" env import "$work/nested.json"
+    # A value's error names the value and the accepted form; a repeated key or name is an error, not "the last wins".
+    small_sweep "$work/sweep.toml"
+    expect_error "--seeds '-1': '-1' is not a seed or a range of seeds (expected integers in [0, 2^64 - 1]" \
+      run "$work/sweep.toml" --seeds -1 --out "$work/r"
+    expect_error "--seeds '1,,2': '' is not a seed or a range" run "$work/sweep.toml" --seeds 1,,2 --out "$work/r"
+    expect_nothing_at "$work/r"
+    expect_error "--set: 'size' is set twice ('size=5', then 'size=7')" env show gridworld --set size=5 --set size=7
+    expect_error "--strategies: 'random' is given twice" \
+      queries benchmark "$work/sweep.toml" --strategies random,max-min,random --out "$work/q"
+    expect_nothing_at "$work/q"
     ;;
   output-after-error)
     small_sweep "$work/sweep.toml"
