@@ -23,7 +23,7 @@ std::string_view kindOf(mode_t mode) {
   if (S_ISCHR(mode)) return "a character device";
   if (S_ISBLK(mode)) return "a block device";
   if (S_ISSOCK(mode)) return "a socket";
-  return "not a file";
+  return "a file of an unknown kind";
 }
 
 /// Throws the error of a failed stat() or open() of `path`.

@@ -180,16 +180,19 @@ JSON
       answers import "$work/q" /dev/null --out "$work/l.json"
     mkdir "$work/folder.toml"
     expect_error "folder.toml: not a regular file (a directory)" run "$work/folder.toml" --out "$work/r"
-    expect_error "folder.toml: not a regular file (a directory)" answers import "$work/q" "$work/folder.toml" --out "$work/l.json"
+    expect_error "folder.toml: not a regular file (a directory)" \
+      answers import "$work/q" "$work/folder.toml" --out "$work/l.json"
     ln -s "$work/loop-b.json" "$work/loop-a.json"
     ln -s "$work/loop-a.json" "$work/loop-b.json"
     for command in "env import" "run" "feedback"; do
       # shellcheck disable=SC2086
       expect_error "loop-a.json: too many levels of symbolic links" $command "$work/loop-a.json"
     done
-    expect_error "loop-a.json: too many levels of symbolic links" answers import "$work/q" "$work/loop-a.json" --out "$work/l.json"
+    expect_error "loop-a.json: too many levels of symbolic links" \
+      answers import "$work/q" "$work/loop-a.json" --out "$work/l.json"
     ! grep -q "filesystem error" "$work/err" || fail "a raw filesystem error: $(cat "$work/err")"
-    expect_error "missing.json: no such file" answers import "$work/q" "$work/missing.json" --out "$work/l.json"
+    expect_error "missing.json: no such file" \
+      answers import "$work/q" "$work/missing.json" --out "$work/l.json"
     expect_nothing_at "$work/r"
     expect_nothing_at "$work/l.json"
     ;;
@@ -274,8 +277,10 @@ TOML
     "$hscot" run "$work/names.toml" --shard 0/2 --threads 1 --quiet --out "$work/r" >"$work/run.log" 2>&1 ||
       fail "run with a hostile family name: $(cat "$work/run.log")"
     [ -s "$work/r/$name-estop/seed_1.json" ] || fail "no result in the cell folder named after the family"
-    "$hscot" report "$work/r" >"$work/report.log" 2>&1 || fail "report of a hostile family name: $(cat "$work/report.log")"
-    ! grep -qF '<b>' "$work/r/report.md" || fail "report.md holds raw HTML: $(grep -F '<b>' "$work/r/report.md" | head -3)"
+    "$hscot" report "$work/r" >"$work/report.log" 2>&1 ||
+      fail "report of a hostile family name: $(cat "$work/report.log")"
+    ! grep -qF '<b>' "$work/r/report.md" ||
+      fail "report.md holds raw HTML: $(grep -F '<b>' "$work/r/report.md" | head -3)"
     ! grep -qF '<svg' "$work/r/report.md" || fail "report.md holds raw HTML"
     /usr/bin/python3 - "$work/r" "$name" <<'PY' || fail "report.md or summary.csv does not keep the name"
 import csv, re, sys

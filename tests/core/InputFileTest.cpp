@@ -51,13 +51,16 @@ TEST_F(InputFolder, RefusesWhatIsNotARegularFile) {
   const fs::path fifo = folder / "fifo.json";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_EQ(inputErrorOf([&] { (void)readInputFile(fifo); }), fifo.string() + ": not a regular file (a FIFO)");
-  EXPECT_EQ(inputErrorOf([&] { (void)readInputFile("/dev/zero"); }), "/dev/zero: not a regular file (a character device)");
-  EXPECT_EQ(inputErrorOf([&] { (void)readInputFile("/dev/null"); }), "/dev/null: not a regular file (a character device)");
+  EXPECT_EQ(inputErrorOf([&] { (void)readInputFile("/dev/zero"); }),
+            "/dev/zero: not a regular file (a character device)");
+  EXPECT_EQ(inputErrorOf([&] { (void)readInputFile("/dev/null"); }),
+            "/dev/null: not a regular file (a character device)");
   EXPECT_EQ(inputErrorOf([&] { (void)readTextFile(folder); }), folder.string() + ": not a regular file (a directory)");
 }
 
 TEST_F(InputFolder, NamesAMissingFileAndASymlinkLoop) {
-  EXPECT_EQ(inputErrorOf([&] { (void)readInputFile(folder / "none.json"); }), (folder / "none.json").string() + ": no such file");
+  EXPECT_EQ(inputErrorOf([&] { (void)readInputFile(folder / "none.json"); }),
+            (folder / "none.json").string() + ": no such file");
   fs::create_symlink(folder / "loop-b", folder / "loop-a");
   fs::create_symlink(folder / "loop-a", folder / "loop-b");
   EXPECT_EQ(inputErrorOf([&] { (void)readInputFile(folder / "loop-a"); }),
