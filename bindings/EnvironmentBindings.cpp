@@ -3,6 +3,7 @@
 #include "Bindings.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/core/FolderName.hpp"
 #include "hscot/env/MdpJson.hpp"
 #include "hscot/env/MemoryFamily.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
@@ -131,6 +132,7 @@ hscot.run records the members in the result file, so the result can be checked w
           "from_files",
           [](const py::object& paths, std::optional<Vector> trueReward, const std::string& name,
              const std::string& layoutFormat, const std::string& layoutRules, int colors, double gamma, double slip) {
+            requireFamilyName(name, "from_files");
             FamilySpec spec = namedFamilySpec("files");
             spec.name = name;
             std::vector<std::string> list;

@@ -1,13 +1,13 @@
 #include "hscot/env/MemoryFamily.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/core/FolderName.hpp"
 
 namespace hscot {
 
 EnvironmentFamily familyFromMdps(const std::vector<Mdp>& mdps, const Vector& trueReward, const std::string& name) {
   if (mdps.empty()) throwInvalid("from_mdps: no MDPs");
-  if (name.empty() || name.find_first_of("/\\") != std::string::npos)
-    throwInvalid("from_mdps: name \"{}\" is not a valid family name (it names results folders)", name);
+  requireFamilyName(name, "from_mdps");
   const Mdp& first = mdps.front();
   for (std::size_t i = 1; i < mdps.size(); ++i) {
     if (mdps[i].featureDim() != first.featureDim())

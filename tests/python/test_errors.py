@@ -180,3 +180,14 @@ def test_noise_learners_from_python():
         hscot.learn_reward(rows, objective="soft-margin", penalty=0.5)
     with pytest.raises(hscot.HscotError, match=r"learn_reward: chains: 0 is out of range \[1, 64\]"):
         hscot.learn_reward(rows, objective="bayesian", chains=0)
+
+
+@pytest.mark.parametrize("name", ["a\0b", "two\nlines", "..", ".", "x" * 201, "a/b", ""])
+def test_family_names_from_python_follow_the_config_rule(gridworld, tmp_path, name):
+    # The rule of environment.name in configs: one path component of at most 200 printable characters.
+    with pytest.raises(hscot.HscotError, match="is not a valid family name"):
+        hscot.EnvironmentFamily.from_mdps(list(gridworld)[:2], gridworld.true_reward, name=name)
+    layout = tmp_path / "one.txt"
+    layout.write_text("S.\n.G\n")
+    with pytest.raises(hscot.HscotError, match="is not a valid family name"):
+        hscot.EnvironmentFamily.from_files([str(layout)], name=name)

@@ -20,4 +20,9 @@ inline constexpr std::size_t kMaxFolderNameLength = 200;
   return true;
 }
 
+/// Throws std::invalid_argument "<where>: name "…" is not a valid family name (…)" unless isFolderName(name): the rule
+/// of a config's environment.name, for names given any other way (Python). The name is shown escaped (a NUL or a
+/// newline would cut or split the message).
+void requireFamilyName(std::string_view name, std::string_view where);
+
 }  // namespace hscot
