@@ -6,6 +6,7 @@
 #include "hscot/env/LayoutConsistency.hpp"
 #include "hscot/env/LayoutText.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace hscot {
@@ -84,7 +85,14 @@ nlohmann::ordered_json toJson(const MdpDocument& document) {
   if (document.family) out["family"] = *document.family;
   if (document.index) out["index"] = *document.index;
   if (document.seed) out["seed"] = *document.seed;
-  if (document.trueReward) out["true_reward"] = vectorJson(*document.trueReward);
+  // JSON has no NaN or infinity (they would be written as null, which no reader takes back): refuse them here.
+  if (document.trueReward) {
+    for (Eigen::Index k = 0; k < document.trueReward->size(); ++k)
+      if (!std::isfinite((*document.trueReward)(k)))
+        throwInvalid("{}: true_reward[{}] is {}, not a finite number (JSON cannot hold it)", spec.name, k,
+                     (*document.trueReward)(k));
+    out["true_reward"] = vectorJson(*document.trueReward);
+  }
   out["num_states"] = spec.numStates;
   out["num_actions"] = spec.numActions;
   out["action_names"] = spec.actionNames;

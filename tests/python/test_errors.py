@@ -191,3 +191,15 @@ def test_family_names_from_python_follow_the_config_rule(gridworld, tmp_path, na
     layout.write_text("S.\n.G\n")
     with pytest.raises(hscot.HscotError, match="is not a valid family name"):
         hscot.EnvironmentFamily.from_files([str(layout)], name=name)
+
+
+def test_a_non_finite_reward_is_not_written_as_null(gridworld, tmp_path):
+    mdp = gridworld[0]
+    bad = np.array(gridworld.true_reward, dtype=float)
+    bad[1] = np.nan
+    with pytest.raises(hscot.HscotError, match=r"true_reward: reward weight 1 is nan"):
+        mdp.to_json(true_reward=bad)
+    bad[1] = np.inf
+    with pytest.raises(hscot.HscotError, match=r"true_reward\[1\] is inf, not a finite number"):
+        hscot.write_mdp(tmp_path / "m.json", mdp, true_reward=bad)
+    assert not (tmp_path / "m.json").exists()
