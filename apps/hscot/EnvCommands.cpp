@@ -36,7 +36,11 @@ void printSummary(const MdpDocument& document) {
 void runShow(const MdpArgument& argument) {
   const MdpDocument document = loadMdp(argument);
   printSummary(document);
-  if (document.layout) fmt::print("\nlayout:\n{}", toAsciiLayout(*document.layout));
+  if (document.layout && hasAsciiForm(*document.layout))
+    fmt::print("\nlayout:\n{}", toAsciiLayout(*document.layout));
+  else if (document.layout)  // the ASCII form has a character for colours 0..9 only
+    fmt::print("\n(layout not drawn: its colours go beyond 9, which the ASCII form cannot show; hscot env export "
+               "writes the MDP)\n");
   if (!document.trueReward) {
     fmt::print("\n(no true reward recorded: no policy to draw)\n");
     return;

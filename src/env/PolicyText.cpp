@@ -24,7 +24,8 @@ char terrainChar(const std::optional<GridLayout>& layout, int x, int y, bool ori
   // Oriented pictures use letters for actions, so lava is drawn as '~' there.
   if (oriented && layout->at(x, y) == Cell::Lava) return '~';
   GridLayout one = GridLayout::filled(1, 1, layout->at(x, y));
-  if (!layout->colors.empty()) one.colors = {layout->colorAt(x, y)};
+  // A colour beyond 9 has no ASCII character: its cell is drawn as plain floor (the picture shows actions).
+  if (!layout->colors.empty()) one.colors = {layout->colorAt(x, y) <= 9 ? layout->colorAt(x, y) : -1};
   return toAsciiLayout(one)[0];
 }
 

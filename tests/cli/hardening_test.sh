@@ -104,6 +104,10 @@ JSON
     expect_error "--seeds '1,,2': '' is not a seed or a range" run "$work/sweep.toml" --seeds 1,,2 --out "$work/r"
     expect_nothing_at "$work/r"
     expect_error "--set: 'size' is set twice ('size=5', then 'size=7')" env show gridworld --set size=5 --set size=7
+    # Valid input is not refused: a family of more than ten colours is shown without its ASCII layout.
+    shown=$("$hscot" env show gridworld --set colors=11 2>&1) || fail "env show --set colors=11 failed: $shown"
+    grep -q "layout not drawn: its colours go beyond 9" <<<"$shown" || fail "env show --set colors=11: $shown"
+    grep -q "optimal policy under w\*" <<<"$shown" || fail "env show --set colors=11 drew no policy: $shown"
     expect_error "--strategies: 'random' is given twice" \
       queries benchmark "$work/sweep.toml" --strategies random,max-min,random --out "$work/q"
     expect_nothing_at "$work/q"
