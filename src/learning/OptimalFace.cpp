@@ -12,9 +12,10 @@
 #include <limits>
 
 namespace hscot::detail {
-namespace {
 
-using Index = Eigen::Index;
+using Index = Eigen::Index;  // as src/learning/WeightLp.hpp declares it (a unity batch may hold both)
+
+namespace {
 
 /// The rows of P in x = (p, q): inequalities g_r·x ≥ h_r (margins, signs, ball) and the equalities E x = 0.
 struct LiftedFace {
