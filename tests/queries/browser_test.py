@@ -140,7 +140,11 @@ class Page:
         self.wait_ready()
 
     def reload(self):
-        self.driver.refresh()
+        # Leave the page for about:blank and load it again (rather than refresh()): the page saves every answer to
+        # localStorage at once, but Chromium hands a page's storage writes to its browser process asynchronously, and
+        # a refresh under load could start the new document before they arrived (seen as an empty progress).
+        self.driver.get("about:blank")
+        self.driver.get(self.url)
         self.wait_ready()
 
     def wait_ready(self):
