@@ -50,10 +50,16 @@ std::vector<Atom> generate(const ModalityInput& in, Rng& rng) {
   std::vector<Atom> atoms;
   const auto n = static_cast<std::size_t>(pool.size());
   if (n < static_cast<std::size_t>(k)) return atoms;
+  std::vector<std::size_t> shuffled(n);
+  std::iota(shuffled.begin(), shuffled.end(), std::size_t{0});
   for (int q = 0; q < in.queries; ++q) {
+    // K distinct indices by K steps of a Fisher–Yates shuffle of `shuffled` (any permutation of the pool's indices:
+    // each step picks uniformly among the positions not yet taken), O(K) per query after one O(n) start.
     std::vector<int> picks;
-    for (const std::size_t i : rng.sampleWithoutReplacement(n, static_cast<std::size_t>(k)))
-      picks.push_back(static_cast<int>(i));
+    for (std::size_t t = 0; t < static_cast<std::size_t>(k); ++t) {
+      std::swap(shuffled[t], shuffled[t + static_cast<std::size_t>(rng.below(n - t))]);
+      picks.push_back(static_cast<int>(shuffled[t]));
+    }
     std::vector<double> returns, judged;
     for (const int i : picks) {
       returns.push_back(pool.returnOf(i));
@@ -84,9 +90,10 @@ std::vector<Atom> generate(const ModalityInput& in, Rng& rng) {
     Atom atom;
     atom.environment = in.environment;
     bool noise = false;
-    for (std::size_t i = 0; i + 1 < order.size(); ++i) {
-      noise = noise || isCancellationOf(pool.feature(order[i]), pool.feature(order[i + 1]));
-      atom.rows.push_back((pool.feature(order[i]) - pool.feature(order[i + 1])).transpose());
+    for (std::size_t i = 0; i + 1 < order.size() && !noise; ++i) {
+      const auto a = pool.feature(order[i]), b = pool.feature(order[i + 1]);
+      atom.rows.push_back((a - b).transpose());
+      noise = isCancellation(atom.rows.back().norm(), std::max(a.norm(), b.norm()));
     }
     if (noise) continue;  // the same Φ, up to rounding
     detail::stampTeacher(atom, teacher, order == rational ? TeacherAnswer::AsRational : TeacherAnswer::Changed);

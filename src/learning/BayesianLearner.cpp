@@ -86,13 +86,15 @@ double logLikelihood(const std::vector<Factor>& factors, const Vector& scores, d
                        static_cast<double>(f.end - f.begin + 1));
         break;
       case ModalityLikelihood::PlackettLuce:
-        // Stage i places option i against options i+1..m+1: their gaps are the partial sums x_i + … + x_{j−1}.
+        // Stage i places option i against options i+1..m+1: their gaps are the partial sums x_i + … + x_{j−1}
+        // (summed again in the second pass, so that the sampler's inner loop allocates nothing).
         for (Index i = f.begin; i < f.end; ++i) {
-          Vector gaps(f.end - i);
-          double sum = 0.0;
-          for (Index j = i; j < f.end; ++j) gaps(j - i) = sum += scores(j);
-          total += mixed(logChoice(0, gaps.size(), [&](Index k) { return gaps(k); }),
-                         static_cast<double>(f.end - i + 1));
+          double top = 0.0, gap = 0.0;
+          for (Index j = i; j < f.end; ++j) top = std::max(top, -(gap += scores(j)));
+          double sum = std::exp(-top);
+          gap = 0.0;
+          for (Index j = i; j < f.end; ++j) sum += std::exp(-(gap += scores(j)) - top);
+          total += mixed(-(top + std::log(sum)), static_cast<double>(f.end - i + 1));
         }
         break;
     }

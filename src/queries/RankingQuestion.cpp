@@ -53,22 +53,28 @@ void validate(const QueryAnswer& a, const Query& q, const Mdp&, std::string_view
     throwInvalid("{} ({}): the order must name each of the {} trajectories once", where, q.id, q.trajectories.size());
 }
 
-std::vector<Vector> rows(const QueryAnswer& answer, const Query& query, const AnswerContext& context) {
+/// Φ of each trajectory the query shows, in its order.
+std::vector<Vector> shownFeatures(const Query& query, const Mdp& mdp) {
+  std::vector<Vector> phi;
+  for (const LabelledTrajectory& t : query.trajectories) phi.push_back(discountedFeatureCount(mdp, t.trajectory));
+  return phi;
+}
+
+/// The rows of an order (positions, best first) of trajectories with features `phi`.
+std::vector<Vector> orderRows(const std::vector<Vector>& phi, const std::vector<int>& order) {
   std::vector<Vector> out;
-  for (std::size_t i = 0; i + 1 < answer.order.size(); ++i)
-    addPreferenceRow(out,
-                     discountedFeatureCount(context.mdp, query.trajectories[static_cast<std::size_t>(answer.order[i])]
-                                                             .trajectory),
-                     discountedFeatureCount(context.mdp,
-                                            query.trajectories[static_cast<std::size_t>(answer.order[i + 1])]
-                                                .trajectory));
+  for (std::size_t i = 0; i + 1 < order.size(); ++i)
+    addPreferenceRow(out, phi[static_cast<std::size_t>(order[i])], phi[static_cast<std::size_t>(order[i + 1])]);
   return out;
+}
+
+std::vector<Vector> rows(const QueryAnswer& answer, const Query& query, const AnswerContext& context) {
+  return orderRows(shownFeatures(query, context.mdp), answer.order);
 }
 
 std::vector<AnswerOption> options(const Query& q, const AnswerContext& context) {
   const std::size_t k = q.trajectories.size();
-  std::vector<Vector> phi;
-  for (const LabelledTrajectory& t : q.trajectories) phi.push_back(discountedFeatureCount(context.mdp, t.trajectory));
+  const std::vector<Vector> phi = shownFeatures(q, context.mdp);
   std::vector<std::vector<int>> orders;
   std::vector<int> order(k);
   std::iota(order.begin(), order.end(), 0);
@@ -92,7 +98,7 @@ std::vector<AnswerOption> options(const Query& q, const AnswerContext& context) 
     Vector value = Vector::Zero(context.mdp.featureDim());
     for (std::size_t i = 0; i < k; ++i)
       value += static_cast<double>(k - i) * phi[static_cast<std::size_t>(a.order[i])];
-    std::vector<Vector> r = rows(a, q, context);
+    std::vector<Vector> r = orderRows(phi, a.order);
     out.push_back({std::move(a), std::move(value), std::move(r)});
   }
   return out;
