@@ -139,10 +139,27 @@ class Page:
         self.driver.get(self.url)
         self.wait_ready()
 
-    def reload(self):
-        # Leave the page for about:blank and load it again (rather than refresh()): the page saves every answer to
-        # localStorage at once, but Chromium hands a page's storage writes to its browser process asynchronously, and
-        # a refresh under load could start the new document before they arrived (seen as an empty progress).
+    def stored_answers(self):
+        """How many answers the browser process holds for this page (DevTools DOMStorage, not the page's own view),
+        or None when the protocol cannot tell."""
+        try:
+            items = self.driver.execute_cdp_cmd("DOMStorage.getDOMStorageItems", {
+                "storageId": {"securityOrigin": "file://", "isLocalStorage": True}})["entries"]
+        except Exception:  # noqa: BLE001 - an older Chromium or driver: no way to look
+            return None
+        for key, value in items:
+            if key.startswith("hscot-answers-"):
+                return len(json.loads(value).get("answers", {}))
+        return 0
+
+    def reload(self, answered=None):
+        # The page saves every answer to localStorage at once, but Chromium hands a page's storage writes to its
+        # browser process asynchronously: under load a reload could start the new document before they arrived
+        # (seen as an empty progress). So wait, bounded, until the browser process holds `answered` answers.
+        if answered is not None:
+            deadline = time.monotonic() + 10
+            while self.stored_answers() not in (None, answered) and time.monotonic() < deadline:
+                time.sleep(0.05)
         self.driver.get("about:blank")
         self.driver.get(self.url)
         self.wait_ready()
@@ -398,7 +415,7 @@ def answer_everything(page, queries, design, workdir, all_screenshots):
             query_shot = True
         if i + 1 == midway:
             progress = page.text("progress")
-            page.reload()
+            page.reload(page.answered())
             check(page.text("progress") == progress,
                   "after a reload the progress is %r, not %r" % (page.text("progress"), progress))
             check(page.text("query-id") == q["id"], "after a reload the page shows %r, not %s"
@@ -423,7 +440,7 @@ def answer_everything(page, queries, design, workdir, all_screenshots):
     # After a reload, a saved order is the list's order again.
     ordered = [i for i, q in enumerate(questions) if answer_kind(q) == "order"]
     if ordered:
-        page.reload()
+        page.reload(page.answered())
         check(page.answered() == len(questions), "after the last reload the progress is %r" % page.text("progress"))
         for i in ordered:
             page.click('#query-list button[data-index="%d"]' % i)
