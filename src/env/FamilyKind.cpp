@@ -85,16 +85,18 @@ nlohmann::ordered_json familyRecordJson(const FamilySpec& spec, std::uint64_t se
     for (const FamilyFile& file : spec.files) files.push_back({{"source", file.source}, {"digest", file.digest}});
     out["files"] = std::move(files);
   }
-  if (spec.kind == "mdps" && inMemory != nullptr) {
-    nlohmann::ordered_json members = nlohmann::ordered_json::array();
-    for (std::size_t i = 0; i < inMemory->size(); ++i) {
-      MdpDocument document{inMemory->mdps[i], std::nullopt, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
-      if (i < inMemory->layouts.size() && inMemory->layouts[i].width > 0) document.layout = inMemory->layouts[i];
-      members.push_back(toJson(document));
-    }
-    out["members"] = std::move(members);
-  }
+  if (spec.kind == "mdps" && inMemory != nullptr) out["members"] = familyMembersJson(*inMemory);
   return out;
+}
+
+nlohmann::ordered_json familyMembersJson(const EnvironmentFamily& family) {
+  nlohmann::ordered_json members = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < family.size(); ++i) {
+    MdpDocument document{family.mdps[i], std::nullopt, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
+    if (i < family.layouts.size() && family.layouts[i].width > 0) document.layout = family.layouts[i];
+    members.push_back(toJson(document));
+  }
+  return members;
 }
 
 std::string contentDigest(std::string_view bytes) {

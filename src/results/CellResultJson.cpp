@@ -1,5 +1,6 @@
 #include "hscot/results/CellResultJson.hpp"
 
+#include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/FamilySpec.hpp"
 #include "hscot/env/LayoutText.hpp"
 #include "hscot/results/ResultJson.hpp"
@@ -235,6 +236,13 @@ Json toJson(const CellResult& result, const CellResultJsonOptions& options) {
 
   out["config"] = cellConfigJson(config);
   out["config_hash"] = cellConfigHash(config);
+  // A family read from files: its members as built, so that the result is read wherever the files are not
+  // (results/ResultConfig.hpp). Outside the hash: they follow from the files' digests, which it covers; their own
+  // digest tells an edited member.
+  if (Json& record = out["config"]["environment"]; record.at("kind") == "files") {
+    record["members"] = familyMembersJson(result.family);
+    record["members_digest"] = contentDigest(nlohmann::json(record["members"]).dump());  // keys sorted, as read
+  }
 
   out["true_reward"] = vectorJson(result.family.trueReward);
   Json layouts = Json::array();  // ASCII (docs/layout-format.md), for the teaching maps of the report

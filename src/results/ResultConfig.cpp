@@ -3,6 +3,7 @@
 #include "hscot/results/ResultConfig.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/env/FamilyKind.hpp"
 #include "hscot/env/MdpJson.hpp"
 #include "hscot/env/MemoryFamily.hpp"
 #include "hscot/results/CellResultJson.hpp"
@@ -46,9 +47,9 @@ void writeTable(std::ostringstream& toml, const std::string& name, const EchoJso
     if (value.is_object()) writeTable(toml, name + "." + key, value);
 }
 
-/// A family built in memory, made again from the members its record holds (env/FamilyKind.hpp familyRecordJson writes
-/// each as MDP JSON, with its layout when it has one).
-std::shared_ptr<const EnvironmentFamily> memoryFamilyOf(const EchoJson& record) {
+/// A family made again from the members a record holds (env/FamilyKind.hpp familyMembersJson writes each as MDP
+/// JSON, with its layout when it has one), under the true reward `w`.
+EnvironmentFamily familyOfMembers(const EchoJson& record, const std::vector<double>& w) {
   std::vector<Mdp> mdps;
   std::vector<GridLayout> layouts;
   const EchoJson& members = record.at("members");
@@ -57,12 +58,38 @@ std::shared_ptr<const EnvironmentFamily> memoryFamilyOf(const EchoJson& record) 
     layouts.push_back(member.layout.value_or(GridLayout{}));
     mdps.push_back(std::move(member.mdp));
   }
-  const std::vector<double> w = record.at("true_reward").get<std::vector<double>>();
   EnvironmentFamily family = familyFromMdps(mdps, Eigen::Map<const Vector>(w.data(), static_cast<Eigen::Index>(w.size())),
                                             record.at("name").get<std::string>());
   if (std::any_of(layouts.begin(), layouts.end(), [](const GridLayout& l) { return l.width > 0; }))
     family.layouts = std::move(layouts);
-  return std::make_shared<const EnvironmentFamily>(std::move(family));
+  return family;
+}
+
+/// A family read from files, made again from the members its result records (results/CellResultJson.cpp), not from
+/// the files: the result is read from any working directory, after its config's folder moved or its files are gone.
+/// The spec is the record's (parameters, w* override, the files' sources and digests), so the config hash is the
+/// one the files gave; the members' digest tells a member edited in the result.
+EnvironmentFamily filesFamilyOf(const EchoJson& record, const EchoJson& result) {
+  if (contentDigest(record.at("members").dump()) != record.at("members_digest").get<std::string>())
+    throwInvalid("config.environment.members: its digest is not members_digest (the members were edited)");
+  EnvironmentFamily family = familyOfMembers(record, result.at("true_reward").get<std::vector<double>>());
+  FamilySpec spec = defaultFamilySpec(familyKind("files"), record.at("name").get<std::string>());
+  for (const auto& [key, value] : record.at("parameters").items()) {
+    if (value.is_array()) spec.parameters.set(key, value.get<std::vector<std::string>>());
+    else if (value.is_string()) spec.parameters.set(key, value.get<std::string>());
+    else if (value.is_boolean()) spec.parameters.set(key, value.get<bool>());
+    else if (value.is_number_integer()) spec.parameters.set(key, value.get<std::int64_t>());
+    else spec.parameters.set(key, value.get<double>());
+  }
+  if (const EchoJson& w = record.at("true_reward"); !w.is_null()) {
+    const std::vector<double> entries = w.get<std::vector<double>>();
+    spec.trueReward = Eigen::Map<const Vector>(entries.data(), static_cast<Eigen::Index>(entries.size()));
+  }
+  for (const EchoJson& file : record.at("files"))
+    spec.files.push_back({file.at("source").get<std::string>(), {}, file.at("digest").get<std::string>()});
+  spec.dimension = static_cast<int>(family.mdps.front().featureDim());
+  family.spec = std::move(spec);
+  return family;
 }
 
 }  // namespace
@@ -76,8 +103,10 @@ CellConfig cellConfigFromResult(const nlohmann::json& result, std::string_view s
     const EchoJson& echo = result.at("config");
     const EchoJson& family = echo.at("environment");
     toml << "[cell]\nname = " << tomlValue(result.at("cell"), "cell") << "\n";
-    if (family.at("kind") == "mdps") {  // built in memory: the members are in the record, the family is given
-      given = memoryFamilyOf(family);
+    if (family.at("kind") == "mdps" || family.contains("members")) {  // the members are in the record: given
+      given = std::make_shared<const EnvironmentFamily>(
+          family.at("kind") == "mdps" ? familyOfMembers(family, family.at("true_reward").get<std::vector<double>>())
+                                      : filesFamilyOf(family, result));
       toml << "[environment]\nseed = " << tomlValue(result.at("seed"), "seed") << "\n";
     } else {
       toml << "[environment]\nfamily = " << tomlValue(family.at("kind"), "environment.kind")

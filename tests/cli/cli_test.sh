@@ -379,6 +379,25 @@ PY
     "$hscot" feedback "$work/b-feedback.toml" --out "$work/fb.json" >/dev/null || fail "feedback on files"
     grep -q '"kind":"files"' "$work/fb.json" || fail "feedback record"
     "$hscot" report "$work/rb" >/dev/null || fail "report on files"
+    # The result holds its members: it is exported and analysed from any working directory, and after the files
+    # moved, with the same questions (queries.json records no path of the working directory).
+    result_b="$work/rb/mine-demonstration+comparison/seed_1337.json"
+    (cd / && "$hscot" queries export "$result_b" --out "$work/qb-root" >/dev/null) || fail "export (b) from /"
+    (cd / && "$hscot" analyze blind-spots "$result_b" --out "$work/bs-root" >/dev/null) || fail "blind spots (b) from /"
+    mv "$work/envs" "$work/envs-moved"
+    (cd "$work" && "$hscot" queries export "$result_b" --out "$work/qb-moved" >/dev/null) ||
+      fail "export (b) after its files moved"
+    mv "$work/envs-moved" "$work/envs"
+    cmp "$work/qb-root/queries.json" "$work/qb-moved/queries.json" || fail "export (b): other questions after a move"
+    /usr/bin/python3 - "$result_b" "$work/edited.json" <<'PY' || fail "edit a member"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert len(r["config"]["environment"]["members"]) == 12 and len(r["config"]["environment"]["members_digest"]) == 16
+r["config"]["environment"]["members"][3]["features"][0] = [0.25, 0.25, 0.25, 0.25]
+json.dump(r, open(sys.argv[2], "w"))
+PY
+    expect_error "edited.json: config.environment.members: its digest is not members_digest" \
+      queries export "$work/edited.json" --out "$work/qb-edited"
     ls "$work/rb/figures/" | grep -q '^maps_mine-demonstration+comparison_seed1337.png$' || fail "no teaching map: $(ls "$work/rb/figures")"
     # A family file of the same folder gives the same members.
     "$hscot" env pack "$work/envs/mine" --out "$work/mine.json" >/dev/null || fail "pack"
@@ -407,6 +426,11 @@ e = r["config"]["environment"]
 assert [f["source"] for f in e["files"]] == [f"rooms/room-{s}.txt" for s in range(1, 7)], e
 assert r["layouts"][0].startswith("######") and len(r["true_reward"]) == 4
 PY
+    # Layout texts under minigrid-lava rules ((x, y, direction) states) are made again from the result's members.
+    mv "$work/rooms" "$work/rooms-moved"
+    (cd / && "$hscot" queries export "$work/rc/rooms-demonstration+comparison/seed_1337.json" --out "$work/qc" \
+      >/dev/null) || fail "export (c) without its files"
+    mv "$work/rooms-moved" "$work/rooms"
     ;;
   own-families-errors)
     "$hscot" env export gridworld --set layouts=3 --all --out "$work/grid" >/dev/null || fail "export"

@@ -169,6 +169,12 @@ def test_a_cell_on_files_from_python_is_the_clis_file(cli, tmp_path, monkeypatch
     family.save(tmp_path / "mine.json")
     packed = hscot.EnvironmentFamily.from_files(pathlib.Path("mine.json"))
     assert list(packed.mdps) == list(family.mdps) and packed.layouts == family.layouts
+    # The result holds its members: its questions are exported elsewhere, after its files moved, as in place.
+    hscot.export_queries(tmp_path / "cli" / name, tmp_path / "q-here", pictures=False)
+    (tmp_path / "envs").rename(tmp_path / "envs-moved")
+    monkeypatch.chdir("/")
+    hscot.export_queries(tmp_path / "cli" / name, tmp_path / "q-moved", pictures=False)
+    assert (tmp_path / "q-moved" / "queries.json").read_bytes() == (tmp_path / "q-here" / "queries.json").read_bytes()
 
 
 def test_from_files_errors(tmp_path, monkeypatch):

@@ -62,6 +62,10 @@ void resolveFamilySpec(FamilySpec& spec, const std::filesystem::path& folder = {
 /// make the same family again, or to check it is the same.
 [[nodiscard]] nlohmann::ordered_json familyRecordJson(const FamilySpec& spec, std::uint64_t seed,
                                                       const EnvironmentFamily* inMemory = nullptr);
+/// The members of a family as MDP JSON documents, each with its layout when it has one (no w*, seed or name: the
+/// record holds those): a family built in memory records them in its record; a result of a family read from files
+/// records them beside the files' digests, so that the result can be read wherever the files are not.
+[[nodiscard]] nlohmann::ordered_json familyMembersJson(const EnvironmentFamily& family);
 
 /// Throws std::invalid_argument ("layouts: ... states in all ...") when `layouts` members of `statesPerLayout` states
 /// exceed kMaxFamilyStates.

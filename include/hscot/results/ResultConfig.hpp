@@ -3,9 +3,11 @@
 // back into the TOML it stands for and read by the cell reader, so that a result can be recomputed or analysed again
 // (`hscot analyze blind-spots RESULT`). The echo uses the reader's key names (CellConfig.hpp, FeedbackConfig.hpp);
 // the family comes from its record ({"name", "kind", "seed", "parameters", "true_reward"}: family = kind, name = the
-// record's name, every parameter set). A family of MDP files resolves its paths against `folder` (the working
-// directory when empty); a family built in memory (Python) is made again from the members its record holds
-// (env/MemoryFamily.hpp) and given to the config (FeedbackConfig::given).
+// record's name, every parameter set). A family built in memory (Python) and a family read from files are made again
+// from the members their record holds (env/FamilyKind.hpp familyMembersJson; a files family's files are not read, so
+// its result is read from any working directory and after its files moved) and given to the config
+// (FeedbackConfig::given). A files record without members resolves its paths against `folder` (the working directory
+// when empty).
 //
 // The rebuilt config's hash (results/CellResultJson.hpp cellConfigHash) must equal the file's "config_hash": anything
 // else means the file was written by another version of hscot or edited, and is an error naming the file.
