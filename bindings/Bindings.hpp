@@ -16,6 +16,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -62,6 +63,19 @@ using DenseArray = py::array_t<double, py::array::c_style | py::array::forcecast
 /// The Python type's name of a value, for errors: "str", "list", "None".
 [[nodiscard]] std::string pythonTypeName(py::handle value);
 
+/// An integer (an int or anything with __index__, not a bool) in [lowest, highest]; otherwise std::invalid_argument
+/// "<what>: expected an integer, got str" or "<what>: N is out of range [lowest, highest]", as the CLI says it.
+[[nodiscard]] std::uint64_t integerArgument(py::handle value, std::string_view what, std::uint64_t lowest,
+                                            std::uint64_t highest);
+/// A thread count as the CLI's --threads takes it: 0 (every core) to kMaxThreads.
+[[nodiscard]] unsigned threadsArgument(py::handle value, std::string_view what);
+
+/// The type of every binding's `threads` argument: converted by threadsArgument, so that a count the CLI refuses
+/// (negative, above kMaxThreads, not an integer) is a one-line HscotError here too, not a TypeError or a wrap-around.
+struct ThreadCount {
+  unsigned value = 0;
+};
+
 /// Sets the option `name` of `list` in `target` from a Python value, checked as a config's value is. Throws
 /// std::invalid_argument "<where>: <name>: <problem>", or "<where>: unknown keyword ..." for a name that is not a
 /// keyword option of the list.
@@ -101,3 +115,17 @@ void bindQueries(py::module_& module);
 void bindOptions(py::module_& module);
 
 }  // namespace hscot::python
+
+namespace pybind11::detail {
+template <>
+struct type_caster<hscot::python::ThreadCount> {
+  PYBIND11_TYPE_CASTER(hscot::python::ThreadCount, const_name("int"));
+  bool load(handle source, bool /*convert*/) {
+    value.value = hscot::python::threadsArgument(source, "threads");  // throws: HscotError, not "no overload"
+    return true;
+  }
+  static handle cast(const hscot::python::ThreadCount& count, return_value_policy, handle) {
+    return PyLong_FromUnsignedLong(count.value);
+  }
+};
+}  // namespace pybind11::detail

@@ -270,6 +270,15 @@ the first lava_wall_share of the layouts have a lava wall (docs/environments/lav
         if (!f) throwInvalid("parse_layout: format \"{}\" is not one of auto, ascii, minigrid", format);
         const auto r = layoutRulesFromString(rules);
         if (!r) throwInvalid("parse_layout: rules \"{}\" is not one of auto, gridworld, lavaworld, minigrid-lava", rules);
+        // colors, γ and slip under the rule of the files kind's parameters, as a config's layout texts.
+        FamilyParameters rule(familyKind("files").parameters);
+        try {
+          rule.set("colors", std::int64_t{colors});
+          rule.set("gamma", gamma);
+          rule.set("slip", slip);
+        } catch (const std::invalid_argument& error) {
+          throwInvalid("parse_layout: {}", error.what());
+        }
         options.format = *f;
         options.rules = *r;
         options.colors = colors;
@@ -312,7 +321,7 @@ otherwise rewards are ignored. start: the initial state distribution (default un
                     "psi of the tie-averaged optimal policy: Q*(s, a) = w* . psi(s, a).");
   m.def(
       "solve_family",
-      [](const EnvironmentFamily& family, unsigned threads) { return solveFamily(family, threads); },
+      [](const EnvironmentFamily& family, ThreadCount threads) { return solveFamily(family, threads.value); },
       py::arg("family"), py::arg("threads") = 0, ReleaseGil(),
       "Value iteration and successor features of every member under w* (threads = 0: every core).");
 }

@@ -27,12 +27,12 @@ namespace {
 
 /// Runs a cell without the GIL and returns its result file's JSON (and, when asked, the timings).
 /// With `out`, the result file is also written as `hscot run --out` writes it: out/<cell>/seed_<S>.json.
-py::object runCellToPython(CellConfig config, std::optional<std::uint64_t> seed, std::optional<unsigned> threads,
+py::object runCellToPython(CellConfig config, std::optional<std::uint64_t> seed, std::optional<ThreadCount> threads,
                            bool withTimings, const std::optional<std::filesystem::path>& out,
                            const std::string& trajectories, std::string_view function) {
   const CellResultJsonOptions file{parseTrajectoryRecord(trajectories, function)};
   if (seed) config.base.seed = *seed;
-  if (threads) config.base.threads = *threads;
+  if (threads) config.base.threads = threads->value;
   nlohmann::ordered_json result, timings;
   {
     const py::gil_scoped_release release;
@@ -77,7 +77,7 @@ void bindExperiment(py::module_& m) {
   m.def(
       "run_toml",
       [](const std::string& text, const std::string& source, std::optional<std::uint64_t> seed,
-         std::optional<unsigned> threads, bool withTimings, std::optional<std::filesystem::path> out,
+         std::optional<ThreadCount> threads, bool withTimings, std::optional<std::filesystem::path> out,
          const std::string& trajectories) {
         return runCellToPython(parseCellConfig(text, source), seed, threads, withTimings, out, trajectories,
                                "run_toml");
@@ -94,7 +94,7 @@ as `hscot run --trajectories`.)");
   m.def(
       "run_toml_family",
       [](const std::string& text, const std::string& source, std::shared_ptr<EnvironmentFamily> family,
-         std::optional<std::uint64_t> seed, std::optional<unsigned> threads, bool withTimings,
+         std::optional<std::uint64_t> seed, std::optional<ThreadCount> threads, bool withTimings,
          std::optional<std::filesystem::path> out, const std::string& trajectories) {
         CellConfig config = parseCellConfig(text, source);
         config.base.given = std::move(family);
@@ -106,7 +106,7 @@ as `hscot run --trajectories`.)");
       "run_toml on a family object: the config's [environment] may only set seed, count and heldout_fraction.");
   m.def(
       "run_file",
-      [](const std::filesystem::path& path, std::optional<std::uint64_t> seed, std::optional<unsigned> threads,
+      [](const std::filesystem::path& path, std::optional<std::uint64_t> seed, std::optional<ThreadCount> threads,
          bool withTimings, std::optional<std::filesystem::path> out, const std::string& trajectories) {
         return runCellToPython(readCellConfig(path), seed, threads, withTimings, out, trajectories, "run_file");
       },
@@ -117,8 +117,8 @@ as `hscot run --trajectories`.)");
   m.def(
       "blind_spot_analysis",
       [](const std::string& input, const std::string& cell, const std::vector<std::uint64_t>& seeds, bool candidates,
-         unsigned threads) {
-        BlindSpotRequest request{input, cell, seeds, candidates, threads};
+         ThreadCount threads) {
+        BlindSpotRequest request{input, cell, seeds, candidates, threads.value};
         nlohmann::ordered_json json = nlohmann::ordered_json::array();
         {
           const py::gil_scoped_release release;
@@ -152,7 +152,7 @@ held-out regret of its most ambiguous consistent rewards (largest_regret, worst_
       py::arg("path"), "The cells of a sweep (or single-cell) config: [{cell, seed, config_hash, config}, ...].");
   m.def(
       "run_sweep",
-      [](const std::filesystem::path& path, const std::filesystem::path& out, unsigned threads,
+      [](const std::filesystem::path& path, const std::filesystem::path& out, ThreadCount threads,
          const std::string& only, const std::vector<std::uint64_t>& seeds, const std::string& shard,
          const std::string& trajectories) {
         SweepOptions options;
@@ -160,7 +160,7 @@ held-out regret of its most ambiguous consistent rewards (largest_regret, worst_
         const SweepConfig sweep = readSweepConfig(path);
         options.shard = parseShard(shard);
         options.out = out;
-        options.threads = threads;
+        options.threads = threads.value;
         options.only = only;
         options.seeds = seeds;
         SweepResult result;

@@ -121,7 +121,12 @@ Every row v means w . v >= 0 (what the teacher preferred minus the alternative).
         return fmt::format("<hscot.CandidateAtoms environments={} atoms={}>", c.environments.size(), c.totalAtoms());
       });
 
-  m.def("generate_candidates", &generateCandidateAtoms, py::arg("family"), py::arg("solved"),
+  m.def("generate_candidates",
+        [](const EnvironmentFamily& family, const std::vector<SolvedEnvironment>& solved, const std::vector<int>& training,
+           const FeedbackSettings& settings, std::uint64_t seed, ThreadCount threads) {
+          return generateCandidateAtoms(family, solved, training, settings, seed, threads.value);
+        },
+        py::arg("family"), py::arg("solved"),
         py::arg("training"), py::arg("settings"), py::arg("seed"), py::arg("threads") = 0, ReleaseGil(),
         R"(The candidate atoms of the training environments (family indices), for every requested modality.
 

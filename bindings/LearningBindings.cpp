@@ -80,7 +80,7 @@ an unknown keyword or a value out of range is an HscotError); each is read by th
 )" + keywordLines(optionStates(learnerOptions(), LearnerOptions{}));
   m.def(
       "learn_reward",
-      [](const DenseArray& rowsArray, const std::string& objective, std::uint64_t seed, unsigned threads,
+      [](const DenseArray& rowsArray, const std::string& objective, std::uint64_t seed, ThreadCount threads,
          const py::kwargs& keywords) {
         const Matrix rows = matrixArgument(rowsArray, "learn_reward: rows");
         const LearnerEntry* learner = findLearner(objective);
@@ -90,7 +90,7 @@ an unknown keyword or a value out of range is an HscotError); each is read by th
         applyKeywords(learnerOptions(), keywords, options, "learn_reward");
         const py::gil_scoped_release release;  // the keywords are read: the learner runs without the GIL
         const auto solver = makeDefaultLpSolver();
-        return learner->learn(LearnerInput{rows, {}, seed, std::max(1U, threads)}, *solver, options);
+        return learner->learn(LearnerInput{rows, {}, seed, std::max(1U, threads.value)}, *solver, options);
       },
       py::arg("rows"), py::arg("objective") = "max-margin", py::kw_only(), py::arg("seed") = 0, py::arg("threads") = 1,
       learnDoc.c_str());
@@ -144,8 +144,8 @@ an unknown keyword or a value out of range is an HscotError); each is read by th
       "evaluate_regrets",
       [](const EnvironmentFamily& family, const std::vector<SolvedEnvironment>& solved,
          const std::vector<int>& environments, const Vector& learned, const std::string& start, bool worstCaseTies,
-         unsigned threads) {
-        return evaluateRegrets(family, solved, environments, learned, regretOptions(start, worstCaseTies), threads);
+         ThreadCount threads) {
+        return evaluateRegrets(family, solved, environments, learned, regretOptions(start, worstCaseTies), threads.value);
       },
       py::arg("family"), py::arg("solved"), py::arg("environments"), py::arg("learned"),
       py::arg("start") = "non-terminal", py::arg("worst_case_ties") = true, py::arg("threads") = 0, ReleaseGil(),

@@ -41,22 +41,7 @@ std::string queryTypeName(py::handle value) {
   return py::str(py::type::of(value).attr("__name__")).cast<std::string>();
 }
 
-/// An integer (an int or anything with __index__, not a bool) in [lowest, highest].
-std::uint64_t queryInteger(py::handle value, std::string_view what, std::uint64_t lowest, std::uint64_t highest) {
-  if (py::isinstance<py::bool_>(value) || !PyIndex_Check(value.ptr()))
-    throwInvalid("{}: expected an integer, got {}", what, queryTypeName(value));
-  const auto number = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
-  if (!number) throw py::error_already_set();
-  if (number < py::int_(lowest) || number > py::int_(highest))
-    throwInvalid("{}: {} is out of range [{}, {}]", what, py::repr(number).cast<std::string>(), lowest, highest);
-  return number.cast<std::uint64_t>();
-}
-
-std::uint64_t querySeed(py::handle value, std::string_view what) { return queryInteger(value, what, 0, kQueryMaxSeed); }
-
-unsigned queryThreads(py::handle value, std::string_view what) {
-  return static_cast<unsigned>(queryInteger(value, what, 0, kMaxThreads));
-}
+std::uint64_t querySeed(py::handle value, std::string_view what) { return integerArgument(value, what, 0, kQueryMaxSeed); }
 
 bool queryFlag(py::handle value, std::string_view what) {
   if (!py::isinstance<py::bool_>(value)) throwInvalid("{}: expected True or False, got {}", what, queryTypeName(value));
@@ -99,10 +84,10 @@ void bindQueries(py::module_& m) {
         request.input = queryPath(path, "export_queries: source").string();
         request.out = queryPath(out, "export_queries: out");
         request.method = queryText(method, "export_queries: method");
-        request.run = queryInteger(run, "export_queries: run", 0, kQueryMaxRun);
+        request.run = integerArgument(run, "export_queries: run", 0, kQueryMaxRun);
         if (!cell.is_none()) request.cell = queryText(cell, "export_queries: cell");
         if (!seed.is_none()) request.seed = querySeed(seed, "export_queries: seed");
-        request.threads = queryThreads(threads, "export_queries: threads");
+        request.threads = threadsArgument(threads, "export_queries: threads");
         request.pictures = queryFlag(pictures, "export_queries: pictures");
         std::vector<std::string> lines;
         {
@@ -133,9 +118,9 @@ cell and seed choose the cell of a config with several; returns the lines `hscot
         }
         const std::filesystem::path folder = queryPath(out, "export_queries: out");
         const std::string name = queryText(method, "export_queries: method");
-        const std::size_t trial = queryInteger(run, "export_queries: run", 0, kQueryMaxRun);
+        const std::size_t trial = integerArgument(run, "export_queries: run", 0, kQueryMaxRun);
         if (!seed.is_none()) config.base.seed = querySeed(seed, "export_queries: seed");
-        config.base.threads = queryThreads(threads, "export_queries: threads");
+        config.base.threads = threadsArgument(threads, "export_queries: threads");
         const bool draw = queryFlag(pictures, "export_queries: pictures");
         std::vector<std::string> lines;
         {
@@ -165,7 +150,7 @@ The cell is run, then its teaching set exported (queries.json records the source
         options.learner = queryText(learner, "import_answers: learner");
         (void)learnerNamed(options.learner);  // an unknown learner is an error before anything is read
         options.seed = querySeed(seed, "import_answers: seed");
-        options.threads = queryThreads(threads, "import_answers: threads");
+        options.threads = threadsArgument(threads, "import_answers: threads");
         options.volume = queryFlag(volume, "import_answers: volume");
         nlohmann::ordered_json json;
         {
@@ -211,7 +196,7 @@ answers.)");
          const py::object& pictures) {
         const std::filesystem::path dir = queryPath(folder, "next_queries: folder");
         const std::string name = queryText(strategy, "next_queries: strategy");
-        const std::size_t count = queryInteger(batch, "next_queries: batch", 1, kQueryMaxBatch);
+        const std::size_t count = integerArgument(batch, "next_queries: batch", 1, kQueryMaxBatch);
         const std::uint64_t stream = querySeed(seed, "next_queries: seed");
         const bool draw = queryFlag(pictures, "next_queries: pictures");
         std::vector<std::string> ids;

@@ -45,10 +45,16 @@ void runShow(const MdpArgument& argument) {
     fmt::print("\n(no true reward recorded: no policy to draw)\n");
     return;
   }
-  const ValueIterationResult solution = solveValueIteration(document.mdp, *document.trueReward);
-  if (document.mdp.hasLabels())
-    fmt::print("\noptimal policy under w* (all tied optimal actions):\n{}",
-               renderOptimalPolicy(document.mdp, solution, document.layout));
+  const ValueIterationResult solution =
+      solvedOrNamed(argument.name, [&] { return solveValueIteration(document.mdp, *document.trueReward); });
+  if (document.mdp.hasLabels()) {
+    try {
+      fmt::print("\noptimal policy under w* (all tied optimal actions):\n{}",
+                 renderOptimalPolicy(document.mdp, solution, document.layout));
+    } catch (const std::invalid_argument& error) {  // valid, only too wide to draw
+      fmt::print("\n(optimal policy not drawn: {})\n", error.what());
+    }
+  }
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
   for (StateId s = 0; s < document.mdp.numStates(); ++s)
@@ -74,7 +80,7 @@ void runList(bool parameters) {
     if (!parameters) continue;
     for (const ParameterSpec& p : kind.parameters) {
       std::string range;
-      if (p.defaultValue.index() <= 1 && std::isfinite(p.min)) range = fmt::format(", in [{}, {}]", p.min, p.max);
+      if (p.defaultValue.index() <= 1 && std::isfinite(p.min)) range = ", in " + parameterRange(p);
       if (!p.choices.empty()) range = ", one of " + join(p.choices);
       fmt::print("{:<{}}    {:<16} {} (default {}{}): {}\n", "", width, p.key, parameterTypeName(p.defaultValue),
                  formatParameterValue(p.defaultValue), range, p.meaning);

@@ -8,10 +8,12 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cerrno>
 #include <cstdio>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 namespace hscot::cli {
 namespace {
@@ -30,7 +32,17 @@ extern "C" void onInterruptSignal(int signal) {
 [[noreturn]] void stopAfter(int signal) {
   // No output write is in flight while this lock is held, and none starts: every file is whole.
   const std::unique_lock<std::shared_mutex> writes(outputWriteLock());
-  for (const pid_t child : registeredChildProcesses()) ::kill(child, SIGTERM);
+  // Children (the plotting scripts) are stopped and waited for, at most 5 s: they remove their temporary files as
+  // they end (python/hscot/plots/output.py), so nothing half-written is left when hscot has exited. The main thread,
+  // in waitpid() on the child, reaps it; until then kill(pid, 0) still finds the zombie.
+  const std::vector<pid_t> children = registeredChildProcesses();
+  for (const pid_t child : children) ::kill(child, SIGTERM);
+  for (int waited = 0; waited < 500; ++waited) {
+    bool running = false;
+    for (const pid_t child : children) running = running || ::kill(child, 0) == 0;
+    if (!running) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   const std::size_t total = cellsTotal.load();
   const char* name = signal == SIGINT ? "SIGINT" : signal == SIGHUP ? "SIGHUP" : "SIGTERM";
   if (total > 0)

@@ -59,6 +59,7 @@ Vector parseWeights(const std::string& text) {
   }
   Vector w(static_cast<Eigen::Index>(values.size()));
   for (std::size_t i = 0; i < values.size(); ++i) w(static_cast<Eigen::Index>(i)) = values[i];
+  if (const std::string problem = trueRewardProblem(w); !problem.empty()) throwInvalid("--true-reward: {}", problem);
   return w;
 }
 
@@ -92,10 +93,13 @@ void addMdpArgument(CLI::App& command, MdpArgument& argument, const char* what) 
   command.add_option("--colors", argument.colors, "layout texts under gridworld rules: the number of colours d")
       ->check(integerIn(1, 64))
       ->capture_default_str();
-  command.add_option("--gamma", argument.gamma, "layout texts: the discount γ")->check(numberIn(0.0, 0.999999999))
+  // γ and slip for layout texts: the rule of the files kind's parameters (the same as a config's).
+  const FamilyParameters files(familyKind("files").parameters);
+  command.add_option("--gamma", argument.gamma, "layout texts: the discount γ")
+      ->check(parameterNumber(files.spec("gamma")))
       ->capture_default_str();
   command.add_option("--slip", argument.slip, "layout texts: probability of each perpendicular move")
-      ->check(numberIn(0.0, 0.499999999))
+      ->check(parameterNumber(files.spec("slip")))
       ->capture_default_str();
   command.add_option("--true-reward", argument.trueReward, "w1,w2,...: the true reward w*, replacing the family's");
 }

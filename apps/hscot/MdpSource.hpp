@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -43,5 +44,15 @@ void addMdpArgument(CLI::App& command, MdpArgument& argument, const char* what);
 /// Member --index of loadFamily(argument), with w*, provenance and layout. Throws std::invalid_argument for an index
 /// out of range.
 [[nodiscard]] MdpDocument loadMdp(const MdpArgument& argument);
+
+/// solve(), with its std::invalid_argument prefixed by the argument's name ("room.json: its values overflow ...").
+template <typename Solve>
+[[nodiscard]] auto solvedOrNamed(const std::string& name, Solve&& solve) {
+  try {
+    return solve();
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(name + ": " + error.what());
+  }
+}
 
 }  // namespace hscot::cli

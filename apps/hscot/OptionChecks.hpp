@@ -4,6 +4,7 @@
 // is a one-line error naming the option (exit status 2).
 
 #include "hscot/core/Parallel.hpp"
+#include "hscot/env/FamilyParameters.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -56,6 +57,18 @@ inline CLI::Validator numberIn(double lowest, double highest) {
         return {};
       },
       fmt::format("NUMBER in [{:.6g}, {:.6g}]", lowest, highest), "numberIn");
+}
+
+/// A number under a family parameter's rule (env/FamilyParameters.hpp numberProblem): the same range, the same words.
+inline CLI::Validator parameterNumber(const ParameterSpec& spec) {
+  return CLI::Validator(
+      [spec](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size()) return fmt::format("'{}' is not a number", text);
+        return numberProblem(spec, value);
+      },
+      "NUMBER in " + parameterRange(spec), "parameterNumber");
 }
 
 /// A path that is not empty (`--out ''` would write nothing, or into the current folder).

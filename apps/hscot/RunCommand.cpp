@@ -66,8 +66,10 @@ void runSweepCommand(const SweepConfig& sweep, const RunOptions& options, const 
   sweepOptions.resultFile = options.resultFile();
   if (!options.seeds.empty()) sweepOptions.seeds = parseSeedList(options.seeds);  // before the lock makes the folder
   // A whole sweep ends with the report, so it has the folder to itself; the shards of one sweep share it.
+  // A sweep that fails before its first result leaves no folder (only its manifest would be in it).
   const FolderLock lock(options.out, kRunLockFile, shard ? FolderLockMode::Shared : FolderLockMode::Exclusive,
-                        /*wait=*/false, shard ? "hscot run --shard" : "hscot run");
+                        /*wait=*/false, shard ? "hscot run --shard" : "hscot run",
+                        {std::string(kManifestLockFile), kSweepManifest});
   if (shard) sweepOptions.shard = *shard;
   const unsigned threads = options.threads ? *options.threads : sweep.cells.front().base.threads;
   sweepOptions.threads = threads;

@@ -26,7 +26,9 @@ void runSolve(const SolveOptions& options) {
   const Mdp& mdp = document.mdp;
   ValueIterationOptions viOptions;
   viOptions.epsilon = options.epsilon;
-  const ValueIterationResult solution = solveValueIteration(mdp, *document.trueReward, viOptions);
+  const ValueIterationResult solution = solvedOrNamed(options.mdp.name, [&] {
+    return solveValueIteration(mdp, *document.trueReward, viOptions);
+  });
 
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;

@@ -92,11 +92,10 @@ void readEnvironment(const Section& top, FeedbackConfig& config, const std::file
     Vector w(static_cast<Eigen::Index>(list->size()));
     for (std::size_t i = 0; i < list->size(); ++i) {
       const auto v = (*list)[i].value<double>();
-      if (!v || (*list)[i].is_boolean() || !std::isfinite(*v))
-        environment.fail("true_reward", fmt::format("entry {} is not a finite number", i));
+      if (!v || (*list)[i].is_boolean()) environment.fail("true_reward", fmt::format("entry {} is not a number", i));
       w(static_cast<Eigen::Index>(i)) = *v;
     }
-    if (w.cwiseAbs().maxCoeff() == 0.0) environment.fail("true_reward", "is all zeros: no reward direction");
+    if (const std::string problem = trueRewardProblem(w); !problem.empty()) environment.fail("true_reward", problem);
     spec.trueReward = w;
   }
   try {
@@ -138,6 +137,7 @@ nlohmann::ordered_json familyRecordJson(const FeedbackConfig& config) {
 }
 
 void readFeedbackSections(const Section& top, FeedbackConfig& config, const std::filesystem::path& folder) {
+  config.source = top.source();
   const std::string& src = top.source();
   readEnvironment(top, config, folder);
 

@@ -242,9 +242,9 @@ FamilyKind filesFamilyKind() {
        "layout texts: the cell rules, \"gridworld\", \"lavaworld\", \"minigrid-lava\" or \"auto\"", 0, 0,
        {"auto", "gridworld", "lavaworld", "minigrid-lava"}},
       {"colors", std::int64_t{defaults.colors}, "layout texts under gridworld rules: the number of colours d", 1, 64, {}},
-      {"gamma", defaults.gamma, "layout texts: discount γ, in [0, 1) (MDP JSON files carry their own)", 0, 1, {}},
+      {"gamma", defaults.gamma, "layout texts: discount γ (MDP JSON files carry their own)", 0, 1, {}, true},
       {"slip", defaults.slip, "layout texts under gridworld and lavaworld rules: perpendicular-move probability", 0,
-       0.5, {}},
+       0.5, {}, true},
   };
   kind.resolve = [](FamilySpec& spec, const fs::path& folder) {
     spec.files = resolveFamilyPaths(spec.parameters.texts("paths"), folder);

@@ -43,6 +43,9 @@ void resolveFamilySpec(FamilySpec& spec, const std::filesystem::path& folder) {
   const FamilyKind& kind = familyKind(spec.kind);
   spec.files.clear();
   spec.dimension = 0;
+  if (spec.trueReward)
+    if (const std::string problem = trueRewardProblem(*spec.trueReward); !problem.empty())
+      throwInvalid("true_reward: {}", problem);
   if (kind.resolve) kind.resolve(spec, folder);
   if (spec.trueReward && spec.dimension > 0 && spec.trueReward->size() != spec.dimension)
     throwInvalid("true_reward: {} entries, expected d = {} (the family's feature dimension)", spec.trueReward->size(),
@@ -60,8 +63,7 @@ EnvironmentFamily makeFamily(const FamilySpec& spec, std::uint64_t seed) {
     if (family.size() > 0 && w.size() != family.mdps.front().featureDim())
       throwInvalid("true_reward: {} entries, expected d = {} (the family's feature dimension)", w.size(),
                    family.mdps.front().featureDim());
-    if (!w.allFinite() || w.cwiseAbs().maxCoeff() == 0.0)
-      throwInvalid("true_reward: expected finite entries, not all zero");
+    if (const std::string problem = trueRewardProblem(w); !problem.empty()) throwInvalid("true_reward: {}", problem);
     family.trueReward = w;
   }
   return family;
@@ -99,6 +101,14 @@ nlohmann::ordered_json familyMembersJson(const EnvironmentFamily& family) {
   return members;
 }
 
+std::string trueRewardProblem(const Vector& w) {
+  if (w.size() == 0) return "is empty";
+  for (Eigen::Index i = 0; i < w.size(); ++i)
+    if (!std::isfinite(w(i))) return fmt::format("entry {} is not a finite number", i);
+  if (w.cwiseAbs().maxCoeff() == 0.0) return "is all zeros: no reward direction";
+  return {};
+}
+
 std::string contentDigest(std::string_view bytes) {
   std::uint64_t hash = 14695981039346656037ULL;
   for (const char c : bytes) {
@@ -119,10 +129,10 @@ ParameterSpec layoutsParameter(std::int64_t defaultCount) {
   return {"layouts", defaultCount, "number of layouts K (the family's members)", 1, 100'000, {}};
 }
 
-ParameterSpec gammaParameter() { return {"gamma", 0.99, "discount γ, in [0, 1)", 0, 1, {}}; }
+ParameterSpec gammaParameter() { return {"gamma", 0.99, "discount γ", 0, 1, {}, true}; }
 
 ParameterSpec slipParameter() {
-  return {"slip", 0.0, "probability of each perpendicular move, in [0, 0.5) (0: deterministic)", 0, 0.5, {}};
+  return {"slip", 0.0, "probability of each perpendicular move (0: deterministic)", 0, 0.5, {}, true};
 }
 
 }  // namespace hscot

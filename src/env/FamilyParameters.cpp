@@ -54,6 +54,17 @@ std::size_t FamilyParameters::indexOf(std::string_view key) const {
   throwInvalid("{}: unknown parameter (known: {})", key, known.empty() ? "none" : known);
 }
 
+std::string parameterRange(const ParameterSpec& spec) {
+  return fmt::format("[{}, {}{}", spec.min, spec.max, spec.maxExcluded ? ")" : "]");
+}
+
+std::string numberProblem(const ParameterSpec& spec, double value) {
+  if (!std::isfinite(value)) return fmt::format("expected a finite number, got {}", value);
+  if (value < spec.min || value > spec.max || (spec.maxExcluded && value == spec.max))
+    return fmt::format("{} is out of range {}", value, parameterRange(spec));
+  return {};
+}
+
 bool FamilyParameters::has(std::string_view key) const {
   return std::any_of(specs_.begin(), specs_.end(), [&](const ParameterSpec& spec) { return spec.key == key; });
 }
@@ -69,9 +80,7 @@ void FamilyParameters::set(std::string_view key, ParameterValue value) {
     throwInvalid("{}: expected {}, got {}", key, parameterTypeName(spec.defaultValue), parameterTypeName(value));
   if (value.index() <= 1) {
     const double v = value.index() == 0 ? static_cast<double>(std::get<std::int64_t>(value)) : std::get<double>(value);
-    if (!std::isfinite(v)) throwInvalid("{}: expected a finite number, got {}", key, formatParameterValue(value));
-    if (v < spec.min || v > spec.max)
-      throwInvalid("{}: {} is out of range [{}, {}]", key, formatParameterValue(value), spec.min, spec.max);
+    if (const std::string problem = numberProblem(spec, v); !problem.empty()) throwInvalid("{}: {}", key, problem);
   }
   if (value.index() == 3 && !spec.choices.empty()) {
     const std::string& text = std::get<std::string>(value);

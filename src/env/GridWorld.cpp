@@ -112,7 +112,7 @@ FamilyKind gridWorldFamilyKind() {
   kind.name = "gridworld";
   kind.description = "N×N grids of one-hot colour cells, one absorbing terminal, four moves; w* ~ N(0, I) normalised";
   kind.parameters = {
-      {"size", std::int64_t{defaults.size}, "grid side N (S = N²)", 1, 100, {}},
+      {"size", std::int64_t{defaults.size}, "grid side N (S = N²)", 2, 100, {}},
       {"colors", std::int64_t{defaults.numColors}, "number of colours: the feature dimension d", 1, 64, {}},
       layoutsParameter(defaults.numLayouts),
       {"share_min", defaults.shareMin, "colour shares are drawn from U(share_min, share_max), then normalised", 0, 1e6,

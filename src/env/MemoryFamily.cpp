@@ -18,8 +18,8 @@ EnvironmentFamily familyFromMdps(const std::vector<Mdp>& mdps, const Vector& tru
   }
   if (trueReward.size() != first.featureDim())
     throwInvalid("from_mdps: true_reward has {} entries, expected d = {}", trueReward.size(), first.featureDim());
-  if (!trueReward.allFinite() || trueReward.cwiseAbs().maxCoeff() == 0.0)
-    throwInvalid("from_mdps: true_reward must be finite and not all zero");
+  if (const std::string problem = trueRewardProblem(trueReward); !problem.empty())
+    throwInvalid("from_mdps: true_reward: {}", problem);
   EnvironmentFamily family;
   family.name = name;
   family.trueReward = trueReward;

@@ -33,7 +33,7 @@ char terrainChar(const std::optional<GridLayout>& layout, int x, int y, bool ori
 
 std::string renderOptimalPolicy(const Mdp& mdp, const ValueIterationResult& solution,
                                 const std::optional<GridLayout>& layout) {
-  if (!mdp.hasLabels()) throwInvalid("renderOptimalPolicy: the MDP has no state labels, so it cannot be drawn as a grid");
+  if (!mdp.hasLabels()) throwInvalid("the MDP has no state labels, so it cannot be drawn as a grid");
   int width = layout ? layout->width : 0;
   int height = layout ? layout->height : 0;
   bool oriented = false;
@@ -45,7 +45,7 @@ std::string renderOptimalPolicy(const Mdp& mdp, const ValueIterationResult& solu
   const int planes = oriented ? 4 : 1;
   constexpr double kMaxDrawnCells = 4e6;  // the labels place states on at most this many grid cells (planes included)
   if (static_cast<double>(width) * height * planes > kMaxDrawnCells)
-    throwInvalid("renderOptimalPolicy: the state labels span a {} × {} grid{}, more than {:.0f} cells to draw", width,
+    throwInvalid("the state labels span a {} × {} grid{}, more than {:.0f} cells to draw", width,
                  height, oriented ? " × 4 directions" : "", kMaxDrawnCells);
   // cells[plane][y][x]: the text of one cell; "#" where no state is.
   std::vector<std::vector<std::vector<std::string>>> cells(

@@ -1,6 +1,9 @@
 #include "hscot/env/SolvedFamily.hpp"
 
+#include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
+
+#include <stdexcept>
 
 namespace hscot {
 
@@ -9,8 +12,12 @@ std::vector<SolvedEnvironment> solveFamily(const EnvironmentFamily& family, unsi
   std::vector<SolvedEnvironment> solved(family.size());
   parallelFor(family.size(), threads, [&](std::size_t i) {
     SolvedEnvironment& out = solved[i];
-    out.optimal = solveValueIteration(family.mdps[i], family.trueReward, options);
-    out.successorFeatures = computeOptimalSuccessorFeatures(family.mdps[i], out.optimal);
+    try {
+      out.optimal = solveValueIteration(family.mdps[i], family.trueReward, options);
+      out.successorFeatures = computeOptimalSuccessorFeatures(family.mdps[i], out.optimal);
+    } catch (const std::invalid_argument& error) {
+      throwInvalid("member {}[{}]: {}", family.name, i, error.what());  // the member as results name it
+    }
   });
   return solved;
 }

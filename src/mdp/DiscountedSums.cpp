@@ -117,9 +117,9 @@ DiscountedSums computeDiscountedSums(const Mdp& mdp, const Policy& policy, const
   }
   // Finite entering values can still sum beyond a double; an infinity or a NaN is never returned as a result.
   if (!result.perState.allFinite() || !result.perStateAction.allFinite() || !std::isfinite(result.residual))
-    throwInvalid("computeDiscountedSums: the discounted sums of '{}' overflow a double (entering values up to "
-                 "{:.3g}); scale the features or the weights down",
-                 mdp.name(), enteringValue.cwiseAbs().maxCoeff());
+    throwInvalid("{}the discounted sums overflow a double (entering values up to {:.3g}); scale the features or "
+                 "the weights down",
+                 mdpPrefix(mdp), enteringValue.cwiseAbs().maxCoeff());
   return result;
 }
 

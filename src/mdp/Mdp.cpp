@@ -151,4 +151,6 @@ Mdp withDiscount(const Mdp& mdp, double gamma) {
   return Mdp(std::move(spec));
 }
 
+std::string mdpPrefix(const Mdp& mdp) { return mdp.name().empty() ? "" : fmt::format("Mdp '{}': ", mdp.name()); }
+
 }  // namespace hscot

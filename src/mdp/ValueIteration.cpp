@@ -114,9 +114,9 @@ ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const 
   const FlatBackup flat = flatten(mdp, rewards);
   const double scale = scaleOfRewards(rewards, gamma);
   if (!std::isfinite(scale))
-    throwInvalid("solveValueIteration: the values of '{}' overflow a double: max|Φw|/(1 − γ) is infinite "
-                 "(|Φw| up to {:.3g}, γ = {}); scale the features or the weights down",
-                 mdp.name(), rewards.cwiseAbs().maxCoeff(), gamma);
+    throwInvalid("{}the values overflow a double: max|Φw|/(1 − γ) is infinite (|Φw| up to {:.3g}, γ = {}); scale "
+                 "the features or the weights down",
+                 mdpPrefix(mdp), rewards.cwiseAbs().maxCoeff(), gamma);
   const double threshold =
       gamma > 0.0 ? options.epsilon * scale * (1.0 - gamma) / gamma : std::numeric_limits<double>::infinity();
 
@@ -142,9 +142,9 @@ ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const 
   result.values = Eigen::Map<const Vector>(v.data(), static_cast<Eigen::Index>(S));
   // Finite rewards can still give values beyond a double (|r| near 1e308, γ near 1); an infinity is never a result.
   if (!std::isfinite(result.residual) || !result.values.allFinite())
-    throwInvalid("solveValueIteration: the values of '{}' overflow a double after {} sweeps (|Φw| up to {:.3g}, "
-                 "γ = {}); scale the features or the weights down",
-                 mdp.name(), result.iterations, mdp.stateRewards(w).cwiseAbs().maxCoeff(), gamma);
+    throwInvalid("{}the values overflow a double after {} sweeps (|Φw| up to {:.3g}, γ = {}); scale the features "
+                 "or the weights down",
+                 mdpPrefix(mdp), result.iterations, mdp.stateRewards(w).cwiseAbs().maxCoeff(), gamma);
   result.q = Matrix::Zero(static_cast<Eigen::Index>(S), static_cast<Eigen::Index>(A));
   std::size_t i = 0;
   for (const StateId s : flat.states)

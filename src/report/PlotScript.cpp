@@ -13,6 +13,8 @@
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
+#include <mutex>
+#include <shared_mutex>
 
 extern char** environ;
 
@@ -59,6 +61,9 @@ int runProcess(const std::vector<std::string>& argv, const std::vector<std::stri
   while ((waited = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
   }
   unregisterChildProcess(pid);
+  // A child stopped by an interrupt: the interrupted process holds the write lock until it exits, so waiting for the
+  // lock keeps this thread from reporting the stopped child as a failure meanwhile.
+  { const std::shared_lock<std::shared_mutex> writes(outputWriteLock()); }
   if (waited < 0) return -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }

@@ -15,6 +15,7 @@
 #include "hscot/teaching/TeacherRegistry.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -229,7 +230,9 @@ double meanOfDefined(const std::vector<double>& values) {
 
 }  // namespace
 
-CellResult runCell(const CellConfig& config) {
+namespace cell_run {
+
+CellResult computeCell(const CellConfig& config) {
   config.base.feedback.validate();
   const auto cellStart = StopwatchClock::now();
   CellResult result;
@@ -243,7 +246,7 @@ CellResult runCell(const CellConfig& config) {
   const std::vector<SolvedEnvironment> solved = solveFamily(result.family, threads);
   result.seconds.solve = secondsSince(start);
 
-  result.split = splitEnvironments(static_cast<int>(result.family.size()), config.base.heldoutFraction, config.base.seed);
+  result.split = configuredSplit(static_cast<int>(result.family.size()), config.base);
   start = StopwatchClock::now();
   result.candidates = generateCandidateAtoms(result.family, solved, result.split.training, config.base.feedback,
                                              config.base.seed, threads);
@@ -257,8 +260,11 @@ CellResult runCell(const CellConfig& config) {
   result.seconds.universe = secondsSince(start);
 
   TeacherOptions teaching = config.teaching;
-  if (teaching.expectedMistakeRate)
-    teaching.coverMultiplicity = coverMultiplicityFor(*teaching.expectedMistakeRate, result.universe.size());
+  if (teaching.expectedMistakeRate) try {
+      teaching.coverMultiplicity = coverMultiplicityFor(*teaching.expectedMistakeRate, result.universe.size());
+    } catch (const std::invalid_argument& error) {
+      throwInvalid("teaching.expected_mistake_rate: {} (|U| = {})", error.what(), result.universe.size());
+    }
   const CellContext cell{config,          result.family, solved,  result.split, result.candidates, result.universe,
                          d,               learnerNamed(config.learnerName), keySign, teaching};
   // A teacher sized by another (uniform draws as many atoms as HSCOT chose) needs that one's runs: a listed size
@@ -291,6 +297,19 @@ CellResult runCell(const CellConfig& config) {
   }
   result.seconds.total = secondsSince(cellStart);
   return result;
+}
+
+}  // namespace cell_run
+
+CellResult runCell(const CellConfig& config) {
+  // An error raised while the cell runs names the config and the cell (errors of the config itself were raised, with
+  // their key, where it was read).
+  try {
+    return cell_run::computeCell(config);
+  } catch (const std::invalid_argument& error) {
+    throwInvalid("{}: cell {} seed {}: {}", config.base.source.empty() ? "<config>" : config.base.source,
+                 cellName(config), config.base.seed, error.what());
+  }
 }
 
 MethodSummary summarize(const MethodResult& method) {

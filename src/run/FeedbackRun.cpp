@@ -22,7 +22,7 @@ FeedbackRunResult runFeedback(const FeedbackConfig& config) {
   const std::vector<SolvedEnvironment> solved = solveFamily(result.family, config.threads);
   result.seconds.solve = secondsSince(start);
 
-  result.split = splitEnvironments(static_cast<int>(result.family.size()), config.heldoutFraction, config.seed);
+  result.split = configuredSplit(static_cast<int>(result.family.size()), config);
   start = StopwatchClock::now();
   result.candidates = generateCandidateAtoms(result.family, solved, result.split.training, config.feedback,
                                              config.seed, config.threads);

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <stdexcept>
 #include <atomic>
 #include <chrono>
 #include <fstream>
@@ -158,7 +159,11 @@ SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
                             {outcome.file, toJson(cellResult, options.resultFile).dump() + "\n"}});
     } catch (const std::exception& error) {
       const std::lock_guard<std::mutex> lock(failureMutex);
-      if (failure.empty()) failure = fmt::format("cell {} seed {}: {}", outcome.cell, outcome.seed, error.what());
+      // runCell's errors name the config and the cell; anything else (out of memory, …) is named here.
+      if (failure.empty())
+        failure = dynamic_cast<const std::invalid_argument*>(&error) != nullptr
+                      ? std::string(error.what())
+                      : fmt::format("cell {} seed {}: {}", outcome.cell, outcome.seed, error.what());
       return;
     }
     outcome.seconds = secondsSince(cellStart);

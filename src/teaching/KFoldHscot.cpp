@@ -87,13 +87,13 @@ double outvotedProbability(int k, double p) {
 
 int coverMultiplicityFor(double mistakeRate, std::size_t elements, double risk) {
   if (!(mistakeRate >= 0.0 && mistakeRate < 0.5))
-    throwInvalid("coverMultiplicityFor: mistake rate {}, expected 0 ≤ p < 0.5 (a majority of answers right)",
+    throwInvalid("mistake rate {}, expected 0 ≤ p < 0.5 (a majority of answers right)",
                  mistakeRate);
-  if (!(risk > 0.0 && risk < 1.0)) throwInvalid("coverMultiplicityFor: risk {}, expected 0 < risk < 1", risk);
+  if (!(risk > 0.0 && risk < 1.0)) throwInvalid("risk {}, expected 0 < risk < 1", risk);
   if (mistakeRate == 0.0 || elements == 0) return 1;
   for (int k = 1; k <= kMaxCoverMultiplicity; k += 2)
     if (static_cast<double>(elements) * outvotedProbability(k, mistakeRate) <= risk) return k;
-  throwInvalid("coverMultiplicityFor: no odd k ≤ {} keeps {} elements outvoted with probability ≤ {} at p = {}",
+  throwInvalid("no odd k ≤ {} keeps {} elements outvoted with probability ≤ {} at p = {}",
                kMaxCoverMultiplicity, elements, risk, mistakeRate);
 }
 

@@ -307,7 +307,10 @@ JSON
     expect_error "labels[1][2]: 9 is out of range [-1, 3]" env show "$work/bad-direction.json"
     sed 's/\[-4, 0, 9\]/[60000, 60000, -1]/; s/"terminals"/"true_reward": [1.0], "terminals"/' "$work/bad-label.json" \
       >"$work/huge-grid.json"
-    expect_error "more than 4000000 cells to draw" env show "$work/huge-grid.json"
+    # Valid, only too wide to draw: shown without its policy, which is named as not drawn.
+    shown=$("$hscot" env show "$work/huge-grid.json" 2>&1) || fail "env show of a wide grid: $shown"
+    grep -q "(optimal policy not drawn: the state labels span a 60001 × 60001 grid, more than 4000000 cells" \
+      <<<"$shown" || fail "env show of a wide grid: $shown"
     expect_error "--index 50 is out of range" env show gridworld --index 50
     expect_error "see hscot --help" env show
     expect_error "see hscot --help" solve gridworld --epsilon -1
@@ -484,7 +487,7 @@ true_reward = [1, 2, 3]'
       '[environment]
 family = "files"
 paths = ["nan"]'
-    run_expect_error "bad.toml: environment.size: 0 is out of range [1, 100]" \
+    run_expect_error "bad.toml: environment.size: 0 is out of range [2, 100]" \
       '[environment]
 size = 0'
     run_expect_error "bad.toml: unknown key 'environment.walls' (known: colors, count, family," \

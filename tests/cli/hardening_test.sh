@@ -108,6 +108,16 @@ JSON
     shown=$("$hscot" env show gridworld --set colors=11 2>&1) || fail "env show --set colors=11 failed: $shown"
     grep -q "layout not drawn: its colours go beyond 9" <<<"$shown" || fail "env show --set colors=11: $shown"
     grep -q "optimal policy under w\*" <<<"$shown" || fail "env show --set colors=11 drew no policy: $shown"
+    # One rule per value, whichever way it arrives: γ and slip of layout texts, an all-zero w*.
+    printf '0120\n01A1\n' >"$work/room.txt"
+    expect_error "--gamma: 1 is out of range [0, 1)" env show "$work/room.txt" --gamma 1
+    expect_error "--slip: 0.5 is out of range [0, 0.5)" env show "$work/room.txt" --slip 0.5
+    printf '[environment]\nfamily = "files"\npaths = ["room.txt"]\ngamma = 1.0\n' >"$work/gamma.toml"
+    expect_error "gamma.toml: environment.gamma: 1 is out of range [0, 1)" run "$work/gamma.toml" --out "$work/r"
+    expect_error "--true-reward: is all zeros: no reward direction" solve gridworld --true-reward 0,0,0,0
+    printf '[environment]\ntrue_reward = [0, 0, 0, 0]\n' >"$work/zero.toml"
+    expect_error "zero.toml: environment.true_reward: is all zeros: no reward direction" run "$work/zero.toml" --out "$work/r"
+    expect_nothing_at "$work/r"
     expect_error "--strategies: 'random' is given twice" \
       queries benchmark "$work/sweep.toml" --strategies random,max-min,random --out "$work/q"
     expect_nothing_at "$work/q"
@@ -199,6 +209,40 @@ JSON
       answers import "$work/q" "$work/missing.json" --out "$work/l.json"
     expect_nothing_at "$work/r"
     expect_nothing_at "$work/l.json"
+    # Errors raised while a cell runs name the config, the cell and the key (they named a function: splitEnvironments,
+    # coverMultiplicityFor, solveValueIteration), and the failed run leaves no output folder.
+    printf '[environment]\ncount = 2\nheldout_fraction = 0.9\n' >"$work/split.toml"
+    expect_error "split.toml: cell gridworld-demonstration seed 1337: environment.heldout_fraction: 0.9 of 2 environments holds out all of them" \
+      run "$work/split.toml" --out "$work/r"
+    expect_nothing_at "$work/r"
+    printf '[environment]\ncount = 6\n[feedback]\nmodalities = ["estop"]\ntrajs_per_state = 2\nmax_horizon = 10\ntotal_budget = 20\n[teaching]\nmethods = ["hscot-kfold"]\nexpected_mistake_rate = 0.45\n' \
+      >"$work/k.toml"
+    expect_error "k.toml: cell gridworld-estop seed 1337: teaching.expected_mistake_rate: no odd k ≤ 99 keeps" \
+      run "$work/k.toml" --out "$work/r/deeper"
+    expect_nothing_at "$work/r"
+    mkdir -p "$work/members"
+    cat >"$work/members/values.json" <<'JSON'
+{"format": "hscot-mdp", "version": 1, "num_states": 2, "num_actions": 1, "gamma": 0.999,
+ "features": [[1.5e308], [1.0]], "terminals": [1], "true_reward": [1.0], "start_distribution": [1.0, 0.0],
+ "transitions": [[[[0, 1.0]]], [[[1, 1.0]]]]}
+JSON
+    printf '[environment]\nfamily = "files"\nname = "big"\npaths = ["members"]\n[feedback]\nmodalities = ["estop"]\n' >"$work/files.toml"
+    expect_error "files.toml: cell big-estop seed 1337: member big[0]: the values overflow a double" \
+      run "$work/files.toml" --out "$work/r"
+    expect_nothing_at "$work/r"
+    expect_error "values.json: the values overflow a double" solve "$work/members/values.json"
+    # A sweep failing in its first cell: no folder left (it held only the lock and the manifest).
+    printf '[environment]\ncount = 2\nheldout_fraction = 0.9\n[sweep]\nmodalities = [["estop"]]\nseeds = [1, 2]\n' >"$work/sweep-split.toml"
+    expect_error "sweep-split.toml: cell gridworld-estop seed 1: environment.heldout_fraction" \
+      run "$work/sweep-split.toml" --threads 1 --out "$work/r"
+    expect_nothing_at "$work/r"
+    # A folder that was there is kept, whatever it holds.
+    mkdir -p "$work/kept"
+    expect_error "environment.heldout_fraction" run "$work/split.toml" --out "$work/kept"
+    [ -d "$work/kept" ] || fail "a failed run removed a folder it did not create"
+    # Documented ranges are the checked ones: size = 1 (a grid with no room) is out of range, not a later error.
+    printf '[environment]\nsize = 1\n' >"$work/size.toml"
+    expect_error "size.toml: environment.size: 1 is out of range [2, 100]" run "$work/size.toml" --out "$work/r"
     ;;
   concurrency)
     small_sweep "$work/sweep.toml"
@@ -255,6 +299,24 @@ JSON
     done
     rerun=$("$hscot" run "$work/sweep.toml" --threads 2 --quiet --out "$work/run-TERM") || fail "rerun after SIGTERM"
     grep -q "already finished (skipped)" <<<"$rerun" || fail "the rerun did not resume: $rerun"
+    # SIGTERM while queries export draws its pictures: hscot stops the plotting child and waits for it, which removes
+    # the picture it was writing; no temporary file is left (one used to stay behind as pictures/.qN.png.<pid>.tmp).
+    result=$(find "$work/run-TERM" -name 'seed_*.json' ! -name '*.timings.json' | sort | head -1)
+    setsid "$hscot" queries export "$result" --out "$work/q" >/dev/null 2>"$work/stderr" &
+    pid=$!
+    for _ in $(seq 1 1200); do  # until the first picture is being written
+      [ -n "$(ls -A "$work/q/pictures" 2>/dev/null)" ] && break
+      sleep 0.01
+    done
+    kill -TERM "$pid"
+    wait "$pid"
+    status=$?
+    if [ "$status" -eq 143 ]; then
+      grep -qx "hscot: interrupted (SIGTERM)" <(grep . "$work/stderr") || fail "export SIGTERM: $(cat "$work/stderr")"
+      [ -z "$(find "$work/q" -name '*.tmp*')" ] || fail "SIGTERM left $(find "$work/q" -name '*.tmp*')"
+    else
+      [ "$status" -eq 0 ] || fail "queries export exited $status: $(cat "$work/stderr")"
+    fi
     ;;
   escaping)
     # The worst names a family may have (one printable path component: anything but '/', '\' and control bytes) end

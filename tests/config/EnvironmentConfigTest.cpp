@@ -59,7 +59,7 @@ TEST(EnvironmentConfig, TheHashCoversEveryParameter) {
 }
 
 TEST(EnvironmentConfig, ErrorsNameTheFileAndTheKey) {
-  EXPECT_NE(environmentConfigError("[environment]\nsize = 0\n").find("cell.toml: environment.size: 0 is out of range [1, 100]"),
+  EXPECT_NE(environmentConfigError("[environment]\nsize = 0\n").find("cell.toml: environment.size: 0 is out of range [2, 100]"),
             std::string::npos);
   EXPECT_NE(environmentConfigError("[environment]\ncolors = 2.5\n").find("cell.toml: environment.colors: expected an integer, got a number"),
             std::string::npos);
@@ -73,7 +73,7 @@ TEST(EnvironmentConfig, ErrorsNameTheFileAndTheKey) {
   EXPECT_NE(environmentConfigError("[environment]\ntrue_reward = [1, 2]\n").find("environment.true_reward: 2 entries, expected d = 4"),
             std::string::npos);
   EXPECT_NE(environmentConfigError("[environment]\ntrue_reward = [0, 0, 0, 0]\n").find("all zeros"), std::string::npos);
-  EXPECT_NE(environmentConfigError("[environment]\ntrue_reward = [1, \"a\", 0, 0]\n").find("entry 1 is not a finite number"),
+  EXPECT_NE(environmentConfigError("[environment]\ntrue_reward = [1, \"a\", 0, 0]\n").find("entry 1 is not a number"),
             std::string::npos);
   EXPECT_NE(environmentConfigError("[environment]\nname = \"a/b\"\n").find("not a valid family name"), std::string::npos);
   EXPECT_NE(environmentConfigError("[environment]\nfamily = \"files\"\n").find("environment.paths: is empty"), std::string::npos);

@@ -181,8 +181,7 @@ TEST(BlockedGridWorld, ParameterErrorsAreOneLineNamingTheParameter) {
   const std::string shareError = blockedGridError([&] { resolveFamilySpec(shares); });
   EXPECT_EQ(shareError.rfind("share_min: ", 0), 0U) << shareError;
   FamilySpec gamma = namedFamilySpec("gridworld-blocked");
-  gamma.parameters.set("gamma", 1.0);
-  EXPECT_EQ(blockedGridError([&] { resolveFamilySpec(gamma); }), "gamma: 1 is not in [0, 1)");
+  EXPECT_EQ(blockedGridError([&] { gamma.parameters.set("gamma", 1.0); }), "gamma: 1 is out of range [0, 1)");
   for (const std::string& message : {tooMany, crossed, shareError}) EXPECT_EQ(message.find('\n'), std::string::npos);
   FamilySpec one = namedFamilySpec("gridworld-blocked");
   EXPECT_NE(blockedGridError([&] { one.parameters.set("colors", std::int64_t{1}); }).find("colors: 1 is out of range"),

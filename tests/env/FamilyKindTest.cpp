@@ -55,7 +55,7 @@ TEST(FamilyKind, ParametersChangeTheFamily) {
 
 TEST(FamilyKind, ParametersAreCheckedByTypeRangeAndName) {
   FamilySpec spec = namedFamilySpec("gridworld");
-  EXPECT_NE(errorOf([&] { spec.parameters.set("size", std::int64_t{0}); }).find("size: 0 is out of range [1, 100]"),
+  EXPECT_NE(errorOf([&] { spec.parameters.set("size", std::int64_t{0}); }).find("size: 0 is out of range [2, 100]"),
             std::string::npos);
   EXPECT_NE(errorOf([&] { spec.parameters.set("size", std::string("big")); }).find("size: expected an integer"),
             std::string::npos);

@@ -135,8 +135,7 @@ TEST(FeatureSparseGridWorld, ParameterErrorsAreOneLineNamingTheParameter) {
   const std::string shareError = sparseGridError([&] { resolveFamilySpec(shares); });
   EXPECT_EQ(shareError.rfind("share_min: ", 0), 0U) << shareError;
   FamilySpec slip = namedFamilySpec("gridworld-sparse");
-  slip.parameters.set("slip", 0.5);
-  EXPECT_EQ(sparseGridError([&] { resolveFamilySpec(slip); }), "slip: 0.5 is not in [0, 0.5)");
+  EXPECT_EQ(sparseGridError([&] { slip.parameters.set("slip", 0.5); }), "slip: 0.5 is out of range [0, 0.5)");
   FamilySpec huge = namedFamilySpec("gridworld-sparse");
   huge.parameters.set("size", std::int64_t{100});
   huge.parameters.set("layouts", std::int64_t{100'000});

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 
@@ -203,3 +205,33 @@ def test_a_non_finite_reward_is_not_written_as_null(gridworld, tmp_path):
     with pytest.raises(hscot.HscotError, match=r"true_reward\[1\] is inf, not a finite number"):
         hscot.write_mdp(tmp_path / "m.json", mdp, true_reward=bad)
     assert not (tmp_path / "m.json").exists()
+
+
+@pytest.mark.parametrize("threads, problem", [(5000, "5000 is out of range [0, 4096]"),
+                                              (-1, "-1 is out of range [0, 4096]"),
+                                              ("2", "expected an integer, got str"),
+                                              (True, "expected an integer, got bool")])
+def test_threads_follow_the_clis_rule(gridworld, threads, problem):
+    rows = np.array([[1.0, 0.0], [0.5, 0.5]])
+    with pytest.raises(hscot.HscotError, match=re.escape(f"threads: {problem}")):
+        hscot.learn_reward(rows, threads=threads)
+    with pytest.raises(hscot.HscotError, match=re.escape(f"threads: {problem}")):
+        hscot.solve_family(gridworld, threads=threads)
+    with pytest.raises(hscot.HscotError, match=re.escape(f"threads: {problem}")):
+        hscot.run({"environment": {"count": 4}}, threads=threads)
+
+
+def test_values_follow_one_rule_however_they_arrive(tmp_path, monkeypatch):
+    # γ and slip of layout texts: [0, 1) and [0, 0.5), in the words of a config's error.
+    with pytest.raises(hscot.HscotError, match=re.escape("parse_layout: gamma: 1 is out of range [0, 1)")):
+        hscot.parse_layout("0120\n01A1\n", gamma=1.0)
+    with pytest.raises(hscot.HscotError, match=re.escape("parse_layout: slip: 0.5 is out of range [0, 0.5)")):
+        hscot.parse_layout("0120\n01A1\n", slip=0.5)
+    with pytest.raises(hscot.HscotError, match=re.escape("slip: 0.5 is out of range [0, 0.5)")):
+        hscot.make_family("gridworld", slip=0.5)
+    with pytest.raises(hscot.HscotError, match=re.escape("true_reward: is all zeros: no reward direction")):
+        hscot.run({"environment": {"true_reward": [0.0, 0.0, 0.0, 0.0]}})
+    # An error raised while the cell runs names the config and the cell.
+    with pytest.raises(hscot.HscotError,
+                       match=re.escape("<dict>: cell gridworld-demonstration seed 1337: environment.heldout_fraction")):
+        hscot.run({"environment": {"count": 2, "heldout_fraction": 0.9}})

@@ -42,6 +42,9 @@ struct FeedbackConfig {
   double heldoutFraction = 0.2;
   FeedbackSettings feedback;
   unsigned threads = 0;  ///< 0 = every core
+  /// Names the config in errors raised after it was read: its file ("runs/a.toml"), or how it was given ("<dict>").
+  /// Not part of the config (not echoed, not hashed).
+  std::string source;
 };
 
 /// The family's name: the given family's, or the spec's.

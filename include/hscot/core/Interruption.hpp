@@ -15,7 +15,8 @@ namespace hscot {
 /// file whole and no temporary file behind.
 [[nodiscard]] std::shared_mutex& outputWriteLock();
 
-/// The child processes being waited for (the figures' Python interpreter); an interrupted process stops them.
+/// The child processes being waited for (the figures' Python interpreter); an interrupted process stops them and
+/// waits for them (a bounded time) while it holds outputWriteLock().
 void registerChildProcess(pid_t pid);
 void unregisterChildProcess(pid_t pid);
 [[nodiscard]] std::vector<pid_t> registeredChildProcesses();

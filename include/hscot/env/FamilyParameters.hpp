@@ -29,7 +29,14 @@ struct ParameterSpec {
   double min = -std::numeric_limits<double>::infinity();  ///< integers and numbers: inclusive range
   double max = std::numeric_limits<double>::infinity();
   std::vector<std::string> choices;  ///< texts: the allowed values (empty: any)
+  bool maxExcluded = false;          ///< the range is [min, max) (γ, slip), not [min, max]
 };
+
+/// "[0, 1)" or "[1, 100]": the range of a number or integer parameter as its errors and listings write it.
+[[nodiscard]] std::string parameterRange(const ParameterSpec& spec);
+/// "" when `value` is a number in the parameter's range, else the problem ("1 is out of range [0, 1)"). The one rule
+/// for the value however it arrives: a config, a result's record, the CLI's options for layout texts, Python.
+[[nodiscard]] std::string numberProblem(const ParameterSpec& spec, double value);
 
 /// "an integer", "a number", "true or false", "a string", "an array of strings".
 [[nodiscard]] std::string_view parameterTypeName(const ParameterValue& value);

@@ -33,6 +33,11 @@ struct FamilySpec {
   int dimension = 0;                 ///< d when known before the family is made (0: not known yet)
 };
 
+/// The rule for a true reward w* however it arrives (a config's true_reward, --true-reward, Python): d finite
+/// entries, not all zero. "" when w satisfies it, else the problem: "entry 2 is not a finite number", "is all zeros:
+/// no reward direction".
+[[nodiscard]] std::string trueRewardProblem(const Vector& w);
+
 /// FNV-1a (64 bit) of `bytes` as 16 hex digits: the digest of member files and in-memory members.
 [[nodiscard]] std::string contentDigest(std::string_view bytes);
 

@@ -94,6 +94,9 @@ class Mdp {
 /// The same MDP with discount γ (e.g. the one a myopic teacher judges with). Throws for γ outside [0, 1).
 [[nodiscard]] Mdp withDiscount(const Mdp& mdp, double gamma);
 
+/// "Mdp 'name': ", or "" when it has no name (its caller names it then): how errors about an MDP begin.
+[[nodiscard]] std::string mdpPrefix(const Mdp& mdp);
+
 /// Throws unless w is a finite vector of the MDP's feature dimension; `what` names the caller.
 void requireRewardWeights(const Mdp& mdp, const Vector& w, std::string_view what);
 

@@ -3,6 +3,8 @@
 // teaching, used to measure generalisation). As in the paper: ⌊K·(1 − heldoutFraction)⌋ training environments
 // drawn uniformly without replacement (stream "split" of the root seed), both lists sorted ascending.
 
+#include "hscot/config/FeedbackConfig.hpp"
+
 #include <cstdint>
 #include <vector>
 
@@ -15,5 +17,7 @@ struct TrainTestSplit {
 
 /// Throws std::invalid_argument unless 0 ≤ heldoutFraction < 1 and at least one environment is left to train on.
 [[nodiscard]] TrainTestSplit splitEnvironments(int numEnvironments, double heldoutFraction, std::uint64_t seed);
+/// The split a config asks for; its errors name the key ("environment.heldout_fraction: ...").
+[[nodiscard]] TrainTestSplit configuredSplit(int numEnvironments, const FeedbackConfig& config);
 
 }  // namespace hscot

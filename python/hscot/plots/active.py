@@ -18,6 +18,8 @@ import sys
 from collections import defaultdict
 from typing import Dict, List, Optional, Tuple
 
+from hscot.plots.output import save_figure, stop_on_signals
+
 try:
     import matplotlib
 
@@ -38,6 +40,7 @@ def mean(values: List[float]) -> float:
 
 
 def main(argv: List[str]) -> int:
+    stop_on_signals()
     if len(argv) != 1:
         print("usage: python3 -m hscot.plots.active FOLDER", file=sys.stderr)
         return 2
@@ -100,10 +103,8 @@ def main(argv: List[str]) -> int:
     os.makedirs(out, exist_ok=True)
     for extension, metadata in (("png", {"Software": None}), ("svg", {"Date": None})):
         target = os.path.join(out, f"active-queries.{extension}")
-        temporary = os.path.join(out, f".active-queries.{extension}.tmp")
         matplotlib.rcParams["svg.hashsalt"] = "hscot"
-        figure.savefig(temporary, format=extension, dpi=130, metadata=metadata)
-        os.replace(temporary, target)
+        save_figure(figure, target, dpi=130, metadata=metadata)
         print(target)
     plt.close(figure)
     return 0

@@ -18,6 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from hscot.plots import modalities as modality_table  # noqa: E402
+from hscot.plots.output import save_figure, stop_on_signals  # noqa: E402
 
 # Action order of the grid worlds: UP, DOWN, LEFT, RIGHT (dx, dy with y downwards).
 ACTION_DELTAS = [(0, -1), (0, 1), (-1, 0), (1, 0)]
@@ -30,7 +31,7 @@ def load(directory, name):
 
 def save(fig, directory, name):
     path = os.path.join(directory, name + ".png")
-    fig.savefig(path, dpi=130, bbox_inches="tight")
+    save_figure(fig, path, dpi=130, bbox_inches="tight")
     plt.close(fig)
     return path
 
@@ -299,6 +300,7 @@ PLOTTERS = [
 
 
 def main(argv):
+    stop_on_signals()
     if len(argv) != 2:
         print("usage: python3 -m hscot.plots.analysis NAME DIR", file=sys.stderr)
         return 2

@@ -20,6 +20,8 @@ import os
 import sys
 from typing import Dict, List, Optional, Sequence, Tuple
 
+from hscot.plots.output import save_figure, stop_on_signals
+
 STAGES = ["candidates", "universe", "teach_hscot-implication", "teach_hscot", "teach_uniform", "teach_scot-largest",
           "teach_scot-random", "learn", "evaluate", "solve", "family"]
 # The teachers' stages are their teaching alone; every run's learning and evaluation are "learning" and "evaluation".
@@ -134,7 +136,7 @@ def figures(points: Points, out_dir: str) -> List[str]:
         fig.tight_layout()
         for ext in ("png", "svg"):
             path = os.path.join(out_dir, f"costs_{modality}.{ext}")
-            fig.savefig(path, dpi=130, metadata={"Software": None} if ext == "png" else {"Date": None, "Creator": None})
+            save_figure(fig, path, dpi=130, metadata={"Software": None} if ext == "png" else {"Date": None, "Creator": None})
             written.append(path)
         plt.close(fig)
     return written
@@ -142,6 +144,7 @@ def figures(points: Points, out_dir: str) -> List[str]:
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Draw the curves and write the exponent table."""
+    stop_on_signals()
     parser = argparse.ArgumentParser(prog="python3 -m hscot.plots.costs", description=__doc__.split("\n")[0])
     parser.add_argument("benchmark_json", help="hscot_bench --benchmark_filter=CostCurve --benchmark_out=FILE")
     parser.add_argument("--out", required=True, help="where costs.md and the figures go")

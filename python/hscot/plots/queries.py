@@ -29,6 +29,8 @@ import sys
 import textwrap
 from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
+from hscot.plots.output import save_figure, stop_on_signals
+
 try:
     import matplotlib
     from matplotlib import patheffects
@@ -623,18 +625,9 @@ def draw_query(query: Dict[str, Any], names: List[str]) -> "Figure":
 
 def _save(fig: Any, path: pathlib.Path, kind: str) -> None:
     """Write one picture under a temporary name in its folder, then rename it into place."""
-    temp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     metadata = {"Date": None, "Creator": None} if kind == "svg" else {"Software": None}
     options = {"pil_kwargs": {"compress_level": 3}} if kind == "png" else {}  # zlib's 6 costs 25% more, saves 15%
-    try:
-        fig.savefig(temp, format=kind, dpi=DPI, metadata=metadata, **options)
-        os.replace(temp, path)
-    except BaseException:
-        try:
-            os.remove(temp)
-        except OSError:
-            pass
-        raise
+    save_figure(fig, path, format=kind, dpi=DPI, metadata=metadata, **options)
 
 
 def draw_query_pictures(folder: Union[str, "os.PathLike[str]"]) -> List[pathlib.Path]:
@@ -665,6 +658,7 @@ def one_line(text: str) -> str:
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Draw the pictures of one export folder; see the module's docstring for the exit status."""
+    stop_on_signals()
     parser = argparse.ArgumentParser(prog="python3 -m hscot.plots.queries", description=__doc__.split("\n")[0])
     parser.add_argument("folder", help="the export folder (queries.json; the pictures go to FOLDER/pictures)")
     args = parser.parse_args(argv)

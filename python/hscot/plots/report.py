@@ -29,6 +29,7 @@ import sys
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from hscot.plots import modalities as modality_table
+from hscot.plots.output import save_figure, stop_on_signals
 
 try:
     import matplotlib
@@ -248,8 +249,8 @@ def safe(name: str) -> str:
 def save(fig: Any, out_dir: str, stem: str) -> List[str]:
     """Write the figure as PNG and deterministic SVG; returns both paths."""
     paths = [os.path.join(out_dir, stem + ".png"), os.path.join(out_dir, stem + ".svg")]
-    fig.savefig(paths[0], dpi=150, bbox_inches="tight", metadata={"Software": None})
-    fig.savefig(paths[1], bbox_inches="tight", metadata={"Date": None, "Creator": None})
+    save_figure(fig, paths[0], dpi=150, bbox_inches="tight", metadata={"Software": None})
+    save_figure(fig, paths[1], bbox_inches="tight", metadata={"Date": None, "Creator": None})
     plt.close(fig)
     return paths
 
@@ -488,6 +489,7 @@ def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Draw every figure; 0 on success, 2 for a missing results folder, 3 without matplotlib."""
+    stop_on_signals()
     args = parse_args(argv)
     if MPL_ERROR is not None:
         print(f"figures skipped: matplotlib is not available ({MPL_ERROR})", file=sys.stderr)

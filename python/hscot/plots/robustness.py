@@ -26,6 +26,7 @@ import sys
 from typing import Dict, List, Optional, Tuple
 
 from hscot.plots import modalities as modality_table
+from hscot.plots.output import save_figure, stop_on_signals
 
 try:
     import matplotlib
@@ -143,7 +144,7 @@ def draw(summary, domain: str, out: str) -> List[str]:
     written = []
     for extension in ("png", "svg"):
         path = os.path.join(out, f"robustness_{domain}.{extension}")
-        figure.savefig(path, dpi=130)
+        save_figure(figure, path, dpi=130)
         written.append(path)
     plt.close(figure)
     return written
@@ -244,6 +245,7 @@ def findings(summary) -> str:
 
 
 def main(argv: Optional[List[str]] = None) -> int:
+    stop_on_signals()
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("results")
     parser.add_argument("--out", default=None, help="figures folder (default RESULTS/figures)")
