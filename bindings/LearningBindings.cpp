@@ -32,7 +32,8 @@ RegretOptions regretOptions(const std::string& start, bool worstCaseTies) {
 void bindLearning(py::module_& m) {
   py::class_<LearnerResult>(m, "LearnerResult", "The learned reward and how it was found.")
       .def_property_readonly("status", [](const LearnerResult& r) { return std::string(toString(r.status)); },
-                             "separated, zero-margin-only, soft-margin, reference-zero, failed, empty-input or posterior.")
+                             "separated, zero-margin-only, not-identified, soft-margin, reference-zero, failed, empty-input or "
+                             "posterior.")
       .def_readonly("weights", &LearnerResult::weights, "w-hat, |w-hat|_1 = 1 (0 when nothing was learned).")
       .def_readonly("margin", &LearnerResult::margin, "min_i v_i . w-hat over the unit rows.")
       .def_readonly("primary_objective", &LearnerResult::primaryObjective)
@@ -41,6 +42,8 @@ void bindLearning(py::module_& m) {
       .def_readonly("zero_rows", &LearnerResult::zeroRows)
       .def_readonly("violated_rows", &LearnerResult::violatedRows)
       .def_readonly("equality_rows", &LearnerResult::equalityRows)
+      .def_readonly("degenerate", &LearnerResult::degenerate,
+                    "w-hat lies in the lineality space of the rows' cone: no row sees it (never a consistent fit).")
       .def_readonly("lps_solved", &LearnerResult::lpsSolved)
       .def_readonly("centred", &LearnerResult::centred, "w-hat is the centre of the max-margin optimal face.")
       .def_readonly("face_dimension", &LearnerResult::faceDimension,
@@ -60,7 +63,8 @@ void bindLearning(py::module_& m) {
             return p;
           },
           "The Bayesian learner's posterior summary (a dict), None for the LP learners.")
-      .def_property_readonly("consistent", &LearnerResult::consistent, "w-hat satisfies every row.")
+      .def_property_readonly("consistent", &LearnerResult::consistent,
+                             "w-hat satisfies every row and is not degenerate.")
       .def("__repr__", [](const LearnerResult& r) {
         return fmt::format("<hscot.LearnerResult {} margin={:.6g}>", toString(r.status), r.margin);
       });

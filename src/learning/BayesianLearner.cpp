@@ -1,5 +1,7 @@
 #include "hscot/learning/BayesianLearner.hpp"
 
+#include "DegenerateFit.hpp"
+
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/core/Rng.hpp"
@@ -249,6 +251,7 @@ LearnerResult learnBayesian(const LearnerInput& input, const LearnerOptions& opt
   result.margin = margins.minCoeff();
   for (Index i = 0; i < margins.size(); ++i)
     if (margins(i) < -options.violationTolerance) ++result.violatedRows;
+  detail::markDegenerate(result, margins, options.violationTolerance * result.weights.lpNorm<1>());
   result.posterior = std::move(posterior);
   return result;
 }

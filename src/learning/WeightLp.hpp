@@ -9,6 +9,8 @@
 #include "hscot/learning/MaxMarginLearner.hpp"
 #include "hscot/lp/LpSolver.hpp"
 
+#include "DegenerateFit.hpp"
+
 namespace hscot::detail {
 
 using Index = Eigen::Index;
@@ -81,6 +83,7 @@ inline void finishFit(LearnerResult& result, const Matrix& unit, const LearnerOp
   result.violatedRows = 0;
   for (Index i = 0; i < margins.size(); ++i)
     if (margins(i) < -slack) ++result.violatedRows;
+  markDegenerate(result, margins, slack);
 }
 
 }  // namespace hscot::detail

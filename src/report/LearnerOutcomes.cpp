@@ -15,6 +15,7 @@ void addRun(MethodOutcomes& method, const nlohmann::json& learner, bool centring
   ++method.runs;
   const std::string status = learner.value("status", std::string("unknown"));
   ++method.statuses[status];
+  if (learner.value("degenerate", false)) ++method.degenerate;
   if (!centring || (status != "separated" && status != "zero-margin-only")) return;
   ++method.centredEligible;
   if (!learner.value("centred", false)) ++method.notCentred;
@@ -62,19 +63,22 @@ std::string LearnerOutcomes::section() const {
   std::ostringstream md;
   md << "\n## Learner outcomes (runs over all cells and seeds)\n\n| method | runs |";
   for (const std::string& status : statusNames) md << " " << markdownText(status) << " |";
-  md << " not centred | unique optimum |\n|---|---|";
+  md << " degenerate ŵ | not centred | unique optimum |\n|---|---|";
   for (std::size_t i = 0; i < statusNames.size(); ++i) md << "---|";
-  md << "---|---|\n";
+  md << "---|---|---|\n";
   for (const auto& [name, method] : methods) {
     md << "| " << markdownText(name) << " | " << method.runs << " |";
     for (const std::string& status : statusNames) {
       const auto it = method.statuses.find(status);
       md << " " << (it == method.statuses.end() ? std::size_t{0} : it->second) << " |";
     }
+    md << " " << method.degenerate << " |";
     if (method.centredEligible == 0) md << " – | – |\n";
     else md << " " << method.notCentred << " of " << method.centredEligible << " | " << method.uniqueOptimum << " |\n";
   }
-  md << "\n*Not centred*: consistent max-margin fits whose optimal face's centre was not found, so ŵ is the LP "
+  md << "\n*Degenerate ŵ*: fits whose ŵ no row sees (it lies in the lineality space of the taught cone, e.g. a "
+        "constant reward under E-stops); they are never counted as consistent (status not-identified for the "
+        "max-margin learner). *Not centred*: consistent max-margin fits whose optimal face's centre was not found, so ŵ is the LP "
         "backend's vertex (docs/learning.md); *unique optimum*: fits whose optimal face is a point. Candidate atoms of "
         "rational teachers that w* violates: "
      << rationalInconsistent << " of " << rationalAtoms << " in " << files << " result files";

@@ -55,6 +55,7 @@ Json learnerResultJson(const LearnerResult& learned, std::size_t rows) {
   learner["fell_back"] = learned.primaryFellBack;
   learner["rows"] = rows;
   learner["violated_rows"] = learned.violatedRows;
+  learner["degenerate"] = learned.degenerate;
   learner["centred"] = learned.centred;
   learner["face_dimension"] = learned.faceDimension;
   if (const auto& posterior = learned.posterior) {
@@ -196,6 +197,7 @@ Json summaryJson(const MethodSummary& s) {
   out["mean_environments"] = s.environmentsUsed;
   out["mean_atoms"] = s.atoms;
   out["mean_blind_directions"] = s.blindDirections;
+  out["degenerate_runs"] = s.degenerateRuns;
   out["mean_cosine_similarity"] = s.cosineSimilarity;
   out["mean_heldout_epic"] = s.heldOutEpic;
   if (!std::isnan(s.flipDependentAtoms)) {

@@ -326,6 +326,7 @@ MethodSummary summarize(const MethodResult& method) {
     envs.push_back(static_cast<double>(environmentsUsed(run.teaching).size()));
     atoms.push_back(static_cast<double>(run.teaching.size()));
     blind.push_back(static_cast<double>(run.blindSpots.linealityDimension));
+    s.degenerateRuns += run.learned.degenerate ? 1 : 0;
     cosine.push_back(run.heldOutDistance.cosine);
     epic.push_back(run.heldOutDistance.meanEpic);
     if (run.singleFlips.computed) {

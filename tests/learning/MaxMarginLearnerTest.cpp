@@ -210,6 +210,25 @@ TEST(MaxMarginLearner, ReferenceEpsilonAboveTheMarginGivesTheAuthorsZeroOnlyWhen
   }
 }
 
+TEST(MaxMarginLearner, AConstantRewardIsNeverAConsistentFit) {
+  // Rows whose entries sum to zero (E-stops of one-hot features: equal-length prefixes) that tie every pair: the cone
+  // is the line of the constant reward (1, 1, 1, 1), its own lineality space. ŵ = ¼·1 meets every row with 0.
+  auto clp = makeDefaultLpSolver();
+  const Matrix rows = rowsOf({{1, -1, 0, 0}, {-1, 1, 0, 0}, {0, 0, 1, -1}, {0, 0, -1, 1}, {1, 0, -1, 0}, {-1, 0, 1, 0}});
+  for (const char* objective : {"max-margin", "soft-margin", "bayesian"}) {
+    SCOPED_TRACE(objective);
+    const LearnerResult result = learnerNamed(objective).learn(LearnerInput{rows, {}, 7, 1}, *clp, LearnerOptions{});
+    EXPECT_FALSE(result.consistent());
+    if (std::string_view(objective) == "max-margin") {
+      EXPECT_EQ(result.status, LearnerStatus::NotIdentified);
+      EXPECT_TRUE(result.degenerate);
+      EXPECT_NEAR(result.weights.cwiseAbs().minCoeff(), 0.25, 1e-9);
+    }
+    // Whatever a learner returns, a degenerate ŵ is one that no row sees.
+    if (result.degenerate) EXPECT_LE((rows * result.weights).cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
 TEST(MaxMarginLearner, EqualityRowsGiveARelativeInteriorFit) {
   auto clp = makeDefaultLpSolver();
   // ±e1 force w1 = 0; e2 then has margin 1 at ŵ = e2.
@@ -222,11 +241,15 @@ TEST(MaxMarginLearner, EqualityRowsGiveARelativeInteriorFit) {
   EXPECT_EQ(pinned.violatedRows, 0U);
   EXPECT_NEAR(pinned.primaryObjective, 0.0, 1e-9);
 
-  // Only ±e1 in d = 2: the cone is the line w1 = 0; ŵ = +e2 (sign rule).
+  // Only ±e1 in d = 2: the cone is the line w1 = 0, its own lineality space; ŵ = +e2 (sign rule) sees no row, so it
+  // is reported as not identified, never as a consistent fit.
   const LearnerResult line = learnReward(rowsOf({{1, 0}, {-1, 0}}), *clp);
-  ASSERT_EQ(line.status, LearnerStatus::ZeroMarginOnly);
+  ASSERT_EQ(line.status, LearnerStatus::NotIdentified);
+  EXPECT_TRUE(line.degenerate);
+  EXPECT_FALSE(line.consistent());
   EXPECT_NEAR(line.weights(0), 0.0, 1e-12);
   EXPECT_NEAR(line.weights(1), 1.0, 1e-12);
+  EXPECT_FALSE(pinned.degenerate);
 
   // Random: a cone around w* plus tie pairs ±u with u ⟂ w* (what demonstration ties produce).
   for (const auto seed : testing::testSeeds()) {

@@ -114,7 +114,11 @@ def test_true_reward_regret_is_zero(gridworld, gridworld_solved):
 
 def test_learner_statuses():
     assert hscot.learn_reward(np.zeros((0, 3))).status == "empty-input"
-    assert hscot.learn_reward(np.array([[1.0, 0.0], [-1.0, 0.0]])).status == "zero-margin-only"
+    # ±e1 alone: the cone is the line w1 = 0, which no row sees: not identified, never a consistent fit.
+    line = hscot.learn_reward(np.array([[1.0, 0.0], [-1.0, 0.0]]))
+    assert line.status == "not-identified" and line.degenerate and not line.consistent
+    pinned = hscot.learn_reward(np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0]]))
+    assert pinned.status == "zero-margin-only" and not pinned.degenerate and pinned.consistent
     separated = hscot.learn_reward(np.array([[1.0, 0.2], [0.3, 1.0]]))
     assert separated.status == "separated" and separated.margin > 0
 

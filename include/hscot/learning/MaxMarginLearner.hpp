@@ -128,6 +128,10 @@ struct LearnerOptions {
 enum class LearnerStatus {
   Separated,       ///< the objective's LP was optimal with every row strictly satisfied (margin > 0)
   ZeroMarginOnly,  ///< the rows admit a non-zero w only on the boundary: ŵ ≠ 0 satisfies every row, some with equality
+  /// ŵ ≠ 0 meets every row only because every row is 0 on it: ŵ lies in the lineality space L = null(V̂) of the
+  /// rows' cone, the directions no row sees (a constant reward under E-stops), and the cone holds nothing outside L
+  /// (C ∩ L^⊥ = {0}). The rows identify no reward direction; ŵ (a unit vector of L) is reported, never as a fit.
+  NotIdentified,
   SoftMargin,      ///< the rows contradict each other (or an LP failed): soft-margin ŵ ≠ 0, see violatedRows
   ReferenceZero,   ///< referenceZeroOnFailure and the reference LP was not optimal: ŵ = 0, as the authors do
   Failed,          ///< no LP produced a non-zero w (LP failures, or contradictions balanced to Σ v̂_i = 0): ŵ = 0
@@ -139,6 +143,7 @@ enum class LearnerStatus {
   switch (status) {
     case LearnerStatus::Separated: return "separated";
     case LearnerStatus::ZeroMarginOnly: return "zero-margin-only";
+    case LearnerStatus::NotIdentified: return "not-identified";
     case LearnerStatus::SoftMargin: return "soft-margin";
     case LearnerStatus::ReferenceZero: return "reference-zero";
     case LearnerStatus::Failed: return "failed";
@@ -181,10 +186,13 @@ struct LearnerResult {
   bool centred = false;  ///< ŵ is the centre of the max-margin optimal face (LearnerOptions::uniqueOptimum)
   int faceDimension = -1;  ///< dim of that face when it was found (0: a unique optimum), −1 otherwise
   std::optional<PosteriorSummary> posterior;  ///< set by a Bayesian learner
+  /// ŵ ≠ 0 lies in the lineality space of the rows' cone: |v̂_i·ŵ| ≤ violationTolerance·‖ŵ‖₁ for every row, so ŵ
+  /// says nothing the rows taught (any learner; the max-margin chain then reports NotIdentified).
+  bool degenerate = false;
 
-  /// True when ŵ satisfies every row (Separated or ZeroMarginOnly).
+  /// True when ŵ satisfies every row and is not degenerate (Separated or ZeroMarginOnly).
   [[nodiscard]] bool consistent() const {
-    return status == LearnerStatus::Separated || status == LearnerStatus::ZeroMarginOnly;
+    return !degenerate && (status == LearnerStatus::Separated || status == LearnerStatus::ZeroMarginOnly);
   }
 };
 

@@ -18,6 +18,7 @@ struct MethodOutcomes {
   std::size_t centredEligible = 0;              ///< consistent max-margin runs asked for the face's centre
   std::size_t notCentred = 0;                   ///< of those, runs whose centre was not found (ŵ = the LP's vertex)
   std::size_t uniqueOptimum = 0;                ///< of those, runs whose optimal face is a point
+  std::size_t degenerate = 0;                   ///< runs whose ŵ lies in the lineality space (learner.degenerate)
 };
 
 struct LearnerOutcomes {

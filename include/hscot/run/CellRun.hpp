@@ -104,6 +104,7 @@ struct MethodSummary {
   double environmentsUsed = 0.0;
   double atoms = 0.0;
   double blindDirections = 0.0;  ///< dim of the taught cone's lineality space (constraints/BlindSpots.hpp)
+  std::size_t degenerateRuns = 0;  ///< runs whose ŵ lies in that lineality space (LearnerResult::degenerate)
   double cosineSimilarity = 0.0;  ///< cos(ŵ, w*), over the runs where it is defined (ŵ ≠ 0)
   double heldOutEpic = 0.0;       ///< EPIC distance on the held-out environments, over the runs where defined
   double flipDependentAtoms = 0.0;  ///< mean SingleFlips::raisesRegret (NaN without evaluation.single_flips)
