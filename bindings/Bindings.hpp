@@ -6,6 +6,7 @@
 //   - bad input raises hscot.HscotError (a ValueError) with the library's message;
 //   - calls that can take long (solving, feedback generation, LPs, whole cells) release the GIL.
 
+#include "hscot/config/CostLimits.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/OptionTable.hpp"
 #include "hscot/core/Types.hpp"
@@ -42,6 +43,12 @@ template <typename Owner, typename Element>
     list.append(py::cast(&element, py::return_value_policy::reference_internal, self));
   return list;
 }
+
+/// What a run may use, from the keywords max_memory (GiB) and max_work (steps); None keeps the default
+/// (config/CostLimits.hpp). A refusal names the keywords. Throws std::invalid_argument "<where>: max_memory: ..." for
+/// a value that is not a positive finite number.
+[[nodiscard]] CostLimits costLimits(std::optional<double> maxMemoryGib, std::optional<double> maxWork,
+                                    std::string_view where);
 
 /// d of the candidates' rows (that of the first atom row), or 0 when they hold no atom.
 [[nodiscard]] int candidateRowDimension(const CandidateAtoms& candidates);

@@ -29,10 +29,11 @@ namespace {
 /// With `out`, the result file is also written as `hscot run --out` writes it: out/<cell>/seed_<S>.json.
 py::object runCellToPython(CellConfig config, std::optional<std::uint64_t> seed, std::optional<unsigned> threads,
                            bool withTimings, const std::optional<std::filesystem::path>& out,
-                           const std::string& trajectories, std::string_view function) {
+                           const std::string& trajectories, std::string_view function, const CostLimits& limits) {
   const CellResultJsonOptions file{parseTrajectoryRecord(trajectories, function)};
   if (seed) config.base.seed = *seed;
   if (threads) config.base.threads = *threads;
+  config.base.limits = limits;
   nlohmann::ordered_json result, timings;
   {
     const py::gil_scoped_release release;
@@ -78,47 +79,54 @@ void bindExperiment(py::module_& m) {
       "run_toml",
       [](const std::string& text, const std::string& source, std::optional<std::uint64_t> seed,
          std::optional<unsigned> threads, bool withTimings, std::optional<std::filesystem::path> out,
-         const std::string& trajectories) {
+         const std::string& trajectories, std::optional<double> maxMemory, std::optional<double> maxWork) {
         return runCellToPython(parseCellConfig(text, source), seed, threads, withTimings, out, trajectories,
-                               "run_toml");
+                               "run_toml", costLimits(maxMemory, maxWork, "run_toml"));
       },
       py::arg("text"), py::arg("source") = "<string>", py::arg("seed") = std::nullopt,
       py::arg("threads") = std::nullopt, py::arg("timings") = false, py::arg("out") = std::nullopt,
-      py::arg("trajectories") = "once",
+      py::arg("trajectories") = "once", py::arg("max_memory") = std::nullopt, py::arg("max_work") = std::nullopt,
       R"(Runs one experiment cell from TOML text and returns its result as a dict.
 
 The dict equals the JSON file `hscot run` writes for the same config and seed (docs/run.md). seed and threads
 override the config's; the result does not depend on threads. timings=True returns (result, timings).
 trajectories: "once" (each trajectory an atom uses, with its states and actions) or "seeds" (rollout seeds only),
-as `hscot run --trajectories`.)");
+as `hscot run --trajectories`. max_memory (GiB) and max_work (steps) raise the limits a cell's cost estimate is
+checked against before it runs, as `hscot run --max-memory --max-work` (docs/configs.md "Cost limits").)");
   m.def(
       "run_toml_family",
       [](const std::string& text, const std::string& source, std::shared_ptr<EnvironmentFamily> family,
          std::optional<std::uint64_t> seed, std::optional<unsigned> threads, bool withTimings,
-         std::optional<std::filesystem::path> out, const std::string& trajectories) {
+         std::optional<std::filesystem::path> out, const std::string& trajectories, std::optional<double> maxMemory,
+         std::optional<double> maxWork) {
         CellConfig config = parseCellConfig(text, source);
         config.base.given = std::move(family);
-        return runCellToPython(std::move(config), seed, threads, withTimings, out, trajectories, "run_toml_family");
+        return runCellToPython(std::move(config), seed, threads, withTimings, out, trajectories, "run_toml_family",
+                               costLimits(maxMemory, maxWork, "run_toml_family"));
       },
       py::arg("text"), py::arg("source"), py::arg("family"), py::arg("seed") = std::nullopt,
       py::arg("threads") = std::nullopt, py::arg("timings") = false, py::arg("out") = std::nullopt,
-      py::arg("trajectories") = "once",
+      py::arg("trajectories") = "once", py::arg("max_memory") = std::nullopt, py::arg("max_work") = std::nullopt,
       "run_toml on a family object: the config's [environment] may only set seed, count and heldout_fraction.");
   m.def(
       "run_file",
       [](const std::filesystem::path& path, std::optional<std::uint64_t> seed, std::optional<unsigned> threads,
-         bool withTimings, std::optional<std::filesystem::path> out, const std::string& trajectories) {
-        return runCellToPython(readCellConfig(path), seed, threads, withTimings, out, trajectories, "run_file");
+         bool withTimings, std::optional<std::filesystem::path> out, const std::string& trajectories,
+         std::optional<double> maxMemory, std::optional<double> maxWork) {
+        return runCellToPython(readCellConfig(path), seed, threads, withTimings, out, trajectories, "run_file",
+                               costLimits(maxMemory, maxWork, "run_file"));
       },
       py::arg("path"), py::arg("seed") = std::nullopt, py::arg("threads") = std::nullopt,
       py::arg("timings") = false, py::arg("out") = std::nullopt, py::arg("trajectories") = "once",
+      py::arg("max_memory") = std::nullopt, py::arg("max_work") = std::nullopt,
       "run_toml for a config file (one cell; a sweep is run with run_sweep).");
 
   m.def(
       "blind_spot_analysis",
       [](const std::string& input, const std::string& cell, const std::vector<std::uint64_t>& seeds, bool candidates,
-         unsigned threads) {
-        BlindSpotRequest request{input, cell, seeds, candidates, threads};
+         unsigned threads, std::optional<double> maxMemory, std::optional<double> maxWork) {
+        BlindSpotRequest request{input, cell, seeds, candidates, threads,
+                                 costLimits(maxMemory, maxWork, "blind_spot_analysis")};
         nlohmann::ordered_json json = nlohmann::ordered_json::array();
         {
           const py::gil_scoped_release release;
@@ -127,11 +135,12 @@ as `hscot run --trajectories`.)");
         return toPython(json);
       },
       py::arg("path"), py::arg("cell") = "", py::arg("seeds") = std::vector<std::uint64_t>{},
-      py::arg("candidates") = true, py::arg("threads") = 0,
+      py::arg("candidates") = true, py::arg("threads") = 0, py::arg("max_memory") = std::nullopt,
+      py::arg("max_work") = std::nullopt,
       R"(The blind spots of every constraint set of experiment cells, as `hscot analyze blind-spots` writes them.
 
 path: a result file (<cell>/seed_<S>.json; its cell is run again and must teach the recorded atoms) or a config
-(.toml; cell and seeds select among its cells). One dict per cell: {cell, seed, true_reward, sets: [...]}, each set
+(.toml; cell and seeds select among its cells); max_memory and max_work as run_toml's. One dict per cell: {cell, seed, true_reward, sets: [...]}, each set
 with its kind (candidates, U_k, U, teaching), modality, environment, method, its blind spots (blind_spots) and the
 held-out regret of its most ambiguous consistent rewards (largest_regret, worst_regret, worst_reward).)");
   m.def(
@@ -154,15 +163,18 @@ held-out regret of its most ambiguous consistent rewards (largest_regret, worst_
       "run_sweep",
       [](const std::filesystem::path& path, const std::filesystem::path& out, unsigned threads,
          const std::string& only, const std::vector<std::uint64_t>& seeds, const std::string& shard,
-         const std::string& trajectories) {
+         const std::string& trajectories, std::optional<double> maxMemory, std::optional<double> maxWork) {
         SweepOptions options;
         options.resultFile.trajectories = parseTrajectoryRecord(trajectories, "run_sweep");
-        const SweepConfig sweep = readSweepConfig(path);
+        SweepConfig sweep = readSweepConfig(path);
+        const CostLimits limits = costLimits(maxMemory, maxWork, "run_sweep");
+        for (CellConfig& cell : sweep.cells) cell.base.limits = limits;
         options.shard = parseShard(shard);
         options.out = out;
         options.threads = threads;
         options.only = only;
         options.seeds = seeds;
+        requireAffordableCells(sweep, options);  // before the lock makes the folder
         SweepResult result;
         {
           const py::gil_scoped_release release;
@@ -188,10 +200,12 @@ held-out regret of its most ambiguous consistent rewards (largest_regret, worst_
       },
       py::arg("path"), py::arg("out") = "results", py::arg("threads") = 0, py::arg("only") = "",
       py::arg("seeds") = std::vector<std::uint64_t>{}, py::arg("shard") = "0/1", py::arg("trajectories") = "once",
+      py::arg("max_memory") = std::nullopt, py::arg("max_work") = std::nullopt,
       R"(Runs (or resumes) a sweep into out/<cell>/seed_<S>.json, as `hscot run CONFIG`; returns what it did.
 
 shard "I/N" runs only shard I of N of the selected cells (as `hscot run --shard I/N`, docs/cluster.md);
-trajectories "once" or "seeds" as `hscot run --trajectories`.)");
+trajectories "once" or "seeds" as `hscot run --trajectories`; max_memory and max_work as run_toml's, for each
+cell (every cell is checked before the first runs).)");
 
   m.def(
       "read_results",

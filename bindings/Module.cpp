@@ -43,6 +43,23 @@ py::object toPython(const nlohmann::ordered_json& value) {
 
 py::object toPython(const nlohmann::json& value) { return toPython(nlohmann::ordered_json(value)); }
 
+CostLimits costLimits(std::optional<double> maxMemoryGib, std::optional<double> maxWork, std::string_view where) {
+  CostLimits limits;
+  limits.memoryOption = "max_memory=GIB";
+  limits.workOption = "max_work=STEPS";
+  if (maxMemoryGib) {
+    if (!(std::isfinite(*maxMemoryGib) && *maxMemoryGib > 0.0))
+      throwInvalid("{}: max_memory: {:.6g} is not a positive number of GiB", where, *maxMemoryGib);
+    limits.memoryBytes = *maxMemoryGib * 1024.0 * 1024.0 * 1024.0;
+  }
+  if (maxWork) {
+    if (!(std::isfinite(*maxWork) && *maxWork > 0.0))
+      throwInvalid("{}: max_work: {:.6g} is not a positive number of steps", where, *maxWork);
+    limits.workSteps = *maxWork;
+  }
+  return limits;
+}
+
 int candidateRowDimension(const CandidateAtoms& candidates) {
   for (const EnvironmentCandidates& environment : candidates.environments)
     for (const Atom& atom : environment.atoms)

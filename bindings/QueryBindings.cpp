@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -53,6 +54,19 @@ std::uint64_t queryInteger(py::handle value, std::string_view what, std::uint64_
 }
 
 std::uint64_t querySeed(py::handle value, std::string_view what) { return queryInteger(value, what, 0, kQueryMaxSeed); }
+
+/// None, or a number (an int or a float, not a bool): max_memory and max_work.
+std::optional<double> queryLimit(py::handle value, std::string_view what) {
+  if (value.is_none()) return std::nullopt;
+  if (py::isinstance<py::bool_>(value) || !(py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value)))
+    throwInvalid("{}: expected a number or None, got {}", what, queryTypeName(value));
+  return value.cast<double>();
+}
+
+CostLimits queryLimits(py::handle maxMemory, py::handle maxWork) {
+  return costLimits(queryLimit(maxMemory, "export_queries: max_memory"), queryLimit(maxWork, "export_queries: max_work"),
+                    "export_queries");
+}
 
 unsigned queryThreads(py::handle value, std::string_view what) {
   return static_cast<unsigned>(queryInteger(value, what, 0, kMaxThreads));
@@ -94,8 +108,10 @@ void bindQueries(py::module_& m) {
   m.def(
       "export_queries_file",
       [](const py::object& path, const py::object& out, const py::object& method, const py::object& run,
-         const py::object& cell, const py::object& seed, const py::object& threads, const py::object& pictures) {
+         const py::object& cell, const py::object& seed, const py::object& threads, const py::object& pictures,
+         const py::object& maxMemory, const py::object& maxWork) {
         QueryExportRequest request;
+        request.limits = queryLimits(maxMemory, maxWork);
         request.input = queryPath(path, "export_queries: source").string();
         request.out = queryPath(out, "export_queries: out");
         request.method = queryText(method, "export_queries: method");
@@ -113,19 +129,22 @@ void bindQueries(py::module_& m) {
       },
       py::arg("path"), py::arg("out"), py::kw_only(), py::arg("method") = "hscot", py::arg("run") = 0,
       py::arg("cell") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = 0,
-      py::arg("pictures") = true,
+      py::arg("pictures") = true, py::arg("max_memory") = py::none(), py::arg("max_work") = py::none(),
       "export_queries_file(path: str | os.PathLike, out: str | os.PathLike, *, method: str = 'hscot', run: int = 0, "
-      "cell: str | None = None, seed: int | None = None, threads: int = 0, pictures: bool = True) -> list[str]\n\n"
+      "cell: str | None = None, seed: int | None = None, threads: int = 0, pictures: bool = True, "
+      "max_memory: float | None = None, max_work: float | None = None) -> list[str]\n\n"
       R"(export_queries for a result file (.json: its cell run again and checked) or a config file (.toml).
 
-cell and seed choose the cell of a config with several; returns the lines `hscot queries export` prints.)");
+cell and seed choose the cell of a config with several; max_memory (GiB) and max_work (steps) raise the limits of the
+cell's run (docs/configs.md "Cost limits"); returns the lines `hscot queries export` prints.)");
   m.def(
       "export_queries_toml",
       [](const py::object& text, const py::object& source, const py::object& out, const py::object& family,
          const py::object& method, const py::object& run, const py::object& seed, const py::object& threads,
-         const py::object& pictures) {
+         const py::object& pictures, const py::object& maxMemory, const py::object& maxWork) {
         CellConfig config = parseCellConfig(queryText(text, "export_queries: text"),
                                             queryText(source, "export_queries: source"));
+        config.base.limits = queryLimits(maxMemory, maxWork);
         if (!family.is_none()) {
           if (!py::isinstance<EnvironmentFamily>(family))
             throwInvalid("export_queries: family: expected an EnvironmentFamily, got {}", queryTypeName(family));
@@ -146,10 +165,10 @@ cell and seed choose the cell of a config with several; returns the lines `hscot
       },
       py::arg("text"), py::arg("source"), py::arg("out"), py::kw_only(), py::arg("family") = py::none(),
       py::arg("method") = "hscot", py::arg("run") = 0, py::arg("seed") = py::none(), py::arg("threads") = 0,
-      py::arg("pictures") = true,
+      py::arg("pictures") = true, py::arg("max_memory") = py::none(), py::arg("max_work") = py::none(),
       "export_queries_toml(text: str, source: str, out: str | os.PathLike, *, family: EnvironmentFamily | None = None, "
-      "method: str = 'hscot', run: int = 0, seed: int | None = None, threads: int = 0, pictures: bool = True) "
-      "-> list[str]\n\n"
+      "method: str = 'hscot', run: int = 0, seed: int | None = None, threads: int = 0, pictures: bool = True, "
+      "max_memory: float | None = None, max_work: float | None = None) -> list[str]\n\n"
       R"(export_queries for a cell config given as TOML text (and a family object in place of its environments).
 
 The cell is run, then its teaching set exported (queries.json records the source as a config without a file).)");

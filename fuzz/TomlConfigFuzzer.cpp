@@ -1,10 +1,14 @@
 // Fuzz target: the text of a run config (docs/configs.md), a sweep or a single cell, parsed and validated by
-// parseSweepConfig; no cell is run. Includes resolve against an empty folder, so a relative include finds no file.
-// Bad input is std::invalid_argument; anything else that escapes (another exception, a crash, UB, a leak) is a finding.
+// parseSweepConfig, and every cell's cost estimate checked against the default limits (config/CostEstimate.hpp); no
+// cell is run. Includes resolve against an empty folder, so a relative include finds no file. Bad input is
+// std::invalid_argument; anything else that escapes (another exception, a crash, UB, a leak) is a finding, as is an
+// estimate that is not a finite non-negative number.
 #include "FuzzSupport.hpp"
 
+#include "hscot/config/CostEstimate.hpp"
 #include "hscot/config/SweepConfig.hpp"
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -46,7 +50,13 @@ const std::filesystem::path& emptyFolder() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    static_cast<void>(hscot::parseSweepConfig(hscot::fuzz::inputText(data, size), "fuzz", emptyFolder()));
+    const hscot::SweepConfig sweep = hscot::parseSweepConfig(hscot::fuzz::inputText(data, size), "fuzz", emptyFolder());
+    for (const hscot::CellConfig& cell : sweep.cells) {
+      const hscot::CostEstimate estimate = hscot::estimateCellCost(cell);
+      for (const double amount : {estimate.memoryBytes(), estimate.workSteps()})
+        if (!(std::isfinite(amount) && amount >= 0.0)) hscot::fuzz::finding("TomlConfigFuzzer", "an estimate not finite");
+      hscot::requireAffordable(cell);
+    }
   } catch (const std::invalid_argument& error) {
     hscot::fuzz::rejected(error);
   }

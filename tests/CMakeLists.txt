@@ -61,10 +61,12 @@ if(NOT HSCOT_SANITIZE)
 endif()
 
 # The bad-input table (tests/cli/hardening_test.sh): one test per class of hostile input.
-foreach(hardening_class overflow silent-acceptance output-after-error memory messages concurrency signals
+# The sanitized build runs the classes without a virtual-memory limit (HSCOT_SANITIZED).
+foreach(hardening_class overflow silent-acceptance output-after-error memory cost messages concurrency signals
                         escaping)
   add_test(NAME cli.hardening.${hardening_class}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hardening_test.sh $<TARGET_FILE:hscot_cli> ${hardening_class})
+  set_tests_properties(cli.hardening.${hardening_class} PROPERTIES ENVIRONMENT "HSCOT_SANITIZED=${HSCOT_SANITIZE}")
 endforeach()
 
 # A sweep as a job array on a real one-node Slurm cluster started on localhost (skipped, exit 77, when it cannot run:

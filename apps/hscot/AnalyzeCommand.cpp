@@ -2,6 +2,7 @@
 // DIR/NAME.json and DIR/NAME.csv atomically and draws DIR/NAME*.png with python/hscot/plots/analysis.py.
 #include "BlindSpotsAnalysis.hpp"
 #include "Commands.hpp"
+#include "CostOptions.hpp"
 #include "OptionChecks.hpp"
 
 #include "Format.hpp"
@@ -36,6 +37,7 @@ const std::vector<std::string> kAnalyses = {"volume",       "two-mdp", "identifi
 struct AnalyzeOptions {
   std::string name;
   std::string input;  ///< blind-spots: the result file or config
+  CostOptions cost;   ///< blind-spots: what each cell's run may use
   std::string cell;
   std::string seeds;
   bool noCandidates = false;
@@ -278,13 +280,17 @@ void runAnalyze(const AnalyzeOptions& options) {
     if (!options.seeds.empty()) request.seeds = parseSeedList(options.seeds);
     request.candidates = !options.noCandidates;
     request.threads = options.threads == 0 ? defaultThreadCount() : options.threads;
+    request.limits = options.cost.limits();
     runBlindSpots(request, options.out);
     return;
   }
   if (!options.families.empty() && options.name != "identifiability")
     throwInvalid("analyze {}: --families belongs to analyze identifiability", options.name);
-  if (!options.input.empty() || !options.cell.empty() || !options.seeds.empty() || options.noCandidates)
-    throwInvalid("analyze {}: INPUT, --cell, --seeds and --no-candidates belong to analyze blind-spots", options.name);
+  if (!options.input.empty() || !options.cell.empty() || !options.seeds.empty() || options.noCandidates ||
+      options.cost.maxMemoryGib || options.cost.maxWork)
+    throwInvalid("analyze {}: INPUT, --cell, --seeds, --no-candidates, --max-memory and --max-work belong to analyze "
+                 "blind-spots",
+                 options.name);
   const bool all = options.name == "all";
   if (!all && std::find(kAnalyses.begin(), kAnalyses.end(), options.name) == kAnalyses.end())
     throwInvalid("unknown analysis '{}' (known: {}, blind-spots, all)", options.name, join(kAnalyses));
@@ -340,6 +346,7 @@ void addAnalyzeCommand(CLI::App& app) {
   analyze->add_option("--threads", options->threads, "threads (0 = every core); results do not depend on it")
       ->check(threadCount());
   analyze->add_flag("--no-plots", options->noPlots, "do not draw figures");
+  options->cost.add(*analyze);
   analyze->add_option("--repetitions", options->repetitions,
                       "feedback sets per (modality, budget): budget-sweep and heatmap (default 100; 10 with --reference)")
       ->check(integerIn(1, 65535));

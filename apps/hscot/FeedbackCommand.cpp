@@ -1,7 +1,9 @@
 // hscot feedback CONFIG: candidate atoms and the constraint universe (run/FeedbackRun.hpp).
 #include "Commands.hpp"
+#include "CostOptions.hpp"
 #include "OptionChecks.hpp"
 
+#include "hscot/config/CostEstimate.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/results/FeedbackResultJson.hpp"
@@ -19,11 +21,14 @@ struct FeedbackOptions {
   std::string out;
   std::optional<unsigned> threads;
   bool perEnvironment = false;
+  CostOptions cost;
 };
 
 void runFeedbackCommand(const FeedbackOptions& options) {
   FeedbackConfig config = readFeedbackConfig(options.config);
   if (options.threads) config.threads = *options.threads;
+  config.limits = options.cost.limits();
+  requireAffordable(config, !options.out.empty());  // the atoms' file too, when it is written
   const unsigned threads = config.threads == 0 ? defaultThreadCount() : config.threads;
   fmt::print("hscot feedback: {} (family {}, seed {}, {} thread{})\n", options.config, familyName(config), config.seed,
              threads, threads == 1 ? "" : "s");
@@ -91,6 +96,7 @@ void addFeedbackCommand(CLI::App& app) {
   feedback->add_option("--threads", options->threads, "threads (0 = every core); overrides run.threads")
       ->check(threadCount());
   feedback->add_flag("--per-environment", options->perEnvironment, "print the atoms and |U_k| of every environment");
+  options->cost.add(*feedback);
   feedback->callback([options] { runFeedbackCommand(*options); });
 }
 

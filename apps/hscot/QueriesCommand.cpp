@@ -2,8 +2,10 @@
 // answering page (queries/QueryExport.hpp), and the next questions to ask when the reward is unknown
 // (queries/ActiveQueries.hpp). docs/queries.md.
 #include "Commands.hpp"
+#include "CostOptions.hpp"
 #include "OptionChecks.hpp"
 
+#include "hscot/config/CostEstimate.hpp"
 #include "hscot/config/SweepConfig.hpp"
 #include "hscot/queries/ActiveBenchmark.hpp"
 #include "hscot/queries/ActiveQueries.hpp"
@@ -38,10 +40,17 @@ struct BenchmarkOptions {
   std::string config;
   std::string out;
   ActiveBenchmarkOptions options;
+  CostOptions cost;
 };
 
 void runBenchmark(const BenchmarkOptions& o) {
-  const ActiveBenchmark benchmark = runActiveBenchmark(readSweepConfig(o.config), o.options);
+  SweepConfig sweep = readSweepConfig(o.config);
+  for (CellConfig& cell : sweep.cells) {  // every cell within the limits before the first runs
+    cell.base.limits = o.cost.limits();
+    cell.base.threads = o.options.threads;
+    requireAffordable(cell);
+  }
+  const ActiveBenchmark benchmark = runActiveBenchmark(sweep, o.options);
   for (const std::string& line : writeActiveBenchmark(benchmark, o.out)) fmt::print("{}\n", line);
 }
 
@@ -52,6 +61,7 @@ void addQueriesCommand(CLI::App& app) {
   queries->require_subcommand(1);
 
   auto e = std::make_shared<QueryExportRequest>();
+  auto exportCost = std::make_shared<CostOptions>();
   CLI::App* exp = queries->add_subcommand(
       "export", "write queries.json, design.json, index.html and pictures/ for a method's teaching set");
   exp->add_option("INPUT", e->input, "a result file (<cell>/seed_<S>.json) or a config (.toml)")
@@ -64,7 +74,9 @@ void addQueriesCommand(CLI::App& app) {
   exp->add_option("--out", e->out, "the folder to write")->required()->check(kNonEmptyPath);
   exp->add_option("--threads", e->threads, "0 = every core")->check(threadCount());
   exp->add_flag("!--no-pictures", e->pictures, "do not draw pictures/");
-  exp->callback([e] {
+  exportCost->add(*exp);
+  exp->callback([e, exportCost] {
+    e->limits = exportCost->limits();
     for (const std::string& line : exportQueryFolder(*e)) fmt::print("{}\n", line);
   });
 
@@ -92,6 +104,7 @@ void addQueriesCommand(CLI::App& app) {
   bench->add_option("--batch", b->options.batch, "questions per round")->check(integerIn(1, 10'000));
   bench->add_option("--target", b->options.regretTarget, "the held-out regret to reach")->check(numberIn(0, 1e300));
   bench->add_option("--threads", b->options.threads, "0 = every core")->check(threadCount());
+  b->cost.add(*bench);
   bench->callback([b] { runBenchmark(*b); });
 }
 

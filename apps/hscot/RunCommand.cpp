@@ -3,9 +3,11 @@
 // built-in default (the paper's GridWorld demonstration cell, HSCOT vs uniform; configs/run/default.toml spells it
 // out).
 #include "Commands.hpp"
+#include "CostOptions.hpp"
 #include "Interrupt.hpp"
 #include "OptionChecks.hpp"
 
+#include "hscot/config/CostEstimate.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/FolderLock.hpp"
@@ -42,6 +44,8 @@ struct RunOptions {
   std::string seeds;
   std::string shard;
   bool quiet = false;
+  bool estimate = false;
+  CostOptions cost;
   std::string trajectories = "once";
   [[nodiscard]] CellResultJsonOptions resultFile() const {
     return {parseTrajectoryRecord(trajectories, "--trajectories")};
@@ -65,10 +69,11 @@ void runSweepCommand(const SweepConfig& sweep, const RunOptions& options, const 
   sweepOptions.only = options.only;
   sweepOptions.resultFile = options.resultFile();
   if (!options.seeds.empty()) sweepOptions.seeds = parseSeedList(options.seeds);  // before the lock makes the folder
+  if (shard) sweepOptions.shard = *shard;
+  requireAffordableCells(sweep, sweepOptions);  // before the lock makes the folder
   // A whole sweep ends with the report, so it has the folder to itself; the shards of one sweep share it.
   const FolderLock lock(options.out, kRunLockFile, shard ? FolderLockMode::Shared : FolderLockMode::Exclusive,
                         /*wait=*/false, shard ? "hscot run --shard" : "hscot run");
-  if (shard) sweepOptions.shard = *shard;
   const unsigned threads = options.threads ? *options.threads : sweep.cells.front().base.threads;
   sweepOptions.threads = threads;
   const std::vector<CellConfig> selectedCells = selectCells(sweep, sweepOptions);
@@ -173,24 +178,58 @@ void runSweepCommand(const SweepConfig& sweep, const RunOptions& options, const 
   if (!report.missing.empty()) fmt::print("{} expected cells are missing (listed in report.md)\n", report.missing.size());
 }
 
+/// --estimate: each cell's estimated memory and work and its largest terms, against the limits; nothing runs.
+void printEstimates(const std::vector<CellConfig>& cells, bool sweep) {
+  for (CellConfig cell : cells) {
+    if (sweep) cell.base.threads = 1;
+    const CostEstimate estimate = estimateCellCost(cell);
+    const CostLimits& limits = cell.base.limits;
+    const CostTerm& memory = estimate.largestMemory();
+    const CostTerm& work = estimate.largestWork();
+    const bool within = estimate.memoryBytes() <= limits.memoryBytes && estimate.workSteps() <= limits.workSteps;
+    fmt::print("{} seed {}: memory {} ({} {}), work {:.3g} steps ({} {:.3g}); {}\n", cellName(cell), cell.base.seed,
+               formatBytes(estimate.memoryBytes()), memory.what, formatBytes(memory.amount), estimate.workSteps(),
+               work.what, work.amount, within ? "within the limits" : "over the limits");
+  }
+  if (!cells.empty())
+    fmt::print("limits: {} of memory, {:.3g} steps of work (--max-memory, --max-work)\n",
+               formatBytes(cells.front().base.limits.memoryBytes), cells.front().base.limits.workSteps);
+}
+
 void runRunCommand(const RunOptions& options) {
   std::optional<Shard> shard;
   if (!options.shard.empty()) shard = parseShard(options.shard);
   if (shard && options.config.empty()) throwInvalid("run: --shard needs a sweep CONFIG");
   if (!options.config.empty()) {
     SweepConfig sweep = readSweepConfig(options.config);
-    if (options.seed)
-      for (CellConfig& cell : sweep.cells) cell.base.seed = *options.seed;
+    for (CellConfig& cell : sweep.cells) {
+      cell.base.limits = options.cost.limits();
+      if (options.seed) cell.base.seed = *options.seed;
+    }
     if (sweep.hasSweepTable || sweep.cells.size() > 1 || !options.only.empty() || !options.seeds.empty() || shard) {
       if (options.seed) throwInvalid("run: --seed sets the seed of one cell; select seeds of a sweep with --seeds");
+      if (options.estimate) {
+        SweepOptions selection;
+        selection.only = options.only;
+        if (!options.seeds.empty()) selection.seeds = parseSeedList(options.seeds);
+        if (shard) selection.shard = *shard;
+        printEstimates(shardCells(selectCells(sweep, selection), selection.shard), true);
+        return;
+      }
       runSweepCommand(sweep, options, shard);
       return;
     }
   }
   CellConfig config = options.config.empty() ? parseCellConfig("", "the built-in default config")
                                              : readCellConfig(options.config);
+  config.base.limits = options.cost.limits();
   if (options.seed) config.base.seed = *options.seed;
   if (options.threads) config.base.threads = *options.threads;
+  if (options.estimate) {
+    printEstimates({config}, false);
+    return;
+  }
+  requireAffordable(config);  // before the results folder is made
   const unsigned threads = config.base.threads == 0 ? defaultThreadCount() : config.base.threads;
   const std::string name = cellName(config);
   const FolderLock lock(options.out, kRunLockFile, FolderLockMode::Shared, /*wait=*/false, "hscot run");
@@ -252,6 +291,9 @@ void addRunCommand(CLI::App& app) {
   run->add_option("--shard", options->shard,
                   "sweep: run only shard I of N (I/N, 0 <= I < N) of the selected cells, balanced by expected cost");
   run->add_flag("--quiet", options->quiet, "no progress line");
+  run->add_flag("--estimate", options->estimate,
+                "print each cell's estimated memory and work against the limits, and run nothing");
+  options->cost.add(*run);
   run->add_option("--trajectories", options->trajectories,
                   "how result files record the atoms' trajectories, each once per cell: 'once' (states and actions, "
                   "the default) or 'seeds' (rollout seeds only; docs/run.md)")

@@ -1,8 +1,10 @@
 // hscot slurm CONFIG --out DIR: a sweep as a Slurm job array. Writes DIR/slurm/sweep.sbatch (one array task per
 // shard, sweep/SweepSlurmScript.hpp) and, with --submit, submits it with `sbatch --parsable`.
 #include "Commands.hpp"
+#include "CostOptions.hpp"
 #include "OptionChecks.hpp"
 
+#include "hscot/config/CostEstimate.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/sweep/Sweep.hpp"
@@ -41,6 +43,7 @@ struct SlurmOptions {
   std::string only;
   std::string seeds;
   bool submit = false;
+  CostOptions cost;
 };
 
 /// The first executable `name` on PATH, or empty.
@@ -137,6 +140,11 @@ void runSlurmCommand(const SlurmOptions& options) {
                  *options.array, cells.size());
   const std::size_t shards =
       options.array ? static_cast<std::size_t>(*options.array) : std::min(cells.size(), kDefaultMaxShards);
+  for (CellConfig cell : cells) {  // every task's cells within the limits, each on one thread as a shard runs them
+    cell.base.limits = options.cost.limits();
+    cell.base.threads = 1;
+    requireAffordable(cell);
+  }
 
   SlurmScriptOptions script;
   std::error_code error;
@@ -152,6 +160,8 @@ void runSlurmCommand(const SlurmOptions& options) {
   script.jobName = "hscot-" + std::filesystem::path(options.config).stem().string();
   script.only = options.only;
   script.seeds = options.seeds;
+  script.maxMemoryGib = options.cost.maxMemoryGib.value_or(0.0);
+  script.maxWork = options.cost.maxWork.value_or(0.0);
   std::vector<std::size_t> perShard(shards, 0);
   std::vector<ShardItem> items;
   for (const CellConfig& cell : cells) items.push_back({expectedCellCost(cell), cellName(cell), cell.base.seed});
@@ -197,6 +207,7 @@ void addSlurmCommand(CLI::App& app) {
   slurm->add_option("--only", options->only, "run only the cells whose name matches this glob ('*', '?')");
   slurm->add_option("--seeds", options->seeds, "run only these seeds, e.g. 1337,1340 or 1337-1339");
   slurm->add_flag("--submit", options->submit, "submit the script with sbatch and print the job id");
+  options->cost.add(*slurm);
   slurm->callback([options] { runSlurmCommand(*options); });
 }
 

@@ -62,7 +62,7 @@ def _cell_toml(config: Mapping[str, Any]) -> Tuple[str, Optional["EnvironmentFam
 
 def run(config: ConfigLike, *, seed: Optional[int] = None, threads: Optional[int] = None,
         timings: bool = False, out: Optional[Union[str, "os.PathLike[str]"]] = None,
-        trajectories: str = "once") -> Any:
+        trajectories: str = "once", max_memory: Optional[float] = None, max_work: Optional[float] = None) -> Any:
     """Runs one experiment cell and returns its result dict (the JSON file `hscot run` writes).
 
     ``config`` is a dict of a config's tables (``{"environment": {"family": "gridworld"}, "feedback": {...}}``,
@@ -74,16 +74,20 @@ def run(config: ConfigLike, *, seed: Optional[int] = None, threads: Optional[int
     depend on ``threads``. With ``timings=True`` it returns ``(result, timings)``. With ``out`` it also writes
     the result file as ``hscot run --out OUT`` does (``OUT/<cell>/seed_<S>.json``, the same bytes).
     ``trajectories`` is ``"once"`` (each trajectory an atom uses, with its states and actions) or ``"seeds"``
-    (rollout seeds only), as ``hscot run --trajectories`` (docs/run.md "Trajectories").
+    (rollout seeds only), as ``hscot run --trajectories`` (docs/run.md "Trajectories"). Before anything is
+    allocated the cell's memory and work are estimated from the config; beyond 2 GiB or 10^11 steps it is refused
+    (``HscotError``) unless ``max_memory`` (GiB) or ``max_work`` (steps) raise the limit, as ``hscot run
+    --max-memory --max-work`` (docs/configs.md "Cost limits").
     """
     out_path = None if out is None else os.fspath(out)
     if isinstance(config, Mapping):
         text, family = _cell_toml(config)
         if family is not None:
-            return run_toml_family(text, "<dict>", family, seed, threads, timings, out_path, trajectories)
-        return run_toml(text, "<dict>", seed, threads, timings, out_path, trajectories)
+            return run_toml_family(text, "<dict>", family, seed, threads, timings, out_path, trajectories,
+                                   max_memory, max_work)
+        return run_toml(text, "<dict>", seed, threads, timings, out_path, trajectories, max_memory, max_work)
     if isinstance(config, (str, os.PathLike)):
-        return run_file(os.fspath(config), seed, threads, timings, out_path, trajectories)
+        return run_file(os.fspath(config), seed, threads, timings, out_path, trajectories, max_memory, max_work)
     raise TypeError(f"run: config must be a dict or a path, got {type(config).__name__}")
 
 
@@ -94,22 +98,24 @@ def feedback_settings(feedback: Optional[Mapping[str, Any]] = None) -> "Feedback
 
 def export_queries(source: ConfigLike, out: Union[str, "os.PathLike[str]"], *, method: str = "hscot", run: int = 0,
                    cell: Optional[str] = None, seed: Optional[int] = None, threads: int = 0,
-                   pictures: bool = True) -> List[str]:
+                   pictures: bool = True, max_memory: Optional[float] = None,
+                   max_work: Optional[float] = None) -> List[str]:
     """Writes ``method``'s teaching set as questions for people into the folder ``out``, as ``hscot queries export``.
 
     ``source`` is a result file (``<cell>/seed_<S>.json``: its cell is run again and checked against the file), a
     config file (``.toml``; ``cell`` and ``seed`` choose among its cells) or a config dict as ``run`` takes (``seed``
     overrides its seed). The folder gets queries.json, design.json, index.html and, unless ``pictures=False``,
     pictures/ (docs/queries.md). ``method="candidates"`` exports every candidate instead: the question pool of
-    ``next_queries``. ``run`` is the trial of a repeated teacher. Returns the lines the CLI prints.
+    ``next_queries``. ``run`` is the trial of a repeated teacher. ``max_memory`` and ``max_work`` raise the limits of
+    the cell's run, as ``run``'s. Returns the lines the CLI prints.
     """
     if isinstance(source, Mapping):
         if cell is not None:
             raise HscotError("export_queries: cell chooses among the cells of a config file; a config dict is one cell")
         text, family = _cell_toml(source)
         return export_queries_toml(text, "<dict>", out, family=family, method=method, run=run, seed=seed,
-                                   threads=threads, pictures=pictures)
+                                   threads=threads, pictures=pictures, max_memory=max_memory, max_work=max_work)
     if isinstance(source, (str, os.PathLike)):
         return export_queries_file(source, out, method=method, run=run, cell=cell, seed=seed, threads=threads,
-                                   pictures=pictures)
+                                   pictures=pictures, max_memory=max_memory, max_work=max_work)
     raise HscotError(f"export_queries: source: expected a config dict or a path, got {type(source).__name__}")

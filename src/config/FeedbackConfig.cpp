@@ -139,6 +139,7 @@ nlohmann::ordered_json familyRecordJson(const FeedbackConfig& config) {
 
 void readFeedbackSections(const Section& top, FeedbackConfig& config, const std::filesystem::path& folder) {
   const std::string& src = top.source();
+  config.source = src;
   readEnvironment(top, config, folder);
 
   FeedbackSettings& fb = config.feedback;
@@ -316,7 +317,9 @@ FeedbackConfig readFeedbackConfig(const std::filesystem::path& path) {
 }
 
 EnvironmentFamily makeConfiguredFamily(const FeedbackConfig& config) {
-  EnvironmentFamily family = config.given ? *config.given : makeFamily(config.environment, config.seed);
+  // Only the members used are made (env/FamilyKind.hpp: member i does not depend on the members after it).
+  EnvironmentFamily family =
+      config.given ? *config.given : makeFamily(config.environment, config.seed, config.environments);
   if (config.environments > 0) {
     const auto count = static_cast<std::size_t>(config.environments);
     if (count > family.size())

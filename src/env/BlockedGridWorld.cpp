@@ -87,10 +87,10 @@ Mdp buildBlockedGridWorldMdp(const GridLayout& layout, const BlockedGridWorldPar
 }
 
 EnvironmentFamily makeBlockedGridWorldFamily(const BlockedGridWorldParams& params, std::uint64_t seed,
-                                             const std::string& name) {
+                                             const std::string& name, int members) {
   params.validate();
   return makeColourGridFamily(params.gridWorld(), seed, name,
-                              [&](Rng& rng) { return sampleBlockedLayout(params, rng).layout; });
+                              [&](Rng& rng) { return sampleBlockedLayout(params, rng).layout; }, members);
 }
 
 FamilyKind blockedGridWorldFamilyKind() {
@@ -116,10 +116,13 @@ FamilyKind blockedGridWorldFamilyKind() {
     const BlockedGridWorldParams params = blockedGridParams(spec.parameters);
     params.validate();
     requireFamilyStates(params.numLayouts, static_cast<double>(params.size) * params.size);
+    // Four moves; with slip, the intended cell and the two perpendicular ones.
+    spec.shape = {.members = params.numLayouts, .states = params.size * params.size, .actions = 4,
+                  .successors = params.slip > 0.0 ? 3 : 1, .gamma = params.gamma};
     spec.dimension = params.numColors;
   };
-  kind.make = [](const FamilySpec& spec, std::uint64_t seed) {
-    return makeBlockedGridWorldFamily(blockedGridParams(spec.parameters), seed, spec.name);
+  kind.make = [](const FamilySpec& spec, std::uint64_t seed, int members) {
+    return makeBlockedGridWorldFamily(blockedGridParams(spec.parameters), seed, spec.name, members);
   };
   return kind;
 }

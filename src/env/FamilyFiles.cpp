@@ -254,11 +254,13 @@ FamilyKind filesFamilyKind() {
     try {
       const EnvironmentFamily family = assembleFamily(members, false, !spec.trueReward.has_value());
       spec.dimension = family.mdps.front().featureDim();
+      spec.shape = familyShapeOf(family);
     } catch (const std::invalid_argument& error) {
       throwInvalid("paths: {}", error.what());
     }
   };
-  kind.make = [](const FamilySpec& spec, std::uint64_t seed) { return readFamilyFiles(spec, seed); };
+  // Every member, whatever `members` asks: they are all read and checked against each other at resolve already.
+  kind.make = [](const FamilySpec& spec, std::uint64_t seed, int) { return readFamilyFiles(spec, seed); };
   return kind;
 }
 

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace hscot {
@@ -43,15 +44,16 @@ void resolveFamilySpec(FamilySpec& spec, const std::filesystem::path& folder) {
   const FamilyKind& kind = familyKind(spec.kind);
   spec.files.clear();
   spec.dimension = 0;
+  spec.shape = {};
   if (kind.resolve) kind.resolve(spec, folder);
   if (spec.trueReward && spec.dimension > 0 && spec.trueReward->size() != spec.dimension)
     throwInvalid("true_reward: {} entries, expected d = {} (the family's feature dimension)", spec.trueReward->size(),
                  spec.dimension);
 }
 
-EnvironmentFamily makeFamily(const FamilySpec& spec, std::uint64_t seed) {
+EnvironmentFamily makeFamily(const FamilySpec& spec, std::uint64_t seed, int members) {
   if (spec.kind == "mdps") throwInvalid("family '{}' was built in memory and cannot be made again from its spec", spec.name);
-  EnvironmentFamily family = familyKind(spec.kind).make(spec, seed);
+  EnvironmentFamily family = familyKind(spec.kind).make(spec, seed, members);
   family.name = spec.name;
   family.seed = seed;
   family.spec = spec;
@@ -95,6 +97,20 @@ nlohmann::ordered_json familyRecordJson(const FamilySpec& spec, std::uint64_t se
     out["members"] = std::move(members);
   }
   return out;
+}
+
+FamilyShape familyShapeOf(const EnvironmentFamily& family) {
+  FamilyShape shape;
+  shape.members = static_cast<int>(family.size());
+  for (const Mdp& mdp : family.mdps) {
+    shape.states = std::max(shape.states, mdp.numStates());
+    shape.actions = std::max(shape.actions, mdp.numActions());
+    shape.gamma = std::max(shape.gamma, mdp.gamma());
+    for (StateId s = 0; s < mdp.numStates(); ++s)
+      for (ActionId a = 0; a < mdp.numActions(); ++a)
+        shape.successors = std::max(shape.successors, static_cast<int>(mdp.transitions(s, a).size()));
+  }
+  return shape;
 }
 
 std::string contentDigest(std::string_view bytes) {

@@ -86,7 +86,7 @@ Vector sampleUnitGaussianReward(int dimension, Rng& rng) {
 }
 
 EnvironmentFamily makeColourGridFamily(const GridWorldParams& params, std::uint64_t seed, const std::string& name,
-                                       const std::function<GridLayout(Rng&)>& sampleLayout) {
+                                       const std::function<GridLayout(Rng&)>& sampleLayout, int members) {
   params.validate();
   const Rng root(seed);
   EnvironmentFamily family;
@@ -94,7 +94,7 @@ EnvironmentFamily makeColourGridFamily(const GridWorldParams& params, std::uint6
   family.seed = seed;
   Rng rewardRng = root.child("true-reward");
   family.trueReward = sampleUnitGaussianReward(params.numColors, rewardRng);
-  for (int i = 0; i < params.numLayouts; ++i) {
+  for (int i = 0; i < membersToMake(params.numLayouts, members); ++i) {
     Rng layoutRng = root.child("layout", {static_cast<std::uint64_t>(i)});
     family.layouts.push_back(sampleLayout(layoutRng));
     family.mdps.push_back(buildGridWorldMdp(family.layouts.back(), params, fmt::format("{}[{}]", name, i)));
@@ -102,8 +102,10 @@ EnvironmentFamily makeColourGridFamily(const GridWorldParams& params, std::uint6
   return family;
 }
 
-EnvironmentFamily makeGridWorldFamily(const GridWorldParams& params, std::uint64_t seed, const std::string& name) {
-  return makeColourGridFamily(params, seed, name, [&](Rng& rng) { return sampleGridWorldLayout(params, rng); });
+EnvironmentFamily makeGridWorldFamily(const GridWorldParams& params, std::uint64_t seed, const std::string& name,
+                                      int members) {
+  return makeColourGridFamily(params, seed, name, [&](Rng& rng) { return sampleGridWorldLayout(params, rng); },
+                              members);
 }
 
 FamilyKind gridWorldFamilyKind() {
@@ -125,10 +127,13 @@ FamilyKind gridWorldFamilyKind() {
     const GridWorldParams params = gridWorldParams(spec.parameters);
     params.validate();
     requireFamilyStates(params.numLayouts, static_cast<double>(params.size) * params.size);
+    // Four moves; with slip, the intended cell and the two perpendicular ones.
+    spec.shape = {.members = params.numLayouts, .states = params.size * params.size, .actions = 4,
+                  .successors = params.slip > 0.0 ? 3 : 1, .gamma = params.gamma};
     spec.dimension = params.numColors;
   };
-  kind.make = [](const FamilySpec& spec, std::uint64_t seed) {
-    return makeGridWorldFamily(gridWorldParams(spec.parameters), seed, spec.name);
+  kind.make = [](const FamilySpec& spec, std::uint64_t seed, int members) {
+    return makeGridWorldFamily(gridWorldParams(spec.parameters), seed, spec.name, members);
   };
   return kind;
 }

@@ -86,7 +86,8 @@ Mdp buildLavaWorldMdp(const GridLayout& layout, const LavaWorldParams& params, s
   return buildFourMoveGridMdp(layout, lavaCellFeatures(layout), options);
 }
 
-EnvironmentFamily makeLavaWorldFamily(const LavaWorldParams& params, std::uint64_t seed, const std::string& name) {
+EnvironmentFamily makeLavaWorldFamily(const LavaWorldParams& params, std::uint64_t seed, const std::string& name,
+                                      int members) {
   params.validate();
   const Rng root(seed);
   EnvironmentFamily family;
@@ -94,7 +95,7 @@ EnvironmentFamily makeLavaWorldFamily(const LavaWorldParams& params, std::uint64
   family.seed = seed;
   family.trueReward = lavaTrueReward();
   const auto wallLayouts = static_cast<int>(std::floor(params.numLayouts * params.lavaWallShare));
-  for (int i = 0; i < params.numLayouts; ++i) {
+  for (int i = 0; i < membersToMake(params.numLayouts, members); ++i) {
     Rng layoutRng = root.child("layout", {static_cast<std::uint64_t>(i)});
     const auto kind = i < wallLayouts ? LavaLayoutKind::LavaWall : LavaLayoutKind::RandomLava;
     family.layouts.push_back(sampleLavaWorldLayout(params, kind, layoutRng));
@@ -123,10 +124,13 @@ FamilyKind lavaWorldFamilyKind() {
     const LavaWorldParams params = lavaWorldParams(spec.parameters);
     params.validate();
     requireFamilyStates(params.numLayouts, static_cast<double>(params.size) * params.size);
+    // Four moves; with slip, the intended cell and the two perpendicular ones.
+    spec.shape = {.members = params.numLayouts, .states = params.size * params.size, .actions = 4,
+                  .successors = params.slip > 0.0 ? 3 : 1, .gamma = params.gamma};
     spec.dimension = kLavaFeatureDim;
   };
-  kind.make = [](const FamilySpec& spec, std::uint64_t seed) {
-    return makeLavaWorldFamily(lavaWorldParams(spec.parameters), seed, spec.name);
+  kind.make = [](const FamilySpec& spec, std::uint64_t seed, int members) {
+    return makeLavaWorldFamily(lavaWorldParams(spec.parameters), seed, spec.name, members);
   };
   return kind;
 }

@@ -180,14 +180,15 @@ StateId minigridStateOf(const Mdp& mdp, int x, int y, int direction) {
   return -1;
 }
 
-EnvironmentFamily makeMinigridLavaFamily(const MinigridLavaParams& params, std::uint64_t seed, std::string name) {
+EnvironmentFamily makeMinigridLavaFamily(const MinigridLavaParams& params, std::uint64_t seed, std::string name,
+                                         int members) {
   params.validate();
   const Rng root(seed);
   EnvironmentFamily family;
   family.name = std::move(name);
   family.seed = seed;
   family.trueReward = params.reward == MinigridReward::Task ? minigridTaskTrueReward() : lavaTrueReward();
-  for (int i = 0; i < params.numLayouts; ++i) {
+  for (int i = 0; i < membersToMake(params.numLayouts, members); ++i) {
     Rng layoutRng = root.child("layout", {static_cast<std::uint64_t>(i)});
     family.layouts.push_back(sampleMinigridLavaLayout(params, layoutRng));
     family.mdps.push_back(buildMinigridLavaMdp(family.layouts.back(), params, fmt::format("{}[{}]", family.name, i)));
@@ -236,10 +237,12 @@ FamilyKind minigridLavaFamilyKind() {
     const MinigridLavaParams params = minigridLavaParams(spec.parameters);
     params.validate();
     requireFamilyStates(params.numLayouts, 4.0 * (params.size - 2) * (params.size - 2));
+    spec.shape = {.members = params.numLayouts, .states = 4 * (params.size - 2) * (params.size - 2),
+                  .actions = params.includeNoOps ? 7 : 3, .successors = 1, .gamma = params.gamma};  // deterministic
     spec.dimension = kLavaFeatureDim;
   };
-  kind.make = [](const FamilySpec& spec, std::uint64_t seed) {
-    return makeMinigridLavaFamily(minigridLavaParams(spec.parameters), seed, spec.name);
+  kind.make = [](const FamilySpec& spec, std::uint64_t seed, int members) {
+    return makeMinigridLavaFamily(minigridLavaParams(spec.parameters), seed, spec.name, members);
   };
   return kind;
 }

@@ -41,8 +41,11 @@ FamilyKind twoMdpFamilyKind() {
   kind.name = "two-mdp";
   kind.seeded = false;
   kind.description = "the paper's Fig. 4 example: two 2×3 GridWorlds with red and blue cells (no parameters)";
-  kind.resolve = [](FamilySpec& spec, const std::filesystem::path&) { spec.dimension = 2; };
-  kind.make = [](const FamilySpec&, std::uint64_t seed) { return makeTwoMdpExample(seed); };
+  kind.resolve = [](FamilySpec& spec, const std::filesystem::path&) {
+    spec.dimension = 2;
+    spec.shape = familyShapeOf(makeTwoMdpExample(0));
+  };
+  kind.make = [](const FamilySpec&, std::uint64_t seed, int) { return makeTwoMdpExample(seed); };  // both members
   return kind;
 }
 

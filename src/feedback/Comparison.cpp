@@ -78,6 +78,20 @@ AtomPayload comparisonFromJson(const nlohmann::json& json, const PayloadSource& 
   return comparison;
 }
 
+/// One environment's comparisons, from above: q atoms (one per query), 1 row each (2 for an equal:δ teacher);
+/// 50 + 4d steps a query (two pool draws, a row); a myopic teacher also redraws both trajectories, 2H·(1 + d).
+ModalityCost comparisonCost(const ModalityCostInput& in) {
+  const TeacherModel& teacher = in.settings.teacher[Modality::Comparison];
+  ModalityCost cost;
+  cost.atoms = in.pool >= 2.0 ? in.queries : 0.0;
+  cost.rowsPerAtom = teacher.kind == TeacherModelKind::Equal ? 2.0 : 1.0;
+  const double redraw = teacher.kind == TeacherModelKind::Myopic
+                            ? 2.0 * in.settings.maxHorizon * (1.0 + in.features)
+                            : 0.0;
+  cost.steps = in.queries * (50.0 + 4.0 * in.features + redraw);
+  return cost;
+}
+
 }  // namespace
 
 template <>
@@ -88,7 +102,8 @@ const ModalityDescriptor& modalityDescriptorOf<ComparisonAtom>() {
                                              .options = {},
                                              .generate = &comparisonAtomsFromTable,
                                              .payloadToJson = &comparisonToJson,
-                                             .payloadFromJson = &comparisonFromJson};
+                                             .payloadFromJson = &comparisonFromJson,
+                                             .cost = &comparisonCost};
   return descriptor;
 }
 

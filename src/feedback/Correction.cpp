@@ -12,6 +12,7 @@
 #include "hscot/feedback/Rollout.hpp"
 #include "hscot/feedback/Teacher.hpp"
 
+#include <algorithm>
 #include <optional>
 
 namespace hscot {
@@ -200,6 +201,25 @@ AtomPayload correctionFromJson(const nlohmann::json& json, const PayloadSource& 
                         -1};
 }
 
+/// One environment's corrections, from above: min(q, n) atoms (distinct pool draws), 1 row each (2 for an equal:δ
+/// teacher), each holding its corrected trajectory (at most H + 1 states and H actions, 4 bytes each). A query rolls
+/// out the correction_trials fresh trajectories and replays the one answered: (trials + 2)·H·(1 + d/8) steps (twice
+/// for a myopic teacher); the draws hold n indices, 8n bytes.
+ModalityCost correctionCost(const ModalityCostInput& in) {
+  const FeedbackSettings& s = in.settings;
+  const TeacherModel& teacher = s.teacher[Modality::Correction];
+  const double horizon = s.maxHorizon;
+  ModalityCost cost;
+  cost.atoms = std::min(in.queries, in.pool);
+  cost.rowsPerAtom = teacher.kind == TeacherModelKind::Equal ? 2.0 : 1.0;
+  cost.payloadBytes = 32.0 + 8.0 * (horizon + 1.0);
+  cost.steps = cost.atoms * (s.correctionTrials + 2.0) * horizon * (1.0 + in.features / 8.0) *
+               (teacher.kind == TeacherModelKind::Myopic ? 2.0 : 1.0);
+  cost.scratchBytes = 8.0 * in.pool;
+  cost.factors.push_back({"feedback.correction_trials", static_cast<double>(s.correctionTrials), 5.0});
+  return cost;
+}
+
 }  // namespace
 
 template <>
@@ -210,7 +230,8 @@ const ModalityDescriptor& modalityDescriptorOf<CorrectionAtom>() {
                                              .options = {},
                                              .generate = &correctionAtomsFromTable,
                                              .payloadToJson = &correctionToJson,
-                                             .payloadFromJson = &correctionFromJson};
+                                             .payloadFromJson = &correctionFromJson,
+                                             .cost = &correctionCost};
   return descriptor;
 }
 

@@ -249,6 +249,34 @@ AtomPayload demonstrationFromJson(const nlohmann::json& json, const PayloadSourc
   return demo;
 }
 
+/// One environment's demonstrations, from above (N non-terminal states, A actions, d features):
+///   atoms    every-state N; sampled-states min(count, N); trajectories count, each of at most
+///            p = min(length, N·A) distinct (s, a) pairs (1 pair for the other two)
+///   rows     p·(A − 1) per atom, twice that for an equal:δ teacher (the ± pairs)
+///   payload  the pairs: two vectors of 4-byte entries
+///   steps    p·A·d per atom (the rows ψ(s, a*) − ψ(s, b)); a trajectory also walks `length` steps and checks each
+///            pair against the ones before it: length·(1 + p)
+///   scratch  the walk's trajectory, 8·length bytes
+ModalityCost demonstrationCost(const ModalityCostInput& in) {
+  const FeedbackSettings& s = in.settings;
+  const bool walks = s.demoCandidates == DemonstrationCandidates::Trajectories;
+  const double length = walks ? static_cast<double>(s.demoLength) : 1.0;
+  const double pairs = std::min(length, in.states * in.actions);
+  ModalityCost cost;
+  cost.atoms = s.demoCandidates == DemonstrationCandidates::EveryState ? in.states
+               : walks ? static_cast<double>(s.demoCount)
+                       : std::min(static_cast<double>(s.demoCount), in.states);
+  const bool equal = s.teacher[Modality::Demonstration].kind == TeacherModelKind::Equal;
+  cost.rowsPerAtom = pairs * std::max(in.actions - 1.0, 1.0) * (equal ? 2.0 : 1.0);
+  cost.payloadBytes = 2.0 * (16.0 + 4.0 * pairs);
+  cost.steps = cost.atoms * (pairs * in.actions * in.features + (walks ? length * (1.0 + pairs) : 0.0));
+  cost.scratchBytes = walks ? 8.0 * length : 0.0;
+  if (s.demoCandidates != DemonstrationCandidates::EveryState)
+    cost.factors.push_back({"feedback.demonstration.count", static_cast<double>(s.demoCount), 1800.0});
+  if (walks) cost.factors.push_back({"feedback.demonstration.length", length, 1.0});
+  return cost;
+}
+
 }  // namespace
 
 template <>
@@ -259,7 +287,8 @@ const ModalityDescriptor& modalityDescriptorOf<DemonstrationAtom>() {
                                              .options = {},
                                              .generate = &demonstrationAtomsFromTable,
                                              .payloadToJson = &demonstrationToJson,
-                                             .payloadFromJson = &demonstrationFromJson};
+                                             .payloadFromJson = &demonstrationFromJson,
+                                             .cost = &demonstrationCost};
   return descriptor;
 }
 

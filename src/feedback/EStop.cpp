@@ -10,6 +10,7 @@
 #include "hscot/feedback/ModalityTable.hpp"
 #include "hscot/feedback/Teacher.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -214,6 +215,20 @@ AtomPayload estopFromJson(const nlohmann::json& json, const PayloadSource& sourc
   return estop;
 }
 
+/// One environment's E-stops, from above: min(q, n) atoms (distinct pool draws), 1 row each (2 for an equal:δ
+/// teacher); a query redraws its rollout and scans its halt times, H·(2 + d) steps (twice for a myopic teacher,
+/// who judges with γ' too); the draws hold n indices, 8n bytes.
+ModalityCost estopCost(const ModalityCostInput& in) {
+  const TeacherModel& teacher = in.settings.teacher[Modality::EStop];
+  ModalityCost cost;
+  cost.atoms = std::min(in.queries, in.pool);
+  cost.rowsPerAtom = teacher.kind == TeacherModelKind::Equal ? 2.0 : 1.0;
+  cost.steps = cost.atoms * in.settings.maxHorizon * (2.0 + in.features) *
+               (teacher.kind == TeacherModelKind::Myopic ? 2.0 : 1.0);
+  cost.scratchBytes = 8.0 * in.pool;
+  return cost;
+}
+
 }  // namespace
 
 template <>
@@ -224,7 +239,8 @@ const ModalityDescriptor& modalityDescriptorOf<EStopAtom>() {
                                              .options = {},
                                              .generate = &estopAtomsFromTable,
                                              .payloadToJson = &estopToJson,
-                                             .payloadFromJson = &estopFromJson};
+                                             .payloadFromJson = &estopFromJson,
+                                             .cost = &estopCost};
   return descriptor;
 }
 

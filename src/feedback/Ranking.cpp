@@ -121,6 +121,24 @@ AtomPayload fromJson(const nlohmann::json& json, const PayloadSource& source) {
   return ranking;
 }
 
+/// One environment's rankings of K trajectories, from above: q atoms, K − 1 rows each, K pool indices of payload; n
+/// steps to set up the shuffled indices (8n bytes) and K·(20 + d) a query (a draw, a sort, the rows); a myopic
+/// teacher also redraws the K trajectories, K·H·(1 + d).
+ModalityCost cost(const ModalityCostInput& in) {
+  const double k = in.settings.modalityOption(Modality::Ranking, "size");
+  const TeacherModel& teacher = in.settings.teacher[Modality::Ranking];
+  ModalityCost out;
+  out.atoms = in.pool >= k ? in.queries : 0.0;
+  out.rowsPerAtom = k - 1.0;
+  out.payloadBytes = 16.0 + 4.0 * k;
+  const double redraw =
+      teacher.kind == TeacherModelKind::Myopic ? k * in.settings.maxHorizon * (1.0 + in.features) : 0.0;
+  out.steps = in.pool + in.queries * (k * (20.0 + in.features) + redraw);
+  out.scratchBytes = 8.0 * in.pool;
+  out.factors.push_back({"feedback.ranking.size", k, 3.0});
+  return out;
+}
+
 }  // namespace ranking_feedback
 
 template <>
@@ -131,7 +149,8 @@ const ModalityDescriptor& modalityDescriptorOf<RankingAtom>() {
                                              .options = ranking_feedback::kOptions,
                                              .generate = &ranking_feedback::generate,
                                              .payloadToJson = &ranking_feedback::toJson,
-                                             .payloadFromJson = &ranking_feedback::fromJson};
+                                             .payloadFromJson = &ranking_feedback::fromJson,
+                                             .cost = &ranking_feedback::cost};
   return descriptor;
 }
 

@@ -2,6 +2,7 @@
 
 #include "hscot/queries/QueryExport.hpp"
 
+#include "hscot/config/CostEstimate.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/JsonInput.hpp"
@@ -196,7 +197,7 @@ std::vector<std::string> exportQueryFolder(const QueryExportRequest& o) {
         throwInvalid("queries export: a cell name and seed select a cell of a config, not of a result file");
       const nlohmann::json file = parseJsonDocument(readTextFile(input), input.string());
       checkQueryFolder(o.out, o.method == "candidates");
-      return rerunResultCell(file, input.string(), o.threads);
+      return rerunResultCell(file, input.string(), o.threads, o.limits);
     }
     std::vector<CellConfig> cells = selectConfigCells(input, o.cell, o.seed ? std::vector{*o.seed}
                                                                               : std::vector<std::uint64_t>{},
@@ -205,8 +206,10 @@ std::vector<std::string> exportQueryFolder(const QueryExportRequest& o) {
       throwInvalid("queries export: {} has {} cells; choose one by its name and seed", input.string(),
                    cells.size());
     checkQueryMethod(cells.front(), o.method);
-    checkQueryFolder(o.out, o.method == "candidates");
     cells.front().base.threads = o.threads;
+    cells.front().base.limits = o.limits;
+    requireAffordable(cells.front());
+    checkQueryFolder(o.out, o.method == "candidates");
     return runCell(cells.front());
   }();
   const nlohmann::ordered_json source = {{"kind", result ? "result" : "config"},
@@ -217,6 +220,7 @@ std::vector<std::string> exportQueryFolder(const QueryExportRequest& o) {
 std::vector<std::string> exportQueryFolder(const CellConfig& config, const std::string& method, std::size_t run,
                                            const std::filesystem::path& out, bool pictures) {
   checkQueryMethod(config, method);
+  requireAffordable(config);
   checkQueryFolder(out, method == "candidates");
   const CellResult cell = runCell(config);
   return writeQueryFolder(exportQueries(cell, method, run, {{"kind", "config"}, {"file", nullptr}}), out,

@@ -2,6 +2,7 @@
 
 #include "hscot/results/BlindSpotInputs.hpp"
 
+#include "hscot/config/CostEstimate.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/JsonInput.hpp"
@@ -29,11 +30,15 @@ std::vector<BlindSpotAnalysis> analyzeBlindSpots(const BlindSpotRequest& request
 
   std::vector<BlindSpotAnalysis> analyses;
   if (result) {
-    analyses.push_back(analyzeCellBlindSpots(rerunResultCell(*result, input.string(), request.threads),
+    analyses.push_back(analyzeCellBlindSpots(rerunResultCell(*result, input.string(), request.threads, request.limits),
                                              {request.candidates, request.threads}));
   }
-  for (CellConfig& config : cells) {
+  for (CellConfig& config : cells) {  // every cell within the limits before the first runs
     config.base.threads = request.threads;
+    config.base.limits = request.limits;
+    requireAffordable(config);
+  }
+  for (const CellConfig& config : cells) {
     analyses.push_back(analyzeCellBlindSpots(runCell(config), {request.candidates, request.threads}));
   }
   return analyses;

@@ -63,9 +63,11 @@ std::vector<CellConfig> selectConfigCells(const std::filesystem::path& config, c
   return cells;
 }
 
-CellResult rerunResultCell(const nlohmann::json& result, const std::string& source, unsigned threads) {
+CellResult rerunResultCell(const nlohmann::json& result, const std::string& source, unsigned threads,
+                           const CostLimits& limits) {
   CellConfig config = cellConfigFromResult(result, source);
   config.base.threads = threads;
+  config.base.limits = limits;
   CellResult cell = runCell(config);
   requireSameTeaching(cell, result, source);
   return cell;

@@ -1,5 +1,6 @@
 #include "hscot/run/CellRun.hpp"
 
+#include "hscot/config/CostEstimate.hpp"
 #include "hscot/constraints/BlindSpots.hpp"
 #include "hscot/constraints/CanonicalKey.hpp"
 #include "hscot/constraints/Redundancy.hpp"
@@ -231,6 +232,7 @@ double meanOfDefined(const std::vector<double>& values) {
 
 CellResult runCell(const CellConfig& config) {
   config.base.feedback.validate();
+  requireAffordable(config);  // before anything is allocated
   const auto cellStart = StopwatchClock::now();
   CellResult result;
   result.config = config;

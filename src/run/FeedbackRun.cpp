@@ -1,5 +1,6 @@
 #include "hscot/run/FeedbackRun.hpp"
 
+#include "hscot/config/CostEstimate.hpp"
 #include "hscot/core/Stopwatch.hpp"
 #include "hscot/env/Registry.hpp"
 #include "hscot/env/SolvedFamily.hpp"
@@ -11,6 +12,7 @@ namespace hscot {
 
 FeedbackRunResult runFeedback(const FeedbackConfig& config) {
   config.feedback.validate();
+  requireAffordable(config);  // before anything is allocated
   FeedbackRunResult result;
   result.config = config;
 

@@ -1,5 +1,6 @@
 #include "hscot/sweep/Sweep.hpp"
 
+#include "hscot/config/CostEstimate.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/FolderLock.hpp"
@@ -107,12 +108,20 @@ bool isFinished(const std::filesystem::path& file, const CellConfig& cell) {
   return json["config_hash"] == cellConfigHash(cell);
 }
 
+void requireAffordableCells(const SweepConfig& sweep, const SweepOptions& options) {
+  for (CellConfig cell : shardCells(selectCells(sweep, options), options.shard)) {
+    cell.base.threads = 1;  // each cell of a sweep runs on one thread
+    requireAffordable(cell);
+  }
+}
+
 SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options) {
   const auto start = StopwatchClock::now();
   const std::vector<CellConfig> selected = selectCells(sweep, options);
   if (selected.empty())
     throwInvalid("run: no cell of the sweep matches the selection (--only '{}', --seeds)", options.only);
   const std::vector<CellConfig> cells = shardCells(selected, options.shard);
+  requireAffordableCells(sweep, options);
 
   addToManifest(options.out, selected);
 

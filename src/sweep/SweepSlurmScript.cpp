@@ -121,6 +121,8 @@ std::string slurmArrayScript(const SlurmScriptOptions& options) {
   script += fmt::format("  --threads {} --quiet", options.cpus);
   if (!options.only.empty()) script += fmt::format(" --only {}", shellQuote(options.only));
   if (!options.seeds.empty()) script += fmt::format(" --seeds {}", shellQuote(options.seeds));
+  if (options.maxMemoryGib > 0.0) script += fmt::format(" --max-memory {}", options.maxMemoryGib);
+  if (options.maxWork > 0.0) script += fmt::format(" --max-work {}", options.maxWork);
   script += "\n";
   return script;
 }

@@ -395,6 +395,7 @@ TeacherEntry implicationHscotTeacher() {
   return {.name = "hscot-implication",
           .label = "HSCOT (implication)",
           .description = "HSCOT with implication coverage and reverse-delete pruning (beyond the paper)",
+          .universeLps = true,
           .teach = [](const TeacherInput& in) {
             const ImplicationHscotResult result = teachHscotByImplication(in.candidates, in.universe, in.solver);
             TeacherOutput out;

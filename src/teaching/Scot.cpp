@@ -124,6 +124,7 @@ TeacherEntry scotBestTeacher() {
           .label = "Best single env. (oracle)",
           .description = "oracle: SCOT in every training environment, the one with the lowest held-out regret kept",
           .oracle = true,
+          .universeLps = true,
           .teach = &scotBest};
 }
 
@@ -131,6 +132,7 @@ TeacherEntry scotLargestTeacher() {
   return {.name = "scot-largest",
           .label = "SCOT (largest env.)",
           .description = "single-environment SCOT in the training environment with the largest U_k",
+          .universeLps = true,
           .teach = [](const TeacherInput& in) { return scotIn(in, largestUniverseEnvironment(in.universe)); }};
 }
 
@@ -138,6 +140,7 @@ TeacherEntry scotRandomTeacher() {
   return {.name = "scot-random",
           .label = "SCOT (random env.)",
           .description = "single-environment SCOT in a uniformly drawn training environment",
+          .universeLps = true,
           .teach = [](const TeacherInput& in) {
             Rng rng = Rng(in.seed).child("scot-environment");
             return scotIn(in, randomTrainingEnvironment(in.candidates, rng));

@@ -33,6 +33,50 @@ mdp_json() {
 JSON
 }
 
+# Under the sanitizers (HSCOT_SANITIZED=ON, set by tests/CMakeLists.txt) no virtual-memory limit is set (ASan's shadow
+# memory needs terabytes of address space) and peak memory is not compared (ASan's own is part of it).
+sanitized=0
+[ "${HSCOT_SANITIZED:-OFF}" = ON ] && sanitized=1
+
+# limited ARGS...: hscot ARGS with at most 4 GB of virtual memory (none under the sanitizers), killed after 60 s:
+# hscot=limited expect_error ...
+limited() {
+  if [ "$sanitized" = 1 ]; then
+    timeout 60 "$binary" "$@"
+  else
+    (ulimit -v 4000000 && exec timeout 60 "$binary" "$@")
+  fi
+}
+
+# run_bounded SECONDS ARGS...: runs hscot ARGS with at most 4 GB of virtual memory (none under the sanitizers), killed
+# after SECONDS; prints its exit status (124: still running when killed) and peak resident memory in MB; stderr goes
+# to $work/err.
+run_bounded() {
+  local seconds=$1; shift
+  /usr/bin/python3 - "$seconds" "$([ "$sanitized" = 1 ] && echo 0 || echo 4000000)" "$work/err" "$binary" "$@" <<'PY'
+import resource, subprocess, sys
+seconds, limit_kb, err, argv = float(sys.argv[1]), int(sys.argv[2]), sys.argv[3], sys.argv[4:]
+def limit():
+    if limit_kb > 0:
+        resource.setrlimit(resource.RLIMIT_AS, (limit_kb * 1024, limit_kb * 1024))
+with open(err, "wb") as stderr:
+    try:
+        status = subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=stderr, preexec_fn=limit,
+                                timeout=seconds).returncode
+    except subprocess.TimeoutExpired:
+        status = 124
+print(status, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss // 1024)
+PY
+}
+
+# expect_refusal START END ARGS...: hscot ARGS (memory-limited) refused with one line that starts with START (after
+# "hscot: error: ") and holds END.
+expect_refusal() {
+  local start=$1 end=$2; shift 2
+  hscot=limited expect_error "hscot: error: $start" "$@"
+  grep -qF -- "$end" "$work/err" || fail "hscot $*: stderr '$(cat "$work/err")' lacks '$end'"
+}
+
 # small_sweep FILE: 12 cells (4 modalities × 3 seeds), HSCOT and uniform.
 small_sweep() {
   write_small_sweep "$1" $'methods = ["hscot", "uniform"]\nuniform_trials = 2' \
@@ -157,6 +201,133 @@ JSON
     rss=$(peak_rss_mb env import "$work/huge.json")
     [ "$rss" -lt 100 ] || fail "env import of a 300 MB file peaked at $rss MB"
     expect_nothing_at "$work/l.json"
+    ;;
+  cost)
+    # Small configs within every documented maximum that asked for gigabytes or minutes (the run allocated 2.7 GB in
+    # 5 s, or ran for minutes, before it was bounded): each is refused from its cost estimate before anything is
+    # allocated, with one line naming the file, the key and the option that raises the limit; nothing is written.
+    memory_end="more than the 2 GiB a run may use (raise it with --max-memory GIB)"
+    work_end="more than the 1e+11 a run may do (raise it with --max-work STEPS)"
+    printf '[environment]\nfamily = "gridworld"\n[feedback]\nmodalities = ["comparison"]\ntotal_budget = 100000000\n' \
+      >"$work/budget.toml"
+    printf '[feedback]\nmodalities = ["comparison"]\n[teaching]\nmethods = ["hscot", "uniform"]\nuniform_trials = 1000000\n' \
+      >"$work/trials.toml"
+    printf '[feedback]\nmodalities = ["comparison"]\ntrajs_per_state = 1000000\nmax_horizon = 100\n' >"$work/pool.toml"
+    printf '[feedback]\nmodalities = ["correction"]\ncorrection_trials = 100000000\n' >"$work/corrections.toml"
+    expect_refusal "$work/budget.toml: feedback.total_budget: 1e+08: about " "$memory_end" run "$work/budget.toml" --out "$work/r"
+    expect_refusal "$work/trials.toml: teaching.uniform_trials: 1e+06: about " "$memory_end" run "$work/trials.toml" --out "$work/r"
+    expect_refusal "$work/pool.toml: feedback.trajs_per_state: 1e+06: about " "$memory_end" \
+      run "$work/pool.toml" --threads 2 --out "$work/r"
+    expect_refusal "$work/pool.toml: feedback.trajs_per_state: 1e+06: about " "$work_end" \
+      run "$work/pool.toml" --threads 1 --max-memory 8 --out "$work/r"
+    expect_refusal "$work/corrections.toml: feedback.correction_trials: 1e+08: about " "$work_end" \
+      run "$work/corrections.toml" --out "$work/r"
+    expect_nothing_at "$work/r"
+    if [ "$sanitized" = 0 ]; then
+      for file in budget trials pool corrections; do
+        read -r status rss < <(run_bounded 60 run "$work/$file.toml" --threads 2 --out "$work/r")
+        [ "$status" -eq 2 ] && [ "$rss" -lt 100 ] || fail "run $file.toml: exit $status, peak $rss MB"
+      done
+    fi
+    # Every command that runs a config, and a sweep, refuses before it writes anything.
+    expect_refusal "$work/budget.toml: feedback.total_budget: 1e+08: about " "$memory_end" feedback "$work/budget.toml"
+    expect_refusal "$work/budget.toml: feedback.total_budget: 1e+08: about " "$memory_end" \
+      feedback "$work/budget.toml" --out "$work/f.json"
+    [ ! -e "$work/f.json" ] || fail "a refused feedback run wrote its file"
+    expect_refusal "$work/budget.toml: feedback.total_budget: 1e+08: about " "$memory_end" \
+      queries export "$work/budget.toml" --out "$work/q"
+    expect_refusal "$work/budget.toml: feedback.total_budget: 1e+08: about " "$memory_end" \
+      analyze blind-spots "$work/budget.toml" --out "$work/a"
+    { cat "$work/trials.toml"; printf '[sweep]\nseeds = [1, 2]\n'; } >"$work/sweep.toml"
+    expect_refusal "$work/sweep.toml: teaching.uniform_trials: 1e+06: about " "$memory_end" run "$work/sweep.toml" --out "$work/r"
+    expect_refusal "$work/sweep.toml: teaching.uniform_trials: 1e+06: about " "$memory_end" \
+      slurm "$work/sweep.toml" --out "$work/cluster"
+    expect_refusal "$work/sweep.toml: teaching.uniform_trials: 1e+06: about " "$memory_end" \
+      queries benchmark "$work/sweep.toml" --out "$work/q"
+    expect_nothing_at "$work/r"
+    expect_nothing_at "$work/q"
+    expect_nothing_at "$work/a"
+    expect_nothing_at "$work/cluster"
+
+    # 100,000 layouts of which 5 are used: only the 5 are made (it took 1.1 GB), and they are the first 5 of the
+    # family: for GridWorld, whose members are independent of K, the same cell as a family of 5 layouts.
+    printf '[environment]\nfamily = "gridworld"\nlayouts = 100000\ncount = 5\n[teaching]\nuniform_trials = 2\n' \
+      >"$work/layouts.toml"
+    printf '[environment]\nfamily = "gridworld"\nlayouts = 5\n[teaching]\nuniform_trials = 2\n' >"$work/five.toml"
+    read -r status rss < <(run_bounded 60 run "$work/layouts.toml" --out "$work/many")
+    [ "$status" -eq 0 ] || fail "layouts = 100000, count = 5: exit $status ($(cat "$work/err"))"
+    [ "$sanitized" = 1 ] || [ "$rss" -lt 150 ] || fail "layouts = 100000, count = 5 peaked at $rss MB"
+    "$hscot" run "$work/five.toml" --out "$work/five" >/dev/null || fail "layouts = 5"
+    /usr/bin/python3 - "$work/many/gridworld-demonstration/seed_1337.json" "$work/five/gridworld-demonstration/seed_1337.json" <<'PY' || fail "count = 5 of 100000 layouts is not the family of 5"
+import json, sys
+many, five = (json.load(open(path)) for path in sys.argv[1:])
+assert many["config"]["environment"]["parameters"]["layouts"] == 100000
+differ = sorted(key for key in many if many[key] != five.get(key))
+assert differ == ["config", "config_hash"], differ
+PY
+
+    # Every documented maximum, alone in a small cell, is refused before anything is allocated or stays within the
+    # limit (run under the 4 GB of virtual memory, for at most 3 s: a cell still running then is within it so far).
+    base=$'[environment]\nfamily = "gridworld"\ncount = 8\nheldout_fraction = 0.25\n[feedback]\nmodalities = ["demonstration", "comparison", "estop", "correction", "ranking"]\ntrajs_per_state = 6\nmax_horizon = 30\ntotal_budget = 60\n[teaching]\nmethods = ["hscot", "uniform"]\nuniform_trials = 2\n'
+    for maximum in "environment size 100" "environment colors 64" "environment layouts 100000" \
+                   "environment count 1000000" "environment gamma 0.999999" "environment slip 0.49" \
+                   "feedback trajs_per_state 3333333" "feedback max_horizon 16666666" \
+                   "feedback total_budget 100000000" "feedback correction_trials 100000000" \
+                   "feedback.demonstration count 100000000" "feedback.demonstration length 100000000" \
+                   "feedback.ranking size 8" "teaching uniform_trials 1000000" "teaching cover_multiplicity 99" \
+                   "learner burn_in 1000000" "learner chains 64"; do
+      read -r table key value <<<"$maximum"
+      /usr/bin/python3 - "$table" "$key" "$value" "$base" >"$work/max.toml" <<'PY'
+import sys
+table, key, value, base = sys.argv[1:]
+lines, current, done = [], None, False
+for line in base.splitlines():
+    if line.startswith("["):
+        if current == table and not done:
+            lines.append(f"{key} = {value}")
+            done = True
+        current = line[1:-1]
+    elif current == table and line.split(" = ")[0] == key:
+        line, done = f"{key} = {value}", True
+    lines.append(line)
+if current == table and not done:
+    lines.append(f"{key} = {value}")
+    done = True
+if not done:
+    lines += [f"[{table}]", f"{key} = {value}"]
+print("\n".join(lines))
+PY
+      read -r status rss < <(run_bounded 3 run "$work/max.toml" --threads 2 --out "$work/m")
+      case $status in
+        2)
+          [ "$(wc -l <"$work/err")" -eq 1 ] || fail "$maximum: $(cat "$work/err")"
+          ! grep -q "out of memory" "$work/err" || fail "$maximum ran out of memory: $(cat "$work/err")"
+          [ "$sanitized" = 1 ] || [ "$rss" -lt 200 ] || fail "$maximum was refused after $rss MB" ;;
+        0 | 124) [ "$sanitized" = 1 ] || [ "$rss" -le 2048 ] || fail "$maximum peaked at $rss MB" ;;
+        *) fail "$maximum: exit status $status ($(head -c 300 "$work/err"))" ;;
+      esac
+      rm -rf "$work/m"
+    done
+
+    # The limits move with their options: a cell slightly over the memory limit (its recorded trajectories may be as
+    # long as the horizon) runs with --max-memory above its estimate; lower limits refuse a small cell.
+    printf '[environment]\nfamily = "gridworld"\ncount = 4\n[feedback]\nmodalities = ["comparison"]\ntrajs_per_state = 2\nmax_horizon = 600000\ntotal_budget = 40\n[teaching]\nuniform_trials = 2\n' \
+      >"$work/over.toml"
+    expect_refusal "$work/over.toml: feedback.max_horizon: 600000: about 2.1" "$memory_end" run "$work/over.toml" --out "$work/r"
+    out=$("$hscot" run "$work/over.toml" --estimate) || fail "--estimate"
+    grep -q "^gridworld-comparison seed 1337: memory 2.1[0-9] GiB .*; over the limits$" <<<"$out" || fail "--estimate: $out"
+    expect_nothing_at "$work/r"
+    read -r status rss < <(run_bounded 60 run "$work/over.toml" --max-memory 2.5 --out "$work/r")
+    [ "$status" -eq 0 ] || fail "--max-memory 2.5: exit $status ($(cat "$work/err"))"
+    [ -s "$work/r/gridworld-comparison/seed_1337.json" ] || fail "--max-memory 2.5 wrote no result"
+    [ "$sanitized" = 1 ] || [ "$rss" -lt 200 ] || fail "--max-memory 2.5 peaked at $rss MB"
+    expect_refusal "$work/five.toml: " "of memory, " run "$work/five.toml" --max-memory 0.01 --out "$work/s"
+    grep -qF "more than the 10.2 MiB a run may use (raise it with --max-memory GIB)" "$work/err" || fail "$(cat "$work/err")"
+    expect_refusal "$work/five.toml: " "more than the 1e+03 a run may do (raise it with --max-work STEPS)" \
+      run "$work/five.toml" --max-work 1000 --out "$work/s"
+    expect_nothing_at "$work/s"
+    expect_error "--max-memory: 0 is out of range" run "$work/five.toml" --max-memory 0
+    expect_error "--max-work: 'many' is not a number" run "$work/five.toml" --max-work many
     ;;
   messages)
     mdp_json "$work/big.json" ', "seed": 1e999'

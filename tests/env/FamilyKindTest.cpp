@@ -105,6 +105,41 @@ TEST(FamilyKind, RecordHoldsTheResolvedParameters) {
   EXPECT_TRUE(record["true_reward"].is_null());
 }
 
+// Asked for its first members only, a generated kind makes just those, each the same as in the whole family (a
+// LavaWorld's lava walls follow the whole family's K); the resolved shape bounds every member.
+TEST(FamilyKind, TheFirstMembersAreThoseOfTheWholeFamily) {
+  for (const RegistryEntry& entry : environmentRegistry()) {
+    FamilySpec spec = entry.spec();
+    if (!spec.parameters.has("layouts")) continue;
+    spec.parameters.set("layouts", std::int64_t{12});
+    resolveFamilySpec(spec);
+    const EnvironmentFamily whole = makeFamily(spec, 21);
+    const EnvironmentFamily first = makeFamily(spec, 21, 5);
+    ASSERT_EQ(first.size(), 5U) << entry.name;
+    EXPECT_EQ(first.trueReward, whole.trueReward) << entry.name;
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      EXPECT_EQ(first.mdps[i], whole.mdps[i]) << entry.name << " member " << i;
+      EXPECT_EQ(first.layouts[i].cells, whole.layouts[i].cells) << entry.name << " member " << i;
+    }
+    EXPECT_EQ(makeFamily(spec, 21, 40).size(), 12U) << entry.name;  // more than K: all K
+    const FamilyShape shape = spec.shape;
+    EXPECT_EQ(shape.members, 12) << entry.name;
+    const FamilyShape made = familyShapeOf(whole);
+    EXPECT_LE(made.states, shape.states) << entry.name;
+    EXPECT_LE(made.actions, shape.actions) << entry.name;
+    EXPECT_LE(made.successors, shape.successors) << entry.name;
+    EXPECT_LE(made.gamma, shape.gamma) << entry.name;
+  }
+  // LavaWorld: the first ⌊K/2⌋ layouts have a lava wall, so the first 5 of 100 differ from a family of 5.
+  FamilySpec lava = namedFamilySpec("lavaworld");
+  lava.parameters.set("layouts", std::int64_t{100});
+  resolveFamilySpec(lava);
+  FamilySpec fiveLava = namedFamilySpec("lavaworld");
+  fiveLava.parameters.set("layouts", std::int64_t{5});
+  resolveFamilySpec(fiveLava);
+  EXPECT_NE(makeFamily(lava, 3, 5).layouts[4].cells, makeFamily(fiveLava, 3).layouts[4].cells);
+}
+
 TEST(FamilyKind, EveryKindAndPresetResolves) {
   for (const RegistryEntry& entry : environmentRegistry()) {
     const FamilySpec spec = entry.spec();

@@ -4,6 +4,7 @@
 
 #include "hscot/feedback/CandidateGenerator.hpp"
 #include "hscot/feedback/ModalityTable.hpp"
+#include "hscot/feedback/TeacherModel.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,6 +23,7 @@ TEST(ModalityTable, HasOneDescriptorPerModalityInOrder) {
     EXPECT_NE(d.generate, nullptr) << toString(m);
     EXPECT_NE(d.payloadToJson, nullptr) << toString(m);
     EXPECT_NE(d.payloadFromJson, nullptr) << toString(m);
+    EXPECT_NE(d.cost, nullptr) << toString(m);
     EXPECT_EQ(modalityFromString(toString(m)), m);
   }
   // Demonstrations need no pool and are not budgeted; the three pool modalities are both.
@@ -61,6 +63,35 @@ TEST(ModalityTable, EveryPayloadRoundTripsThroughItsJson) {
     }
   }
   for (const Modality m : kAllModalities) EXPECT_GT(seen[m], 0) << toString(m);
+}
+
+// The cost a descriptor declares bounds what its generator makes: no more atoms, no atom with more rows.
+TEST(ModalityTable, EveryCostBoundsWhatItsGeneratorMakes) {
+  const testing::SolvedFixture& fixture = testing::registryFixture("lavaworld");
+  for (const char* teacher : {"rational", "equal:0.5", "boltzmann:2"}) {
+    FeedbackSettings settings = testing::smallSettings(400);
+    for (const Modality m : kAllModalities) settings.teacher[m] = parseTeacherModel(teacher);
+    const CandidateAtoms candidates =
+        generateCandidateAtoms(fixture.family, fixture.solved, {0, 1, 2, 3}, settings, 11, 2);
+    for (const EnvironmentCandidates& env : candidates.environments) {
+      const Mdp& mdp = fixture.family.mdps[static_cast<std::size_t>(env.familyIndex)];
+      for (const Modality m : kAllModalities) {
+        const ModalityDescriptor& d = modalityDescriptor(m);
+        const ModalityCost cost = d.cost(ModalityCostInput{
+            .states = static_cast<double>(mdp.numNonTerminal()),
+            .actions = static_cast<double>(mdp.numActions()),
+            .features = static_cast<double>(mdp.featureDim()),
+            .pool = d.usesPool ? static_cast<double>(mdp.numNonTerminal()) * settings.trajsPerState : 0.0,
+            .queries = static_cast<double>(env.queries[m]),
+            .settings = settings});
+        const std::span<const Atom> atoms = env.atomsOf(m);
+        EXPECT_LE(static_cast<double>(atoms.size()), cost.atoms) << toString(m) << " " << teacher;
+        for (const Atom& atom : atoms)
+          EXPECT_LE(static_cast<double>(atom.rows.size()), cost.rowsPerAtom) << toString(m) << " " << teacher;
+        EXPECT_GE(cost.steps, 0.0) << toString(m);
+      }
+    }
+  }
 }
 
 std::string readError(Modality modality, const std::string& text, const Mdp& mdp) {

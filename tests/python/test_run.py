@@ -97,3 +97,37 @@ def test_trajectory_record_from_python_equals_the_cli_flag(cli, small_cell, tmp_
     with pytest.raises(hscot.HscotError, match="run_sweep: trajectories must be"):
         hscot.run_sweep(config, tmp_path / "bad", trajectories="")
     assert not (tmp_path / "bad").exists()
+
+
+def test_a_cell_beyond_the_cost_limits_is_refused_before_it_runs(tmp_path):
+    # The estimate (docs/configs.md "Cost limits") refuses before anything is allocated, naming the key and the keyword.
+    trials = {"feedback": {"modalities": ["comparison"]}, "teaching": {"uniform_trials": 1000000}}
+    with pytest.raises(hscot.HscotError, match=r"^<dict>: teaching\.uniform_trials: 1e\+06: about .* more than the "
+                                               r"2 GiB a run may use \(raise it with max_memory=GIB\)$"):
+        hscot.run(trials, out=tmp_path / "r")
+    assert not (tmp_path / "r").exists()
+    corrections = {"feedback": {"modalities": ["correction"], "correction_trials": 100000000}}
+    with pytest.raises(hscot.HscotError, match=r"feedback\.correction_trials: 1e\+08: .*\(raise it with max_work=STEPS\)"):
+        hscot.run(corrections)
+    with pytest.raises(hscot.HscotError, match=r"max_memory: 0 is not a positive number of GiB"):
+        hscot.run(trials, max_memory=0)
+    config = tmp_path / "trials.toml"
+    config.write_text(hscot.to_toml({**trials, "sweep": {"seeds": [1, 2]}}))
+    with pytest.raises(hscot.HscotError, match=r"teaching\.uniform_trials"):
+        hscot.run_sweep(config, tmp_path / "sweep")
+    assert not (tmp_path / "sweep").exists()
+    with pytest.raises(hscot.HscotError, match=r"raise it with max_memory=GIB"):
+        hscot.export_queries(trials, tmp_path / "q")
+    assert not (tmp_path / "q").exists()
+
+
+def test_max_memory_lets_a_cell_over_the_default_run():
+    # Its recorded trajectories may be as long as the horizon: about 2.2 GiB estimated, a few MB used.
+    over = {"environment": {"family": "gridworld", "count": 4},
+            "feedback": {"modalities": ["comparison"], "trajs_per_state": 2, "max_horizon": 600000,
+                         "total_budget": 40},
+            "teaching": {"uniform_trials": 2}}
+    with pytest.raises(hscot.HscotError, match=r"feedback\.max_horizon: 600000: about 2\.1"):
+        hscot.run(over)
+    assert hscot.run(over, max_memory=2.5)["methods"]["uniform"]["summary"]["runs"] == 2
+    assert hscot.run(over, max_memory=2.5, max_work=1e12) == hscot.run(over, max_memory=3)

@@ -88,6 +88,11 @@ TEST(SweepSlurmScript, PartitionSelectionAndEscapes) {
   EXPECT_NE(script.find("--out '/scratch/100%'"), std::string::npos);
   EXPECT_NE(script.find("/1\" \\\n  --threads 4 --quiet --only 'lava*' --seeds '1337-1339'\n"), std::string::npos)
       << script;
+  // The tasks run under the cost limits hscot slurm was given.
+  options.maxMemoryGib = 16;
+  options.maxWork = 5e12;
+  EXPECT_NE(slurmArrayScript(options).find("--seeds '1337-1339' --max-memory 16 --max-work 5000000000000\n"), std::string::npos)
+      << slurmArrayScript(options);
   EXPECT_EQ(shellQuote("it's"), "'it'\\''s'");
   EXPECT_EQ(shellQuote(""), "''");
   EXPECT_EQ(slurmScriptPath("/r"), std::filesystem::path("/r/slurm/sweep.sbatch"));

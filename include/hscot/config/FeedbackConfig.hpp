@@ -15,6 +15,7 @@
 //   [feedback.beta]           the same four: a Boltzmann teacher's β (inf = the rational teacher)
 //   [run]          threads = 0 (every core)
 
+#include "hscot/config/CostLimits.hpp"
 #include "hscot/env/EnvironmentFamily.hpp"
 #include "hscot/env/FamilySpec.hpp"
 #include "hscot/feedback/FeedbackSettings.hpp"
@@ -42,6 +43,10 @@ struct FeedbackConfig {
   double heldoutFraction = 0.2;
   FeedbackSettings feedback;
   unsigned threads = 0;  ///< 0 = every core
+  /// Not read from the file: the name its errors give it (the file's path, "<dict>"), and what a run of it may use
+  /// (config/CostEstimate.hpp checks it before the run allocates anything).
+  std::string source;
+  CostLimits limits;
 };
 
 /// The family's name: the given family's, or the spec's.
@@ -66,7 +71,8 @@ struct FeedbackConfig {
 [[nodiscard]] nlohmann::ordered_json feedbackSettingsJson(const FeedbackConfig& config);
 
 /// The configured family: the given one, or the spec's family made at the seed; cut to its first `environments`
-/// members when that is set. Throws std::invalid_argument when the family has fewer members.
+/// members when that is set (a generated family makes only those, env/FamilyKind.hpp). Throws std::invalid_argument
+/// when the family has fewer members.
 [[nodiscard]] EnvironmentFamily makeConfiguredFamily(const FeedbackConfig& config);
 
 }  // namespace hscot

@@ -61,9 +61,11 @@ struct BlockedLayout {
 /// The MDP of a blocked layout: states on the non-wall cells (row-major), one-hot colour features over d colours.
 [[nodiscard]] Mdp buildBlockedGridWorldMdp(const GridLayout& layout, const BlockedGridWorldParams& params,
                                            std::string name = {});
-/// K layouts from streams ("layout", i) of `seed`, w* from stream "true-reward"; members "<name>[i]".
+/// K layouts from streams ("layout", i) of `seed`, w* from stream "true-reward"; members "<name>[i]". `members` > 0
+/// makes only the first min(members, K).
 [[nodiscard]] EnvironmentFamily makeBlockedGridWorldFamily(const BlockedGridWorldParams& params, std::uint64_t seed,
-                                                           const std::string& name = "blocked-gridworld");
+                                                           const std::string& name = "blocked-gridworld",
+                                                           int members = 0);
 
 /// The family kind "blocked-gridworld": parameters size, colors, blocked_min, blocked_max, layouts, share_min,
 /// share_max, slip, gamma.

@@ -36,11 +36,14 @@ struct FamilyKind {
   std::vector<ParameterSpec> parameters;
   bool seeded = true;       ///< the family depends on its seed (false: the seed is not recorded with it)
   /// Checks the parameters together (each is already in its range) and fills what the spec can know before the
-  /// family is made: spec.dimension, and for files spec.files (paths resolved against `folder`). Throws
+  /// family is made: spec.dimension, spec.shape, and for files spec.files (paths resolved against `folder`). Throws
   /// std::invalid_argument naming the parameter.
   std::function<void(FamilySpec& spec, const std::filesystem::path& folder)> resolve;
-  /// The family: members named "<spec.name>[i]", w* the kind's own (makeFamily applies the override).
-  std::function<EnvironmentFamily(const FamilySpec& spec, std::uint64_t seed)> make;
+  /// The family: members named "<spec.name>[i]", w* the kind's own (makeFamily applies the override). `members` > 0
+  /// asks for the first `members` only: a generated kind makes just those, each exactly as in the whole family
+  /// (member i of a K-layout family is drawn from its own stream ("layout", i), never from the members before it);
+  /// a kind that has its members already (files, two-mdp) returns them all.
+  std::function<EnvironmentFamily(const FamilySpec& spec, std::uint64_t seed, int members)> make;
 };
 
 /// Every kind, in the order `hscot env list` prints them.
@@ -54,8 +57,18 @@ struct FamilyKind {
 void resolveFamilySpec(FamilySpec& spec, const std::filesystem::path& folder = {});
 
 /// The family of a resolved spec, generated from `seed`: the kind's family with spec.trueReward applied (it must
-/// have d finite entries, not all zero) and family.spec = spec. Throws std::invalid_argument.
-[[nodiscard]] EnvironmentFamily makeFamily(const FamilySpec& spec, std::uint64_t seed);
+/// have d finite entries, not all zero) and family.spec = spec. `members` > 0 asks for the first `members` members
+/// only (FamilyKind::make: a generated kind makes no other; the result may still hold more). Throws
+/// std::invalid_argument.
+[[nodiscard]] EnvironmentFamily makeFamily(const FamilySpec& spec, std::uint64_t seed, int members = 0);
+
+/// How many of a K-layout family's members a generator makes when asked for `members` (0: all K).
+[[nodiscard]] constexpr int membersToMake(int layouts, int members) {
+  return members > 0 && members < layouts ? members : layouts;
+}
+
+/// The shape of a family already made: K and the largest S, A, successor list and γ of its members.
+[[nodiscard]] FamilyShape familyShapeOf(const EnvironmentFamily& family);
 
 /// The record of a family in a result file: {"name", "kind", "seed" (seeded kinds only), "parameters", "true_reward" (the override or
 /// null), and "files" [{source, digest}] for files, "members" [MDP JSON] for a family built in memory}: enough to

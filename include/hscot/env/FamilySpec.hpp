@@ -24,6 +24,16 @@ struct FamilyFile {
   bool operator==(const FamilyFile&) const = default;
 };
 
+/// What the kind's resolve step knows of a family's size before it is made: K and bounds on every member's S, A,
+/// successors per (s, a) and γ (0: not known). The cost estimate of a run reads it (config/CostEstimate.hpp).
+struct FamilyShape {
+  int members = 0;     ///< K
+  int states = 0;      ///< the most states a member has
+  int actions = 0;     ///< A
+  int successors = 0;  ///< the most successors of one (s, a)
+  double gamma = 0.0;  ///< the largest discount γ
+};
+
 struct FamilySpec {
   std::string name;                  ///< names the family, its members ("<name>[i]"), cells and report domains
   std::string kind;                  ///< a family kind (familyKinds()), or "mdps" for a family built in memory
@@ -31,6 +41,7 @@ struct FamilySpec {
   std::optional<Vector> trueReward;  ///< replaces the kind's w* (used as given, not normalised)
   std::vector<FamilyFile> files;     ///< kind "files": the matched files, in member order
   int dimension = 0;                 ///< d when known before the family is made (0: not known yet)
+  FamilyShape shape;                 ///< filled by the kind's resolve step (0s: not known yet)
 };
 
 /// FNV-1a (64 bit) of `bytes` as 16 hex digits: the digest of member files and in-memory members.

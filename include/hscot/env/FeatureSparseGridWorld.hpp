@@ -53,10 +53,12 @@ struct FeatureSparseLayout {
 
 /// One random layout (palette, colours and the terminal cell), drawn from `rng` as described above.
 [[nodiscard]] FeatureSparseLayout sampleFeatureSparseLayout(const FeatureSparseGridWorldParams& params, Rng& rng);
-/// K layouts from streams ("layout", i) of `seed`, w* from stream "true-reward"; members "<name>[i]".
+/// K layouts from streams ("layout", i) of `seed`, w* from stream "true-reward"; members "<name>[i]". `members` > 0
+/// makes only the first min(members, K).
 [[nodiscard]] EnvironmentFamily makeFeatureSparseGridWorldFamily(const FeatureSparseGridWorldParams& params,
                                                                  std::uint64_t seed,
-                                                                 const std::string& name = "feature-sparse-gridworld");
+                                                                 const std::string& name = "feature-sparse-gridworld",
+                                                                 int members = 0);
 
 /// The family kind "feature-sparse-gridworld": parameters size, colors, colors_min, colors_max, layouts, share_min,
 /// share_max, slip, gamma.

@@ -40,14 +40,16 @@ struct GridWorldParams {
 [[nodiscard]] Mdp buildGridWorldMdp(const GridLayout& layout, const GridWorldParams& params, std::string name = {});
 /// w* = n / ‖n‖₂ with n ~ N(0, I_d).
 [[nodiscard]] Vector sampleUnitGaussianReward(int dimension, Rng& rng);
-/// K layouts from streams ("layout", i) of `seed`, w* from stream "true-reward"; members "<name>[i]".
+/// K layouts from streams ("layout", i) of `seed`, w* from stream "true-reward"; members "<name>[i]". `members` > 0
+/// makes only the first min(members, K) of them, each the same as in the whole family (env/FamilyKind.hpp).
 [[nodiscard]] EnvironmentFamily makeGridWorldFamily(const GridWorldParams& params, std::uint64_t seed,
-                                                    const std::string& name = "gridworld");
+                                                    const std::string& name = "gridworld", int members = 0);
 /// The same family with another layout rule (the GridWorld variants): w* = sampleUnitGaussianReward(d) from stream
 /// "true-reward", layout i = sampleLayout(stream ("layout", i)), built by buildGridWorldMdp with `params`.
 [[nodiscard]] EnvironmentFamily makeColourGridFamily(const GridWorldParams& params, std::uint64_t seed,
                                                      const std::string& name,
-                                                     const std::function<GridLayout(Rng&)>& sampleLayout);
+                                                     const std::function<GridLayout(Rng&)>& sampleLayout,
+                                                     int members = 0);
 
 /// The family kind "gridworld": parameters size, colors, layouts, share_min, share_max, slip, gamma.
 [[nodiscard]] FamilyKind gridWorldFamilyKind();

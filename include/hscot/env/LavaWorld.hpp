@@ -36,9 +36,10 @@ struct LavaWorldParams {
 [[nodiscard]] GridLayout sampleLavaWorldLayout(const LavaWorldParams& params, LavaLayoutKind kind, Rng& rng);
 [[nodiscard]] Mdp buildLavaWorldMdp(const GridLayout& layout, const LavaWorldParams& params, std::string name = {});
 /// K layouts from streams ("layout", i) of `seed`; w* is the paper's (lavaTrueReward()). Members "<name>[i]"; an
-/// empty name is "lavaworld" (walls) or "lavaworld-open".
+/// empty name is "lavaworld" (walls) or "lavaworld-open". The first ⌊K·lavaWallShare⌋ layouts have a lava wall, so
+/// member i depends on K: `members` > 0 makes only the first min(members, K) of the K-layout family.
 [[nodiscard]] EnvironmentFamily makeLavaWorldFamily(const LavaWorldParams& params, std::uint64_t seed,
-                                                    const std::string& name = {});
+                                                    const std::string& name = {}, int members = 0);
 
 /// The family kind "lavaworld": parameters size, walls, layouts, lava_wall_share, lava_share, slip, gamma.
 [[nodiscard]] FamilyKind lavaWorldFamilyKind();

@@ -70,9 +70,10 @@ struct MinigridLavaParams {
 /// The state index of (x, y, dir) in an MDP built by buildMinigridLavaMdp, or -1 for a wall cell.
 [[nodiscard]] StateId minigridStateOf(const Mdp& mdp, int x, int y, int direction);
 
-/// K layouts from streams ("layout", i) of `seed`; w* as params.reward says.
+/// K layouts from streams ("layout", i) of `seed`; w* as params.reward says. `members` > 0 makes only the first
+/// min(members, K).
 [[nodiscard]] EnvironmentFamily makeMinigridLavaFamily(const MinigridLavaParams& params, std::uint64_t seed,
-                                                       std::string name);
+                                                       std::string name, int members = 0);
 
 /// The family kind "minigrid-lava": parameters kind, size, crossings, layouts, reward, lava_terminal, no_ops, gamma.
 [[nodiscard]] FamilyKind minigridLavaFamilyKind();

@@ -14,6 +14,8 @@
 //   payloadFromJson reads that JSON back, checked against the environment's MDP (indices in range, trajectories
 //                   possible); pool trajectories it refers to come from PayloadSource::poolTrajectory. Throws
 //                   std::invalid_argument naming `where` and the key
+//   cost            bounds on what `generate` makes and does in one environment, known before it runs: the run's
+//                   cost estimate adds them up (config/CostEstimate.hpp)
 
 #include "hscot/core/Rng.hpp"
 #include "hscot/core/Types.hpp"
@@ -64,6 +66,36 @@ struct ModalityOption {
   std::string_view doc;  ///< one line
 };
 
+/// What the cost estimate knows of one training environment before anything is drawn (config/CostEstimate.hpp).
+struct ModalityCostInput {
+  double states = 0.0;    ///< N, the non-terminal states (at most)
+  double actions = 0.0;   ///< A
+  double features = 0.0;  ///< d
+  double pool = 0.0;      ///< n = N·trajs_per_state when the modality uses the pool, else 0
+  double queries = 0.0;   ///< the environment's budget share q (0 for a modality that is not budgeted)
+  const FeedbackSettings& settings;
+};
+
+/// A setting a cost grows with: its config key, its value, its default, and the power the cost grows with it (the
+/// estimate names the setting whose (value / default)^power is largest).
+struct CostFactor {
+  std::string_view key;
+  double value = 0.0;
+  double usual = 1.0;
+  double power = 1.0;
+};
+
+/// One environment's candidates of a modality, from above: atoms, rows per atom, heap bytes of an atom's payload,
+/// bytes its generator holds while it runs, and work in steps (a step is about one move of a rollout, ~2 ns).
+struct ModalityCost {
+  double atoms = 0.0;
+  double rowsPerAtom = 0.0;
+  double payloadBytes = 0.0;
+  double scratchBytes = 0.0;
+  double steps = 0.0;
+  std::vector<CostFactor> factors;  ///< the modality's own settings it grows with (the budget is added by the caller)
+};
+
 struct ModalityDescriptor {
   Modality modality = Modality::Demonstration;
   bool usesPool = false;
@@ -72,6 +104,7 @@ struct ModalityDescriptor {
   std::vector<Atom> (*generate)(const ModalityInput& input, Rng& rng) = nullptr;
   nlohmann::ordered_json (*payloadToJson)(const AtomPayload& payload, std::set<int>& referenced) = nullptr;
   AtomPayload (*payloadFromJson)(const nlohmann::json& json, const PayloadSource& source) = nullptr;
+  ModalityCost (*cost)(const ModalityCostInput& input) = nullptr;
 };
 
 /// The descriptor of the modality whose payload is `Payload` (defined in src/feedback/<Name>.cpp).

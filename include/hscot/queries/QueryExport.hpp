@@ -63,6 +63,7 @@ struct QueryExportRequest {
   std::filesystem::path out;
   unsigned threads = 0;
   bool pictures = true;
+  CostLimits limits;  ///< what the cell's run may use (config/CostEstimate.hpp)
 };
 std::vector<std::string> exportQueryFolder(const QueryExportRequest& request);
 

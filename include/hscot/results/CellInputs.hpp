@@ -20,8 +20,9 @@ namespace hscot {
                                                         const std::vector<std::uint64_t>& seeds,
                                                         std::string_view what);
 
-/// The cell of a parsed result file, run again with `threads`; throws when it teaches other atoms than the file
-/// records (another build of hscot, or an edited file).
-[[nodiscard]] CellResult rerunResultCell(const nlohmann::json& result, const std::string& source, unsigned threads);
+/// The cell of a parsed result file, run again with `threads` within `limits`; throws when it teaches other atoms than
+/// the file records (another build of hscot, or an edited file).
+[[nodiscard]] CellResult rerunResultCell(const nlohmann::json& result, const std::string& source, unsigned threads,
+                                         const CostLimits& limits = {});
 
 }  // namespace hscot

@@ -91,7 +91,8 @@ struct CellResult {
   CellSeconds seconds;
 };
 
-/// Runs the cell. Throws std::invalid_argument for an invalid config.
+/// Runs the cell. Throws std::invalid_argument for an invalid config, and, before anything is allocated, for one whose
+/// cost estimate exceeds config.base.limits (config/CostEstimate.hpp).
 [[nodiscard]] CellResult runCell(const CellConfig& config);
 
 /// Means over a method's runs (for uniform: over trials) of the headline numbers.

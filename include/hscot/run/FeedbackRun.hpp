@@ -28,6 +28,8 @@ struct FeedbackRunResult {
   FeedbackStageSeconds seconds;
 };
 
+/// Throws std::invalid_argument for an invalid config, and, before anything is allocated, for one whose cost estimate
+/// exceeds config.limits (config/CostEstimate.hpp).
 [[nodiscard]] FeedbackRunResult runFeedback(const FeedbackConfig& config);
 
 }  // namespace hscot

@@ -61,9 +61,14 @@ struct SweepResult {
 /// (trajs_per_state × max_horizon, when a modality needs pools) plus 2000 per teacher run (its regret evaluations).
 [[nodiscard]] double expectedCellCost(const CellConfig& cell);
 
+/// Throws std::invalid_argument, before anything is written, when a selected cell of options.shard, on one thread as a
+/// sweep runs it, has a cost estimate beyond its limits (config/CostEstimate.hpp).
+void requireAffordableCells(const SweepConfig& sweep, const SweepOptions& options);
+
 /// Runs (or resumes) the selected cells of options.shard. Throws std::invalid_argument for a selection that matches
-/// no cell or a results file that cannot be written; a cell that fails stops the sweep with its name in the message
-/// (finished cells stay on disk). A shard without cells only writes the manifest.
+/// no cell, a cell beyond its cost limits (requireAffordableCells, before anything is written) or a results file
+/// that cannot be written; a cell that fails stops the sweep with its name in the message (finished cells stay on
+/// disk). A shard without cells only writes the manifest.
 SweepResult runSweep(const SweepConfig& sweep, const SweepOptions& options);
 
 /// Whether `file` holds a finished result of `cell` (exists, parses, same config_hash).

@@ -1,6 +1,7 @@
 #pragma once
 // The sbatch script of a sweep as a Slurm job array (`hscot slurm CONFIG --out DIR`): array task I runs shard I of N,
 //   hscot run CONFIG --out DIR --shard ${SLURM_ARRAY_TASK_ID}/N --threads C --quiet [--only GLOB] [--seeds LIST]
+//             [--max-memory GIB] [--max-work STEPS]
 // with every path absolute, so that the tasks can start in any folder of any node that sees the same files. The
 // header asks for N array tasks (0..N-1) of one task with C CPUs each, the time limit, the partition (if any) and
 // writes each task's output to DIR/slurm/shard-<I>-<job id>.out. Only the text is made here; writing and
@@ -24,6 +25,8 @@ struct SlurmScriptOptions {
   std::string jobName = "hscot-sweep";  ///< characters other than letters, digits, '_', '-', '.' become '_'
   std::string only;              ///< hscot run --only (empty: not passed)
   std::string seeds;             ///< hscot run --seeds (empty: not passed)
+  double maxMemoryGib = 0.0;     ///< hscot run --max-memory (0: not passed)
+  double maxWork = 0.0;          ///< hscot run --max-work (0: not passed)
 };
 
 /// The script text. Throws std::invalid_argument with a one-line message naming the option for N or C below 1, a

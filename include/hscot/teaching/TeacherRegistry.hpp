@@ -8,6 +8,8 @@
 //   sizedBy    it draws as many atoms as that teacher chose (the uniform baseline: "hscot"), which then runs first
 //   oracle     it is an upper baseline that consults the held-out regret of candidate teaching sets
 //              (TeacherInput::heldOutRegret), e.g. the best single environment
+//   universeLps  it solves about as many LPs as building U once more (implication checks, per-environment
+//              universes): what a run's cost estimate counts for it (config/CostEstimate.hpp)
 //   teach      the teacher itself; `facts` are its own result fields, written into its run's JSON (after
 //              "uncovered_elements"), e.g. SCOT's environment
 //   options    its table: the [teaching] options besides "methods" it reads (teaching/TeacherOptions.hpp,
@@ -63,6 +65,7 @@ struct TeacherEntry {
   bool repeated = false;
   std::string_view sizedBy{};      ///< empty: none
   bool oracle = false;             ///< it consults TeacherInput::heldOutRegret (a baseline, not a teacher)
+  bool universeLps = false;        ///< it solves about as many LPs as building U (the cost estimate counts them)
   std::span<const TeacherOption> options{};
   TeacherOutput (*teach)(const TeacherInput& input) = nullptr;
 };
