@@ -1,5 +1,6 @@
 #include "hscot/run/CellRun.hpp"
 
+#include "hscot/config/CostEstimate.hpp"
 #include "hscot/constraints/BlindSpots.hpp"
 #include "hscot/constraints/CanonicalKey.hpp"
 #include "hscot/constraints/Redundancy.hpp"
@@ -302,6 +303,7 @@ CellResult computeCell(const CellConfig& config) {
 }  // namespace cell_run
 
 CellResult runCell(const CellConfig& config) {
+  requireAffordable(config);  // before anything is allocated; its error names the config and the key
   // An error raised while the cell runs names the config and the cell (errors of the config itself were raised, with
   // their key, where it was read).
   try {
