@@ -225,7 +225,9 @@ TEST(MaxMarginLearner, AConstantRewardIsNeverAConsistentFit) {
       EXPECT_NEAR(result.weights.cwiseAbs().minCoeff(), 0.25, 1e-9);
     }
     // Whatever a learner returns, a degenerate ŵ is one that no row sees.
-    if (result.degenerate) EXPECT_LE((rows * result.weights).cwiseAbs().maxCoeff(), 1e-9);
+    if (result.degenerate) {
+      EXPECT_LE((rows * result.weights).cwiseAbs().maxCoeff(), 1e-9);
+    }
   }
 }
 
