@@ -29,7 +29,7 @@ import sys
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from hscot.plots import modalities as modality_table
-from hscot.plots.output import save_figure, stop_on_signals
+from hscot.plots.output import save_figure
 
 try:
     import matplotlib
@@ -489,7 +489,8 @@ def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Draw every figure; 0 on success, 2 for a missing results folder, 3 without matplotlib."""
-    stop_on_signals()
+    # No stop_on_signals() here: the figure pool's workers must keep SIGTERM's default action (Pool.terminate() stops
+    # them with it, and a worker blocked in the pool's machinery never runs a Python-level handler).
     args = parse_args(argv)
     if MPL_ERROR is not None:
         print(f"figures skipped: matplotlib is not available ({MPL_ERROR})", file=sys.stderr)
