@@ -84,7 +84,7 @@ class ClpSolver final : public LpSolver {
 
   LpResult solve(const LpProblem& problem) override {
     validateLpProblem(problem);
-    if (hasCrossedBounds(problem)) return {LpStatus::Infeasible, std::numeric_limits<double>::quiet_NaN(), {}};
+    if (hasCrossedBounds(problem)) return {LpStatus::Infeasible, std::numeric_limits<double>::quiet_NaN(), {}, {}};
 
     bool keepsPrimalFeasibility = false;
     const bool warm = loaded_ && lastOptimal_ && updateInPlace(problem, keepsPrimalFeasibility);
@@ -227,6 +227,7 @@ class ClpSolver final : public LpSolver {
         const auto n = p.numVariables();
         result.x = Eigen::Map<const Vector>(model_.primalColumnSolution(), n);
         if (!result.x.allFinite()) return LpResult{};
+        result.duals = Eigen::Map<const Vector>(model_.dualRowSolution(), p.numRows());
         result.status = LpStatus::Optimal;
         result.objective = p.objective.dot(result.x);
         return result;

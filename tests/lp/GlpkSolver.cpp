@@ -26,7 +26,7 @@ class GlpkSolver final : public LpSolver {
 
   LpResult solve(const LpProblem& p) override {
     validateLpProblem(p);
-    if (hasCrossedBounds(p)) return {LpStatus::Infeasible, std::numeric_limits<double>::quiet_NaN(), {}};
+    if (hasCrossedBounds(p)) return {LpStatus::Infeasible, std::numeric_limits<double>::quiet_NaN(), {}, {}};
     const auto n = static_cast<int>(p.numVariables());
     const auto m = static_cast<int>(p.numRows());
 
@@ -70,6 +70,8 @@ class GlpkSolver final : public LpSolver {
           result.status = LpStatus::Optimal;
           result.x.resize(n);
           for (int j = 0; j < n; ++j) result.x(j) = glp_get_col_prim(lp, j + 1);
+          result.duals.resize(m);
+          for (int i = 0; i < m; ++i) result.duals(i) = glp_get_row_dual(lp, i + 1);
           result.objective = p.objective.dot(result.x);
           break;
         case GLP_NOFEAS: result.status = LpStatus::Infeasible; break;

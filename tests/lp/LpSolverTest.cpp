@@ -54,6 +54,11 @@ TEST(LpSolver, ChvatalOptimumIs13OnBothBackends) {
     EXPECT_NEAR(result.x(0), 2.0, 1e-9);
     EXPECT_NEAR(result.x(1), 0.0, 1e-9);
     EXPECT_NEAR(result.x(2), 1.0, 1e-9);
+    // Its dual min 5y₁ + 11y₂ + 8y₃ (Aᵀy ≥ c, y ≥ 0) has the optimum y = (1, 0, 1): c − Aᵀy = (0, −3, 0).
+    ASSERT_EQ(result.duals.size(), 3);
+    EXPECT_NEAR(result.duals(0), 1.0, 1e-9);
+    EXPECT_NEAR(result.duals(1), 0.0, 1e-9);
+    EXPECT_NEAR(result.duals(2), 1.0, 1e-9);
     // The same LP minimised: the optimum is x = 0.
     LpProblem minimise = chvatal();
     minimise.sense = LpSense::Minimise;
@@ -224,9 +229,38 @@ LpProblem randomBoundedLp(Rng& rng) {
   return lp;
 }
 
+/// The row duals y of an optimum certify it: with d = c − Aᵀy and σ = +1 (minimise) or −1 (maximise), σ·d_j ≥ 0
+/// where x_j can rise and ≤ 0 where it can fall, and σ·y_i ≥ 0 where row i is at its lower bound only, ≤ 0 where
+/// at its upper bound only, 0 where neither (complementary slackness and dual feasibility, to the tolerance).
+void expectDualsCertify(const LpProblem& lp, const LpResult& result) {
+  ASSERT_EQ(result.duals.size(), lp.numRows());
+  const double sigma = lp.sense == LpSense::Minimise ? 1.0 : -1.0;
+  constexpr double kTol = 1e-7;
+  const Vector reduced = lp.objective - lp.rows.transpose() * result.duals;
+  for (Eigen::Index j = 0; j < lp.numVariables(); ++j) {
+    if (result.x(j) < lp.columnUpper(j) - kTol) {
+      EXPECT_GE(sigma * reduced(j), -kTol) << "column " << j;
+    }
+    if (result.x(j) > lp.columnLower(j) + kTol) {
+      EXPECT_LE(sigma * reduced(j), kTol) << "column " << j;
+    }
+  }
+  const Vector activity = lp.rows * result.x;
+  for (Eigen::Index i = 0; i < lp.numRows(); ++i) {
+    if (activity(i) > lp.rowLower(i) + kTol) {
+      EXPECT_LE(sigma * result.duals(i), kTol) << "row " << i;
+    }
+    if (activity(i) < lp.rowUpper(i) - kTol) {
+      EXPECT_GE(sigma * result.duals(i), -kTol) << "row " << i;
+    }
+  }
+}
+
 void expectAgree(const LpProblem& lp, const LpResult& clp, const LpResult& glpk) {
   ASSERT_EQ(clp.status, glpk.status) << "clp " << toString(clp.status) << ", glpk " << toString(glpk.status);
   if (clp.status != LpStatus::Optimal) return;
+  expectDualsCertify(lp, clp);
+  expectDualsCertify(lp, glpk);
   EXPECT_NEAR(clp.objective, glpk.objective, 1e-7 * (1.0 + std::abs(glpk.objective)));
   // CLP's point is feasible.
   for (Eigen::Index j = 0; j < lp.numVariables(); ++j) {

@@ -75,6 +75,9 @@ struct LpResult {
   LpStatus status = LpStatus::Failed;
   double objective = std::numeric_limits<double>::quiet_NaN();  ///< cᵀx when Optimal, NaN otherwise
   Vector x;  ///< the optimal point when Optimal (n entries), empty otherwise
+  /// Row duals y when Optimal (m entries; empty when the backend does not report them): c − Aᵀy are the reduced
+  /// costs, so for a minimisation y_i ≥ 0 on a "≥" row at its lower bound. To the backend's tolerance only.
+  Vector duals;
 };
 
 class LpSolver {
