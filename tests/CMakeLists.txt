@@ -12,6 +12,8 @@ file(GLOB HSCOT_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_executable(hscot_tests ${HSCOT_UNIT_TEST_SOURCES})
 target_include_directories(hscot_tests SYSTEM PRIVATE ${GLPK_INCLUDE_DIR})
 target_include_directories(hscot_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The library's internal headers (src/<stage>/*.hpp, namespace detail), for tests of the pieces they declare.
+target_include_directories(hscot_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(hscot_tests PRIVATE HSCOT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                HSCOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(hscot_tests PRIVATE hscot::hscot GTest::gtest_main ${GLPK_LIBRARY} PkgConfig::CDD)

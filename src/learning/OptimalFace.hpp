@@ -18,7 +18,13 @@
 //    g_r·x − h_r cannot exceed tolerance::kFaceTight anywhere on P. Rounds of one LP find them:
 //        maximise Σ_{r ∈ C} ξ_r   s.t. g_r·x − h_r ≥ ξ_r, 0 ≤ ξ_r ≤ 1 (r ∈ C),  g_r·x ≥ h_r (r ∉ C),  E rows;
 //    C starts as R; rows with ξ_r > kFaceTight can be slack and leave C; when none leaves, every row left in C is
-//    tight (a row that could be slack would give a positive objective). Each round removes a row, or ends.
+//    tight (a row that could be slack would give a positive objective). Each round removes a row, or ends. With ξ
+//    up to 1 a round's optimum is a vertex, which after the first round often frees one row only (a face of
+//    dimension k took about k rounds), so after it cheaper evidence shrinks C (OptimalFace.cpp, findTightRows):
+//    rows slack by more than kFaceTight at points of P (the 1/t* LP's optimum, and warm-started LPs like the
+//    rounds' but smaller, with ξ capped just above kFaceTight, which free many rows at once) leave C, and rows whose
+//    slack the 1/t* LP's duals bound by kFaceTight/2 on all of P stay. The rounds then go on from that C, each from
+//    a fresh load, and the last one's point is x₀'s start, so that the face depends on the tight rows only.
 //    H = { x : g_r·x = h_r (r tight, with h at t* itself), E rows } = x₀ + span N (N: an orthonormal basis of the
 //    null space of the tight rows, constraints/ConeGeometry.hpp splitSpace), and P is full-dimensional in H.
 // 2. The centre, in H's coordinates x = x₀ + N z. For j = 1..d in turn: c_j = the midpoint of [min w_j, max w_j]
@@ -45,7 +51,12 @@ struct FaceCentre {
   int dimension = -1;            ///< dim O (0: the optimum is unique), −1 when not found
 };
 
+/// How step 1 starts its rounds: from the C that the cheaper evidence leaves (`Shortcuts`, what the learner uses), or
+/// from C = R (`RoundsOnly`, the straightforward search; tests check that both give the same face).
+enum class TightRowSearch { Shortcuts, RoundsOnly };
+
 /// The centre of O for unit rows `unit` (n × d), rows with inequality[i] ≠ 0 in I and the others in E, when t* > 0.
-[[nodiscard]] FaceCentre optimalFaceCentre(const Matrix& unit, const std::vector<char>& inequality, LpSolver& solve);
+[[nodiscard]] FaceCentre optimalFaceCentre(const Matrix& unit, const std::vector<char>& inequality, LpSolver& solve,
+                                           TightRowSearch search = TightRowSearch::Shortcuts);
 
 }  // namespace hscot::detail
