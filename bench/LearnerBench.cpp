@@ -3,10 +3,15 @@
 //                                        k = 3), answers from a mistake:0.1 teacher: one learn.
 //   BM_RobustnessCell/<learner>          one cell of configs/robustness/gridworld.toml (comparisons, mistake:0.1:
 //                                        HSCOT, k-fold HSCOT, 5 uniform trials), end to end.
+//   BM_MaxMarginWideRandomRows/<n>/<unique>  ŵ of the max-margin learner for n random rows in d = 2n (N(0, 1)
+//                                        entries): unique = 1 the default (the centre of the optimal face, whose
+//                                        dimension is reported), 0 the backend's vertex.
 #include "hscot/feedback/CandidateGenerator.hpp"
 #include "hscot/env/Registry.hpp"
 #include "hscot/env/SolvedFamily.hpp"
+#include "hscot/core/Rng.hpp"
 #include "hscot/learning/LearnerRegistry.hpp"
+#include "hscot/learning/MaxMarginLearner.hpp"
 #include "hscot/lp/LpBackends.hpp"
 #include "hscot/run/CellRun.hpp"
 
@@ -81,5 +86,34 @@ void BM_RobustnessCell(benchmark::State& state) {
   state.SetLabel(learner);
 }
 BENCHMARK(BM_RobustnessCell)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+void BM_MaxMarginWideRandomRows(benchmark::State& state) {
+  const auto n = static_cast<Eigen::Index>(state.range(0));
+  // Stream 2: with streams 0 and 1 at n = 400, CLP calls a slice of step 2 infeasible at s = 1e-8, and the search
+  // runs again at 10s (stream 0 fails there too; ŵ is then the LP's vertex), which times that instead.
+  hscot::Rng rng = hscot::Rng(1337).child("wide-random-rows", {2});
+  hscot::Matrix rows(n, 2 * n);
+  for (Eigen::Index i = 0; i < rows.rows(); ++i)
+    for (Eigen::Index j = 0; j < rows.cols(); ++j) rows(i, j) = rng.normal();
+  hscot::LearnerOptions options;
+  options.uniqueOptimum = state.range(1) != 0;
+  const auto solver = hscot::makeDefaultLpSolver();
+  int dimension = -1;
+  std::string status;
+  for (auto _ : state) {
+    const hscot::LearnerResult result = hscot::learnReward(rows, *solver, options);
+    benchmark::DoNotOptimize(result.weights.data());
+    dimension = result.faceDimension;
+    status = hscot::toString(result.status);
+  }
+  state.counters["face_dimension"] = dimension;
+  state.SetLabel(status);
+}
+BENCHMARK(BM_MaxMarginWideRandomRows)
+    ->Args({200, 1})
+    ->Args({400, 1})
+    ->Args({400, 0})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 }  // namespace
