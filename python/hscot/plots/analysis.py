@@ -3,7 +3,7 @@
 Usage: python3 -m hscot.plots.analysis NAME DIR
 
 NAME is the stem of DIR/NAME.json: volume, two-mdp, identifiability, budget-sweep, budget-sweep-reference, heatmap,
-heatmap-reference, unlimited or layout-sweep. The figures are written beside it as DIR/NAME*.png.
+heatmap-reference, unlimited or layout-sweep. The figures are written beside it as DIR/NAME*.png, with .pdf and .svg beside each (hscot.plots.style).
 """
 
 import json
@@ -11,14 +11,14 @@ import math
 import os
 import sys
 
-import matplotlib
+import numpy as np
+from matplotlib.lines import Line2D
+from matplotlib.patches import Circle, Rectangle
+from matplotlib.ticker import MaxNLocator
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from hscot.plots import modalities as modality_table  # noqa: E402
-from hscot.plots.output import save_figure, stop_on_signals  # noqa: E402
+from hscot.plots import modalities as modality_table
+from hscot.plots import style
+from hscot.plots.output import stop_on_signals
 
 # Action order of the grid worlds: UP, DOWN, LEFT, RIGHT (dx, dy with y downwards).
 ACTION_DELTAS = [(0, -1), (0, 1), (-1, 0), (1, 0)]
@@ -30,10 +30,12 @@ def load(directory, name):
 
 
 def save(fig, directory, name):
-    path = os.path.join(directory, name + ".png")
-    save_figure(fig, path, dpi=130, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    """DIR/NAME.png (and .pdf, .svg beside it); returns the PNG's path."""
+    return style.save(fig, directory, name)[0]
+
+
+def modality_look(name):
+    return style.modality_style(modality_table.order_key(name) if name in modality_table.names() else -1)
 
 
 def feasible_arc(rows, samples=1441):
@@ -60,11 +62,11 @@ def feasible_arc(rows, samples=1441):
 
 
 def draw_region(ax, rows, w_star=None, lines=True, hatch=True, title=None, limit=1.05):
-    circle = plt.Circle((0, 0), 1.0, fill=False, color="0.6", lw=0.6)
+    circle = Circle((0, 0), 1.0, fill=False, color="0.6", lw=0.6)
     ax.add_patch(circle)
     poly = feasible_arc(rows)
     if poly is not None:
-        ax.fill(poly[:, 0], poly[:, 1], facecolor="gold", alpha=0.45, edgecolor="goldenrod",
+        ax.fill(poly[:, 0], poly[:, 1], facecolor=style.ORANGE, alpha=0.4, edgecolor=style.ORANGE,
                 hatch="///" if hatch else None, lw=0.5)
     if lines:
         for v in rows:
@@ -73,7 +75,7 @@ def draw_region(ax, rows, w_star=None, lines=True, hatch=True, title=None, limit
             if n == 0:
                 continue
             t = np.array([-v[1], v[0]]) / n
-            ax.plot([-t[0], t[0]], [-t[1], t[1]], color="tab:red", lw=0.8)
+            ax.plot([-t[0], t[0]], [-t[1], t[1]], color=style.VERMILLION, lw=0.8)
     if w_star is not None:
         ax.plot([w_star[0]], [w_star[1]], "ko", ms=3)
     ax.set_xlim(-limit, limit)
@@ -82,7 +84,7 @@ def draw_region(ax, rows, w_star=None, lines=True, hatch=True, title=None, limit
     ax.set_xticks([])
     ax.set_yticks([])
     if title:
-        ax.set_title(title, fontsize=8)
+        ax.set_title(title, fontsize=7)
 
 
 def draw_grid(ax, width, height, colors, goal, states, title=None, fontsize=8):
@@ -90,7 +92,7 @@ def draw_grid(ax, width, height, colors, goal, states, title=None, fontsize=8):
     for c in range(width * height):
         x, y = c % width, c // width
         face = "0.65" if colors[c] == 0 else "white"
-        ax.add_patch(plt.Rectangle((x, y), 1, 1, facecolor=face, edgecolor="black", lw=0.8))
+        ax.add_patch(Rectangle((x, y), 1, 1, facecolor=face, edgecolor="black", lw=0.8))
         if goal[c]:
             ax.text(x + 0.5, y + 0.5, "T", ha="center", va="center", fontsize=fontsize, weight="bold")
     for s in states:
@@ -100,79 +102,91 @@ def draw_grid(ax, width, height, colors, goal, states, title=None, fontsize=8):
         for a in s["optimal_actions"]:
             dx, dy = ACTION_DELTAS[a]
             ax.arrow(cx, cy, 0.28 * dx, 0.28 * dy, head_width=0.12, head_length=0.1, length_includes_head=True,
-                     color="tab:blue", lw=0.8)
+                     color=style.BLUE, lw=0.8)
     ax.set_xlim(0, width)
     ax.set_ylim(height, 0)
     ax.set_aspect("equal")
     ax.set_xticks([])
     ax.set_yticks([])
     if title:
-        ax.set_title(title, fontsize=8)
+        ax.set_title(title, fontsize=7)
 
 
-def plot_two_mdp(directory, name):
-    data = load(directory, name)
+def draw_two_mdp(data):
     w = data["true_reward"]
-    fig, axes = plt.subplots(1, 4, figsize=(12, 3.2))
+    fig, axes = style.figure(style.DOUBLE_COLUMN, 2.3, nrows=1, ncols=4)
     for k, m in enumerate(data["members"]):
         g = m["grid"]
         draw_grid(axes[2 * k], g["width"], g["height"], g["colors"], g["goal"], g["states"],
-                  title="%s (gray = [1,0], white = [0,1])" % m["name"])
+                  title="%s\n(grey = [1,0], white = [0,1])" % m["name"])
         draw_region(axes[2 * k + 1], m["kept_rows"], w,
-                    title="gBEC in %s\nG = %.4f, grid area %.4f" % (m["name"], m["volume"]["value"], m["grid_area"]))
-    return [save(fig, directory, name)]
+                    title="gBEC in %s\nG = %s, grid area %s" % (m["name"], style.format_value(m["volume"]["value"],
+                                                                                              floor=None),
+                                                                 style.format_value(m["grid_area"], floor=None)))
+    return [("", fig)]
 
 
-def plot_volume(directory, name):
-    data = load(directory, name)
+def draw_volume(data):
     cases = data["cases"]
-    fig, ax = plt.subplots(figsize=(9, 0.28 * len(cases) + 1.5))
+    fig, ax = style.figure(style.DOUBLE_COLUMN, 0.16 * len(cases) + 1.0, nrows=1, ncols=1)
     labels = []
+    looks = {"sampling": style.Style(style.ORANGE, "s", "solid", ""),
+             "hit_and_run": style.Style(style.BLUE, "o", "solid", "")}
     for i, c in enumerate(cases):
         labels.append("%s (d=%d)" % (c["name"], c["d"]))
-        for key, colour, off in (("sampling", "tab:orange", -0.15), ("hit_and_run", "tab:blue", 0.15)):
+        for key, off in (("sampling", -0.15), ("hit_and_run", 0.15)):
             e = c[key]
             if e["value"] is None or e["value"] <= 0:
                 continue
             lo, hi = e["lower"], e["upper"]
-            marker = "o" if e["status"] == "converged" else "x"
-            ax.errorbar([e["value"]], [i + off], xerr=[[e["value"] - lo], [hi - e["value"]]], fmt=marker,
-                        color=colour, ms=4, capsize=2, label=key.replace("_", "-") if i == 0 else None)
+            converged = e["status"] == "converged"
+            line = ax.errorbar([e["value"]], [i + off], xerr=[[e["value"] - lo], [hi - e["value"]]],
+                               fmt=looks[key].marker, color=looks[key].colour, ms=3,
+                               mfc=looks[key].colour if converged else "white", capsize=1.5, lw=0.7)
+            style.names(line.lines[0], key.replace("_", "-"))
         if c["reference"] is not None:
-            ax.plot([c["reference"]], [i], "k|", ms=10, label="exact" if i == 0 else None)
+            style.names(ax.plot([c["reference"]], [i], "|", color=style.BLACK, ms=7)[0], "exact")
     ax.set_yticks(range(len(cases)))
-    ax.set_yticklabels(labels, fontsize=7)
+    ax.set_yticklabels(labels, fontsize=6)
     ax.set_xscale("log")
     ax.invert_yaxis()
-    ax.set_xlabel("G (fraction of the unit ball); x = not converged")
-    ax.legend(fontsize=7, loc="lower left")
-    ax.set_title("Volume estimators against exact values (95% intervals)", fontsize=9)
-    return [save(fig, directory, name)]
+    ax.set_xlabel("G (fraction of the unit ball); open marker = not converged")
+    ax.set_title("Volume estimators against exact values (95% intervals)")
+    handles = [Line2D([], [], marker=looks[k].marker, color=looks[k].colour, linestyle="none", ms=3,
+                      label=k.replace("_", "-")) for k in looks]
+    handles.append(Line2D([], [], marker="|", color=style.BLACK, linestyle="none", ms=7, label="exact"))
+    fig.canvas.draw()
+    style.legend_below(fig, handles)
+    return [("", fig)]
 
 
-def plot_budget_sweep(directory, name):
-    data = load(directory, name)
+def draw_budget_sweep(data):
     budgets = data["budgets"]
-    fig, ax = plt.subplots(figsize=(6.5, 4))
+    fig, ax = style.figure(style.SINGLE_COLUMN, 2.4, nrows=1, ncols=1)
+    handles = []
     for m in data["modalities"]:
         cells = [c for c in data["cells"] if c["modality"] == m]
         mean = np.array([c["mean"] for c in cells])
         std = np.array([c["std"] for c in cells])
-        colour = modality_table.colour(m)
-        ax.plot(budgets, mean, "-o", color=colour, ms=3, label=modality_table.label(m))
-        ax.fill_between(budgets, mean - std, mean + std, color=colour, alpha=0.18)
+        look = modality_look(m)
+        label = modality_table.label(m)
+        style.names(ax.plot(budgets, mean, "-", marker=look.marker, color=look.colour, ms=3, label=label)[0], label)
+        ax.fill_between(budgets, np.maximum(mean - std, 0), mean + std, color=look.colour, alpha=0.15, lw=0)
         if data["protocol"] == "reference" and "authors_mean" in cells[0]:
-            ax.plot(budgets, [c["authors_mean"] for c in cells], "--", color=colour, lw=0.9)
+            ax.plot(budgets, [c["authors_mean"] for c in cells], "--", color=look.colour, lw=0.8)
+        handles.append(Line2D([], [], marker=look.marker, color=look.colour, ms=3, label=label))
     ax.set_xlabel("budget B (queries)")
     ax.set_ylabel("G(D) (fraction of the unit disk)")
-    title = "Feasible-region volume vs budget (%s protocol, %d sets per point)" % (data["protocol"],
-                                                                                 data["repetitions"])
+    title = "G(D) against budget (%s protocol,\n%d sets per point, band ± 1 std)" % (data["protocol"],
+                                                                                   data["repetitions"])
     if data["protocol"] == "reference":
-        title += "\ndashed: the authors' stored means"
-    ax.set_title(title, fontsize=9)
+        title += "; dashed: the authors' means"
+    ax.set_title(title)
     ax.set_ylim(bottom=0)
-    ax.legend(fontsize=8)
-    return [save(fig, directory, name)]
+    ax.grid(True)
+    fig.canvas.draw()
+    style.legend_below(fig, handles)
+    return [("", fig)]
 
 
 def heat_panel(ax, panel, n, reps, w):
@@ -181,62 +195,61 @@ def heat_panel(ax, panel, n, reps, w):
     xx, yy = np.meshgrid(xs, xs)
     counts[xx * xx + yy * yy > 1.0] = np.nan
     ax.imshow(counts, origin="lower", extent=(-1, 1, -1, 1), cmap="Blues", vmin=0, vmax=1, interpolation="nearest")
-    ax.add_patch(plt.Circle((0, 0), 1.0, fill=False, color="0.5", lw=0.5))
-    ax.plot([w[0]], [w[1]], "r*", ms=6)
+    ax.add_patch(Circle((0, 0), 1.0, fill=False, color="0.5", lw=0.5))
+    ax.plot([w[0]], [w[1]], "*", color=style.VERMILLION, ms=5)
     ax.set_xticks([])
     ax.set_yticks([])
 
 
-def plot_heatmap(directory, name):
-    data = load(directory, name)
+def draw_heatmap(data):
     n, reps, w = data["resolution"], data["repetitions"], data["true_reward"]
     budgets, mods = data["budgets"], data["modalities"]
     panels = {(p["budget"], p["modality"]): p for p in data["panels"]}
-    fig, axes = plt.subplots(len(budgets), len(mods), figsize=(2.2 * len(mods), 2.2 * len(budgets)), squeeze=False)
+    side = min(1.6, style.DOUBLE_COLUMN / len(mods))
+    fig, axes = style.figure(side * len(mods), side * len(budgets) + 0.5, nrows=len(budgets), ncols=len(mods),
+                             squeeze=False)
     for i, b in enumerate(budgets):
         for j, m in enumerate(mods):
             p = panels[(b, m)]
             heat_panel(axes[i][j], p, n, reps, w)
-            axes[i][j].set_title("%s, B=%d (G=%.3f)" % (modality_table.label(m), b, p["mean_G"]), fontsize=7)
-    fig.suptitle("Feasibility probability over %d random feedback sets (darker = feasible more often; * = w*)" % reps,
-                 fontsize=9)
-    out = [save(fig, directory, name)]
+            axes[i][j].set_title("%s, B=%d (G=%s)" % (modality_table.label(m), b,
+                                                      style.format_value(p["mean_G"], floor=None)), fontsize=6)
+    fig.suptitle("Feasibility probability over %d random feedback sets\n(darker = feasible more often; * = w*)" % reps)
+    out = [("", fig)]
     if 5 in budgets:  # the paper's Fig. 2: B = 5
-        fig, axes = plt.subplots(1, len(mods), figsize=(2.6 * len(mods), 2.8))
+        fig, axes = style.figure(side * len(mods), side + 0.5, nrows=1, ncols=len(mods), squeeze=False)
         for j, m in enumerate(mods):
-            p = panels[(5, m)]
-            heat_panel(axes[j], p, n, reps, w)
-            axes[j].set_title("%s (B=5)" % modality_table.label(m), fontsize=8)
-        out.append(save(fig, directory, name + "-b5"))
+            heat_panel(axes[0][j], panels[(5, m)], n, reps, w)
+            axes[0][j].set_title("%s (B=5)" % modality_table.label(m))
+        out.append(("-b5", fig))
     return out
 
 
-def plot_unlimited(directory, name):
-    data = load(directory, name)
+def draw_unlimited(data):
     chosen = [m for m in data["mdps"] if m["name"].startswith("two-mdp")][:2] or data["mdps"][:2]
     order = ["comparison", "correction", "demonstration", "estop"]
-    fig, axes = plt.subplots(len(chosen), 4, figsize=(10, 2.7 * len(chosen)), squeeze=False)
+    fig, axes = style.figure(style.DOUBLE_COLUMN, 2.0 * len(chosen) + 0.3, nrows=len(chosen), ncols=4,
+                             squeeze=False)
     for i, m in enumerate(chosen):
         for j, region in enumerate(order):
             r = m["regions"][region]
             rows = r["rows"]
             if rows and len(rows[0]) == 2:
-                draw_region(axes[i][j], rows, None, title="%s\n%s, G = %.4f" % (m["name"], modality_table.label(region),
-                                                                                r["G"]["value"]))
+                draw_region(axes[i][j], rows, None, title="%s\n%s, G = %s" % (
+                    m["name"], modality_table.label(region), style.format_value(r["G"]["value"], floor=None)))
             else:
                 axes[i][j].axis("off")
-    fig.suptitle("Unlimited-data feasible regions H_m (episodes of at most %d steps)" % data["horizon"], fontsize=9)
-    return [save(fig, directory, name)]
+    fig.suptitle("Unlimited-data feasible regions H_m (episodes of at most %d steps)" % data["horizon"])
+    return [("", fig)]
 
 
-def plot_layout_sweep(directory, name):
-    data = load(directory, name)
+def draw_layout_sweep(data):
     layouts = data["layouts"]
     w = data["true_reward"]
     cols = 20
     rows = int(math.ceil(len(layouts) / cols))
     out = []
-    fig, axes = plt.subplots(rows, cols, figsize=(cols * 0.9, rows * 0.65), squeeze=False)
+    fig, axes = style.figure(style.DOUBLE_COLUMN, rows * 0.26 + 0.4, nrows=rows, ncols=cols, squeeze=False)
     for idx, ax in enumerate(axes.flat):
         if idx >= len(layouts):
             ax.axis("off")
@@ -246,46 +259,87 @@ def plot_layout_sweep(directory, name):
         goal = [c == lay["terminal"] for c in range(6)]
         states = [{"x": s % 3, "y": s // 3, "terminal": s == lay["terminal"], "optimal_actions": a}
                   for s, a in enumerate(lay["optimal_actions"])]
-        draw_grid(ax, 3, 2, colors, goal, states, fontsize=5)
-    fig.suptitle("200 sampled 2x3 layouts (rows grouped by k gray cells) with every tied optimal action", fontsize=10)
-    out.append(save(fig, directory, name + "-layouts"))
-    fig, axes = plt.subplots(rows, cols, figsize=(cols * 0.8, rows * 0.8), squeeze=False)
+        draw_grid(ax, 3, 2, colors, goal, states, fontsize=3)
+    fig.suptitle("%d sampled 2x3 layouts (rows grouped by k grey cells) with every tied optimal action" % len(layouts))
+    out.append(("-layouts", fig))
+    fig, axes = style.figure(style.DOUBLE_COLUMN, rows * 0.36 + 0.4, nrows=rows, ncols=cols, squeeze=False)
     for idx, ax in enumerate(axes.flat):
         if idx >= len(layouts):
             ax.axis("off")
             continue
         draw_region(ax, layouts[idx]["kept_rows"], w, hatch=False)
-    fig.suptitle("Feasible regions gBEC(D) of the layouts above (gold: feasible wedge; red: retained constraint lines)",
-                 fontsize=10)
-    out.append(save(fig, directory, name + "-regions"))
-    fig, ax = plt.subplots(figsize=(6, 3.8))
+    fig.suptitle("Feasible regions gBEC(D) of the layouts above (orange: feasible wedge; vermillion: retained "
+                 "constraint lines)")
+    out.append(("-regions", fig))
+    fig, ax = style.figure(style.SINGLE_COLUMN, 2.4, nrows=1, ncols=1)
     ks = sorted({lay["k"] for lay in layouts})
     ax.boxplot([[lay["grid_area"] for lay in layouts if lay["k"] == k] for k in ks], labels=[str(k) for k in ks])
     authors = data.get("authors", {}).get("grid_mean")
     if authors:
-        ax.plot(range(1, len(authors) + 1), authors, "rx", label="authors' mean (their run)")
-        ax.legend(fontsize=8)
-    ax.set_xlabel("k (gray cells)")
-    ax.set_ylabel("area (fraction of [-1,1]^2, 300x300 grid)")
-    ax.set_title("gBEC area by number of gray cells (%d layouts)" % len(layouts), fontsize=9)
-    out.append(save(fig, directory, name + "-box"))
+        style.names(ax.plot(range(1, len(authors) + 1), authors, "x", color=style.VERMILLION)[0],
+                    "authors' mean (their run)")
+        fig.canvas.draw()
+        style.legend_below(fig, [Line2D([], [], marker="x", color=style.VERMILLION, linestyle="none",
+                                        label="authors' mean (their run)")])
+    ax.set_xlabel("k (grey cells)")
+    ax.set_ylabel("area (fraction of [-1,1]²)")
+    ax.set_title("gBEC area by number of grey cells (%d layouts)" % len(layouts))
+    out.append(("-box", fig))
     return out
 
 
-def plot_identifiability(directory, name):
-    data = load(directory, name)
+def spans(count, d):
+    """How many environments a family needs to span R^d, as words."""
+    if count is None:
+        return "never spans R^%d" % d
+    return "spans R^%d with %d environment%s" % (d, count, "" if count == 1 else "s")
+
+
+def draw_identifiability(data):
+    """Per family: the rank of every member's spans V_k and U_k (integers, against d), and how many environments
+    the family needs to span R^d."""
     fams = data["families"]
-    fig, axes = plt.subplots(1, len(fams), figsize=(4 * len(fams), 3), squeeze=False)
+    fig, axes = style.figure(min(style.DOUBLE_COLUMN, style.SINGLE_COLUMN * len(fams)), 2.3, nrows=1,
+                             ncols=len(fams), squeeze=False)
+    looks = {"trajectory_ranks": ("rank V_k (trajectories)", style.Style(style.BLUE, "o", "none", ""), -0.12),
+             "demonstration_ranks": ("rank U_k (optimal demonstrations)", style.Style(style.VERMILLION, "x", "none", ""),
+                                     0.12)}
     for ax, f in zip(axes[0], fams):
-        k = np.arange(len(f["trajectory_ranks"]))
-        ax.bar(k - 0.2, f["trajectory_ranks"], width=0.4, label="rank V_k (trajectories)")
-        ax.bar(k + 0.2, f["demonstration_ranks"], width=0.4, label="rank U_k (optimal demos)")
-        ax.axhline(f["d"], color="k", lw=0.8, ls="--")
-        ax.set_title("%s: d = %d" % (f["family"], f["d"]), fontsize=8)
-        ax.set_xlabel("environment")
-        ax.set_ylim(0, f["d"] + 0.8)
-        ax.legend(fontsize=6, loc="lower right")
-    return [save(fig, directory, name)]
+        for key, (label, look, offset) in looks.items():
+            ranks = f[key]
+            line, = ax.plot(np.arange(len(ranks)) + offset, ranks, linestyle="none", marker=look.marker,
+                            color=look.colour, ms=3, mfc="none" if look.marker == "o" else look.colour, mew=0.8)
+            style.names(line, label)
+        style.names(ax.axhline(f["d"], color=style.GREY, lw=0.8, ls="--", zorder=0), "d (full rank)")
+        ax.set_title("%s (d = %d)\nV: %s; U: %s" % (f["family"], f["d"], spans(f.get("trajectory_envs_to_full"), f["d"]),
+                                                    spans(f.get("demonstration_envs_to_full"), f["d"])), fontsize=6.5)
+        ax.set_xlabel("member k")
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True, nbins=6))
+        ax.yaxis.set_major_locator(MaxNLocator(integer=True))
+        ax.set_xlim(-0.6, len(f["trajectory_ranks"]) - 0.4)
+        ax.set_ylim(-0.2, f["d"] + 0.5)
+        ax.grid(axis="y")
+    axes[0][0].set_ylabel("rank")
+    handles = [Line2D([], [], linestyle="none", marker=look.marker, color=look.colour, ms=3,
+                      mfc="none" if look.marker == "o" else look.colour, mew=0.8, label=label)
+               for label, look, _ in looks.values()]
+    handles.append(Line2D([], [], color=style.GREY, lw=0.8, ls="--", label="d (full rank)"))
+    fig.canvas.draw()
+    style.legend_below(fig, handles)
+    return [("", fig)]
+
+
+def plotter(draw):
+    """The plotter of DIR/NAME.json: draw its figures in the style, write each as DIR/NAME<suffix>.png/.pdf/.svg."""
+    def plot(directory, name):
+        with style.rc():
+            return [save(fig, directory, name + suffix) for suffix, fig in draw(load(directory, name))]
+    return plot
+
+
+plot_two_mdp, plot_volume, plot_budget_sweep, plot_heatmap, plot_unlimited, plot_layout_sweep, plot_identifiability = (
+    plotter(d) for d in (draw_two_mdp, draw_volume, draw_budget_sweep, draw_heatmap, draw_unlimited,
+                         draw_layout_sweep, draw_identifiability))
 
 
 PLOTTERS = [

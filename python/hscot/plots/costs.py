@@ -4,7 +4,8 @@ Usage: python3 -m hscot.plots.costs BENCHMARK_JSON --out DIR
 
 BENCHMARK_JSON is what `hscot_bench --benchmark_filter=CostCurve --benchmark_out=FILE` writes (Google Benchmark's JSON:
 one entry per point, labelled "<modality>/<parameter>=<value>", the stage seconds and peak_mib as counters). Writes
-  DIR/costs_<modality>.png/.svg   one panel per parameter: seconds per stage (log–log) and peak memory;
+  DIR/costs_<modality>.png/.pdf/.svg   one panel per parameter: seconds per stage (log–log) and peak memory,
+                                      one legend below (each teacher's stage in its method's colour);
   DIR/costs.md                    per modality and parameter, the fitted growth exponent of every stage (least squares
                                   of log time on log value over the points where the stage takes ≥ 1 ms) and the
                                   stage that dominates at the smallest and the largest value.
@@ -18,9 +19,16 @@ import json
 import math
 import os
 import sys
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
-from hscot.plots.output import save_figure, stop_on_signals
+from hscot.plots import style
+from hscot.plots.output import stop_on_signals
+
+try:
+    from matplotlib.lines import Line2D
+    from matplotlib.ticker import FuncFormatter, LogLocator, MaxNLocator, NullLocator
+except ImportError:  # pragma: no cover - costs.md is still written
+    pass
 
 STAGES = ["candidates", "universe", "teach_hscot-implication", "teach_hscot", "teach_uniform", "teach_scot-largest",
           "teach_scot-random", "learn", "evaluate", "solve", "family"]
@@ -92,19 +100,34 @@ def table(points: Points) -> str:
     return "\n".join(lines) + "\n"
 
 
-def figures(points: Points, out_dir: str) -> List[str]:
-    """costs_<modality>.png/.svg."""
-    import matplotlib  # pylint: disable=import-outside-toplevel
+# Each teacher's stage in its method's colour (hscot.plots.style); the stages every run shares in the colours no
+# teacher of this figure uses, and the total in black.
+SHARED_STAGES = {"candidates": style.Style(style.GREEN, "s", (0, (5, 1.5)), ""),
+                 "universe": style.Style(style.PURPLE, "v", (0, (1.5, 1.5)), ""),
+                 "learn": style.Style(style.GREY, "<", (0, (4, 1.5, 1, 1.5)), ""),
+                 "evaluate": style.Style(style.GREY, ">", (0, (1, 1)), ""),
+                 "solve": style.Style(style.GREY, "d", (0, (6, 2)), ""),
+                 "family": style.Style(style.GREY, "p", (0, (2, 2)), ""),
+                 "total": style.Style(style.BLACK, "o", "solid", "")}
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt  # pylint: disable=import-outside-toplevel
 
-    plt.rcParams.update({"svg.hashsalt": "hscot-costs", "font.size": 9})
-    written: List[str] = []
-    for modality in sorted({m for m, _ in points}):
-        parameters = [p for p in PARAMETER_LABELS if (modality, p) in points]
-        fig, axes = plt.subplots(2, len(parameters), figsize=(3.2 * len(parameters), 5.6), squeeze=False,
-                                 gridspec_kw={"height_ratios": [3, 1]})
+def stage_style(stage: str) -> style.Style:
+    if stage.startswith("teach_"):
+        return style.method_style(stage[len("teach_"):])
+    return SHARED_STAGES.get(stage, style.Style(style.GREY, "o", "solid", ""))
+
+
+def stage_label(stage: str) -> str:
+    return "total" if stage == "total" else STAGE_LABELS.get(stage, stage)
+
+
+def figure(points: Points, modality: str) -> Any:
+    """One modality's curves: per grown parameter, seconds per stage (log–log) over peak memory; one legend below."""
+    parameters = [p for p in PARAMETER_LABELS if (modality, p) in points]
+    with style.rc():
+        fig, axes = style.figure(style.DOUBLE_COLUMN, 3.4, nrows=2, ncols=len(parameters), squeeze=False,
+                                 gridspec_kw={"height_ratios": [3, 1], "hspace": 0.12}, sharex="col")
+        shown: List[str] = []
         for col, parameter in enumerate(parameters):
             values = points[(modality, parameter)]
             ax = axes[0][col]
@@ -113,32 +136,44 @@ def figures(points: Points, out_dir: str) -> List[str]:
                 ys = [p.get(stage, 0.0) for p in values]
                 if max(ys) < MIN_SECONDS:
                     continue
-                e = exponent(values, stage)
-                label = ("total" if stage == "total" else STAGE_LABELS[stage]) + ("" if e is None else f" ({e:.1f})")
-                ax.plot(xs, [max(y, MIN_SECONDS / 2) for y in ys], marker="o", markersize=3,
-                        linewidth=2.2 if stage == "total" else 1.2, color="black" if stage == "total" else None,
-                        label=label)
+                look = stage_style(stage)
+                line, = ax.plot(xs, [max(y, MIN_SECONDS / 2) for y in ys], marker=look.marker, markersize=2.6,
+                                linestyle=look.linestyle, color=look.colour,
+                                linewidth=1.8 if stage == "total" else 1.0, label=stage_label(stage))
+                style.names(line, stage_label(stage))
+                if stage not in shown:
+                    shown.append(stage)
             ax.set_xscale("log")
             ax.set_yscale("log")
-            ax.set_title(PARAMETER_LABELS[parameter])
-            ax.grid(True, which="both", alpha=0.3)
-            ax.legend(fontsize=6.5, loc="upper left")
+            ax.grid(True, which="major")
             if col == 0:
                 ax.set_ylabel("seconds (one thread)")
             mem = axes[1][col]
-            mem.plot(xs, [p.get("peak_mib", float("nan")) for p in values], marker="s", markersize=3, color="tab:gray")
+            line, = mem.plot(xs, [p.get("peak_mib", float("nan")) for p in values], marker="s", markersize=2.6,
+                             color=style.GREY, linewidth=1.0)
             mem.set_xscale("log")
+            mem.xaxis.set_major_locator(LogLocator(subs=(1.0,) if xs[-1] / xs[0] > 30 else (1.0, 3.0)))
+            mem.xaxis.set_major_formatter(FuncFormatter(lambda v, _pos: style.compact(v)))
+            mem.xaxis.set_minor_locator(NullLocator())
             mem.set_xlabel(PARAMETER_LABELS[parameter])
-            mem.grid(True, which="both", alpha=0.3)
+            mem.grid(True, which="major")
+            mem.yaxis.set_major_locator(MaxNLocator(3))
             if col == 0:
                 mem.set_ylabel("peak MiB")
-        fig.suptitle(f"One cell's cost per stage, {modality}s (legend: fitted exponent)")
-        fig.tight_layout()
-        for ext in ("png", "svg"):
-            path = os.path.join(out_dir, f"costs_{modality}.{ext}")
-            save_figure(fig, path, dpi=130, metadata={"Software": None} if ext == "png" else {"Date": None, "Creator": None})
-            written.append(path)
-        plt.close(fig)
+        fig.suptitle(f"One cell's cost per stage, {modality}s (growth exponents: costs.md)", y=0.99)
+        handles = [Line2D([], [], color=stage_style(s).colour, linestyle=stage_style(s).linestyle,
+                          marker=stage_style(s).marker, markersize=2.6, linewidth=1.8 if s == "total" else 1.0,
+                          label=stage_label(s)) for s in shown]
+        fig.canvas.draw()
+        style.legend_below(fig, handles, columns=4)
+    return fig
+
+
+def figures(points: Points, out_dir: str) -> List[str]:
+    """costs_<modality>.png/.pdf/.svg."""
+    written: List[str] = []
+    for modality in sorted({m for m, _ in points}):
+        written += style.save(figure(points, modality), out_dir, f"costs_{modality}")
     return written
 
 

@@ -29,14 +29,14 @@ import sys
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from hscot.plots import modalities as modality_table
-from hscot.plots.output import save_figure
+from hscot.plots import style
 
 try:
     import matplotlib
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     import numpy as np
+    from matplotlib import patheffects
     from matplotlib.lines import Line2D
     from matplotlib.collections import LineCollection
     from matplotlib.patches import Patch, Rectangle
@@ -49,22 +49,22 @@ except Exception as error:  # pragma: no cover - depends on the machine
 # registry's order), their labels are passed by `hscot report` (--method-labels, from the registry); a teacher
 # without a label is shown by its name.
 METHOD_LABELS: Dict[str, str] = {}
-# (hatch, edge line style) per method; HSCOT is the solid bar, uniform the dashed one as in the paper.
-METHOD_STYLES = {"hscot": ("", "solid"), "uniform": ("///", "dashed"), "hscot-implication": ("...", "solid"),
-                 "scot-largest": ("xx", "dotted"), "scot-random": ("\\\\\\", "dashdot")}
-EXTRA_HATCHES = ["++", "oo", "--", "||", "**"]
 # The modalities' labels: the modality table's (hscot/plots/modalities.py), or passed by --modality-labels; a
 # modality without one is shown by its name.
 MODALITY_LABELS: Dict[str, str] = {}
 DOMAIN_LABELS = {"gridworld": "GridWorld", "lavaworld": "LavaWorld (LavaMiniGrid)",
                  "lavaworld-open": "LavaWorld (open)"}
-METRICS = {"heldout_regret": ("fig5_heldout_regret", "Held-out regret", "Held-out regret (lower is better)"),
-           "exact_coverage": ("fig6_coverage", "Constraint coverage", "Coverage of U (higher is better)")}
-CELL_COLOURS = {"#": (0.25, 0.25, 0.25), ".": (1.0, 1.0, 1.0), "L": (0.86, 0.16, 0.12), "G": (0.15, 0.68, 0.25)}
-COLOUR_PALETTE = ["#c6dbef", "#fdd0a2", "#c7e9c0", "#dadaeb", "#fcbba1", "#d9d9d9", "#f2e394", "#b3e2cd",
-                  "#fbb4c4", "#cccc99"]
+METRICS = {"heldout_regret": ("fig5_heldout_regret", "Held-out regret", "held-out regret (lower is better)"),
+           "exact_coverage": ("fig6_coverage", "Constraint coverage", "coverage of U (higher is better)")}
+FLOORED = {"heldout_regret"}  # metrics shown on a symmetric-log axis with the display floor
+CELL_COLOURS = {"#": "#4D4D4D", ".": "#FFFFFF", "L": "#F4A582", "G": "#FFFFFF"}
+# GridWorld's cell colours 0-9 (and its terminals A-J): light tints of distinct hues, so that the questions drawn on
+# them in the modalities' full colours stay visible; the first four (the paper's) differ in hue and lightness.
+CELL_PALETTE = ["#F5C46E", "#A6D3F2", "#B5E3C8", "#D9B3D6", "#D0D0D0", "#F2EB9A", "#8FB8DA", "#EFB08F", "#EBEBEB",
+                "#C9C38E"]
+UNKNOWN_CELL = "#FF00FF"
 START_MARKERS = {">": ">", "v": "v", "<": "<", "^": "^"}
-SELECTED_COLOUR, HELDOUT_COLOUR, HIGH_COLOUR = "#ff7f0e", "#17becf", "#ffd700"
+ACTION_DELTAS = [(0, -1), (0, 1), (-1, 0), (1, 0)]  # the grid actions up, down, left, right (rows grow downwards)
 
 Summary = Dict[Tuple[str, str, str, str], Tuple[float, float, int]]
 
@@ -112,11 +112,6 @@ def setting_label(setting: str) -> str:
     return "+".join(MODALITY_LABELS.get(part, modality_table.label(part)) for part in setting.split("+"))
 
 
-def setting_colour(setting: str) -> str:
-    """The colour of a setting's bars: its last modality's colour (demo+X takes X's)."""
-    return modality_table.colour(setting.split("+")[-1])
-
-
 def methods_in_order(table: Summary) -> List[str]:
     """The teachers of summary.csv, in its order (the teacher registry's)."""
     return list(dict.fromkeys(k[2] for k in table))
@@ -130,13 +125,6 @@ def parse_labels(text: str) -> Dict[str, str]:
         if sep and name:
             labels[name] = label
     return labels
-
-
-def method_style(method: str) -> Tuple[str, str]:
-    """(hatch, edge line style) of a teacher's bars."""
-    if method in METHOD_STYLES:
-        return METHOD_STYLES[method]
-    return EXTRA_HATCHES[sum(map(ord, method)) % len(EXTRA_HATCHES)], "solid"
 
 
 def expected_settings() -> Tuple[List[str], List[str]]:
@@ -163,11 +151,14 @@ def panel_settings(table: Summary, domain: str, metric: str) -> Tuple[List[str],
 
 
 def draw_panel(ax: Any, table: Summary, domain: str, metric: str, settings: List[str],
-               methods: List[str]) -> Tuple[List[int], List[float]]:
-    """Grouped bars (settings on x, one bar per method) with SE error bars; returns seed counts and bar tops."""
-    width = 0.8 / max(1, len(methods))
+               methods: List[str]) -> Tuple[List[int], List[float], List[Any]]:
+    """Grouped bars (settings on x, one bar per method in its colour and hatch) with standard-error bars and value
+    labels; returns the seed counts, the bar tops (mean + SE) and the labels."""
+    slot = 0.84 / max(1, len(methods))
+    floor = style.REGRET_FLOOR if metric in FLOORED else None
     counts: List[int] = []
     tops: List[float] = []
+    labels: List[Any] = []
     for i, setting in enumerate(settings):
         for j, method in enumerate(methods):
             value = table.get((domain, setting, method, metric))
@@ -175,84 +166,96 @@ def draw_panel(ax: Any, table: Summary, domain: str, metric: str, settings: List
                 warn(f"{metric} {domain}/{setting}/{method}: " + ("absent" if value is None else "NaN mean"))
                 continue
             mean, se, n = value
-            hatch, line = method_style(method)
-            solid = method == "hscot"
-            x = i + (j - (len(methods) - 1) / 2) * width
-            ax.bar(x, mean, width * 0.92, color=setting_colour(setting), alpha=1.0 if solid else 0.45,
-                   edgecolor="black", linewidth=1.0, linestyle=line, hatch=hatch, zorder=2)
+            look = style.method_style(method)
+            x = i + (j - (len(methods) - 1) / 2) * slot
+            bar = ax.bar(x, max(mean, 0.0), slot * 0.9, color=look.colour, hatch=look.hatch, edgecolor="black",
+                         linewidth=0.5, zorder=2)
+            style.names(bar.patches[0], method_label(method))
             top = mean
             if not math.isnan(se) and se > 0:
-                ax.errorbar(x, mean, yerr=se, color="black", capsize=3, linewidth=1.0, zorder=3)
+                ax.errorbar(x, mean, yerr=se, color="black", capsize=1.5, linewidth=0.7, capthick=0.7, zorder=3)
                 top = mean + se
-            ax.annotate(f"{mean:.3g}", (x, top), xytext=(0, 2), textcoords="offset points", ha="center",
-                        va="bottom", fontsize=7, rotation=90 if len(methods) > 2 else 0)
+            label = ax.annotate(style.format_value(mean, se, floor), (x, max(top, 0.0)), xytext=(0, 1.5),
+                                textcoords="offset points", ha="center", va="bottom", rotation=90,
+                                fontsize=5.5, zorder=4)
+            labels.append(style.value_label(label))
             counts.append(n)
             tops.append(top)
     ax.set_xticks(range(len(settings)))
-    ax.set_xticklabels([setting_label(s) for s in settings])
-    ax.set_xlim(-0.6, len(settings) - 0.4)
-    ax.grid(axis="y", linestyle=":", alpha=0.6, zorder=0)
-    return counts, tops
+    ax.set_xticklabels([setting_label(s).replace("+", "\n+") for s in settings])
+    ax.set_xlim(-0.55, len(settings) - 0.45)
+    ax.grid(axis="y", zorder=0)
+    ax.tick_params(axis="x", length=0)
+    return counts, tops, labels
+
+
+def method_label(method: str) -> str:
+    return METHOD_LABELS.get(method, method)
 
 
 def method_handles(methods: List[str]) -> List[Any]:
-    """Legend patches showing each method's bar style (in grey: colour encodes the setting)."""
-    handles = []
-    for method in methods:
-        hatch, line = method_style(method)
-        handles.append(Patch(facecolor="0.45" if method == "hscot" else "0.85", edgecolor="black",
-                             linestyle=line, hatch=hatch, label=METHOD_LABELS.get(method, method)))
-    return handles
+    """Legend patches: each method's colour and hatch, as its bars."""
+    return [Patch(facecolor=style.method_style(m).colour, hatch=style.method_style(m).hatch, edgecolor="black",
+                  linewidth=0.5, label=method_label(m)) for m in methods]
 
 
-def bar_figure(table: Summary, domain: str, metric: str, out_dir: str) -> List[str]:
-    """Fig. 5 or Fig. 6 of one domain (single and mixed panels); returns the written files."""
+def bar_figure(table: Summary, domain: str, metric: str, out_dir: Optional[str]) -> Any:
+    """Fig. 5 or Fig. 6 of one domain (single and mixed panels, methods as colours); written to OUT_DIR (returns
+    the paths) or, with out_dir None, returned as the figure."""
     stem, title, ylabel = METRICS[metric]
     single, mixed = panel_settings(table, domain, metric)
-    panels = [(name, s) for name, s in (("Single modality", single), ("Demonstration + another modality", mixed)) if s]
+    panels = [(name, s) for name, s in (("Single modality", single), ("Demonstration + another", mixed)) if s]
     if not panels:
         warn(f"{stem}_{domain}: no {metric} rows")
-        return []
+        return [] if out_dir is not None else None
     in_domain = {k[2] for k in table if k[0] == domain and k[3] == metric}
     for method in methods_in_order(table):
         if method not in in_domain:
             warn(f"{metric} {domain}: method {method} absent")
     methods = [m for m in methods_in_order(table) if m in in_domain]
-    widths = [max(3, len(s)) for _, s in panels]
-    fig, axes = plt.subplots(1, len(panels), figsize=(1.6 + 1.35 * sum(widths), 4.0), squeeze=False,
-                             gridspec_kw={"width_ratios": widths})
-    counts: List[int] = []
-    for ax, (name, settings) in zip(axes[0], panels):
-        drawn, tops = draw_panel(ax, table, domain, metric, settings, methods)
-        counts += drawn
-        ax.set_title(name, fontsize=11)
-        ax.set_ylabel(ylabel)
-        ax.set_xlabel("feedback setting")
-        top = max(tops, default=0.0)
-        ax.set_ylim(0.0, max(1.0, top) * 1.15 if metric == "exact_coverage" else max(top, 1e-3) * 1.18)
-    seeds = sorted(set(counts))
-    seed_text = (f"{seeds[0]}" if len(seeds) == 1 else f"{seeds[0]}–{seeds[-1]}") if seeds else "0"
-    plural = "" if seed_text == "1" else "s"
-    fig.suptitle(f"{title}: {DOMAIN_LABELS.get(domain, domain)} (mean ± SE over {seed_text} seed{plural})",
-                 fontsize=12)
-    fig.legend(handles=method_handles(methods), loc="lower center", ncol=min(5, len(methods)), frameon=False,
-               bbox_to_anchor=(0.5, -0.01))
-    fig.tight_layout(rect=(0, 0.08, 1, 0.95))
-    return save(fig, out_dir, f"{stem}_{safe(domain)}")
+    floor = style.REGRET_FLOOR if metric in FLOORED else None
+    with style.rc():
+        fig, axes = style.figure(style.DOUBLE_COLUMN, 2.5, nrows=1, ncols=len(panels), squeeze=False,
+                                 gridspec_kw={"width_ratios": [max(2, len(s)) for _, s in panels], "wspace": 0.12})
+        style.set_display(fig, floor)
+        counts: List[int] = []
+        drawn = []
+        tops = [t for _, settings in panels for t in
+                [v[0] + (v[1] if not math.isnan(v[1]) else 0) for (d, s, m, k), v in table.items()
+                 if d == domain and k == metric and s in settings and not math.isnan(v[0])]]
+        for column, (name, settings) in enumerate(panels):
+            ax = axes[0][column]
+            seeds, _, labels = draw_panel(ax, table, domain, metric, settings, methods)
+            counts += seeds
+            drawn.append((ax, labels))
+            ax.set_title(name)
+            if floor is not None:
+                style.symlog_axis(ax, max(tops, default=1.0), floor)
+            else:
+                ax.set_ylim(0.0, 1.0)
+            if column == 0:
+                ax.set_ylabel(ylabel)
+            else:
+                ax.sharey(axes[0][0])
+                ax.tick_params(labelleft=False)
+        fig.canvas.draw()
+        for ax, labels in drawn:
+            style.lift_labels(ax, labels)
+        for ax, _ in drawn[1:]:
+            ax.set_ylim(drawn[0][0].get_ylim())
+        seeds = sorted(set(counts))
+        seed_text = (f"{seeds[0]}" if len(seeds) == 1 else f"{seeds[0]}–{seeds[-1]}") if seeds else "0"
+        fig.suptitle(f"{DOMAIN_LABELS.get(domain, domain)}: {title.lower()}, mean ± SE over {seed_text} "
+                     f"seed{'' if seed_text == '1' else 's'}", y=1.02)
+        style.legend_below(fig, method_handles(methods))
+        if out_dir is None:
+            return fig
+        return style.save(fig, out_dir, f"{stem}_{safe(domain)}")
 
 
 def safe(name: str) -> str:
     """A file-name-safe version of a domain or cell name."""
     return re.sub(r"[^A-Za-z0-9._+-]", "_", name)
-
-
-def save(fig: Any, out_dir: str, stem: str) -> List[str]:
-    """Write the figure as PNG and deterministic SVG; returns both paths."""
-    paths = [os.path.join(out_dir, stem + ".png"), os.path.join(out_dir, stem + ".svg")]
-    save_figure(fig, paths[0], dpi=150, bbox_inches="tight", metadata={"Software": None})
-    save_figure(fig, paths[1], bbox_inches="tight", metadata={"Date": None, "Creator": None})
-    plt.close(fig)
-    return paths
 
 
 def seed_files(cell_dir: str) -> Dict[int, str]:
@@ -270,32 +273,57 @@ def is_coloured(layout: str) -> bool:
     return any(ch.isdigit() for ch in layout)
 
 
-def layout_image(layout: str) -> Tuple[Any, List[Tuple[int, int, str]]]:
-    """An RGB array of an ASCII layout and the (x, y, marker) list of goals, terminals and starts to overdraw."""
+def layout_rows(layout: str) -> List[str]:
     rows = [r.rstrip(" ") for r in layout.rstrip("\n ").split("\n")]
     width = max((len(r) for r in rows), default=0)
-    image = np.ones((len(rows), width, 3))
+    return [r.ljust(width, ".") for r in rows]
+
+
+def layout_image(layout: str) -> Tuple[Any, List[Tuple[int, int, str]]]:
+    """An RGB array of an ASCII layout and the (x, y, marker) list of goals, terminals and starts to overdraw."""
+    rows = layout_rows(layout)
+    image = np.ones((len(rows), len(rows[0]) if rows else 0, 3))
     marks: List[Tuple[int, int, str]] = []
     coloured = is_coloured(layout)
     for y, row in enumerate(rows):
-        for x, ch in enumerate(row.ljust(width, ".")):
-            if coloured and "A" <= ch <= "J":
-                colour: Any = matplotlib.colors.to_rgb(COLOUR_PALETTE[ord(ch) - ord("A")])
+        for x, ch in enumerate(row):
+            if "A" <= ch <= "J" and (coloured or ch != "G"):
+                colour: Any = CELL_PALETTE[ord(ch) - ord("A")]
                 marks.append((x, y, "*"))
             elif ch in CELL_COLOURS:
                 colour = CELL_COLOURS[ch]
+                if ch == "G":
+                    marks.append((x, y, "*"))
             elif ch.isdigit():
-                colour = matplotlib.colors.to_rgb(COLOUR_PALETTE[int(ch)])
-            elif "A" <= ch <= "J":
-                colour = matplotlib.colors.to_rgb(COLOUR_PALETTE[ord(ch) - ord("A")])
-                marks.append((x, y, "*"))
+                colour = CELL_PALETTE[int(ch)]
             elif ch in START_MARKERS:
                 colour = CELL_COLOURS["."]
                 marks.append((x, y, START_MARKERS[ch]))
             else:
-                colour = (0.8, 0.0, 0.8)  # unknown character: magenta, so that it shows
-            image[y, x] = colour
+                colour = UNKNOWN_CELL  # an unknown character shows
+            image[y, x] = matplotlib.colors.to_rgb(colour)
     return image, marks
+
+
+def state_cells(layout: str, member: Optional[Dict[str, Any]]) -> List[Tuple[int, int]]:
+    """The (x, y) cell of every state: the member's labels when its MDP JSON has them, else the layout's non-wall
+    cells in row-major order (the built-in grid families' numbering, docs/environments/)."""
+    labels = (member or {}).get("labels")
+    if isinstance(labels, list) and labels:
+        return [(int(l[0]), int(l[1])) for l in labels]
+    return [(x, y) for y, row in enumerate(layout_rows(layout)) for x, ch in enumerate(row) if ch != "#"]
+
+
+def member_names(data: Dict[str, Any]) -> Dict[int, str]:
+    """{index: name} of the members of a family read from files (each file's name, without its folder and .json),
+    or built in Python (the MDP's name); {} for a built-in family (its members are numbered)."""
+    environment = (data.get("config") or {}).get("environment") or {}
+    files = environment.get("files") or []
+    members = environment.get("members") or []
+    if environment.get("kind") == "files" and files and len(files) == len(members):
+        names = [os.path.basename(str(f.get("source", ""))) for f in files]
+        return {k: re.sub(r"\.json$", "", n) for k, n in enumerate(names) if n}
+    return {k: str(m["name"]) for k, m in enumerate(members) if isinstance(m, dict) and m.get("name")}
 
 
 def regret_by_environment(run: Dict[str, Any]) -> Dict[int, float]:
@@ -308,98 +336,174 @@ def regret_by_environment(run: Dict[str, Any]) -> Dict[int, float]:
     return out
 
 
-def draw_map_panel(ax: Any, index: int, layout: str, regret: float, selected: bool, heldout: bool,
-                   high: bool, origin: Tuple[float, float]) -> None:
-    """One environment of a teaching map, drawn at `origin` (x, y of its top-left cell) on the shared axes: the
-    layout, its cell grid, its border and its title."""
+def question_paths(atom: Dict[str, Any], trajectories: List[Dict[str, Any]]) -> List[Tuple[str, List[int], Any]]:
+    """What a teaching map draws of one chosen question: (part, states, extra) with part "path" (its trajectory, or
+    the preferred or corrected one), "other" (the rejected or the robot's own trajectory) or "action" (a
+    demonstration: states with their actions as extra); an E-stop's path ends where it halts."""
+    payload = atom.get("payload") or {}
+    stored = [trajectories[i] for i in atom.get("trajectory_ids") or [] if 0 <= i < len(trajectories)]
+    by_pool = {t.get("pool_index"): t.get("states") or [] for t in stored}
+    modality = atom.get("modality")
+    if modality == "demonstration":
+        return [("action", list(payload.get("states") or []), list(payload.get("actions") or []))]
+    if modality == "comparison" and "preferred" in payload:
+        return [("path", by_pool.get(payload["preferred"], []), None), ("other", by_pool.get(payload["other"], []), None)]
+    if modality == "estop":
+        states = by_pool.get(payload.get("rollout"), [])
+        halt = payload.get("halt_time")
+        return [("path", states[:halt + 1] if isinstance(halt, int) else states, "stop")]
+    if modality == "correction":
+        corrected = (payload.get("corrected") or {}).get("states") or []
+        return [("path", corrected, None), ("other", by_pool.get(payload.get("rollout"), []), None)]
+    return [("path", t.get("states") or [], None) for t in stored]
+
+
+PART_NAMES = {("comparison", "path"): "preferred", ("comparison", "other"): "rejected",
+              ("correction", "path"): "corrected", ("correction", "other"): "the robot's rollout",
+              ("estop", "path"): "rollout until the stop (×)", ("demonstration", "action"): "state and action"}
+
+
+def entry_name(modality: str, part: str) -> str:
+    label = MODALITY_LABELS.get(modality, modality_table.label(modality))
+    return f"{label}: {PART_NAMES.get((modality, part), 'trajectory')}"
+
+
+def modality_colour(modality: str) -> str:
+    return style.modality_style(modality_table.order_key(modality) if modality in modality_table.names() else
+                                -1).colour
+
+
+def draw_questions(ax: Any, atoms: List[Dict[str, Any]], trajectories: List[Dict[str, Any]],
+                   cells: List[Tuple[int, int]], origin: Tuple[float, float]) -> List[Tuple[str, str, Any]]:
+    """The chosen questions of one environment on its panel; returns the (entry, colour, line style) drawn."""
+    x0, y0 = origin
+    drawn = []
+    halo = [patheffects.Stroke(linewidth=2.2, foreground="white"), patheffects.Normal()]
+    for k, atom in enumerate(atoms):
+        modality = str(atom.get("modality", ""))
+        colour = modality_colour(modality)
+        shift = ((k % 5) - 2) * 0.09  # paths of one panel side by side
+        for part, states, extra in question_paths(atom, trajectories):
+            if not states or max(states) >= len(cells):
+                continue
+            name = entry_name(modality, part)
+            xs = [x0 + cells[s][0] + shift for s in states]
+            ys = [y0 + cells[s][1] + shift for s in states]
+            if part == "action":
+                for x, y, action in zip(xs, ys, extra):
+                    dx, dy = ACTION_DELTAS[action] if 0 <= action < len(ACTION_DELTAS) else (0, 0)
+                    style.names(ax.plot([x, x + 0.42 * dx], [y, y + 0.42 * dy], color=colour, linewidth=1.4,
+                                        marker="o", markevery=[0], markersize=2.6, path_effects=halo,
+                                        solid_capstyle="round", zorder=5)[0], name)
+                drawn.append((name, colour, "solid", "o"))
+                continue
+            line = "solid" if part == "path" else (0, (2, 1.2))
+            style.names(ax.plot(xs, ys, color=colour, linewidth=0.9, linestyle=line, marker="o", markevery=[0],
+                                markersize=2.4, path_effects=halo, zorder=4 if part == "other" else 5)[0], name)
+            drawn.append((name, colour, line, "o"))
+            if extra == "stop":
+                style.names(ax.plot(xs[-1], ys[-1], marker="X", color=colour, markersize=4.5, markeredgecolor="white",
+                                    markeredgewidth=0.5, linestyle="none", zorder=6)[0], "E-stop halts here")
+                drawn.append(("E-stop halts here", colour, "None", "X"))
+    return drawn
+
+
+def draw_map_panel(ax: Any, title: str, layout: str, origin: Tuple[float, float]) -> Tuple[int, int]:
+    """One environment of a teaching map at `origin` (its top-left cell) on the shared axes: the cells, their grid,
+    the goal and start marks and the title; returns its (height, width) in cells."""
     image, marks = layout_image(layout)
     h, w = image.shape[:2]
     x0, y0 = origin
-    ax.imshow(image, interpolation="nearest", extent=(x0 - 0.5, x0 + w - 0.5, y0 + h - 0.5, y0 - 0.5))
+    ax.imshow(image, interpolation="nearest", extent=(x0 - 0.5, x0 + w - 0.5, y0 + h - 0.5, y0 - 0.5), zorder=1)
     for x, y, marker in marks:
-        ax.plot(x0 + x, y0 + y, marker=marker, color="black", markersize=4, linestyle="none")
+        style.names(ax.plot(x0 + x, y0 + y, marker=marker, color="black", markersize=3.5, linestyle="none",
+                            zorder=3)[0], "goal" if marker == "*" else "start")
     grid = [[(x0 - 0.5 + i, y0 - 0.5), (x0 - 0.5 + i, y0 + h - 0.5)] for i in range(1, w)]
     grid += [[(x0 - 0.5, y0 - 0.5 + j), (x0 + w - 0.5, y0 - 0.5 + j)] for j in range(1, h)]
-    ax.add_collection(LineCollection(grid, colors="0.7", linewidths=0.3))
-    colour, style = ("0.5", "solid")
-    if selected:
-        colour = SELECTED_COLOUR
-    elif heldout:
-        colour, style = HELDOUT_COLOUR, "dashed"
-    elif high:
-        colour = HIGH_COLOUR
-    ax.add_patch(Rectangle((x0 - 0.5, y0 - 0.5), w, h, fill=False, edgecolor=colour, linestyle=style,
-                           linewidth=3.0 if colour != "0.5" else 0.8))
-    text = "n/a" if math.isnan(regret) else f"{regret:.3f}"
-    ax.text(x0 + (w - 1) / 2, y0 - 0.9, f"{index}{' H' if heldout else ''}  r={text}", fontsize=7, ha="center",
-            va="bottom", color="black" if not heldout else "#0b7c8a")
+    ax.add_collection(LineCollection(grid, colors="0.75", linewidths=0.3, zorder=2))
+    ax.add_patch(Rectangle((x0 - 0.5, y0 - 0.5), w, h, fill=False, edgecolor="0.3", linewidth=0.6, zorder=2))
+    ax.text(x0 + (w - 1) / 2, y0 - 0.75, title, fontsize=6, ha="center", va="bottom", parse_math=False)
+    return h, w
 
 
-def map_legend(layouts: List[str], high_regret: float) -> List[Any]:
-    """Legend entries: the three border kinds, then the cell kinds that occur in the layouts."""
+def cell_entries(layouts: List[str]) -> List[Any]:
+    """Legend entries of the cell kinds and colours that occur in the layouts."""
     chars = set("".join(layouts))
-    plain = set("".join(layout for layout in layouts if not is_coloured(layout)))
-    terminals = {ch for layout in layouts if is_coloured(layout) for ch in layout if "A" <= ch <= "J"}
-    handles = [Patch(facecolor="white", edgecolor=SELECTED_COLOUR, linewidth=2.5, label="selected by HSCOT"),
-               Patch(facecolor="white", edgecolor=HELDOUT_COLOUR, linewidth=2.5, linestyle="dashed",
-                     label="held out (H)"),
-               Patch(facecolor="white", edgecolor=HIGH_COLOUR, linewidth=2.5,
-                     label=f"training, regret > {high_regret:g}")]
-    for ch, label in (("L", "lava"), ("G", "goal"), ("#", "wall")):
-        if ch in (plain if ch == "G" else chars):
-            handles.append(Patch(facecolor=CELL_COLOURS[ch], edgecolor="0.6", label=label))
+    coloured = any(is_coloured(layout) for layout in layouts)
+    handles = [Patch(facecolor=CELL_COLOURS[ch], edgecolor="0.6", linewidth=0.5, label=label)
+               for ch, label in (("L", "lava"), ("#", "wall")) if ch in chars]
     for k in range(10):
-        if str(k) in chars or chr(ord("A") + k) in terminals:
-            handles.append(Patch(facecolor=COLOUR_PALETTE[k], edgecolor="0.6", label=f"colour {k}"))
-    if terminals:
-        handles.append(Line2D([], [], marker="*", color="black", linestyle="none", label="terminal"))
-    if chars & set(START_MARKERS):
-        handles.append(Line2D([], [], marker=">", color="black", linestyle="none", label="start"))
+        if str(k) in chars or (coloured and chr(ord("A") + k) in chars):
+            handles.append(Patch(facecolor=CELL_PALETTE[k], edgecolor="0.6", linewidth=0.5, label=f"colour {k}"))
+    handles.append(Line2D([], [], marker="*", color="black", linestyle="none", markersize=3.5, label="goal"))
+    starts = [ch for layout in layouts for ch in layout if ch in START_MARKERS]
+    if starts:
+        handles.append(Line2D([], [], marker=START_MARKERS[starts[0]], color="black", linestyle="none",
+                              markersize=3.5, label="start"))
     return handles
 
 
-def map_figure(data: Dict[str, Any], seed: int, out_dir: str, high_regret: float) -> List[str]:
-    """The teaching map of one cell and seed; returns the written files."""
+def map_figure(data: Dict[str, Any], seed: int, out_dir: Optional[str], high_regret: float = 0.1) -> Any:
+    """The teaching map of one cell and seed: every environment HSCOT chose, with the questions it asks there
+    (paths and marked cells, coloured by modality), named by file for a family read from files. Written to OUT_DIR
+    (returns the paths) or, with out_dir None, returned as the figure."""
+    del high_regret  # the map shows the chosen environments only; regrets are in their titles
     cell = str(data.get("cell", "?"))
     layouts = data.get("layouts") or []
+    nothing = [] if out_dir is not None else None
     if not layouts or not any(layouts):
         warn(f"maps {cell} seed {seed}: no grid layouts")
-        return []
+        return nothing
     run = ((data.get("methods") or {}).get("hscot") or {}).get("result")
     if not isinstance(run, dict):
         warn(f"maps {cell} seed {seed}: no hscot result")
-        return []
+        return nothing
+    atoms = [a for a in run.get("atoms") or [] if isinstance(a, dict)]
+    chosen = [int(e) for e in run.get("selected_environments") or run.get("environments_used") or []]
+    chosen = [k for k in dict.fromkeys(chosen) if 0 <= k < len(layouts) and layouts[k]]
+    if not chosen:
+        warn(f"maps {cell} seed {seed}: HSCOT chose no environment with a layout")
+        return nothing
     regrets = regret_by_environment(run)
-    used = {int(e) for e in run.get("environments_used") or []}
-    heldout = {int(e) for e in data.get("heldout_environments") or []}
-    # All panels on one axes (one image per layout at its own offset): 50 separate axes cost ten times more to draw.
-    count = len(layouts)
-    ncols = min(10, count)
-    nrows = math.ceil(count / ncols)
-    shapes = [layout_image(layout)[0].shape[:2] if layout else (0, 0) for layout in layouts]
-    cell_h = max(hh for hh, _ in shapes) + 2.2  # room for the title
-    cell_w = max(ww for _, ww in shapes) + 1.0
-    fig, ax = plt.subplots(figsize=(1.45 * ncols, 1.6 * nrows + 0.9))
-    for k in range(count):
-        if not layouts[k]:
-            continue
-        r = regrets.get(k, math.nan)
-        high = k not in heldout and not math.isnan(r) and r > high_regret
-        draw_map_panel(ax, k, layouts[k], r, k in used, k in heldout, high,
-                       ((k % ncols) * cell_w, (k // ncols) * cell_h + 1.5))
-    ax.set_xlim(-1.0, ncols * cell_w - 0.5)
-    ax.set_ylim(nrows * cell_h + 0.5, -0.5)
-    ax.set_aspect("equal")
-    ax.axis("off")
-    values = [v for v in regrets.values() if not math.isnan(v)]
-    mean = f"{sum(values) / len(values):.3f}" if values else "n/a"
-    family = (data.get("config") or {}).get("family", "")
-    fig.suptitle(f"HSCOT teaching map: {cell} ({family}), seed {seed}: {len(used)} environments used, "
-                 f"mean regret over all environments = {mean}", fontsize=11)
-    handles = map_legend(layouts, high_regret)
-    fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 9), frameon=False, fontsize=9)
-    fig.subplots_adjust(left=0.01, right=0.99, bottom=0.07, top=0.93)
-    return save(fig, out_dir, f"maps_{safe(cell)}_seed{seed}")
+    names = member_names(data)
+    members = ((data.get("config") or {}).get("environment") or {}).get("members") or []
+    trajectories = data.get("trajectories") or []
+    shapes = [layout_image(layouts[k])[0].shape[:2] for k in chosen]
+    ncols = min(5, len(chosen))
+    nrows = math.ceil(len(chosen) / ncols)
+    cell_h = max(h for h, _ in shapes) + 2.0  # room for the title
+    cell_w = max(w for _, w in shapes) + 1.0
+    width = style.DOUBLE_COLUMN if ncols > 2 else style.SINGLE_COLUMN
+    with style.rc():
+        fig, ax = style.figure(width, width / (ncols * cell_w) * nrows * cell_h + 0.5, nrows=1, ncols=1)
+        style.set_display(fig, style.REGRET_FLOOR)
+        drawn: Dict[str, Tuple[str, Any, str]] = {}
+        for position, k in enumerate(chosen):
+            origin = ((position % ncols) * cell_w, (position // ncols) * cell_h + 1.4)
+            regret = style.format_value(regrets.get(k, math.nan))
+            draw_map_panel(ax, f"{names.get(k, f'member {k}')}\nregret {regret}", layouts[k], origin)
+            member = members[k] if k < len(members) and isinstance(members[k], dict) else None
+            here = [a for a in atoms if a.get("environment") == k]
+            for name, colour, line, marker in draw_questions(ax, here, trajectories, state_cells(layouts[k], member),
+                                                              origin):
+                drawn.setdefault(name, (colour, line, marker))
+        ax.set_xlim(-1.0, ncols * cell_w - 0.5)
+        ax.set_ylim(nrows * cell_h + 0.3, -0.2)
+        ax.set_aspect("equal")
+        ax.axis("off")
+        heldout = (run.get("heldout") or {}).get("mean_regret")
+        family = (data.get("config") or {}).get("family", "")
+        fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=1.0 - 0.3 / fig.get_figheight())
+        fig.suptitle(f"HSCOT's questions: {cell} ({family}), seed {seed}; {len(atoms)} questions in {len(chosen)} of "
+                     f"{len(layouts)} environments, mean held-out regret {style.format_value(to_float(heldout))}",
+                     fontsize=7.5)
+        handles = [Line2D([], [], color=c, linestyle=line, marker=m, markersize=3 if m == "o" else 4.5,
+                          linewidth=1.1, label=name) for name, (c, line, m) in sorted(drawn.items())]
+        fig.canvas.draw()
+        style.legend_below(fig, handles + cell_entries([layouts[k] for k in chosen]), columns=4)
+        if out_dir is None:
+            return fig
+        return style.save(fig, out_dir, f"maps_{safe(cell)}_seed{seed}")
 
 
 def load_json(path: str) -> Optional[Dict[str, Any]]:
@@ -502,7 +606,6 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     MODALITY_LABELS.update(parse_labels(args.modality_labels))
     out_dir = args.out or os.path.join(args.results, "figures")
     os.makedirs(out_dir, exist_ok=True)
-    plt.rcParams.update({"svg.hashsalt": "hscot-report", "font.size": 10})
     table = read_summary(os.path.join(args.results, "summary.csv"))
     jobs: List[Tuple[Any, tuple]] = []
     for domain in sorted({k[0] for k in table}):

@@ -23,24 +23,22 @@ import math
 import os
 import re
 import sys
-from typing import Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 from hscot.plots import modalities as modality_table
-from hscot.plots.output import save_figure, stop_on_signals
+from hscot.plots import style
+from hscot.plots.output import stop_on_signals
 
 try:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
 
     MPL_ERROR: Optional[str] = None
 except Exception as error:  # pragma: no cover - depends on the machine
     MPL_ERROR = f"{type(error).__name__}: {error}"
 
 SETTING = re.compile(r"^(?P<modalities>[a-z+]+)(?: @(?P<teacher>\S+))?(?: / (?P<learner>\S+))?$")
-LEARNER_COLOURS = {"max-margin": "tab:blue", "soft-margin": "tab:orange", "bayesian": "tab:green"}
-METHOD_STYLES = {"hscot": "solid", "hscot-kfold": "dashed", "uniform": "dotted", "uniform-kfold": "dashdot"}
+METHOD_ORDER = ["hscot", "hscot-kfold", "uniform", "uniform-kfold"]
+LEARNER_ORDER = ["max-margin", "soft-margin", "bayesian"]
 METHOD_LABELS = {"hscot": "HSCOT", "hscot-kfold": "HSCOT k-fold", "uniform": "Uniform", "uniform-kfold": "Uniform (k-fold size)"}
 
 Key = Tuple[str, str, str, str, str]  # domain, modality, teacher, learner, method
@@ -98,56 +96,130 @@ def axes_values(summary, domain: str) -> Tuple[List[str], List[str], List[str], 
     teachers = sorted({key[2] for key in keys}, key=noise_order)
     modalities = modality_table.names(sorted({key[1] for key in keys}))
     modalities = [m for m in modalities if any(key[1] == m for key in keys)]
-    learners = [l for l in LEARNER_COLOURS if any(key[3] == l for key in keys)]
+    learners = [l for l in LEARNER_ORDER if any(key[3] == l for key in keys)]
     learners += sorted({key[3] for key in keys} - set(learners))
-    methods = [m for m in METHOD_STYLES if any(key[4] == m for key in keys)]
+    methods = [m for m in METHOD_ORDER if any(key[4] == m for key in keys)]
     methods += sorted({key[4] for key in keys} - set(methods))
     return teachers, modalities, learners, methods
 
 
-def draw(summary, domain: str, out: str) -> List[str]:
+def noisy_mean(summary, domain: str, modalities: List[str], teacher: str, learner: str,
+               method: str) -> Tuple[float, float]:
+    """The held-out regret at one noise level averaged over the modalities, and its standard error (the modalities'
+    errors combined); NaN when a modality lacks the cell."""
+    points = [summary.get((domain, m, teacher, learner, method), {}).get("heldout_regret") for m in modalities]
+    if not points or any(p is None or math.isnan(p[0]) for p in points):
+        return math.nan, math.nan
+    se = [p[1] if not math.isnan(p[1]) else 0.0 for p in points]
+    return sum(p[0] for p in points) / len(points), math.sqrt(sum(e * e for e in se)) / len(points)
+
+
+def curve(ax, xs: List[int], means: List[float], errors: List[float], look: style.Style, label: str) -> None:
+    """One series: its finite points joined (a missing level leaves no gap in the line), a ± SE band."""
+    kept = [(x, m, e) for x, m, e in zip(xs, means, errors) if not math.isnan(m)]
+    if not kept:
+        return
+    x, m, e = zip(*kept)
+    line, = ax.plot(x, m, color=look.colour, linestyle=look.linestyle, marker=look.marker, markersize=3.2,
+                    linewidth=1.3, label=label, zorder=3)
+    style.names(line, label)
+    ax.fill_between(x, [max(0.0, a - b) for a, b in zip(m, e)], [a + b for a, b in zip(m, e)], color=look.colour,
+                    alpha=0.15, linewidth=0, zorder=2)
+
+
+def noise_axis(ax, teachers: List[str], bottom: bool) -> None:
+    ax.set_xticks(range(len(teachers)))
+    ax.set_xticklabels([noise_label(t) for t in teachers] if bottom else [])
+    if "rational" in teachers:
+        ax.axvline(teachers.index("rational"), color="0.75", linewidth=0.6, zorder=1)
+    ax.grid(axis="y")
+
+
+def recovery_finding(summary, domain: str, teachers: List[str], modalities: List[str], learners: List[str],
+                     methods: List[str]) -> str:
+    """The learner with the lowest regret averaged over the noisy levels, for how many of the teachers."""
+    noisy = [t for t in teachers if t != "rational"]
+    best: Dict[str, int] = {}
+    for method in methods:
+        scores = {}
+        for learner in learners:
+            values = [noisy_mean(summary, domain, modalities, t, learner, method)[0] for t in noisy]
+            values = [v for v in values if not math.isnan(v)]
+            if values:
+                scores[learner] = sum(values) / len(values)
+        if scores:
+            winner = min(scores, key=scores.get)
+            best[winner] = best.get(winner, 0) + 1
+    if not best:
+        return "no noisy level"
+    winner = max(best, key=best.get)
+    return f"lowest regret under noise: {winner}, for {best[winner]} of {sum(best.values())} teachers"
+
+
+def draw_learners(summary, domain: str) -> Any:
+    """Which learner recovers: one panel per learner (a shared axis), one line per teacher in its method's colour,
+    held-out regret (mean over the modalities) against the noise level."""
     teachers, modalities, learners, methods = axes_values(summary, domain)
-    metrics = [("heldout_regret", "held-out regret"), ("heldout_epic", "held-out EPIC")]
-    figure, axes = plt.subplots(len(metrics), len(modalities), figsize=(3.4 * len(modalities), 5.6), squeeze=False)
-    xs = list(range(len(teachers)))
-    for column, modality in enumerate(modalities):
-        for row, (metric, label) in enumerate(metrics):
-            ax = axes[row][column]
-            for learner in learners:
-                for method in methods:
-                    points = [summary.get((domain, modality, t, learner, method), {}).get(metric) for t in teachers]
-                    if all(p is None for p in points):
-                        continue
-                    mean = [p[0] if p else math.nan for p in points]
-                    se = [p[1] if p and not math.isnan(p[1]) else 0.0 for p in points]
-                    colour = LEARNER_COLOURS.get(learner, "tab:gray")
-                    ax.plot(xs, mean, color=colour, linestyle=METHOD_STYLES.get(method, "solid"), linewidth=1.4,
-                            label=f"{METHOD_LABELS.get(method, method)}, {learner}")
-                    ax.fill_between(xs, [m - s for m, s in zip(mean, se)], [m + s for m, s in zip(mean, se)],
-                                    color=colour, alpha=0.08, linewidth=0)
-            ax.set_xticks(xs)
-            ax.set_xticklabels([noise_label(t) for t in teachers], fontsize=6)
-            if "rational" in teachers:
-                ax.axvline(teachers.index("rational"), color="0.7", linewidth=0.8)
-            if metric == "heldout_regret":
-                ax.set_yscale("symlog", linthresh=0.1)
-            ax.set_ylim(bottom=0.0)
-            if row == 0:
-                ax.set_title(modality)
+    means = [noisy_mean(summary, domain, modalities, t, l, m)[0] for t in teachers for l in learners for m in methods]
+    top = max([v for v in means if not math.isnan(v)] + [1.0])
+    with style.rc():
+        fig, axes = style.figure(style.DOUBLE_COLUMN, 2.3, nrows=1, ncols=len(learners), squeeze=False,
+                                 sharey=True)
+        style.set_display(fig, style.REGRET_FLOOR)
+        xs = list(range(len(teachers)))
+        for column, learner in enumerate(learners):
+            ax = axes[0][column]
+            for method in methods:
+                points = [noisy_mean(summary, domain, modalities, t, learner, method) for t in teachers]
+                curve(ax, xs, [p[0] for p in points], [p[1] for p in points], style.method_style(method),
+                      METHOD_LABELS.get(method, method))
+            noise_axis(ax, teachers, True)
+            ax.set_title(f"{learner} learner")
             if column == 0:
-                ax.set_ylabel(label)
-            ax.grid(alpha=0.3)
-    handles, labels = axes[0][0].get_legend_handles_labels()
-    figure.legend(handles, labels, loc="lower center", ncol=min(len(labels), 5), fontsize=7, frameon=False)
-    figure.suptitle(f"{domain}: teaching and learning under noisy teachers (mean ± se over seeds)", fontsize=10)
-    figure.tight_layout(rect=(0, 0.08, 1, 0.96))
-    written = []
-    for extension in ("png", "svg"):
-        path = os.path.join(out, f"robustness_{domain}.{extension}")
-        save_figure(figure, path, dpi=130)
-        written.append(path)
-    plt.close(figure)
-    return written
+                ax.set_ylabel("held-out regret\n(mean of the modalities)")
+                style.symlog_axis(ax, top)
+        fig.suptitle(f"{domain}: teachers under noise, by learner "
+                     f"({recovery_finding(summary, domain, teachers, modalities, learners, methods)})", y=1.03)
+        handles = [Line2D([], [], color=style.method_style(m).colour, linestyle=style.method_style(m).linestyle,
+                          marker=style.method_style(m).marker, markersize=3.2, linewidth=1.3,
+                          label=METHOD_LABELS.get(m, m)) for m in methods]
+        fig.canvas.draw()
+        style.legend_below(fig, handles)
+    return fig
+
+
+def draw_modalities(summary, domain: str) -> Any:
+    """Which modality degrades first: HSCOT with the max-margin learner, one line per modality."""
+    teachers, modalities, _, _ = axes_values(summary, domain)
+    with style.rc():
+        fig, ax = style.figure(style.SINGLE_COLUMN, 2.3, nrows=1, ncols=1)
+        style.set_display(fig, style.REGRET_FLOOR)
+        xs = list(range(len(teachers)))
+        top = 1.0
+        for position, modality in enumerate(modalities):
+            points = [summary.get((domain, modality, t, "max-margin", "hscot"), {}).get("heldout_regret")
+                      for t in teachers]
+            means = [p[0] if p else math.nan for p in points]
+            top = max([top] + [m for m in means if not math.isnan(m)])
+            look = style.modality_style(modality_table.order_key(modality))
+            curve(ax, xs, means, [p[1] if p and not math.isnan(p[1]) else 0.0 for p in points],
+                  style.Style(look.colour, look.marker, "solid", ""), modality_table.label(modality))
+        noise_axis(ax, teachers, True)
+        style.symlog_axis(ax, top)
+        ax.set_ylabel("held-out regret")
+        ax.set_title(f"{domain}: HSCOT, max-margin learner")
+        fig.canvas.draw()
+        handles = [Line2D([], [], color=line.get_color(), marker=line.get_marker(), markersize=3.2,
+                          label=line.get_label()) for line in ax.lines if hasattr(line, "hscot_entry")]
+        style.legend_below(fig, handles, columns=4)
+    return fig
+
+
+def draw(summary, domain: str, out: str) -> List[str]:
+    """robustness_<domain> (which learner recovers) and robustness_<domain>-modalities (which modality degrades
+    first)."""
+    written = style.save(draw_learners(summary, domain), out, f"robustness_{domain}")
+    return written + style.save(draw_modalities(summary, domain), out, f"robustness_{domain}-modalities")
 
 
 def value(summary, key: Key, metric: str) -> float:
