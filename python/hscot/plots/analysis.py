@@ -275,15 +275,15 @@ def draw_layout_sweep(data):
     ks = sorted({lay["k"] for lay in layouts})
     ax.boxplot([[lay["grid_area"] for lay in layouts if lay["k"] == k] for k in ks], labels=[str(k) for k in ks])
     authors = data.get("authors", {}).get("grid_mean")
+    ax.set_xlabel("k (grey cells)")
+    ax.set_ylabel("area (fraction of [-1,1]²)")
+    ax.set_title("gBEC area by number of grey cells (%d layouts)" % len(layouts))
     if authors:
         style.names(ax.plot(range(1, len(authors) + 1), authors, "x", color=style.VERMILLION)[0],
                     "authors' mean (their run)")
         fig.canvas.draw()
         style.legend_below(fig, [Line2D([], [], marker="x", color=style.VERMILLION, linestyle="none",
                                         label="authors' mean (their run)")])
-    ax.set_xlabel("k (grey cells)")
-    ax.set_ylabel("area (fraction of [-1,1]²)")
-    ax.set_title("gBEC area by number of grey cells (%d layouts)" % len(layouts))
     out.append(("-box", fig))
     return out
 
