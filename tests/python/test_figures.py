@@ -81,7 +81,8 @@ def result_file():
 def robustness_summary():
     out = {}
     for modality in ("demonstration", "comparison"):
-        for teacher, noise in (("boltzmann:1", 1.0), ("rational", 0.0), ("mistake:0.1", 2.0)):
+        for teacher, noise in [(f"boltzmann:{b}", 2 / b) for b in (0.5, 1, 2, 5, 10)] + [("rational", 0.0)] + \
+                [(f"mistake:{p}", 10 * p) for p in (0.05, 0.1, 0.2)]:
             for learner, cure in (("max-margin", 1.0), ("soft-margin", 0.8), ("bayesian", 0.4)):
                 for method, fragile in (("hscot", 30.0), ("hscot-kfold", 12.0), ("uniform", 6.0)):
                     mean = fragile * noise * cure if noise else 1e-12

@@ -10,6 +10,7 @@ import pytest
 
 import hscot
 from hscot.plots import modalities as modality_table
+from hscot.plots import style
 
 
 def test_the_listing_is_the_tables():
@@ -31,7 +32,7 @@ def test_figures_read_the_listing_from_the_environment(monkeypatch):
     assert modality_table.names(["extra"]) == [m["name"] for m in hscot.modalities()] + ["extra"]
     assert modality_table.label("estop") == "E-stop"
     assert modality_table.paper_names() == ["demonstration", "comparison", "estop", "correction"]
-    assert modality_table.colour("demonstration") == "tab:blue" and modality_table.colour("nothing") == "tab:gray"
+    assert modality_table.colour("demonstration") == style.BLUE and modality_table.colour("nothing") == style.GREY
     monkeypatch.setenv(modality_table.ENVIRONMENT_VARIABLE, "{not json")
     assert modality_table.listing() == []
 

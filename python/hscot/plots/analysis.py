@@ -34,10 +34,6 @@ def save(fig, directory, name):
     return style.save(fig, directory, name)[0]
 
 
-def modality_look(name):
-    return style.modality_style(modality_table.order_key(name) if name in modality_table.names() else -1)
-
-
 def feasible_arc(rows, samples=1441):
     """The feasible directions of a 2-D cone as a polygon (origin + arc), or None when empty."""
     rows = np.asarray(rows, dtype=float).reshape(-1, 2)
@@ -168,7 +164,7 @@ def draw_budget_sweep(data):
         cells = [c for c in data["cells"] if c["modality"] == m]
         mean = np.array([c["mean"] for c in cells])
         std = np.array([c["std"] for c in cells])
-        look = modality_look(m)
+        look = modality_table.look(m)
         label = modality_table.label(m)
         style.names(ax.plot(budgets, mean, "-", marker=look.marker, color=look.colour, ms=3, label=label)[0], label)
         ax.fill_between(budgets, np.maximum(mean - std, 0), mean + std, color=look.colour, alpha=0.15, lw=0)
@@ -289,10 +285,11 @@ def draw_layout_sweep(data):
 
 
 def spans(count, d):
-    """How many environments a family needs to span R^d, as words."""
+    """How many environments a family needs to span R^d, in a few words."""
+    power = "R" + str(d).translate(style.SUPERSCRIPTS)
     if count is None:
-        return "never spans R^%d" % d
-    return "spans R^%d with %d environment%s" % (d, count, "" if count == 1 else "s")
+        return "never spans " + power
+    return "spans %s with %d env%s" % (power, count, "" if count == 1 else "s")
 
 
 def draw_identifiability(data):
@@ -311,8 +308,9 @@ def draw_identifiability(data):
                             color=look.colour, ms=3, mfc="none" if look.marker == "o" else look.colour, mew=0.8)
             style.names(line, label)
         style.names(ax.axhline(f["d"], color=style.GREY, lw=0.8, ls="--", zorder=0), "d (full rank)")
-        ax.set_title("%s (d = %d)\nV: %s; U: %s" % (f["family"], f["d"], spans(f.get("trajectory_envs_to_full"), f["d"]),
-                                                    spans(f.get("demonstration_envs_to_full"), f["d"])), fontsize=6.5)
+        ax.set_title("%s (d = %d)\nfamily of V_k: %s\nfamily of U_k: %s" % (
+            f["family"], f["d"], spans(f.get("trajectory_envs_to_full"), f["d"]),
+            spans(f.get("demonstration_envs_to_full"), f["d"])), fontsize=6.5)
         ax.set_xlabel("member k")
         ax.xaxis.set_major_locator(MaxNLocator(integer=True, nbins=6))
         ax.yaxis.set_major_locator(MaxNLocator(integer=True))

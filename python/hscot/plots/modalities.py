@@ -10,11 +10,9 @@ import json
 import os
 from typing import Dict, Iterable, List
 
+from hscot.plots import style
+
 ENVIRONMENT_VARIABLE = "HSCOT_MODALITIES"
-# By the table's position, so that a modality keeps its colour in every figure (Matplotlib's first colours, in the
-# order the paper's figures use for its four modalities).
-PALETTE = ["tab:blue", "tab:orange", "tab:red", "tab:green", "tab:purple", "tab:brown", "tab:pink", "tab:olive",
-           "tab:cyan"]
 
 
 def listing() -> List[Dict[str, object]]:
@@ -64,9 +62,12 @@ def order_key(name: str) -> int:
     return known.index(name) if name in known else len(known)
 
 
-def colour(name: str) -> str:
-    """The modality's colour: the palette at its table position (grey when unknown)."""
+def look(name: str) -> style.Style:
+    """The modality's style (hscot.plots.style): its colour and marker by its table position, so that a modality
+    keeps them in every figure (grey when unknown)."""
     known = names()
-    if name not in known:
-        return "tab:gray"
-    return PALETTE[known.index(name) % len(PALETTE)]
+    return style.modality_style(known.index(name) if name in known else -1)
+
+
+def colour(name: str) -> str:
+    return look(name).colour

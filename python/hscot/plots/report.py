@@ -368,11 +368,6 @@ def entry_name(modality: str, part: str) -> str:
     return f"{label}: {PART_NAMES.get((modality, part), 'trajectory')}"
 
 
-def modality_colour(modality: str) -> str:
-    return style.modality_style(modality_table.order_key(modality) if modality in modality_table.names() else
-                                -1).colour
-
-
 def draw_questions(ax: Any, atoms: List[Dict[str, Any]], trajectories: List[Dict[str, Any]],
                    cells: List[Tuple[int, int]], origin: Tuple[float, float]) -> List[Tuple[str, str, Any]]:
     """The chosen questions of one environment on its panel; returns the (entry, colour, line style) drawn."""
@@ -381,7 +376,7 @@ def draw_questions(ax: Any, atoms: List[Dict[str, Any]], trajectories: List[Dict
     halo = [patheffects.Stroke(linewidth=2.2, foreground="white"), patheffects.Normal()]
     for k, atom in enumerate(atoms):
         modality = str(atom.get("modality", ""))
-        colour = modality_colour(modality)
+        colour = modality_table.colour(modality)
         shift = ((k % 5) - 2) * 0.09  # paths of one panel side by side
         for part, states, extra in question_paths(atom, trajectories):
             if not states or max(states) >= len(cells):

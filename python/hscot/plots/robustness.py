@@ -62,9 +62,9 @@ def noise_order(teacher: str) -> Optional[float]:
 
 def noise_label(teacher: str) -> str:
     if teacher == "rational":
-        return "β=∞\np=0"
+        return "rational"
     kind, _, value = teacher.partition(":")
-    return f"β={value}" if kind == "boltzmann" else f"p={value}"
+    return f"β = {value}" if kind == "boltzmann" else f"p = {value}"
 
 
 def read_summary(folder: str) -> Dict[Key, Dict[str, Tuple[float, float, int]]]:
@@ -127,9 +127,11 @@ def curve(ax, xs: List[int], means: List[float], errors: List[float], look: styl
                     alpha=0.15, linewidth=0, zorder=2)
 
 
-def noise_axis(ax, teachers: List[str], bottom: bool) -> None:
+def noise_axis(ax, teachers: List[str], label: bool) -> None:
     ax.set_xticks(range(len(teachers)))
-    ax.set_xticklabels([noise_label(t) for t in teachers] if bottom else [])
+    ax.set_xticklabels([noise_label(t) for t in teachers], rotation=90)
+    if label:
+        ax.set_xlabel("teacher (Boltzmann β, mistake rate p)")
     if "rational" in teachers:
         ax.axvline(teachers.index("rational"), color="0.75", linewidth=0.6, zorder=1)
     ax.grid(axis="y")
@@ -173,7 +175,7 @@ def draw_learners(summary, domain: str) -> Any:
                 points = [noisy_mean(summary, domain, modalities, t, learner, method) for t in teachers]
                 curve(ax, xs, [p[0] for p in points], [p[1] for p in points], style.method_style(method),
                       METHOD_LABELS.get(method, method))
-            noise_axis(ax, teachers, True)
+            noise_axis(ax, teachers, column == len(learners) // 2)
             ax.set_title(f"{learner} learner")
             if column == 0:
                 ax.set_ylabel("held-out regret\n(mean of the modalities)")
@@ -201,7 +203,7 @@ def draw_modalities(summary, domain: str) -> Any:
                       for t in teachers]
             means = [p[0] if p else math.nan for p in points]
             top = max([top] + [m for m in means if not math.isnan(m)])
-            look = style.modality_style(modality_table.order_key(modality))
+            look = modality_table.look(modality)
             curve(ax, xs, means, [p[1] if p and not math.isnan(p[1]) else 0.0 for p in points],
                   style.Style(look.colour, look.marker, "solid", ""), modality_table.label(modality))
         noise_axis(ax, teachers, True)
