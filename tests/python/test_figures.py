@@ -139,10 +139,13 @@ def analysis_data():
 
 def active_data():
     curves, hscot = {}, {}
-    for strategy, rate in (("random", 0.1), ("volume-removal", 0.5), ("max-min", 0.6), ("hscot-estimate", 0.7)):
-        curves[("simulated", "comparison", strategy)] = {q: [20 * math.exp(-rate * q)] for q in range(0, 31, 3)}
-    hscot[("simulated", "comparison")] = {"c/1": (8.0, 0.0, 3.2)}
-    return curves, hscot, ["random", "volume-removal", "max-min", "hscot-estimate"], [("simulated", "comparison")]
+    panels = [(r, m) for r in ("rational", "mistake:0.1") for m in ("demonstration", "comparison", "estop",
+                                                                    "correction")]
+    for panel in panels:
+        for strategy, rate in (("random", 0.1), ("volume-removal", 0.5), ("max-min", 0.6), ("hscot-estimate", 0.7)):
+            curves[panel + (strategy,)] = {q: [20 * math.exp(-rate * q)] for q in range(0, 31, 3)}
+        hscot[panel] = {"c/1": (8.0, 0.0, 3.2)}
+    return curves, hscot, ["random", "volume-removal", "max-min", "hscot-estimate"], panels
 
 
 # --- every figure function passes -----------------------------------------------------------------------------

@@ -42,7 +42,8 @@ def figure(curves, hscot, strategies: List[str], panels: List[Tuple[str, str]]) 
     modalities = sorted({p[1] for p in panels}, key=[p[1] for p in panels].index)
     with style.rc():
         fig, axes = style.figure(min(style.DOUBLE_COLUMN, 1.9 * len(modalities) + 0.5), 1.8 * len(respondents) + 0.4,
-                                 nrows=len(respondents), ncols=len(modalities), squeeze=False, sharey=True)
+                                 nrows=len(respondents), ncols=len(modalities), squeeze=False, sharex=True,
+                                 sharey=True)
         style.set_display(fig, style.REGRET_FLOOR)
         entries: Dict[str, Any] = {}
         top = 1.0
@@ -70,7 +71,7 @@ def figure(curves, hscot, strategies: List[str], panels: List[Tuple[str, str]]) 
                         style.names(ax.plot([atoms], [value], marker=look.marker, color=look.colour, markersize=4,
                                             linestyle="none")[0], label)
                         entries[label] = (look, True)
-                ax.set_title(f"{modality}, {respondent}")
+                ax.set_title(f"{modality}\n{respondent}")
                 if i == len(respondents) - 1:
                     ax.set_xlabel("questions answered")
                 if j == 0:

@@ -208,7 +208,7 @@ def draw_heatmap(data):
         for j, m in enumerate(mods):
             p = panels[(b, m)]
             heat_panel(axes[i][j], p, n, reps, w)
-            axes[i][j].set_title("%s, B=%d (G=%s)" % (modality_table.label(m), b,
+            axes[i][j].set_title("%s, B=%d\nG = %s" % (modality_table.label(m), b,
                                                       style.format_value(p["mean_G"], floor=None)), fontsize=6)
     fig.suptitle("Feasibility probability over %d random feedback sets\n(darker = feasible more often; * = w*)" % reps)
     out = [("", fig)]

@@ -1,17 +1,18 @@
 """Figures of the experiment report (reads only the files `hscot run` and `hscot report` write).
 
-Usage: python3 -m hscot.plots.report RESULTS_DIR [--out FIGURES_DIR] [--seed S] [--high-regret R] [--jobs N]
+Usage: python3 -m hscot.plots.report RESULTS_DIR [--out FIGURES_DIR] [--seed S] [--jobs N]
 
 From RESULTS_DIR/summary.csv (columns domain,setting,method,metric,mean,std,se,n) it draws, per domain,
-  fig5_heldout_regret_<domain>.png/.svg  held-out regret, mean and standard error over seeds (paper Fig. 5);
-  fig6_coverage_<domain>.png/.svg        exact coverage of the constraint universe U (paper Fig. 6);
-each with a single-modality panel and a mixed panel (demonstration + another modality); HSCOT solid bars,
-uniform dashed and hatched, other teachers further hatches. From RESULTS_DIR/<cell>/seed_<S>.json (the smallest
-seed present, or --seed) it draws the teaching map of every cell with grid layouts whose family matches --maps
-(default lava*, as the paper's appendix) or is the user's own (read from files or built in Python):
-  maps_<cell>_seed<S>.png/.svg           every family member, HSCOT's environments outlined in orange, held-out
-                                         ones in dashed cyan with an 'H', high-regret training ones in yellow,
-                                         the per-environment HSCOT regret in each panel title.
+  fig5_heldout_regret_<domain>.png/.pdf/.svg  held-out regret, mean and standard error over seeds (paper Fig. 5),
+                                              symmetric-log axis with the display floor;
+  fig6_coverage_<domain>.png/.pdf/.svg        exact coverage of the constraint universe U (paper Fig. 6);
+each with a single-modality panel and a mixed panel (demonstration + another modality), one bar per teacher in its
+colour and hatch (hscot.plots.style). From RESULTS_DIR/<cell>/seed_<S>.json (the smallest seed present, or --seed)
+it draws the teaching map of every cell with grid layouts whose family matches --maps (default lava*, as the paper's
+appendix) or is the user's own (read from files or built in Python):
+  maps_<cell>_seed<S>.png/.pdf/.svg           the environments HSCOT chose, each with the questions it asks there
+                                              (paths and cells, coloured by modality) and its regret, members of a
+                                              family read from files named by their file.
 The figures are drawn --jobs at a time (default: one per core). Written files are listed on stdout, one per line; every skipped item gets one line on stderr. Exit status 0,
 2 when RESULTS_DIR is not a directory, 3 when matplotlib cannot be imported.
 """
@@ -438,11 +439,10 @@ def cell_entries(layouts: List[str]) -> List[Any]:
     return handles
 
 
-def map_figure(data: Dict[str, Any], seed: int, out_dir: Optional[str], high_regret: float = 0.1) -> Any:
+def map_figure(data: Dict[str, Any], seed: int, out_dir: Optional[str]) -> Any:
     """The teaching map of one cell and seed: every environment HSCOT chose, with the questions it asks there
     (paths and marked cells, coloured by modality), named by file for a family read from files. Written to OUT_DIR
     (returns the paths) or, with out_dir None, returned as the figure."""
-    del high_regret  # the map shows the chosen environments only; regrets are in their titles
     cell = str(data.get("cell", "?"))
     layouts = data.get("layouts") or []
     nothing = [] if out_dir is not None else None
@@ -547,10 +547,10 @@ def teaching_maps(results: str, out_dir: str, seed: Optional[int], families: str
     return maps
 
 
-def draw_map(path: str, seed: int, out_dir: str, high_regret: float) -> List[str]:
+def draw_map(path: str, seed: int, out_dir: str) -> List[str]:
     """One teaching map from its result file (a figure job)."""
     data = load_json(path)
-    return map_figure(data, seed, out_dir, high_regret) if data is not None else []
+    return map_figure(data, seed, out_dir) if data is not None else []
 
 
 def run_jobs(jobs: List[Tuple[Any, tuple]], workers: int) -> List[str]:
@@ -581,8 +581,6 @@ def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
                         help="display names of the modalities, 'name=Label;...' (hscot report passes the table's)")
     parser.add_argument("--jobs", type=int, default=len(os.sched_getaffinity(0)),
                         help="figures drawn at once, one process each (default: the cores this process may use)")
-    parser.add_argument("--high-regret", type=float, default=0.1,
-                        help="training environments above this HSCOT regret get a yellow border (default 0.1)")
     return parser.parse_args(argv)
 
 
@@ -607,7 +605,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         for metric in METRICS:
             jobs.append((bar_figure, (table, domain, metric, out_dir)))
     for path, seed in teaching_maps(args.results, out_dir, args.seed, args.maps):
-        jobs.append((draw_map, (path, seed, out_dir, args.high_regret)))
+        jobs.append((draw_map, (path, seed, out_dir)))
     written = run_jobs(jobs, args.jobs)
     for path in written:
         print(path)
