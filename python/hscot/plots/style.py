@@ -3,7 +3,7 @@ column, honest value labels and axes, and the writing of every figure as PNG, PD
 
 Every figure module draws through this one, so that
   - a teacher (method) has the same colour, marker, line style and hatch in every figure, whatever the registry's
-    order or the methods present (METHODS; tests/python/test_figure_style.py checks it covers the registry);
+    order or the methods present (METHODS; tests/python/test_figures.py checks it covers the registry);
   - the colours are the Okabe–Ito colour-blind-safe palette, with marker, line style or hatch as a second channel;
   - fonts are sized for a single column (SINGLE_COLUMN wide) or a double column (DOUBLE_COLUMN) at print size;
   - values below a stated display floor are never printed as measurements ("< 0.001", "0"), value labels keep the
@@ -84,7 +84,7 @@ MODALITY_MARKERS = ["o", "s", "^", "D", "v", "P", "X", "h"]
 FALLBACK_MARKERS = ["o", "s", "^", "D", "v", "P", "X", "h", "*"]
 
 
-def _fallback(name: str, table: Dict[str, Style]) -> Style:
+def _fallback(name: str) -> Style:
     """A stable style for a name no table lists (a teacher added later): a grey with a marker from its name."""
     code = sum(ord(c) * (k + 1) for k, c in enumerate(name))
     return Style(GREY, FALLBACK_MARKERS[code % len(FALLBACK_MARKERS)], "solid", ["..", "++", "oo"][code % 3])
@@ -92,11 +92,11 @@ def _fallback(name: str, table: Dict[str, Style]) -> Style:
 
 def method_style(name: str) -> Style:
     """The style of a teacher, the same in every figure."""
-    return METHODS.get(name) or _fallback(name, METHODS)
+    return METHODS.get(name) or _fallback(name)
 
 
 def strategy_style(name: str) -> Style:
-    return STRATEGIES.get(name) or _fallback(name, STRATEGIES)
+    return STRATEGIES.get(name) or _fallback(name)
 
 
 def modality_style(position: int) -> Style:
