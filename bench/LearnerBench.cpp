@@ -5,7 +5,8 @@
 //                                        HSCOT, k-fold HSCOT, 5 uniform trials), end to end.
 //   BM_MaxMarginWideRandomRows/<n>/<unique>  ŵ of the max-margin learner for n random rows in d = 2n (N(0, 1)
 //                                        entries): unique = 1 the default (the centre of the optimal face, whose
-//                                        dimension is reported), 0 the backend's vertex.
+//                                        dimension is reported; 0 where the LP's duals certify a unique optimum),
+//                                        0 the backend's vertex.
 #include "hscot/feedback/CandidateGenerator.hpp"
 #include "hscot/env/Registry.hpp"
 #include "hscot/env/SolvedFamily.hpp"
@@ -89,8 +90,8 @@ BENCHMARK(BM_RobustnessCell)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 void BM_MaxMarginWideRandomRows(benchmark::State& state) {
   const auto n = static_cast<Eigen::Index>(state.range(0));
-  // Stream 2: with streams 0 and 1 at n = 400, CLP calls a slice of step 2 infeasible at s = 1e-8, and the search
-  // runs again at 10s (stream 0 fails there too; ŵ is then the LP's vertex), which times that instead.
+  // Stream 2: the rows docs/learning.md quotes (on streams 0 and 1 at n = 400 the face search, which the margin LP's
+  // unique-optimum certificate now makes unnecessary, met a slice that CLP calls infeasible).
   hscot::Rng rng = hscot::Rng(1337).child("wide-random-rows", {2});
   hscot::Matrix rows(n, 2 * n);
   for (Eigen::Index i = 0; i < rows.rows(); ++i)

@@ -9,6 +9,7 @@
 #include "hscot/learning/MaxMarginLearner.hpp"
 
 #include "OptimalFace.hpp"
+#include "UniqueVertex.hpp"
 #include "WeightLp.hpp"
 
 #include "hscot/learning/LearnerRegistry.hpp"
@@ -16,6 +17,7 @@
 #include "hscot/constraints/ConeGeometry.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/lp/CountingLpSolver.hpp"
+#include "hscot/lp/UniqueOptimum.hpp"
 
 #include <array>
 #include <optional>
@@ -34,7 +36,7 @@ using detail::softMarginLp;
 using detail::weightProblem;
 
 /// max { t : v̂_i·w ≥ t (inequality[i]), v̂_i·w = 0 (otherwise), ‖w‖₁ ≤ 1 }, t = x[2d].
-LpResult marginLp(const Matrix& unit, const std::vector<char>& inequality, LpSolver& solve) {
+LpProblem marginProblem(const Matrix& unit, const std::vector<char>& inequality) {
   const Index d = unit.cols();
   LpProblem lp = weightProblem(d, 1);
   lp.sense = LpSense::Maximise;
@@ -51,7 +53,17 @@ LpResult marginLp(const Matrix& unit, const std::vector<char>& inequality, LpSol
     }
   }
   addL1Ball(lp, d);
-  return solve.solve(lp);
+  return lp;
+}
+
+/// True when the margin LP's duals certify that its optimum is unique (lp/UniqueOptimum.hpp): 2d + 1 constraints
+/// priced by more than the floor max(kUniqueOptimumMultiplier·t*, kUniqueOptimumFloor). The margin rows' duals sum
+/// to 1 and those of the ball's rows to t*, so the floor is relative to the smaller scale, and far above the
+/// backend's dual tolerance: a multiplier above it is nonzero in the exact dual of the same basis too.
+bool uniqueMarginOptimum(const LpProblem& lp, const LpResult& margin) {
+  const double floor =
+      std::max(tolerance::kUniqueOptimumMultiplier * margin.objective, tolerance::kUniqueOptimumFloor);
+  return certifyUniqueOptimum(lp, margin, floor, tolerance::kUniqueOptimumActive).unique;
 }
 
 /// The authors' GridWorld LP (docs/reference-behaviour.md §9.1): max (1/n) Σ v̂_i·w s.t. v̂_i·w ≥ ε, ‖w‖₁ ≤ 1.
@@ -137,7 +149,8 @@ void maxMarginChain(LearnerResult& result, const Matrix& unit, const LearnerOpti
   for (Index round = 0; round <= n; ++round) {
     const bool anyInequality = std::find(inequality.begin(), inequality.end(), 1) != inequality.end();
     if (!anyInequality) break;
-    const LpResult margin = marginLp(unit, inequality, solve);
+    const LpProblem marginLp = marginProblem(unit, inequality);
+    const LpResult margin = solve.solve(marginLp);
     if (round == 0 && recordPrimary) {
       result.primaryLpStatus = margin.status;
       if (margin.status == LpStatus::Optimal) result.primaryObjective = margin.objective;
@@ -151,6 +164,13 @@ void maxMarginChain(LearnerResult& result, const Matrix& unit, const LearnerOpti
       result.status = round == 0 ? LearnerStatus::Separated : LearnerStatus::ZeroMarginOnly;
       // A unique ŵ: the centre of the optimal face (else the LP's w).
       if (options.uniqueOptimum) {
+        // The LP's own duals may show that its vertex is the only optimum: then it is the centre (header).
+        if (uniqueMarginOptimum(marginLp, margin)) {
+          result.weights = detail::polishedUniqueVertex(unit, inequality, result.weights, margin.objective);
+          result.faceDimension = 0;
+          result.centred = true;
+          return;
+        }
         const detail::FaceCentre face = detail::optimalFaceCentre(unit, inequality, solve);
         result.faceDimension = face.dimension;
         if (face.centre) {

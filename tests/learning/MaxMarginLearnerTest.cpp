@@ -3,6 +3,7 @@
 #include "TestMatrices.hpp"
 #include "TestSeed.hpp"
 #include "feedback/FeedbackFixtures.hpp"
+#include "learning/OptimalFace.hpp"
 #include "lp/GlpkSolver.hpp"
 #include "hscot/core/Rng.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"
@@ -84,8 +85,12 @@ TEST(MaxMarginLearner, RandomConesAreSeparatedWithTheMaxMarginAndAgreeWithGlpk) 
                   10.0 * tolerance::kOptimalFaceSlack * result.primaryObjective + kLpSlack);
       EXPECT_NEAR(result.weights.lpNorm<1>(), 1.0, 1e-6);
       EXPECT_EQ(result.primaryLpStatus, LpStatus::Optimal);
-      // The margin LP, 1/t*, at least one round of the tight rows, and two LPs per coordinate of the face at most.
-      EXPECT_GE(result.lpsSolved, 3U);
+      // The margin LP alone when its duals certify a unique optimum; else also 1/t*, at least one round of the
+      // tight rows, and two LPs per coordinate of the face at most.
+      EXPECT_GE(result.lpsSolved, 1U);
+      if (result.lpsSolved > 1) {
+        EXPECT_GE(result.lpsSolved, 3U);
+      }
       EXPECT_LE(result.lpsSolved, 2U + static_cast<std::size_t>(n + 2 * d + 1) + 2U * static_cast<std::size_t>(d));
       // w*/‖w*‖₁ is feasible, so the optimum is at least its margin.
       EXPECT_GE(result.margin, (unitRows(rows) * (wStar / wStar.lpNorm<1>())).minCoeff() - kLpSlack);
@@ -416,6 +421,38 @@ TEST(MaxMarginLearner, AUniqueOptimumWhateverTheBackend) {
   EXPECT_TRUE(pinned.centred);
   EXPECT_NEAR(pinned.weights(0), 0.5, 1e-8);
   EXPECT_NEAR(pinned.weights(1), 0.5, 1e-8);
+}
+
+TEST(MaxMarginLearner, ACertifiedUniqueOptimumIsTheFaceSearchsCentreOnEitherBackend) {
+  // Wide Gaussian rows: the optimum is a single point, which the margin LP's duals certify, so ŵ is the LP's vertex
+  // solved again from its active rows (face dimension 0). The face search (the slab of relative width 1e-8 around
+  // the optimum, centred at tolerance kFaceTight) finds a thin face around the same point: its centre lies within
+  // 1e-5 of ŵ. GLPK's certified vertex is ŵ to rounding.
+  for (const std::uint64_t seed : testing::testSeeds(3)) {
+    SCOPED_TRACE(testing::seedTrace(seed));
+    Rng rng = Rng(seed).child("certified-vertex");
+    for (const Eigen::Index n : {8, 30}) {
+      Matrix rows(n, 2 * n);
+      for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index j = 0; j < 2 * n; ++j) rows(i, j) = rng.normal();
+      auto clp = makeDefaultLpSolver();
+      auto glpk = testing::makeGlpkSolver();
+      const LearnerResult a = learnReward(rows, *clp);
+      const LearnerResult b = learnReward(rows, *glpk);
+      ASSERT_EQ(a.status, LearnerStatus::Separated);
+      EXPECT_TRUE(a.centred);
+      EXPECT_EQ(a.faceDimension, 0);
+      EXPECT_EQ(b.faceDimension, 0);
+      EXPECT_LE((a.weights - b.weights).lpNorm<Eigen::Infinity>(), 1e-12) << n << " rows";
+      EXPECT_NEAR(a.weights.lpNorm<1>(), 1.0, 1e-14);
+      Matrix unit(n, 2 * n);
+      for (Eigen::Index i = 0; i < n; ++i) unit.row(i) = rows.row(i).normalized();
+      const detail::FaceCentre searched =
+          detail::optimalFaceCentre(unit, std::vector<char>(static_cast<std::size_t>(n), 1), *clp);
+      ASSERT_TRUE(searched.centre.has_value());
+      EXPECT_LE((*searched.centre - a.weights).lpNorm<Eigen::Infinity>(), 1e-5) << n << " rows";
+    }
+  }
 }
 
 }  // namespace

@@ -108,6 +108,14 @@ inline constexpr double kOptimalFaceSlack = 1e-8;
 /// thinner than this in some direction is centred as if it were flat there (ŵ moves by at most about this much).
 inline constexpr double kFaceTight = 1e-6;
 
+/// The max-margin LP's optimum is certified unique (lp/UniqueOptimum.hpp) when 2d + 1 of its constraints are active
+/// with a multiplier above max(kUniqueOptimumMultiplier·t*, kUniqueOptimumFloor); a constraint is active within
+/// kUniqueOptimumActive. The floor is a hundred times the backends' dual tolerance (kLpFeasibility), so a multiplier
+/// above it is not rounding of a zero one; its relative part keeps the certificate meaningful when t* is large.
+inline constexpr double kUniqueOptimumMultiplier = 1e-6;
+inline constexpr double kUniqueOptimumFloor = 1e-7;
+inline constexpr double kUniqueOptimumActive = 1e-8;
+
 /// Per-state regret V*(s) − V^π(s) in [−kRegretNegative·ρ(w*), 0) is rounding (V* from value iteration is within
 /// kValueIteration·ρ of the optimum) and is clamped to 0; anything more negative means the solution passed in does
 /// not belong to the MDP and reward (the evaluation rejects it).

@@ -56,10 +56,12 @@
 // for j = 1..d in turn, c_j = the midpoint of [min w_j, max w_j] over O with w_1..w_{j−1} fixed at c_1..c_{j−1}.
 // Every slice is non-empty (O is convex), so c ∈ O; every min and max is a unique number, so c is the same whatever
 // optimal vertex a backend returns (to its tolerance; MaxMarginLearner.AUniqueOptimumWhateverTheBackend checks CLP
-// against GLPK). For a segment, c is its midpoint. The search works in the face's own coordinates
-// (src/learning/OptimalFace.hpp): the rows tight on O become equalities of its affine hull first, so no slice is a
-// slab as thin as the LPs' tolerance (fixing coordinates inside {margin ≥ t* − 1e-9} failed in 90 of the
-// identifiability sweep's 2,100 runs). LearnerResult::faceDimension reports dim O (0: the optimum was unique).
+// against GLPK). For a segment, c is its midpoint. When the margin LP's duals certify that its optimum is unique
+// (lp/UniqueOptimum.hpp: 2d + 1 active constraints priced above a floor), O is that point: ŵ is the vertex solved
+// again from its active rows (src/learning/UniqueVertex.hpp) and no other LP runs. Otherwise the search works in
+// the face's own coordinates (src/learning/OptimalFace.hpp): the rows tight on O become equalities of its affine
+// hull first, so no slice is a slab as thin as the LPs' tolerance (fixing coordinates inside {margin ≥ t* − 1e-9}
+// failed in 90 of the identifiability sweep's 2,100 runs). LearnerResult::faceDimension reports dim O (0: the optimum was unique).
 // When an LP of the search is not optimal, ŵ stays the backend's optimum and LearnerResult::centred is false; the
 // report counts such runs.
 //
