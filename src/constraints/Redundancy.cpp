@@ -98,6 +98,8 @@
 
 #include "hscot/constraints/Redundancy.hpp"
 
+#include "GrowingLeastSquares.hpp"
+
 #include "hscot/constraints/CanonicalKey.hpp"
 #include "hscot/constraints/ConeGeometry.hpp"
 #include "hscot/constraints/ConeImplication.hpp"
@@ -518,6 +520,7 @@ class FacetSearch {
     Eigen::VectorXd lambda = Eigen::VectorXd::Zero(k);
     std::vector<char> passive(static_cast<std::size_t>(k), 0);
     std::vector<Index> set;
+    detail::GrowingLeastSquares leastSquares(h, std::min<Index>(k, dim_));  // A_set = Q R, grown with the set
     Eigen::VectorXd residual = h;
     const double stop = 1e-14;
     const auto remember = [&]() {
@@ -546,12 +549,11 @@ class FacetSearch {
           best = p;
         }
       if (best < 0) return false;  // optimal: h is farther from cone(K) than the tolerance
+      if (!leastSquares.add(A.col(best))) return false;  // dependent on the set (or D columns): the LP decides
       passive[static_cast<std::size_t>(best)] = 1;
       set.push_back(best);
       for (int inner = 0; inner < 3 * static_cast<int>(dim_) + 10; ++inner) {
-        Eigen::MatrixXd sub(dim_, static_cast<Index>(set.size()));
-        for (std::size_t q = 0; q < set.size(); ++q) sub.col(static_cast<Index>(q)) = A.col(set[q]);
-        const Eigen::VectorXd z = sub.colPivHouseholderQr().solve(h);
+        const Eigen::VectorXd z = leastSquares.solve();
         double alpha = 1.0;
         for (std::size_t q = 0; q < set.size(); ++q) {
           const double zq = z(static_cast<Index>(q));
@@ -573,6 +575,9 @@ class FacetSearch {
           }
         }
         set = std::move(stay);
+        leastSquares.clear();  // columns left the set: factorise what stays afresh
+        for (const Index p : set)
+          if (!leastSquares.add(A.col(p))) return false;
         if (set.empty()) break;
       }
       residual = h - A * lambda;
