@@ -25,6 +25,8 @@ double logistic(double x) {
   return e / (1.0 + e);
 }
 
+double logLogistic(double x) { return x >= 0.0 ? -std::log1p(std::exp(-x)) : x - std::log1p(std::exp(x)); }
+
 double preferenceProbability(double beta, double gain) {
   requireBeta(beta, "preferenceProbability");
   if (std::isnan(gain)) throwInvalid("preferenceProbability: the return gap is NaN, expected a number");

@@ -5,6 +5,7 @@
 #include "hscot/core/Error.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/core/Rng.hpp"
+#include "hscot/feedback/Teacher.hpp"
 #include "hscot/learning/LearnerRegistry.hpp"
 
 #include <algorithm>
@@ -25,9 +26,6 @@ constexpr double kMaxStep = 2.0;
 constexpr double kInitialStep = 0.2;
 constexpr double kStartSpread = 0.5;       // of a chain's start around the rows' mean direction
 constexpr double kCredibleMass = 0.9;
-
-/// log σ(x), stable for every x.
-double logSigmoid(double x) { return x >= 0.0 ? -std::log1p(std::exp(-x)) : x - std::log1p(std::exp(x)); }
 
 /// One likelihood factor: the rows [begin, end) of `rows`, one atom's answer, read as its modality's likelihood says
 /// (feedback/Modality.hpp ModalityLikelihood); rows without sources are Bradley–Terry rows each.
@@ -81,7 +79,7 @@ double logLikelihood(const std::vector<Factor>& factors, const Vector& scores, d
   for (const Factor& f : factors) {
     switch (f.likelihood) {
       case ModalityLikelihood::BradleyTerry:
-        for (Index i = f.begin; i < f.end; ++i) total += mixed(logSigmoid(scores(i)), 2.0);
+        for (Index i = f.begin; i < f.end; ++i) total += mixed(logLogistic(scores(i)), 2.0);
         break;
       case ModalityLikelihood::Softmax:
         total += mixed(logChoice(f.begin, f.end, [&](Index i) { return scores(i); }),

@@ -25,6 +25,11 @@ namespace hscot {
 /// σ(x) = 1 / (1 + e^{−x}), exact to rounding for every finite x and 0 / 1 at ∓∞.
 [[nodiscard]] double logistic(double x);
 
+/// log σ(x), stable for every x: −log1p(e^{−x}) for x ≥ 0, x − log1p(e^{x}) below. With x = β·gain it is the log of
+/// preferenceProbability, the Bradley–Terry log-likelihood of the Bayesian learner (learning/BayesianLearner.cpp) and
+/// of noise calibration (feedback/NoiseCalibration.hpp).
+[[nodiscard]] double logLogistic(double x);
+
 /// P(first ≻ second) = σ(β·gain) with gain = R(first) − R(second). β = +∞: 1 if gain > 0, 0 if gain < 0, 1/2 at an
 /// exact tie. Throws for β < 0 or NaN, or a NaN gain.
 [[nodiscard]] double preferenceProbability(double beta, double gain);
