@@ -44,6 +44,13 @@ void runImport(const ImportOptions& o) {
   if (learned.volume) fmt::print("G(D) = {:.4g}", learned.volume->value);
   fmt::print("; blind directions {}\n", learned.blindSpots.linealityDimension);
   if (learned.heldOutRegret) fmt::print("held-out regret {:.6g}\n", learned.heldOutRegret->meanRegret);
+  const NoiseCalibration& noise = learned.noise;
+  const std::string against = noise.against == "true_reward" ? "the true reward" : "the learned reward (biased low)";
+  if (noise.unavailable.empty())
+    fmt::print("noise: boltzmann {}, mistake {} from {} comparisons against {}\n", summary(*noise.boltzmann),
+               summary(*noise.mistake), noise.boltzmann->answersUsed, against);
+  else
+    fmt::print("noise: not estimated ({})\n", noise.unavailable);
   fmt::print("wrote {}\n", o.out);
 }
 

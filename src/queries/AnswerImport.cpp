@@ -247,7 +247,26 @@ AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnsw
     out.queryRegret = regrets(set.environments);
     if (design && !design->heldOut.empty()) out.heldOutRegret = regrets(design->heldOut);
   }
+  out.noise = respondentNoise(out);
   return out;
+}
+
+NoiseCalibration respondentNoise(const AnswerLearning& learning) {
+  const bool known = learning.trueReward.has_value();
+  const Vector& learned = learning.learned.weights;
+  const double norm = learned.norm();
+  std::vector<double> gains;
+  if (known || norm > 0.0) {
+    // β is in the units of the reward: w* as the simulated teacher uses it, ŵ at unit norm (the Bayesian learner's).
+    const Vector w = known ? *learning.trueReward : Vector(learned / norm);
+    for (const LearnedAnswer& a : learning.answers)
+      if (a.modality == Modality::Comparison && a.answer.choice != ComparisonChoice::Equal && a.rows.size() == 1 &&
+          a.rows.front().size() == w.size())
+        gains.push_back(w.dot(a.rows.front()));
+  }
+  NoiseCalibration c = calibrateNoise(gains, known ? "true_reward" : "learned");
+  if (!known && norm == 0.0) c.unavailable = "the learned reward is 0";
+  return c;
 }
 
 nlohmann::ordered_json toJson(const AnswerLearning& learning) {
@@ -294,6 +313,7 @@ nlohmann::ordered_json toJson(const AnswerLearning& learning) {
   }
   out["blind_spots"] = blindSpotSummaryJson(learning.blindSpots);
   out["demonstration_rounds"] = learning.demonstrationRounds;
+  out["noise"] = toJson(learning.noise);
   Json truth;
   truth["known"] = learning.trueReward.has_value();
   if (learning.trueReward) {

@@ -22,10 +22,14 @@
 // demonstrated action at every answered state, and elsewhere uniform actions at first, then the optimal action of
 // the estimate ŵ learnt from all rows; repeated until that policy stops changing (at most kDemonstrationRounds).
 // When every state is answered, π_D is known and one round is exact.
+//
+// Noise: the respondent's β (boltzmann:β) and mistake rate p (mistake:p) from their comparisons, by
+// feedback/NoiseCalibration.hpp (respondentNoise below).
 
 #include "hscot/analysis/ConeVolume.hpp"
 #include "hscot/constraints/BlindSpots.hpp"
 #include "hscot/evaluation/Regret.hpp"
+#include "hscot/feedback/NoiseCalibration.hpp"
 #include "hscot/learning/MaxMarginLearner.hpp"
 #include "hscot/queries/Query.hpp"
 
@@ -68,7 +72,15 @@ struct AnswerLearning {
   std::optional<RegretSummary> queryRegret;    ///< on the query environments, when w* is known
   std::optional<RegretSummary> heldOutRegret;  ///< on the design's held-out environments
   int demonstrationRounds = 0;  ///< estimate/ψ rounds run for demonstration rows (0: none needed)
+  /// The respondent's β and mistake rate from the comparisons answered A or B, against w* when known, else ŵ/‖ŵ‖
+  /// (respondentNoise).
+  NoiseCalibration noise;
 };
+
+/// The gain g = w·v of each comparison answered A or B (its one row v = Φ(chosen) − Φ(other)), in answer order, and
+/// their calibration: w = w* when known ("true_reward"), else ŵ/‖ŵ‖ ("learned"; no gains while ŵ = 0). Against ŵ
+/// the estimates are biased towards a less noisy respondent: ŵ was fit to these answers (docs/queries.md).
+[[nodiscard]] NoiseCalibration respondentNoise(const AnswerLearning& learning);
 
 /// Learns from `answers` (already validated against `set`). `design` may be null.
 [[nodiscard]] AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnswer>& answers,
