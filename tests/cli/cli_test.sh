@@ -650,6 +650,60 @@ PY
     grep -q '^| max-min |' "$work/bench1/active-queries.md" || fail "no benchmark table"
     expect_error "not a respondent model" queries benchmark "$config" --out "$work/bad" --respondents skip:0.1
     ;;
+  noise)
+    # A simulated respondent's noise is estimated on import (printed and in LEARNED.json); no usable answer is one
+    # line saying so, not an error.
+    cat >"$work/c.toml" <<'TOML'
+[cell]
+name = "noise"
+[environment]
+family = "gridworld"
+count = 8
+heldout_fraction = 0.25
+seed = 3
+[feedback]
+modalities = ["comparison"]
+trajs_per_state = 6
+max_horizon = 30
+total_budget = 120
+[teaching]
+methods = ["hscot"]
+TOML
+    "$hscot" run "$work/c.toml" --out "$work/r" --threads 2 --quiet >/dev/null || fail "run"
+    for p in pool empty; do
+      "$hscot" queries export "$work/r/noise/seed_3.json" --method candidates --out "$work/$p" --no-pictures \
+        >/dev/null || fail "export candidates"
+    done
+    "$hscot" queries next "$work/pool" --strategy random --batch 50 --seed 4 --no-pictures >/dev/null || fail "next"
+    "$hscot" answers simulate "$work/pool" --teacher boltzmann:0.5 --seed 4 --out "$work/a.json" >/dev/null ||
+      fail "simulate"
+    out=$("$hscot" answers import "$work/pool" "$work/a.json" --out "$work/l.json" --threads 1 --no-volume) ||
+      fail "import simulated answers"
+    grep -qE '^noise: boltzmann β = [0-9.]+ \[[0-9.]+, [0-9.]+\], mistake p = .* from [0-9]+ comparisons against the true reward$' \
+      <<<"$out" || fail "no noise line: $out"
+    /usr/bin/python3 - "$work/l.json" <<'PY' || fail "the noise in LEARNED.json"
+import json, sys
+noise = json.load(open(sys.argv[1]))["noise"]
+assert noise["against"] == "true_reward" and noise["answers"] == 50 and 40 <= noise["answers_used"] <= 50, noise
+b, m = noise["boltzmann"], noise["mistake"]
+assert b["model"] == "boltzmann" and b["interval_low"] <= b["estimate"] <= b["interval_high"], b
+assert m["model"] == "mistake" and m["interval_low"] <= m["estimate"] <= m["interval_high"], m
+assert b["answers_used"] == m["answers_used"] == noise["answers_used"] and b["disagreeing"] == m["disagreeing"]
+PY
+    # No answer at all: the import learns nothing and says why there is no estimate, in one line.
+    "$hscot" queries next "$work/empty" --strategy random --batch 5 --no-pictures >/dev/null || fail "next (empty)"
+    /usr/bin/python3 - "$work/a.json" "$work/empty/queries.json" "$work/zero.json" <<'PY' || fail "zero answers file"
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["export_id"], d["answers"] = json.load(open(sys.argv[2]))["export_id"], []
+json.dump(d, open(sys.argv[3], "w"))
+PY
+    out=$("$hscot" answers import "$work/empty" "$work/zero.json" --out "$work/l0.json" --threads 1 --no-volume) ||
+      fail "import zero answers"
+    [ "$(grep -c '^noise:' <<<"$out")" -eq 1 ] && grep -qx 'noise: not estimated (no comparison answered A or B)' \
+      <<<"$out" || fail "zero answers: $out"
+    grep -q '"unavailable": "no comparison answered A or B"' "$work/l0.json" || fail "zero answers: no reason recorded"
+    ;;
   blind-spots)
     # The E-stop blind spot is named, the demonstrations close it, a result file gives the same table as its config,
     # and an edited or foreign input is a one-line error with nothing written.
