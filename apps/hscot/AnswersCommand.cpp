@@ -45,7 +45,7 @@ void runImport(const ImportOptions& o) {
   fmt::print("; blind directions {}\n", learned.blindSpots.linealityDimension);
   if (learned.heldOutRegret) fmt::print("held-out regret {:.6g}\n", learned.heldOutRegret->meanRegret);
   const NoiseCalibration& noise = learned.noise;
-  const std::string against = noise.against == "true_reward" ? "the true reward" : "the learned reward (biased low)";
+  const std::string against = noise.against == "true_reward" ? "the true reward" : "the learned reward (noise underestimated)";
   if (noise.unavailable.empty())
     fmt::print("noise: boltzmann {}, mistake {} from {} comparisons against {}\n", summary(*noise.boltzmann),
                summary(*noise.mistake), noise.boltzmann->answersUsed, against);

@@ -9,13 +9,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 #include <vector>
 
 namespace hscot {
 namespace noise_calibration {
 
-constexpr int kGoldenSteps = 100;    // the bracket shrinks by 0.618 a step: 10⁶ in t is below 1e-15 after 100
-constexpr int kBisectionSteps = 60;  // on t, from a bracket of width ≤ log 10⁶
+constexpr int kGoldenSteps = 100;    // the bracket on t (log 10⁶ ≈ 13.8 wide) shrinks by 0.618 a step: < 1e-19
+constexpr int kBisectionSteps = 60;  // on t, from a bracket ≤ 13.8 wide: < 1e-16
 constexpr double kWilsonZ = 1.959963984540054;  // the standard normal's 97.5% quantile
 
 /// The non-zero gains; throws for none or a non-finite one.

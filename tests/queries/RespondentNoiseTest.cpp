@@ -49,7 +49,8 @@ threads = 2
 }
 
 /// Learns from a simulated `teacher`'s answers to `answers` comparisons of the pool drawn with `seed`.
-AnswerLearning noisyImport(const TeacherModel& teacher, std::uint64_t seed, std::size_t answers) {
+AnswerLearning noisyImport(const TeacherModel& teacher, std::uint64_t seed, std::size_t answers,
+                           bool knownReward = true) {
   const QueryExport& pool = comparisonPool();
   QuerySet asked = pool.queries;
   asked.queries.clear();
@@ -63,7 +64,7 @@ AnswerLearning noisyImport(const TeacherModel& teacher, std::uint64_t seed, std:
   AnswerLearningOptions options;
   options.volume = false;
   options.threads = 1;
-  return learnFromAnswers(asked, sheet.answers, &pool.design, options);
+  return learnFromAnswers(asked, sheet.answers, knownReward ? &pool.design : nullptr, options);
 }
 
 struct Calibration {
@@ -124,6 +125,20 @@ TEST(RespondentNoise, From200AnswersBetaIsWithin30PercentAndPWithin005In8Of10See
       EXPECT_GE(c.covered, 8) << toString(teacher);
     }
   }
+}
+
+TEST(RespondentNoise, AgainstTheLearnedRewardFewerAnswersLookLikeMistakes) {
+  std::size_t againstTruth = 0, againstLearned = 0;
+  for (const std::uint64_t seed : testSeeds(10)) {
+    SCOPED_TRACE(seedTrace(seed));
+    const AnswerLearning known = noisyImport(TeacherModel::mistake(0.2), seed, 50);
+    const AnswerLearning unknown = noisyImport(TeacherModel::mistake(0.2), seed, 50, false);
+    EXPECT_EQ(unknown.noise.against, "learned");
+    ASSERT_TRUE(known.noise.mistake && unknown.noise.mistake) << unknown.noise.unavailable;
+    againstTruth += known.noise.mistake->disagreeing;
+    againstLearned += unknown.noise.mistake->disagreeing;
+  }
+  EXPECT_LT(againstLearned, againstTruth);
 }
 
 TEST(RespondentNoise, RationalAnswersLeaveBetaOpenAboveAndNoAnswerGivesAReason) {
