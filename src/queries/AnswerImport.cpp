@@ -259,9 +259,10 @@ NoiseCalibration respondentNoise(const AnswerLearning& learning) {
   if (known || norm > 0.0) {
     // β is in the units of the reward: w* as the simulated teacher uses it, ŵ at unit norm (the Bayesian learner's).
     const Vector w = known ? *learning.trueReward : Vector(learned / norm);
+    // A choice of A or B (a comparison's answer) is one preference with its one row.
     for (const LearnedAnswer& a : learning.answers)
-      if (a.modality == Modality::Comparison && a.answer.choice != ComparisonChoice::Equal && a.rows.size() == 1 &&
-          a.rows.front().size() == w.size())
+      if (a.answer.kind == QueryAnswer::Kind::Choice && a.answer.choice != ComparisonChoice::Equal &&
+          a.rows.size() == 1 && a.rows.front().size() == w.size())
         gains.push_back(w.dot(a.rows.front()));
   }
   NoiseCalibration c = calibrateNoise(gains, known ? "true_reward" : "learned");
