@@ -10,12 +10,14 @@
 #include "TestSeed.hpp"
 #include "hscot/core/Rng.hpp"
 #include "hscot/queries/AnswerImport.hpp"
+#include "hscot/queries/AnswerRows.hpp"
 #include "hscot/queries/SimulatedRespondent.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace hscot {
 namespace {
@@ -48,9 +50,8 @@ threads = 2
   return pool;
 }
 
-/// Learns from a simulated `teacher`'s answers to `answers` comparisons of the pool drawn with `seed`.
-AnswerLearning noisyImport(const TeacherModel& teacher, std::uint64_t seed, std::size_t answers,
-                           bool knownReward = true) {
+/// A simulated `teacher`'s answers to `answers` comparisons of the pool drawn with `seed`, and the queries asked.
+std::pair<QuerySet, AnswerSheet> noisyAnswers(const TeacherModel& teacher, std::uint64_t seed, std::size_t answers) {
   const QueryExport& pool = comparisonPool();
   QuerySet asked = pool.queries;
   asked.queries.clear();
@@ -60,11 +61,31 @@ AnswerLearning noisyImport(const TeacherModel& teacher, std::uint64_t seed, std:
     places.push_back(k);
     asked.queries.push_back(pool.queries.queries[k]);
   }
-  const AnswerSheet sheet = simulateAnswers(asked, *pool.design.trueReward, teacher, seed, places);
+  AnswerSheet sheet = simulateAnswers(asked, *pool.design.trueReward, teacher, seed, places);
+  return {std::move(asked), std::move(sheet)};
+}
+
+/// The whole import (learnFromAnswers) of those answers, with or without the design's true reward.
+AnswerLearning noisyImport(const TeacherModel& teacher, std::uint64_t seed, std::size_t answers,
+                           bool knownReward = true) {
+  const auto [asked, sheet] = noisyAnswers(teacher, seed, answers);
   AnswerLearningOptions options;
   options.volume = false;
   options.threads = 1;
-  return learnFromAnswers(asked, sheet.answers, knownReward ? &pool.design : nullptr, options);
+  return learnFromAnswers(asked, sheet.answers, knownReward ? &comparisonPool().design : nullptr, options);
+}
+
+/// The noise of those answers against the true reward, without learning ŵ (the import's deletion filter runs an LP
+/// per answer of contradictory answers: the slow part, and no part of the estimate).
+NoiseCalibration noiseAgainstTruth(const TeacherModel& teacher, std::uint64_t seed, std::size_t answers) {
+  const auto [asked, sheet] = noisyAnswers(teacher, seed, answers);
+  AnswerLearning learning;
+  learning.trueReward = comparisonPool().design.trueReward;
+  for (const QueryAnswer& a : sheet.answers) {
+    const Query& q = *asked.find(a.id);
+    learning.answers.push_back({a, q.modality, answerRows(a, q, asked, nullptr), std::nullopt, std::nullopt});
+  }
+  return respondentNoise(learning);
 }
 
 struct Calibration {
@@ -81,11 +102,11 @@ Calibration calibrate(const TeacherModel& teacher, std::size_t answers, double b
   Calibration c;
   for (const std::uint64_t seed : testSeeds(10)) {
     SCOPED_TRACE(seedTrace(seed));
-    const AnswerLearning learned = noisyImport(teacher, seed, answers);
-    EXPECT_EQ(learned.noise.against, "true_reward");
-    const std::optional<NoiseEstimate>& e = boltzmann ? learned.noise.boltzmann : learned.noise.mistake;
+    const NoiseCalibration noise = noiseAgainstTruth(teacher, seed, answers);
+    EXPECT_EQ(noise.against, "true_reward");
+    const std::optional<NoiseEstimate>& e = boltzmann ? noise.boltzmann : noise.mistake;
     if (!e) {
-      ADD_FAILURE() << learned.noise.unavailable;
+      ADD_FAILURE() << noise.unavailable;
       continue;
     }
     EXPECT_LE(e->low, e->estimate);
