@@ -37,6 +37,8 @@ nlohmann::ordered_json cellTablesJson(const CellConfig& config, const CellOption
   nlohmann::ordered_json tables;
   tables["teaching"]["methods"] = config.methods;
   echoOptions(optionStates(*options.teaching, config.teaching), tables["teaching"]);
+  // A config sets one of the two ways to choose k (checked when it is read), so the echo, read again, must too.
+  if (config.teaching.expectedMistakeRate) tables["teaching"].erase("cover_multiplicity");
   tables["learner"]["objective"] = config.learnerName;
   echoOptions(optionStates(*options.learner, config.learner), tables["learner"]);
   tables["evaluation"]["start"] = nameOf(kRegretStartNames, config.evaluation.start);

@@ -736,6 +736,16 @@ uniform_trials = 2' '[["estop"], ["demonstration", "estop"]]' '[3]'
     "$hscot" report "$work/r" >/dev/null || fail "report"
     grep -q "HSCOT against the best single environment (oracle), seed by seed" "$work/r/report.md" ||
       fail "the report has no oracle comparison"
+    # k chosen by the expected mistake rate: the result's config, read again, still sets one way of choosing k.
+    write_small_sweep "$work/k.toml" 'methods = ["hscot", "hscot-kfold"]
+uniform_trials = 1
+expected_mistake_rate = 0.1' '[["comparison"]]' '[3]'
+    "$hscot" run "$work/k.toml" --out "$work/rk" --threads 2 --quiet >/dev/null || fail "run with expected_mistake_rate"
+    kresult="$work/rk/gridworld-comparison/seed_3.json"
+    grep -o '"teaching":{[^}]*}' "$kresult" | grep -q '"cover_multiplicity"' && fail "the echo sets both cover_multiplicity and expected_mistake_rate"
+    "$hscot" analyze blind-spots "$kresult" --out "$work/bsk" --threads 1 >/dev/null ||
+      fail "a result of a config with expected_mistake_rate is not read again"
+    "$hscot" queries export "$kresult" --out "$work/qk" >/dev/null || fail "queries export of that result"
     ;;
   *)
     fail "unknown case"
