@@ -14,6 +14,7 @@ std::vector<SolvedEnvironment> solveFamily(const EnvironmentFamily& family, unsi
     SolvedEnvironment& out = solved[i];
     try {
       out.optimal = solveValueIteration(family.mdps[i], family.trueReward, options);
+      requireConverged(out.optimal, family.mdps[i], options);
       out.successorFeatures = computeOptimalSuccessorFeatures(family.mdps[i], out.optimal);
     } catch (const std::invalid_argument& error) {
       throwInvalid("member {}[{}]: {}", family.name, i, error.what());  // the member as results name it

@@ -155,4 +155,13 @@ ValueIterationResult solveValueIteration(const Mdp& mdp, const Vector& w, const 
   return result;
 }
 
+void requireConverged(const ValueIterationResult& result, const Mdp& mdp, const ValueIterationOptions& options) {
+  if (result.status == SolveStatus::Converged) return;
+  const double gamma = mdp.gamma();
+  const double needed = std::log(options.epsilon * (1.0 - gamma) / gamma) / std::log(gamma);
+  throwInvalid("{}value iteration did not converge in {} sweeps (γ = {}: the stopping rule needs about {:.2g}); use "
+               "a discount further from 1",
+               mdpPrefix(mdp), result.iterations, gamma, needed);
+}
+
 }  // namespace hscot

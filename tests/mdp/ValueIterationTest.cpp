@@ -155,6 +155,16 @@ TEST(ValueIteration, IterationCapGivesIterationLimit) {
   EXPECT_DOUBLE_EQ(result.values(1), 10.0);  // max(r(s2) = 10, r(s1) = −1)
   EXPECT_DOUBLE_EQ(result.residual, 10.0);
   EXPECT_EQ(toString(result.status), "iteration-limit");
+  // Where the optimum must be converged (a family's V*), the cap is an error naming the MDP and the sweeps needed.
+  try {
+    requireConverged(result, chainMdp(), {.maxIterations = 1});
+    ADD_FAILURE() << "an unconverged V* was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("value iteration did not converge in 1 sweeps (γ = 0.9"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_NO_THROW(requireConverged(solveValueIteration(chainMdp(), kOne), chainMdp(), {}));
 }
 
 // Two actions leading to symmetric states are both optimal; a gap larger than tieTolerance breaks the tie, a gap

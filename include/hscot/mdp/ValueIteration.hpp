@@ -46,6 +46,11 @@ struct ValueIterationResult {
                                                        const ValueIterationOptions& options,
                                                        const Vector& initialValues);
 
+/// Throws std::invalid_argument naming the MDP when `result` stopped at the iteration cap: V* (and every regret,
+/// successor feature and optimal action read from it) would be the last iterate, not the optimum. The message says
+/// how many sweeps the stopping rule needs at this γ, about ln(ε(1 − γ)/γ) / ln γ from V₀ = 0.
+void requireConverged(const ValueIterationResult& result, const Mdp& mdp, const ValueIterationOptions& options);
+
 /// ρ(w) = max_s |w·φ(s)| / (1 − γ): a bound on |V^π| and |Q^π| for every policy, the unit of the relative
 /// tolerances above (0 for a zero reward).
 [[nodiscard]] double valueScale(const Mdp& mdp, const Vector& w);
