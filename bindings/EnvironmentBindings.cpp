@@ -48,10 +48,18 @@ ParameterValue parameterFromPython(const std::string& key, const py::handle& val
   throwInvalid("{}: unsupported value of type {}", key, py::str(py::type::of(value).attr("__name__")).cast<std::string>());
 }
 
+/// `features` ("family" or "state", env/StateFeatures.hpp) as a feature kind.
+FeatureKind featuresFromPython(const py::handle& value) {
+  if (!py::isinstance<py::str>(value)) throwInvalid("features: expected a string (\"family\" or \"state\")");
+  return featureKindFromName(value.cast<std::string>());
+}
+
+/// The family of `spec` with the kind's parameters given as keywords, and `features` as config's environment.features.
 EnvironmentFamily familyFromSpec(FamilySpec spec, std::uint64_t seed, const py::kwargs& parameters) {
   for (const auto& [key, value] : parameters) {
     const std::string k = key.cast<std::string>();
-    spec.parameters.set(k, parameterFromPython(k, value));
+    if (k == "features") spec.features = featuresFromPython(value);
+    else spec.parameters.set(k, parameterFromPython(k, value));
   }
   {
     const py::gil_scoped_release release;
@@ -108,6 +116,9 @@ void bindEnvironments(py::module_& m) {
                              "The family kind it was made by (\"mdps\" for from_mdps).")
       .def_property_readonly("parameters", [](const EnvironmentFamily& f) { return toPython(f.spec.parameters.toJson()); },
                              "The kind's parameters as a dict.")
+      .def_property_readonly(
+          "features", [](const EnvironmentFamily& f) { return std::string(featureKindName(f.spec.features)); },
+          "\"family\" (the kind's own features) or \"state\" (one indicator per state; docs/environments/your-own.md).")
       .def(
           "record", [](const EnvironmentFamily& f) { return toPython(familyRecordJson(f.spec, f.seed, &f)); },
           "The family's record, as a result file's config.environment holds it.")
@@ -124,14 +135,23 @@ void bindEnvironments(py::module_& m) {
             return layouts;
           },
           "The layout of each member as ASCII text (docs/layout-format.md); empty for members without one.")
-      .def_static("from_mdps", &familyFromMdps, py::arg("mdps"), py::arg("true_reward"), py::arg("name") = "mdps",
-                  R"(A family of your own MDPs sharing the true reward w* (all with the same d and gamma).
+      .def_static(
+          "from_mdps",
+          [](const std::vector<Mdp>& mdps, const Vector& trueReward, const std::string& name,
+             const py::object& features) {
+            return familyFromMdps(mdps, trueReward, name, featuresFromPython(features));
+          },
+          py::arg("mdps"), py::arg("true_reward"), py::arg("name") = "mdps", py::arg("features") = "family",
+          R"(A family of your own MDPs sharing the true reward w* (all with the same d and gamma). features="state"
+gives them one indicator per state (by their labels' positions, else by index) and w* the reward true_reward
+gives each state, scaled to its length (docs/environments/your-own.md, "Tabular features").
 
 hscot.run records the members in the result file, so the result can be checked without this script.)")
       .def_static(
           "from_files",
           [](const py::object& paths, std::optional<Vector> trueReward, const std::string& name,
-             const std::string& layoutFormat, const std::string& layoutRules, int colors, double gamma, double slip) {
+             const std::string& layoutFormat, const std::string& layoutRules, int colors, double gamma, double slip,
+             const py::object& features) {
             requireFamilyName(name, "from_files");
             FamilySpec spec = namedFamilySpec("files");
             spec.name = name;
@@ -148,15 +168,17 @@ hscot.run records the members in the result file, so the result can be checked w
             spec.parameters.set("gamma", gamma);
             spec.parameters.set("slip", slip);
             spec.trueReward = std::move(trueReward);
+            spec.features = featuresFromPython(features);
             const py::gil_scoped_release release;
             resolveFamilySpec(spec, {});
             return makeFamily(spec, 0);
           },
           py::arg("paths"), py::arg("true_reward") = std::nullopt, py::arg("name") = "files",
           py::arg("layout_format") = "auto", py::arg("layout_rules") = "auto", py::arg("colors") = 4,
-          py::arg("gamma") = 0.99, py::arg("slip") = 0.0,
+          py::arg("gamma") = 0.99, py::arg("slip") = 0.0, py::arg("features") = "family",
           R"(A family read from MDP JSON files, family files and layout texts (paths: files, folders, glob patterns,
-relative to the working directory), as environment.family = "files" (docs/environments/your-own.md).)")
+relative to the working directory), as environment.family = "files" (docs/environments/your-own.md); features as
+environment.features: "family" (the files' own) or "state" (one indicator per state).)")
       .def(
           "save", [](const EnvironmentFamily& f, const std::filesystem::path& path) { writeFamilyPack(packFamily(f), path); },
           py::arg("path"), "Writes the family as one family file (as hscot env pack).")
@@ -222,14 +244,16 @@ relative to the working directory), as environment.family = "files" (docs/enviro
       },
       py::arg("name"), py::arg("seed") = kDefaultSeed,
       R"(The family called name (a named configuration or a family kind), generated from seed, with any parameter of
-its kind as a keyword: make_family("gridworld", size=10, colors=8, layouts=100). Raises HscotError for an unknown
+its kind as a keyword: make_family("gridworld", size=10, colors=8, layouts=100); features="state" (as
+environment.features) gives one indicator per state (docs/environments/your-own.md, "Tabular features"). Raises HscotError for an unknown
 name or parameter, or a value out of range.)");
 
   m.def(
       "gridworld_family",
       [](std::uint64_t seed, int size, int numColors, double shareMin, double shareMax, double slip, double gamma,
-         int numLayouts) {
+         int numLayouts, const py::object& features) {
         py::kwargs parameters;
+        parameters["features"] = features;
         parameters["size"] = size;
         parameters["colors"] = numColors;
         parameters["share_min"] = shareMin;
@@ -241,13 +265,17 @@ name or parameter, or a value out of range.)");
       },
       py::arg("seed") = kDefaultSeed, py::arg("size") = 6, py::arg("num_colors") = 4, py::arg("share_min") = 0.3,
       py::arg("share_max") = 0.8, py::arg("slip") = 0.0, py::arg("gamma") = 0.99, py::arg("num_layouts") = 50,
+      py::arg("features") = "family",
       R"(The paper's GridWorld family: num_layouts N x N grids of num_colors one-hot colour features and one
-absorbing terminal; w* ~ N(0, I) normalised (docs/environments/gridworld.md).)");
+absorbing terminal; w* ~ N(0, I) normalised (docs/environments/gridworld.md). features="state": one indicator per
+cell instead (d = N*N), w* the first layout's colour rewards per cell.)");
 
   m.def(
       "lavaworld_family",
-      [](std::uint64_t seed, int size, bool walls, double gamma, double slip, int numLayouts, double lavaWallShare) {
+      [](std::uint64_t seed, int size, bool walls, double gamma, double slip, int numLayouts, double lavaWallShare,
+         const py::object& features) {
         py::kwargs parameters;
+        parameters["features"] = features;
         parameters["size"] = size;
         parameters["walls"] = walls;
         parameters["gamma"] = gamma;
@@ -258,8 +286,10 @@ absorbing terminal; w* ~ N(0, I) normalised (docs/environments/gridworld.md).)")
       },
       py::arg("seed") = kDefaultSeed, py::arg("size") = 8, py::arg("walls") = true, py::arg("gamma") = 0.99,
       py::arg("slip") = 0.0, py::arg("num_layouts") = 50, py::arg("lava_wall_share") = 0.5,
+      py::arg("features") = "family",
       R"(The paper's LavaWorld family: N x N boards with passable, costly lava, one goal and four lava features;
-the first lava_wall_share of the layouts have a lava wall (docs/environments/lavaworld.md).)");
+the first lava_wall_share of the layouts have a lava wall (docs/environments/lavaworld.md). features="state": one
+indicator per cell inside the walls instead, w* the first layout's reward per cell.)");
 
   m.def(
       "parse_layout",

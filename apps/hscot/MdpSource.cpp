@@ -102,6 +102,10 @@ void addMdpArgument(CLI::App& command, MdpArgument& argument, const char* what) 
       ->check(parameterNumber(files.spec("slip")))
       ->capture_default_str();
   command.add_option("--true-reward", argument.trueReward, "w1,w2,...: the true reward w*, replacing the family's");
+  command.add_option("--features", argument.features,
+                     "family (the family's own) or state (one indicator per state), as environment.features")
+      ->check(CLI::IsMember({"family", "state"}))
+      ->capture_default_str();
 }
 
 EnvironmentFamily loadFamily(const MdpArgument& argument) {
@@ -139,7 +143,8 @@ EnvironmentFamily loadFamily(const MdpArgument& argument) {
     }
   }
   if (!argument.trueReward.empty()) spec.trueReward = parseWeights(argument.trueReward);
-  if (spec.kind != "files") {
+  spec.features = featureKindFromName(argument.features);
+  if (spec.kind != "files" || spec.features == FeatureKind::State) {  // tabular features need w*: a checked family
     resolveFamilySpec(spec, {});
     return makeFamily(spec, argument.seed);
   }

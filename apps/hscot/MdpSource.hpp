@@ -28,6 +28,7 @@ struct MdpArgument {
   double gamma = 0.99;                 ///< layout texts: γ
   double slip = 0.0;                   ///< layout texts: perpendicular-move probability
   std::string trueReward;              ///< "w1,w2,...": replaces w*
+  std::string features = "family";     ///< family | state (environment.features)
 };
 
 /// Registers NAME and the options on `command`, writing into `argument`.

@@ -123,7 +123,10 @@ Sizes sizesOf(const FeedbackConfig& config) {
     const auto usual = static_cast<double>(std::get<std::int64_t>(parameters.spec("size").defaultValue));
     z.family.push_back({"environment.size", static_cast<double>(parameters.integer("size")), usual, 2.0});
   }
-  if (!config.given && parameters.has("colors")) {
+  if (!config.given && config.environment.features == FeatureKind::State) {
+    // Tabular features: d is the states the members share (N² for an N×N grid), against the paper's d = 4.
+    z.dimensionKey.push_back({"environment.features", z.features, 4.0, 3.0});
+  } else if (!config.given && parameters.has("colors")) {
     const auto usual = static_cast<double>(std::get<std::int64_t>(parameters.spec("colors").defaultValue));
     z.dimensionKey.push_back({"environment.colors", static_cast<double>(parameters.integer("colors")), usual, 3.0});
   }

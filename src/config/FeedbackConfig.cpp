@@ -23,7 +23,8 @@ using config::Section;
 
 namespace {
 
-const std::set<std::string> kCommonEnvironmentKeys{"family", "name", "seed", "count", "heldout_fraction", "true_reward"};
+const std::set<std::string> kCommonEnvironmentKeys{"family",           "name",        "seed",    "count",
+                                                   "heldout_fraction", "true_reward", "features"};
 
 /// A TOML value as a family parameter value, or nullopt for a type no parameter has.
 std::optional<ParameterValue> parameterValue(const toml::node& node) {
@@ -98,6 +99,15 @@ void readEnvironment(const Section& top, FeedbackConfig& config, const std::file
     if (const std::string problem = trueRewardProblem(w); !problem.empty()) environment.fail("true_reward", problem);
     spec.trueReward = w;
   }
+  if (environment.find("features") != nullptr) {
+    std::string features;
+    environment.read("features", features);
+    try {
+      spec.features = featureKindFromName(features);
+    } catch (const std::invalid_argument& error) {
+      environment.fail("features", withoutKey(error.what(), "features"));
+    }
+  }
   try {
     resolveFamilySpec(spec, folder);
   } catch (const std::invalid_argument& error) {
@@ -105,7 +115,7 @@ void readEnvironment(const Section& top, FeedbackConfig& config, const std::file
     const std::string message = error.what();
     const std::size_t end = message.find_first_of(":[ ");
     const std::string head = message.substr(0, end);
-    const bool keyed = end != std::string::npos && (head == "true_reward" || spec.parameters.has(head));
+    const bool keyed = end != std::string::npos && (head == "true_reward" || head == "features" || spec.parameters.has(head));
     throwInvalid("{}: environment{}{}", src, keyed ? "." : ": ", message);
   }
   config.environment = std::move(spec);

@@ -49,14 +49,28 @@ void resolveFamilySpec(FamilySpec& spec, const std::filesystem::path& folder) {
       throwInvalid("true_reward: {}", problem);
   spec.shape = {};
   if (kind.resolve) kind.resolve(spec, folder);
+  if (spec.features == FeatureKind::State) spec.dimension = familyStateFrame(spec).dimension();
   if (spec.trueReward && spec.dimension > 0 && spec.trueReward->size() != spec.dimension)
     throwInvalid("true_reward: {} entries, expected d = {} (the family's feature dimension)", spec.trueReward->size(),
                  spec.dimension);
 }
 
+StateFrame familyStateFrame(const FamilySpec& spec) {
+  const FamilyKind& kind = familyKind(spec.kind);
+  if (kind.stateFrame) return kind.stateFrame(spec);
+  if (kind.seeded)
+    throwInvalid("features: the family kind '{}' declares no states its layouts share, so it has no \"state\" features",
+                 kind.name);
+  return memberStateFrame(kind.make(spec, 0, 0).mdps);  // an unseeded kind makes every member
+}
+
 EnvironmentFamily makeFamily(const FamilySpec& spec, std::uint64_t seed, int members) {
   if (spec.kind == "mdps") throwInvalid("family '{}' was built in memory and cannot be made again from its spec", spec.name);
-  EnvironmentFamily family = familyKind(spec.kind).make(spec, seed, members);
+  const FamilyKind& kind = familyKind(spec.kind);
+  EnvironmentFamily family = kind.make(spec, seed, members);
+  if (spec.features == FeatureKind::State)
+    family = withStateFeatures(family, kind.stateFrame ? kind.stateFrame(spec) : memberStateFrame(family.mdps),
+                               !spec.trueReward.has_value());
   family.name = spec.name;
   family.seed = seed;
   family.spec = spec;
@@ -77,6 +91,7 @@ nlohmann::ordered_json familyRecordJson(const FamilySpec& spec, std::uint64_t se
   out["kind"] = spec.kind;
   if (spec.kind != "mdps" && familyKind(spec.kind).seeded) out["seed"] = seed;
   out["parameters"] = spec.parameters.toJson();
+  if (spec.features != FeatureKind::Family) out["features"] = std::string(featureKindName(spec.features));
   if (spec.trueReward) {
     nlohmann::ordered_json w = nlohmann::ordered_json::array();
     for (Eigen::Index i = 0; i < spec.trueReward->size(); ++i) w.push_back((*spec.trueReward)(i));

@@ -92,6 +92,10 @@ FamilyKind featureSparseGridWorldFamilyKind() {
                   .successors = params.slip > 0.0 ? 3 : 1, .gamma = params.gamma};
     spec.dimension = params.numColors;
   };
+  kind.stateFrame = [](const FamilySpec& spec) {  // tabular features: every cell (any may be a state)
+    const int n = spec.parameters.integer("size");
+    return gridStateFrame(n, n, 0, false);
+  };
   kind.make = [](const FamilySpec& spec, std::uint64_t seed, int members) {
     return makeFeatureSparseGridWorldFamily(featureSparseParams(spec.parameters), seed, spec.name, members);
   };

@@ -129,6 +129,10 @@ FamilyKind lavaWorldFamilyKind() {
                   .successors = params.slip > 0.0 ? 3 : 1, .gamma = params.gamma};
     spec.dimension = kLavaFeatureDim;
   };
+  kind.stateFrame = [](const FamilySpec& spec) {  // tabular features: the cells inside the walls, if any
+    const int n = spec.parameters.integer("size");
+    return gridStateFrame(n, n, spec.parameters.boolean("walls") ? 1 : 0, false);
+  };
   kind.make = [](const FamilySpec& spec, std::uint64_t seed, int members) {
     return makeLavaWorldFamily(lavaWorldParams(spec.parameters), seed, spec.name, members);
   };

@@ -5,7 +5,8 @@
 
 namespace hscot {
 
-EnvironmentFamily familyFromMdps(const std::vector<Mdp>& mdps, const Vector& trueReward, const std::string& name) {
+EnvironmentFamily familyFromMdps(const std::vector<Mdp>& mdps, const Vector& trueReward, const std::string& name,
+                                 FeatureKind features) {
   if (mdps.empty()) throwInvalid("from_mdps: no MDPs");
   requireFamilyName(name, "from_mdps");
   const Mdp& first = mdps.front();
@@ -28,6 +29,12 @@ EnvironmentFamily familyFromMdps(const std::vector<Mdp>& mdps, const Vector& tru
   family.spec.kind = "mdps";
   family.spec.trueReward = trueReward;
   family.spec.dimension = first.featureDim();
+  if (features == FeatureKind::State) {
+    family = withStateFeatures(family, memberStateFrame(family.mdps));
+    family.spec.features = features;
+    family.spec.trueReward = family.trueReward;
+    family.spec.dimension = static_cast<int>(family.trueReward.size());
+  }
   return family;
 }
 

@@ -241,6 +241,10 @@ FamilyKind minigridLavaFamilyKind() {
                   .actions = params.includeNoOps ? 7 : 3, .successors = 1, .gamma = params.gamma};  // deterministic
     spec.dimension = kLavaFeatureDim;
   };
+  kind.stateFrame = [](const FamilySpec& spec) {  // tabular features: the room inside its walls, four directions
+    const int n = spec.parameters.integer("size");
+    return gridStateFrame(n, n, 1, true);
+  };
   kind.make = [](const FamilySpec& spec, std::uint64_t seed, int members) {
     return makeMinigridLavaFamily(minigridLavaParams(spec.parameters), seed, spec.name, members);
   };

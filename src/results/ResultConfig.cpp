@@ -62,6 +62,8 @@ EnvironmentFamily familyOfMembers(const EchoJson& record, const std::vector<doub
                                             record.at("name").get<std::string>());
   if (std::any_of(layouts.begin(), layouts.end(), [](const GridLayout& l) { return l.width > 0; }))
     family.layouts = std::move(layouts);
+  // The members are recorded with the features they were run with; the record says which kind those are.
+  if (record.contains("features")) family.spec.features = featureKindFromName(record.at("features").get<std::string>());
   return family;
 }
 
@@ -87,6 +89,7 @@ EnvironmentFamily filesFamilyOf(const EchoJson& record, const EchoJson& result) 
   }
   for (const EchoJson& file : record.at("files"))
     spec.files.push_back({file.at("source").get<std::string>(), {}, file.at("digest").get<std::string>()});
+  spec.features = family.spec.features;
   spec.dimension = static_cast<int>(family.mdps.front().featureDim());
   family.spec = std::move(spec);
   return family;
@@ -114,6 +117,8 @@ CellConfig cellConfigFromResult(const nlohmann::json& result, std::string_view s
            << "\nseed = " << tomlValue(result.at("seed"), "seed") << "\n";
       for (const auto& [key, value] : family.at("parameters").items())
         toml << key << " = " << tomlValue(value, "environment.parameters." + key) << "\n";
+      if (family.contains("features"))
+        toml << "features = " << tomlValue(family.at("features"), "environment.features") << "\n";
       if (!family.at("true_reward").is_null())
         toml << "true_reward = " << tomlValue(family.at("true_reward"), "environment.true_reward") << "\n";
     }

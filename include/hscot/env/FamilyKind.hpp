@@ -44,6 +44,10 @@ struct FamilyKind {
   /// (member i of a K-layout family is drawn from its own stream ("layout", i), never from the members before it);
   /// a kind that has its members already (files, two-mdp) returns them all.
   std::function<EnvironmentFamily(const FamilySpec& spec, std::uint64_t seed, int members)> make;
+  /// Tabular features (features = "state"): the positions a generated kind's states can take in any of its layouts,
+  /// known before a member is made. Unset: the positions of the members' own states (memberStateFrame), for kinds
+  /// that make every member whatever `members` asks (files, two-mdp).
+  std::function<StateFrame(const FamilySpec& spec)> stateFrame;
 };
 
 /// Every kind, in the order `hscot env list` prints them.
@@ -56,7 +60,12 @@ struct FamilyKind {
 /// Runs the kind's resolve step (relative paths against `folder`). Call after the last parameter is set.
 void resolveFamilySpec(FamilySpec& spec, const std::filesystem::path& folder = {});
 
-/// The family of a resolved spec, generated from `seed`: the kind's family with spec.trueReward applied (it must
+/// The positions of a spec's tabular features (FamilyKind::stateFrame, or the members' own). Throws
+/// std::invalid_argument "features: ..." when the members share none.
+[[nodiscard]] StateFrame familyStateFrame(const FamilySpec& spec);
+
+/// The family of a resolved spec, generated from `seed`: the kind's family, with tabular features when spec.features
+/// asks for them (env/StateFeatures.hpp), with spec.trueReward applied (it must
 /// have d finite entries, not all zero) and family.spec = spec. `members` > 0 asks for the first `members` members
 /// only (FamilyKind::make: a generated kind makes no other; the result may still hold more). Throws
 /// std::invalid_argument.
@@ -70,7 +79,8 @@ void resolveFamilySpec(FamilySpec& spec, const std::filesystem::path& folder = {
 /// The shape of a family already made: K and the largest S, A, successor list and γ of its members.
 [[nodiscard]] FamilyShape familyShapeOf(const EnvironmentFamily& family);
 
-/// The record of a family in a result file: {"name", "kind", "seed" (seeded kinds only), "parameters", "true_reward" (the override or
+/// The record of a family in a result file: {"name", "kind", "seed" (seeded kinds only), "parameters", "features"
+/// (only when not "family", so that records of the kinds' own features keep their bytes), "true_reward" (the override or
 /// null), and "files" [{source, digest}] for files, "members" [MDP JSON] for a family built in memory}: enough to
 /// make the same family again, or to check it is the same.
 [[nodiscard]] nlohmann::ordered_json familyRecordJson(const FamilySpec& spec, std::uint64_t seed,

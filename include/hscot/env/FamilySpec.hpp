@@ -7,6 +7,7 @@
 
 #include "hscot/core/Types.hpp"
 #include "hscot/env/FamilyParameters.hpp"
+#include "hscot/env/StateFeatures.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -39,6 +40,7 @@ struct FamilySpec {
   std::string kind;                  ///< a family kind (familyKinds()), or "mdps" for a family built in memory
   FamilyParameters parameters;       ///< every parameter of the kind, defaults filled in
   std::optional<Vector> trueReward;  ///< replaces the kind's w* (used as given, not normalised)
+  FeatureKind features = FeatureKind::Family;  ///< the kind's own features, or tabular ones (env/StateFeatures.hpp)
   std::vector<FamilyFile> files;     ///< kind "files": the matched files, in member order
   int dimension = 0;                 ///< d when known before the family is made (0: not known yet)
   FamilyShape shape;                 ///< filled by the kind's resolve step (0s: not known yet)

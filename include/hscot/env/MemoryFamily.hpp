@@ -11,8 +11,9 @@ namespace hscot {
 
 /// The family of `mdps` with true reward w* = trueReward, named `name` (it names results folders: no '/' or '\\').
 /// Throws std::invalid_argument for no MDPs, members of different d or γ, or a w* of the wrong size, non-finite or
-/// all zero.
+/// all zero. With features = State the members get tabular features over the positions their states occupy and w*
+/// becomes trueReward's reward in that space (env/StateFeatures.hpp); trueReward is in the members' own features.
 [[nodiscard]] EnvironmentFamily familyFromMdps(const std::vector<Mdp>& mdps, const Vector& trueReward,
-                                               const std::string& name);
+                                               const std::string& name, FeatureKind features = FeatureKind::Family);
 
 }  // namespace hscot
