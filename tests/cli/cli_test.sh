@@ -320,6 +320,49 @@ JSON
     expect_error "plainfile" env export two-mdp --out "$work/plainfile/out.json"
     [ ! -e "$work/plainfile/out.json" ] || fail "a failed export left a file"
     ;;
+  tabular)
+    # Tabular features (environment.features = "state"): a 5×5 GridWorld cell with d = 25, the same bytes at one and
+    # two threads, the key recorded; bad values and members that share no states are one-line errors.
+    cat >"$work/tab.toml" <<'TOML'
+[environment]
+family = "gridworld"
+size = 5
+count = 8
+features = "state"
+[feedback]
+modalities = ["comparison"]
+trajs_per_state = 6
+max_horizon = 30
+total_budget = 200
+[teaching]
+methods = ["hscot", "uniform", "hscot-implication", "scot-largest", "scot-random"]
+uniform_trials = 2
+TOML
+    out=$("$hscot" run "$work/tab.toml" --threads 1 --out "$work/t1") || fail "tabular run (1 thread)"
+    grep -q '^hscot ' <<<"$out" || fail "tabular run table lacks the hscot row: $out"
+    "$hscot" run "$work/tab.toml" --threads 2 --out "$work/t2" >/dev/null || fail "tabular run (2 threads)"
+    cmp -s "$work/t1/gridworld-comparison/seed_1337.json" "$work/t2/gridworld-comparison/seed_1337.json" ||
+      fail "the tabular result depends on the thread count"
+    grep -q '"features":"state"' "$work/t1/gridworld-comparison/seed_1337.json" || fail "features not recorded"
+    "$hscot" env show gridworld --set size=5 --features state | grep -q 'd = 25 features (x0y0, x1y0' ||
+      fail "env show --features state"
+    sed 's/features = "state"/features = "cells"/' "$work/tab.toml" >"$work/bad-kind.toml"
+    expect_error "bad-kind.toml: environment.features: unknown feature kind 'cells' (known: family, state)" \
+      run "$work/bad-kind.toml" --out "$work/none"
+    mkdir -p "$work/unlabelled"
+    cat >"$work/unlabelled/a.json" <<'JSON'
+{"format": "hscot-mdp", "version": 1, "num_states": 2, "num_actions": 1, "gamma": 0.9, "true_reward": [1.0],
+ "features": [[0.0], [1.0]], "terminals": [1], "transitions": [[[[1, 1.0]]], [[[1, 1.0]]]]}
+JSON
+    cat >"$work/unlabelled/b.json" <<'JSON'
+{"format": "hscot-mdp", "version": 1, "num_states": 3, "num_actions": 1, "gamma": 0.9, "true_reward": [1.0],
+ "features": [[0.0], [0.5], [1.0]], "terminals": [2], "transitions": [[[[2, 1.0]]], [[[2, 1.0]]], [[[2, 1.0]]]]}
+JSON
+    printf '[environment]\nfamily = "files"\npaths = ["unlabelled"]\nfeatures = "state"\n' >"$work/apart.toml"
+    expect_error 'apart.toml: environment.features: "state" matches unlabelled members'"'"' states by index, but member 1 has 3 states' \
+      run "$work/apart.toml" --out "$work/none"
+    [ ! -e "$work/none" ] || fail "a failed run left output"
+    ;;
   own-families)
     # Cells on the user's own environments; checks of the result files use Debian's python3.
     small_feedback='[feedback]
