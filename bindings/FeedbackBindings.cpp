@@ -49,6 +49,8 @@ Build them with feedback_settings({...}) from the keys of a config's [feedback] 
                              })
       .def_readonly("trajs_per_state", &FeedbackSettings::trajsPerState)
       .def_readonly("max_horizon", &FeedbackSettings::maxHorizon)
+      .def_readonly("segment_length", &FeedbackSettings::segmentLength,
+                    "Segments of at most this many steps (0: off, the paper's whole rollouts; docs/feedback.md).")
       .def_readonly("total_budget", &FeedbackSettings::totalBudget)
       .def("to_dict",
            [](const FeedbackSettings& s) { return toPython(feedbackTableJson(s)); },

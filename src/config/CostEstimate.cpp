@@ -231,14 +231,19 @@ double elementsOf(const Candidates& c, const Sizes& z) {
 /// (demonstrations at d = 64) and 55·d³ (E-stops at d = 32, |U| = 746).
 double universeRowSteps(const Sizes& z) { return 200.0 + 20.0 * z.features * z.features * z.features; }
 
+/// The key that bounds the pool's rollouts: feedback.segment_length when segments shorten them, else max_horizon.
+std::string_view horizonKey(const FeedbackSettings& fb) {
+  return fb.rolloutHorizon() < fb.maxHorizon ? "feedback.segment_length" : "feedback.max_horizon";
+}
+
 /// The terms of the feedback stage: the family and its solutions, the pools, the candidates, U.
 void addFeedbackTerms(CostEstimate& estimate, const FeedbackConfig& config, const Sizes& z, const Candidates& c) {
   const FeedbackSettings& fb = config.feedback;
   const double d = z.features;
   const double trajs = fb.trajsPerState;
-  const double horizon = fb.maxHorizon;
+  const double horizon = fb.rolloutHorizon();  // segments shorten the pool's rollouts
   const std::vector<CostFactor> poolFactors =
-      joined({{"feedback.trajs_per_state", trajs, 500.0}, {"feedback.max_horizon", horizon, 150.0}}, z.family);
+      joined({{"feedback.trajs_per_state", trajs, 500.0}, {horizonKey(fb), horizon, 150.0}}, z.family);
 
   // Memory. The family: the members made (MDP + layout, 8 bytes a cell) and the K used solved; a family given in
   // memory is there already, and its record (every member as MDP JSON, ~64 bytes a successor) goes into the result
@@ -355,7 +360,7 @@ CostEstimate estimateFeedbackCost(const FeedbackConfig& config, bool atomsFile) 
     const double trajectories = std::min(2.0 * c.atoms, z.training * z.states * config.feedback.trajsPerState);
     estimate.memory.push_back(term("the atoms' file",
                                    c.atoms * kAtomRecordBytes + c.rows * (kRowRecordBytes + 80.0 * z.features) +
-                                       trajectories * (2.0 * config.feedback.maxHorizon + 1.0) * kJsonNumberBytes,
+                                       trajectories * (2.0 * config.feedback.rolloutHorizon() + 1.0) * kJsonNumberBytes,
                                    factors));
   }
   return estimate;
@@ -406,8 +411,8 @@ CostEstimate estimateCellCost(const CellConfig& config) {
   estimate.memory.push_back(
       term("the result file",
            elementsOf(c, z) * (kElementRecordBytes + 40.0 * d) + z.members * z.states * kJsonNumberBytes +
-               recorded * (2.0 * base.feedback.maxHorizon + 1.0) * kJsonNumberBytes,
-           joined(joined({{"feedback.max_horizon", static_cast<double>(base.feedback.maxHorizon), 150.0}},
+               recorded * (2.0 * base.feedback.rolloutHorizon() + 1.0) * kJsonNumberBytes,
+           joined(joined({{horizonKey(base.feedback), static_cast<double>(base.feedback.rolloutHorizon()), 150.0}},
                          candidateFactors),
                   runFactors)));
 

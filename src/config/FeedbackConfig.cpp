@@ -144,7 +144,7 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config, const std:
   FeedbackSettings& fb = config.feedback;
   std::set<std::string> feedbackKeys{"modalities",   "always_add_demonstrations", "trajs_per_state", "max_horizon",
                                      "total_budget", "correction_trials", "equal_answers", "demonstration", "estop",
-                                     "beta",         "teacher"};
+                                     "beta",         "teacher", "segment_length"};
   for (const Modality m : kAllModalities)  // [feedback.<modality>]: the options a modality declares
     if (!modalityDescriptor(m).options.empty()) feedbackKeys.insert(std::string(toString(m)));
   const Section feedback(top.table("feedback"), "feedback", src, feedbackKeys);
@@ -175,6 +175,14 @@ void readFeedbackSections(const Section& top, FeedbackConfig& config, const std:
     feedback.fail("max_horizon", fmt::format("trajs_per_state × max_horizon = {} × {} exceeds {} rollout steps per "
                                              "state",
                                              fb.trajsPerState, fb.maxHorizon, kMaxPoolStepsPerState));
+  if (feedback.find("segment_length") != nullptr) {
+    // Given: a length of at least one step (0 is not "off": leave the key out), and within one rollout.
+    feedback.read("segment_length", fb.segmentLength, 1, FeedbackSettings::kMaxSegmentLength);
+    if (fb.segmentLength > fb.maxHorizon)
+      feedback.fail("segment_length", fmt::format("{} is longer than feedback.max_horizon = {} (a segment is part of "
+                                                  "a rollout)",
+                                                  fb.segmentLength, fb.maxHorizon));
+  }
   feedback.read("total_budget", fb.totalBudget, 0, kMaxCount);
   feedback.read("correction_trials", fb.correctionTrials, 0, kMaxCount);
   feedback.readChoice("equal_answers", fb.equalAnswers, kEqualAnswersNames);
@@ -263,6 +271,8 @@ nlohmann::ordered_json feedbackTableJson(const FeedbackSettings& fb) {
   table["always_add_demonstrations"] = fb.alwaysAddDemonstrations;
   table["trajs_per_state"] = fb.trajsPerState;
   table["max_horizon"] = fb.maxHorizon;
+  // Echoed only when on: a config without segments keeps its echo and its config hash.
+  if (fb.segmentLength > 0) table["segment_length"] = fb.segmentLength;
   table["total_budget"] = fb.totalBudget;
   table["correction_trials"] = fb.correctionTrials;
   table["equal_answers"] = nameOf(kEqualAnswersNames, fb.equalAnswers);

@@ -35,7 +35,7 @@ EnvironmentWork generateForEnvironment(const EnvironmentFamily& family, const So
     needPool = needPool || (modalityDescriptor(m).usesPool && settings.requested(m) && queries[m] > 0);
   if (needPool) {
     const auto start = StopwatchClock::now();
-    out.pool = TrajectoryPool::build(mdp, w, TrajectoryPoolOptions{settings.trajsPerState, settings.maxHorizon},
+    out.pool = TrajectoryPool::build(mdp, w, TrajectoryPoolOptions{settings.trajsPerState, settings.rolloutHorizon()},
                                      root.child("pool", {k}));
     work.poolSeconds = secondsSince(start);
   }

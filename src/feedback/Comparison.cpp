@@ -86,7 +86,7 @@ ModalityCost comparisonCost(const ModalityCostInput& in) {
   cost.atoms = in.pool >= 2.0 ? in.queries : 0.0;
   cost.rowsPerAtom = teacher.kind == TeacherModelKind::Equal ? 2.0 : 1.0;
   const double redraw = teacher.kind == TeacherModelKind::Myopic
-                            ? 2.0 * in.settings.maxHorizon * (1.0 + in.features)
+                            ? 2.0 * in.settings.rolloutHorizon() * (1.0 + in.features)
                             : 0.0;
   cost.steps = in.queries * (50.0 + 4.0 * in.features + redraw);
   return cost;

@@ -208,7 +208,7 @@ AtomPayload correctionFromJson(const nlohmann::json& json, const PayloadSource& 
 ModalityCost correctionCost(const ModalityCostInput& in) {
   const FeedbackSettings& s = in.settings;
   const TeacherModel& teacher = s.teacher[Modality::Correction];
-  const double horizon = s.maxHorizon;
+  const double horizon = s.rolloutHorizon();
   ModalityCost cost;
   cost.atoms = std::min(in.queries, in.pool);
   cost.rowsPerAtom = teacher.kind == TeacherModelKind::Equal ? 2.0 : 1.0;

@@ -201,7 +201,7 @@ std::vector<Atom> generateDemonstrationAtoms(const Mdp& mdp, const SolvedEnviron
     case DemonstrationCandidates::Trajectories:
       for (int k = 0; k < settings.demoCount; ++k) {
         const StateId start = nonTerminal[static_cast<std::size_t>(rng.below(nonTerminal.size()))];
-        const Trajectory shown = policyRollout(mdp, start, settings.demoLength, rng, chooseAction);
+        const Trajectory shown = policyRollout(mdp, start, settings.segmentCap(settings.demoLength), rng, chooseAction);
         DemonstrationAtom demo;
         TeacherAnswer provenance = TeacherAnswer::AsRational;
         for (int t = 0; t < shown.length(); ++t) {
@@ -260,7 +260,7 @@ AtomPayload demonstrationFromJson(const nlohmann::json& json, const PayloadSourc
 ModalityCost demonstrationCost(const ModalityCostInput& in) {
   const FeedbackSettings& s = in.settings;
   const bool walks = s.demoCandidates == DemonstrationCandidates::Trajectories;
-  const double length = walks ? static_cast<double>(s.demoLength) : 1.0;
+  const double length = walks ? static_cast<double>(s.segmentCap(s.demoLength)) : 1.0;
   const double pairs = std::min(length, in.states * in.actions);
   ModalityCost cost;
   cost.atoms = s.demoCandidates == DemonstrationCandidates::EveryState ? in.states

@@ -223,7 +223,7 @@ ModalityCost estopCost(const ModalityCostInput& in) {
   ModalityCost cost;
   cost.atoms = std::min(in.queries, in.pool);
   cost.rowsPerAtom = teacher.kind == TeacherModelKind::Equal ? 2.0 : 1.0;
-  cost.steps = cost.atoms * in.settings.maxHorizon * (2.0 + in.features) *
+  cost.steps = cost.atoms * in.settings.rolloutHorizon() * (2.0 + in.features) *
                (teacher.kind == TeacherModelKind::Myopic ? 2.0 : 1.0);
   cost.scratchBytes = 8.0 * in.pool;
   return cost;

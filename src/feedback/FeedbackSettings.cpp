@@ -46,6 +46,10 @@ void FeedbackSettings::validate() const {
   requireAtLeast(trajsPerState, 1, "trajsPerState");
   requireAtLeast(maxHorizon, 1, "maxHorizon");
   requireAtLeast(totalBudget, 0, "totalBudget");
+  requireAtLeast(segmentLength, 0, "segmentLength");
+  if (segmentLength > maxHorizon)
+    throwInvalid("FeedbackSettings.segmentLength: got {}, expected ≤ maxHorizon = {} (a segment is part of a rollout)",
+                 segmentLength, maxHorizon);
   requireAtLeast(demoCount, 1, "demoCount");
   requireAtLeast(demoLength, 1, "demoLength");
   requireAtLeast(correctionTrials, 0, "correctionTrials");

@@ -132,7 +132,7 @@ ModalityCost cost(const ModalityCostInput& in) {
   out.rowsPerAtom = k - 1.0;
   out.payloadBytes = 16.0 + 4.0 * k;
   const double redraw =
-      teacher.kind == TeacherModelKind::Myopic ? k * in.settings.maxHorizon * (1.0 + in.features) : 0.0;
+      teacher.kind == TeacherModelKind::Myopic ? k * in.settings.rolloutHorizon() * (1.0 + in.features) : 0.0;
   out.steps = in.pool + in.queries * (k * (20.0 + in.features) + redraw);
   out.scratchBytes = 8.0 * in.pool;
   out.factors.push_back({"feedback.ranking.size", k, 3.0});

@@ -69,7 +69,7 @@ QueryExport exportQueries(const CellResult& cell, const std::string& method, std
   std::vector<QuestionDraft> drafts;
   for (std::size_t i = 0; i < chosen.size(); ++i) {
     const EnvironmentCandidates& env = cell.candidates.environments[static_cast<std::size_t>(chosen[i].environment)];
-    for (QuestionDraft& d : atomQueries(atomOf(cell.candidates, chosen[i]), env, cell.config.base.feedback.maxHorizon,
+    for (QuestionDraft& d : atomQueries(atomOf(cell.candidates, chosen[i]), env, cell.config.base.feedback.rolloutHorizon(),
                                      root.child("query-order", {i})))
       drafts.push_back(std::move(d));
   }

@@ -63,7 +63,7 @@ double expectedCellCost(const CellConfig& cell) {
   for (const Modality m : cell.base.feedback.modalities) pools = pools || modalityDescriptor(m).usesPool;
   double runs = 0.0;
   for (const std::string& m : cell.methods) runs += teacherNamed(m).repeated ? cell.teaching.uniformTrials : 1;
-  const double rollouts = pools ? static_cast<double>(cell.base.feedback.trajsPerState) * cell.base.feedback.maxHorizon : 0.0;
+  const double rollouts = pools ? static_cast<double>(cell.base.feedback.trajsPerState) * cell.base.feedback.rolloutHorizon() : 0.0;
   return rollouts + 2'000.0 * runs;
 }
 

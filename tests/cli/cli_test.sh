@@ -534,6 +534,42 @@ colors = "eight"'
     [ ! -e "$work/bad" ] || fail "a failed analyze left output behind"
     expect_error "--repetitions: 0 is out of range [1, 65535]" analyze budget-sweep --repetitions 0 --out "$work/bad"
     ;;
+  queries-people)
+    # The people profile: every question of its exported teaching set and of its question pool shows paths of at
+    # most feedback.segment_length steps, and asks for paths of at most that many.
+    config="$(dirname "$0")/../../configs/queries/people.toml"
+    L=$(sed -n 's/^segment_length = \([0-9]*\).*/\1/p' "$config")
+    [ "$L" = 15 ] || fail "configs/queries/people.toml: segment_length is '$L', expected 15"
+    # HSCOT may teach with one modality alone: the profile itself, then the profile with each modality alone.
+    "$hscot" queries export "$config" --method hscot --out "$work/p" --no-pictures --threads 2 >/dev/null ||
+      fail "export the people profile"
+    exports=("$work/p/queries.json")
+    for m in demonstration comparison estop correction; do
+      sed "s/^modalities = .*/modalities = [\"$m\"]/" "$config" >"$work/people-$m.toml"
+      "$hscot" queries export "$work/people-$m.toml" --method hscot --out "$work/p-$m" --no-pictures --threads 2 \
+        >/dev/null || fail "export the people profile with $m"
+      exports+=("$work/p-$m/queries.json")
+    done
+    /usr/bin/python3 - "$L" "${exports[@]}" <<'PY' || fail "a question of the people profile is longer than L"
+import json, sys
+L = int(sys.argv[1])
+queries = [x for f in sys.argv[2:] for x in json.load(open(f))["queries"]]
+assert {x["modality"] for x in queries} == {"demonstration", "comparison", "estop", "correction"}, queries
+assert any(len(t["actions"]) == L for x in queries for t in x["trajectories"]), "no segment of L steps"
+for x in queries:
+    for t in x["trajectories"]:
+        assert len(t["actions"]) <= L and len(t["states"]) == len(t["actions"]) + 1, (x["id"], t)
+    assert x["answer"].get("max_length", 0) <= L, (x["id"], x["answer"])
+    if x["modality"] == "estop":
+        assert x["answer"]["last"] < L, (x["id"], x["answer"])
+PY
+    # A bad L is a one-line error naming the file and the key, for `hscot run` as for the export.
+    for bad in 0 -3 2.5 '"15"' 151 99999999999; do
+      sed "s/^segment_length = .*/segment_length = $bad/" "$config" >"$work/bad.toml"
+      expect_error "bad.toml: feedback.segment_length: " run "$work/bad.toml" --out "$work/bad"
+      expect_error "bad.toml: feedback.segment_length: " queries export "$work/bad.toml" --out "$work/bad"
+    done
+    ;;
   queries)
     # A teaching set as questions: its designed answers give back the cell's ŵ; simulated respondents answer in the
     # same format; every bad answers file is a one-line error with nothing written; a question pool asks again.

@@ -6,8 +6,8 @@
 //   [environment]  family = "gridworld" (a named configuration or a family kind), seed = 1337, count = 0 (all
 //                  members), heldout_fraction = 0.2, name (the family's; default: family), true_reward = [...], and
 //                  any parameter of the family's kind (env/FamilyKind.hpp; `hscot env list`)
-//   [feedback]     modalities = [...], trajs_per_state, max_horizon, total_budget, correction_trials,
-//                  equal_answers = "pair" | "none"
+//   [feedback]     modalities = [...], trajs_per_state, max_horizon, segment_length (off unless given: 1..max_horizon),
+//                  total_budget, correction_trials, equal_answers = "pair" | "none"
 //   [feedback.demonstration]  candidates = "every-state" | "sampled-states" | "trajectories", count, length, tie_rows
 //   [feedback.estop]          halt = "stay" | "truncate", rule = "best-halted-return" | "reference"
 //   [feedback.teacher]        demonstration, comparison, estop, correction = "rational" | "boltzmann:β" |

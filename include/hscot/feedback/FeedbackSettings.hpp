@@ -70,6 +70,21 @@ struct FeedbackSettings {
   int trajsPerState = 500;
   int maxHorizon = 150;  ///< paper: GridWorld 150, LavaWorld 400
 
+  /// Segments of at most L steps, sized for a person (docs/feedback.md "Segments"): 0 = off (the paper). With L ≥ 1
+  /// the pool's rollouts stop after min(L, maxHorizon) steps, so every comparison, E-stop, correction and ranking
+  /// candidate is a segment of at most L steps whose row is its discounted feature sum from its own start; a
+  /// demonstrated walk has at most L steps. A rollout from seed σ of L steps is the first L steps of the one of
+  /// maxHorizon steps from σ: a segment is the opening window of the trajectory the paper's setting would draw.
+  int segmentLength = 0;
+  /// The largest L accepted when the key is given (it must also be ≤ maxHorizon).
+  static constexpr int kMaxSegmentLength = 100'000'000;
+  /// `steps` capped at the segment length (unchanged when segments are off).
+  [[nodiscard]] int segmentCap(int steps) const {
+    return segmentLength > 0 && segmentLength < steps ? segmentLength : steps;
+  }
+  /// The pool's horizon: maxHorizon, or the segment length when that is shorter.
+  [[nodiscard]] int rolloutHorizon() const { return segmentCap(maxHorizon); }
+
   // Budgets: totalBudget candidates per non-demonstration modality, split uniformly over the training
   // environments (the first environments get one more when it does not divide).
   int totalBudget = 10'000;
