@@ -37,6 +37,7 @@ SWEEPS = {
     "robustness": Sweep("configs/robustness/all.toml"),
     "active-queries": Sweep("configs/queries/active.toml", ("--threads", "2"), ("queries", "benchmark")),
     "rankings": Sweep("configs/rankings/gridworld.toml"),
+    "readability": Sweep("configs/queries/readability/all.toml"),
 }
 
 
@@ -464,6 +465,29 @@ def rankings_table(r: Results) -> str:
 RENDERERS.update({
     "rankings-table": Renderer(("rankings",), rankings_table),
     "rankings-timing": Renderer(("rankings",), sweep_timing),
+})
+
+
+READABILITY_DOMAINS = (("gridworld", "GridWorld"), ("lavaworld", "LavaWorld"), ("lavagap", "LavaGapS6"))
+READABILITY_SETTINGS = (("comparison", "comparison"), ("estop", "E-stop"), ("correction", "correction"))
+
+
+def readability_table(r: Results) -> str:
+    """HSCOT's held-out regret and |D| under the paper profile (whole random walks) and the people profile (segments
+    of at most 15 steps), per family and modality (configs/queries/readability/)."""
+    lines = ["| family | modality | paper held-out | people held-out | paper \\|D\\| | people \\|D\\| |",
+             "|---|---|---|---|---|---|"]
+    for domain, family in READABILITY_DOMAINS:
+        for setting, modality in READABILITY_SETTINGS:
+            regret = [adaptive(r.value(d, setting, "hscot", "heldout_regret")) for d in (domain, f"{domain}-people")]
+            atoms = [plus_minus(r.value(d, setting, "hscot", "atoms"), 1) for d in (domain, f"{domain}-people")]
+            lines.append(f"| {family} | {modality} | {regret[0]} | {regret[1]} | {atoms[0]} | {atoms[1]} |")
+    return "\n" + "\n".join(lines) + "\n"
+
+
+RENDERERS.update({
+    "readability-table": Renderer(("readability",), readability_table),
+    "readability-timing": Renderer(("readability",), sweep_timing),
 })
 
 
