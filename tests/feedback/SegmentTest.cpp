@@ -4,6 +4,7 @@
 // setting off (or L = max_horizon) changes nothing; bad values are one-line errors naming the file and the key.
 #include "FeedbackFixtures.hpp"
 
+#include "hscot/config/CostEstimate.hpp"
 #include "hscot/config/FeedbackConfig.hpp"
 #include "hscot/feedback/CandidateGenerator.hpp"
 #include "hscot/feedback/EStop.hpp"
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -160,6 +162,18 @@ TEST(Segments, TheConfigKeyIsReadAndBadValuesNameTheFileAndTheKey) {
   EXPECT_THROW(settings.validate(), std::invalid_argument);
   settings.segmentLength = settings.maxHorizon;
   EXPECT_NO_THROW(settings.validate());
+}
+
+TEST(Segments, EnterTheCostEstimate) {
+  const std::string paper = "[feedback]\nmodalities = [\"comparison\", \"estop\", \"correction\"]\n"
+                            "trajs_per_state = 500\nmax_horizon = 150\n";
+  const CostEstimate whole = estimateFeedbackCost(parseFeedbackConfig(paper, "paper.toml"));
+  const CostEstimate segments =
+      estimateFeedbackCost(parseFeedbackConfig(paper + "segment_length = 15\n", "people.toml"));
+  EXPECT_LT(segments.workSteps(), 0.5 * whole.workSteps());
+  const CostEstimate same = estimateFeedbackCost(parseFeedbackConfig(paper + "segment_length = 150\n", "same.toml"));
+  EXPECT_EQ(same.workSteps(), whole.workSteps());
+  EXPECT_EQ(same.memoryBytes(), whole.memoryBytes());
 }
 
 }  // namespace
