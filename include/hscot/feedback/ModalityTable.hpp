@@ -4,7 +4,8 @@
 // to add one).
 //
 //   usesPool        its atoms are drawn from the environment's trajectory pool (feedback/TrajectoryPool.hpp), which
-//                   is then built when the modality has a positive budget share there
+//                   is then built when the modality has a positive budget share there; with feedback.segment_length
+//                   the pool's rollouts, hence its atoms' trajectories, are segments of at most L steps
 //   budgeted        it gets a share of FeedbackSettings::totalBudget as its queries (demonstrations are not
 //                   budgeted: FeedbackSettings::demoCandidates says how many)
 //   generate        its candidate atoms in one environment (the modality's header defines them exactly)

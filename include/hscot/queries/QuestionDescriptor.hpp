@@ -52,7 +52,8 @@ struct DraftInput {
   const Atom& atom;
   const TrajectoryPool& pool;  ///< the environment's pool (the atom's indices refer to it)
   int environment = 0;         ///< the query's environment (the training-environment index)
-  int maxLength = 0;           ///< the cell's max_horizon: the default bound of answer paths
+  int maxLength = 0;           ///< the cell's pool horizon (max_horizon, or segment_length when set): the default
+                               ///< bound of answer paths
   Rng& order;                  ///< for the order in which the query shows its trajectories
 };
 
