@@ -2,6 +2,7 @@
 // on LPs with a whole optimal edge, and where it holds both backends find the same optimum.
 #include "hscot/lp/UniqueOptimum.hpp"
 
+#include "TestMatrices.hpp"
 #include "TestSeed.hpp"
 #include "lp/GlpkSolver.hpp"
 #include "hscot/core/Rng.hpp"
@@ -33,22 +34,11 @@ LpProblem coveringLp(const Vector& c, const Matrix& rows) {
   return lp;
 }
 
-Matrix matrixOf(std::initializer_list<std::initializer_list<double>> entries) {
-  Matrix m(static_cast<Eigen::Index>(entries.size()), static_cast<Eigen::Index>(entries.begin()->size()));
-  Eigen::Index i = 0;
-  for (const auto& row : entries) {
-    Eigen::Index j = 0;
-    for (const double v : row) m(i, j++) = v;
-    ++i;
-  }
-  return m;
-}
-
 TEST(UniqueOptimum, APointOptimumIsCertifiedAndAnEdgeIsNot) {
   // min x + y s.t. x + 2y ≥ 1, 2x + y ≥ 1: the optimum (1/3, 1/3) alone, both rows priced (duals 1/3 each).
-  const LpProblem point = coveringLp(Vector::Ones(2), matrixOf({{1, 2}, {2, 1}}));
+  const LpProblem point = coveringLp(Vector::Ones(2), testing::rowsOf({{1, 2}, {2, 1}}));
   // min x + y s.t. x + y ≥ 1: every point of the edge from (1, 0) to (0, 1) is optimal.
-  const LpProblem edge = coveringLp(Vector::Ones(2), matrixOf({{1, 1}}));
+  const LpProblem edge = coveringLp(Vector::Ones(2), testing::rowsOf({{1, 1}}));
   for (const auto& solver : bothBackends()) {
     const LpResult a = solver->solve(point);
     ASSERT_EQ(a.status, LpStatus::Optimal);
@@ -71,7 +61,7 @@ TEST(UniqueOptimum, AFloorAboveTheSmallestMultiplierWithdrawsTheCertificate) {
   // min x + 1e-3·y s.t. x + y ≥ 1: the optimum (0, 1) is unique, with reduced cost 1 − 1e-3 on x and dual 1e-3.
   Vector c(2);
   c << 1.0, 1e-3;
-  const LpProblem lp = coveringLp(c, matrixOf({{1, 1}}));
+  const LpProblem lp = coveringLp(c, testing::rowsOf({{1, 1}}));
   const LpResult result = makeClpSolver()->solve(lp);
   ASSERT_EQ(result.status, LpStatus::Optimal);
   EXPECT_TRUE(certifyUniqueOptimum(lp, result, 1e-4, 1e-8).unique);
