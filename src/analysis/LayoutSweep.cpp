@@ -20,13 +20,6 @@ namespace {
 
 using analysis_detail::Json;
 
-SolvedEnvironment solveUnderTruth(const Mdp& mdp, const Vector& w) {
-  SolvedEnvironment solved;
-  solved.optimal = solveValueIteration(mdp, w);
-  solved.successorFeatures = computeOptimalSuccessorFeatures(mdp, solved.optimal);
-  return solved;
-}
-
 void meanStd(const std::vector<double>& x, double& mean, double& sd) {
   mean = 0.0;
   for (const double v : x) mean += v;
@@ -39,7 +32,7 @@ void meanStd(const std::vector<double>& x, double& mean, double& sd) {
 LayoutRecord analyzeLayout(const TwoColourLayout& layout, int gridResolution, LpSolver& solver) {
   const Mdp mdp = buildTwoColourMdp(layout);
   const Vector w = twoColourTrueReward();
-  const SolvedEnvironment solved = solveUnderTruth(mdp, w);
+  const SolvedEnvironment solved = solveEnvironment(mdp, w);
   const Gbec gbec = optimalDemonstrationGbec(mdp, solved, w, solver);
   LayoutRecord r;
   r.k = layout.redCount();

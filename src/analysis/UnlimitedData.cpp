@@ -241,9 +241,7 @@ UnlimitedSuiteResult runUnlimitedSuite(const UnlimitedSuiteOptions& options) {
   result.mdps.resize(cases.size());
   parallelFor(cases.size(), options.threads, [&](std::size_t i) {
     const auto solver = makeDefaultLpSolver();
-    SolvedEnvironment solved;
-    solved.optimal = solveValueIteration(cases[i].mdp, cases[i].w);
-    solved.successorFeatures = computeOptimalSuccessorFeatures(cases[i].mdp, solved.optimal);
+    const SolvedEnvironment solved = solveEnvironment(cases[i].mdp, cases[i].w);
     result.mdps[i] = analyzeUnlimitedData(cases[i].name, cases[i].mdp, solved, cases[i].w, options.analysis, *solver);
   });
   return result;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace hscot {
@@ -77,18 +78,19 @@ NoiseEstimate estimateBoltzmannBeta(std::span<const double> gains) {
     }
   }
   // The ends are candidates too (ℓ monotone over the whole range: no disagreement, or only disagreements).
-  double tHat = 0.5 * (a + b);
-  for (const double t : {tLow, tHigh})
-    if (at(t) > at(tHat)) tHat = t;
+  const double atLow = at(tLow), atHigh = at(tHigh);
+  double tHat = 0.5 * (a + b), atHat = at(tHat);
+  for (const auto& [t, value] : {std::pair{tLow, atLow}, std::pair{tHigh, atHigh}})
+    if (value > atHat) tHat = t, atHat = value;
 
   NoiseEstimate e;
   e.model = TeacherModelKind::Boltzmann;
   e.estimate = std::exp(tHat);
   e.answersUsed = used.size();
   e.disagreeing = static_cast<std::size_t>(std::ranges::count_if(used, [](double g) { return g < 0.0; }));
-  const double target = at(tHat) - kProfileLikelihoodDrop;
-  e.lowOpen = at(tLow) >= target;
-  e.highOpen = at(tHigh) >= target;
+  const double target = atHat - kProfileLikelihoodDrop;
+  e.lowOpen = atLow >= target;
+  e.highOpen = atHigh >= target;
   e.low = std::exp(e.lowOpen ? tLow : crossing(at, tHat, tLow, target));
   e.high = std::exp(e.highOpen ? tHigh : crossing(at, tHat, tHigh, target));
   return e;
@@ -114,7 +116,7 @@ NoiseEstimate estimateMistakeRate(std::span<const double> gains) {
 
 nlohmann::ordered_json toJson(const NoiseEstimate& e) {
   nlohmann::ordered_json out;
-  out["model"] = e.model == TeacherModelKind::Boltzmann ? "boltzmann" : "mistake";
+  out["model"] = std::string(teacherModelName(e.model));
   out["estimate"] = e.estimate;
   out["interval_low"] = e.low;
   out["interval_high"] = e.high;

@@ -26,6 +26,8 @@ BinaryAnswer rationalAnswer(double gain) {
 
 }  // namespace
 
+std::string_view teacherModelName(TeacherModelKind kind) { return entryOf(kind).name; }
+
 TeacherModel TeacherModel::boltzmann(double beta) {
   if (beta == std::numeric_limits<double>::infinity()) return rational();
   return {TeacherModelKind::Boltzmann, beta};

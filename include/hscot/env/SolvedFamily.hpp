@@ -15,7 +15,12 @@ struct SolvedEnvironment {
   SuccessorFeatures successorFeatures;  ///< ψ of the tie-averaged optimal policy: Q*(s,a) = w*·ψ(s,a)
 };
 
-/// threads = 0 uses every core.
+/// One MDP solved under w: value iteration, required to have converged (a V* left at the sweep cap is an error
+/// naming the MDP: mdp/ValueIteration.hpp requireConverged), then the successor features.
+[[nodiscard]] SolvedEnvironment solveEnvironment(const Mdp& mdp, const Vector& w,
+                                                 const ValueIterationOptions& options = {});
+
+/// Every member by solveEnvironment; threads = 0 uses every core.
 [[nodiscard]] std::vector<SolvedEnvironment> solveFamily(const EnvironmentFamily& family, unsigned threads = 0,
                                                          const ValueIterationOptions& options = {});
 

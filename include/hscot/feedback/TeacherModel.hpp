@@ -79,6 +79,9 @@ void validateTeacherModel(const TeacherModel& model);
 /// Throws std::invalid_argument with a one-line message (without a location; callers add theirs).
 [[nodiscard]] TeacherModel parseTeacherModel(std::string_view text);
 
+/// The kind's name in kTeacherModelNames ("boltzmann", "mistake", …).
+[[nodiscard]] std::string_view teacherModelName(TeacherModelKind kind);
+
 /// The model's text, which parseTeacherModel reads back to the same model.
 [[nodiscard]] std::string toString(const TeacherModel& model);
 
