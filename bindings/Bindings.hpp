@@ -63,6 +63,13 @@ using DenseArray = py::array_t<double, py::array::c_style | py::array::forcecast
 /// The modality called `name`; throws std::invalid_argument listing the names.
 [[nodiscard]] Modality modalityNamed(std::string_view name);
 
+/// State labels from Python: a sequence of (x, y) or (x, y, direction) per state (None: no labels); state kinds: one
+/// of "floor", "goal", "failure", "hazard", "unspecified" per state (None: none). Errors name `what` and the entry.
+[[nodiscard]] std::vector<StateLabel> labelsArgument(const std::optional<std::vector<std::vector<std::int64_t>>>& labels,
+                                                     std::string_view what);
+[[nodiscard]] std::vector<StateKind> kindsArgument(const std::optional<std::vector<std::string>>& kinds,
+                                                   std::string_view what);
+
 /// A Python value given for an option (core/OptionTable.hpp): None (unset), a bool, an int (or anything with
 /// __index__; beyond 64 bits an error "<what>: N is out of range"), a float; nullopt for any other type.
 [[nodiscard]] std::optional<OptionValue> optionArgument(py::handle value, std::string_view what);

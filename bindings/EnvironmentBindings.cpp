@@ -326,8 +326,11 @@ indicator per cell inside the walls instead, w* the first layout's reward per ce
       "mdp_from_transition_dict",
       [](const py::object& P, const DenseArray& featureArray, double gamma, std::optional<Vector> trueReward,
          std::optional<Vector> start, const std::string& name, std::vector<std::string> actionNames,
-         std::vector<std::string> featureNames) {
+         std::vector<std::string> featureNames, const std::optional<std::vector<std::vector<std::int64_t>>>& labels,
+         const std::optional<std::vector<std::string>>& kinds) {
         TabularMdpOptions options;
+        options.labels = labelsArgument(labels, "mdp_from_transition_dict");
+        options.kinds = kindsArgument(kinds, "mdp_from_transition_dict");
         options.gamma = gamma;
         options.rewardWeights = std::move(trueReward);
         options.startDistribution = std::move(start);
@@ -339,11 +342,14 @@ indicator per cell inside the walls instead, w* the first layout's reward per ce
       },
       py::arg("P"), py::arg("features"), py::arg("gamma") = 0.99, py::kw_only(), py::arg("true_reward") = std::nullopt,
       py::arg("start") = std::nullopt, py::arg("name") = "", py::arg("action_names") = std::vector<std::string>{},
-      py::arg("feature_names") = std::vector<std::string>{},
+      py::arg("feature_names") = std::vector<std::string>{}, py::arg("labels") = std::nullopt,
+      py::arg("kinds") = std::nullopt,
       R"(An Mdp from a Gymnasium toy-text tabular model P[s][a] = [(probability, next_state, reward, done), ...]
 and a feature matrix (S, d). States entered with done are terminal; repeated next states are merged. Given
 true_reward, every listed reward must equal true_reward . features[next_state] (hscot rewards the state entered);
-otherwise rewards are ignored. start: the initial state distribution (default uniform over non-terminal states).)");
+otherwise rewards are ignored. start: the initial state distribution (default uniform over non-terminal states). labels: (x, y) per state, e.g.
+(s % ncol, s // ncol) for FrozenLake, so that its questions can be drawn; kinds: what each cell is ("floor",
+"goal", "failure" for a hole, "hazard", "unspecified").)");
 
   py::class_<SolvedEnvironment>(m, "SolvedEnvironment", "One member solved under w*.")
       .def_readonly("optimal", &SolvedEnvironment::optimal, "ValueIterationResult under w*.")

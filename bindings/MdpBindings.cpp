@@ -41,7 +41,9 @@ DenseArray transitionArray(const Mdp& mdp) {
 /// An Mdp from a dense (S, A, S) transition array (entries equal to 0 are no successor) and an (S, d) feature matrix.
 Mdp mdpFromArrays(const DenseArray& transitions, const DenseArray& features, double gamma, std::vector<StateId> terminals,
                   const std::optional<Vector>& start, std::string name, std::vector<std::string> actionNames,
-                  std::vector<std::string> featureNames) {
+                  std::vector<std::string> featureNames,
+                  const std::optional<std::vector<std::vector<std::int64_t>>>& labels,
+                  const std::optional<std::vector<std::string>>& kinds) {
   if (transitions.ndim() != 3)
     throwInvalid("Mdp: transitions must be a 3-D array T[s, a, s'], got {} dimensions", transitions.ndim());
   const auto S = transitions.shape(0);
@@ -59,6 +61,8 @@ Mdp mdpFromArrays(const DenseArray& transitions, const DenseArray& features, dou
   spec.gamma = gamma;
   spec.terminals = std::move(terminals);
   if (start) spec.startDistribution = *start;
+  spec.labels = labelsArgument(labels, "Mdp");
+  spec.kinds = kindsArgument(kinds, "Mdp");
   const auto view = transitions.unchecked<3>();
   spec.transitions.resize(static_cast<std::size_t>(S * A));
   for (py::ssize_t s = 0; s < S; ++s)
@@ -101,12 +105,15 @@ afterwards. Build one from dense arrays, from JSON (Mdp.from_json, read_mdp) or 
       .def(py::init(&mdpFromArrays), py::arg("transitions"), py::arg("features"), py::arg("gamma") = 0.99,
            py::arg("terminals") = std::vector<StateId>{}, py::arg("start_distribution") = std::nullopt,
            py::arg("name") = "", py::arg("action_names") = std::vector<std::string>{},
-           py::arg("feature_names") = std::vector<std::string>{},
+           py::arg("feature_names") = std::vector<std::string>{}, py::arg("labels") = std::nullopt,
+           py::arg("kinds") = std::nullopt,
            R"(Mdp(transitions, features, gamma=0.99, terminals=[], start_distribution=None, name="", ...)
 
 transitions: (S, A, S) array, T[s, a, s'] = P(s' | s, a), each T[s, a] summing to 1.
 features: (S, d) array, row s = phi(s). terminals: absorbing states (every action a self-loop).
 start_distribution: S probabilities (default: uniform over the non-terminal states).
+labels: where each state is drawn, (x, y) or (x, y, direction) per state (needed to ask people about it).
+kinds: what each state's cell is, "floor", "goal", "failure" (lava, a hole), "hazard" or "unspecified" per state.
 Raises HscotError naming the first problem.)")
       .def_property_readonly("num_states", &Mdp::numStates)
       .def_property_readonly("num_actions", &Mdp::numActions)
@@ -128,6 +135,14 @@ Raises HscotError naming the first problem.)")
                                return labels;
                              },
                              "Per state (x, y, direction) on the grid (direction -1: none); empty when unknown.")
+      .def_property_readonly("kinds",
+                             [](const Mdp& mdp) {
+                               std::vector<std::string> kinds;
+                               for (const StateKind kind : mdp.spec().kinds) kinds.emplace_back(toString(kind));
+                               return kinds;
+                             },
+                             "Per state what its cell is (\"floor\", \"goal\", \"failure\", \"hazard\", "
+                             "\"unspecified\"); empty when unknown.")
       .def("transition_matrix", &transitionArray, "The dense (S, A, S) array T[s, a, s'].")
       .def("successors",
            [](const Mdp& mdp, StateId s, ActionId a) {

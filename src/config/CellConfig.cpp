@@ -45,6 +45,14 @@ nlohmann::ordered_json cellTablesJson(const CellConfig& config, const CellOption
   tables["evaluation"]["worst_case_ties"] = config.evaluation.worstCaseTies;
   tables["evaluation"]["single_flips"] = config.singleFlips;
   tables["constraints"]["merge_opposite_rows"] = config.mergeOppositeRows;
+  if (config.study) {
+    nlohmann::ordered_json& study = tables["study"];
+    study["title"] = config.study->title;
+    study["instructions"] = config.study->instructions;
+    study["consent"] = config.study->consent;
+    study["shuffle"] = config.study->shuffle;
+    study["attention_checks"] = config.study->attentionChecks;
+  }
   return tables;
 }
 
@@ -52,7 +60,7 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
                                 const std::filesystem::path& folder, const CellOptionLists& options) {
   CellConfig config;
   std::set<std::string> topKeys{"cell",    "environment", "feedback", "teaching", "learner",
-                                "evaluation", "constraints", "run"};
+                                "evaluation", "constraints", "run", "study"};
   if (allowSweep) topKeys.insert("sweep");
   const Section top(&root, "", src, topKeys);
 
@@ -113,6 +121,23 @@ CellConfig parseCellConfigTable(const toml::table& root, const std::string& src,
 
   const Section constraints(top.table("constraints"), "constraints", src, {"merge_opposite_rows"});
   constraints.read("merge_opposite_rows", config.mergeOppositeRows);
+
+  if (top.find("study") != nullptr) {
+    const Section study(top.table("study"), "study", src,
+                        {"title", "instructions", "consent", "shuffle", "attention_checks"});
+    StudySettings settings;
+    study.read("title", settings.title);
+    study.read("instructions", settings.instructions);
+    study.read("consent", settings.consent);
+    for (const auto& [key, text] : {std::pair<const char*, const std::string*>{"title", &settings.title},
+                                    {"instructions", &settings.instructions},
+                                    {"consent", &settings.consent}})
+      if (text->size() > kMaxStudyTextLength)
+        study.fail(key, fmt::format("is {} characters long, at most {}", text->size(), kMaxStudyTextLength));
+    study.read("shuffle", settings.shuffle);
+    study.read("attention_checks", settings.attentionChecks, 0, kMaxAttentionChecks);
+    config.study = settings;
+  }
   return config;
 }
 

@@ -73,6 +73,7 @@ LayoutMdpOptions layoutOptions(const FamilyParameters& parameters) {
   options.colors = parameters.integer("colors");
   options.gamma = parameters.number("gamma");
   options.slip = parameters.number("slip");
+  options.featureNames = parameters.texts("feature_names");
   return options;
 }
 
@@ -245,6 +246,8 @@ FamilyKind filesFamilyKind() {
       {"gamma", defaults.gamma, "layout texts: discount γ (MDP JSON files carry their own)", 0, 1, {}, true},
       {"slip", defaults.slip, "layout texts under gridworld and lavaworld rules: perpendicular-move probability", 0,
        0.5, {}, true},
+      {"feature_names", std::vector<std::string>{},
+       "layout texts: a name per feature (d names, e.g. what each colour means; empty: the rules' names)", 0, 0, {}},
   };
   kind.resolve = [](FamilySpec& spec, const fs::path& folder) {
     spec.files = resolveFamilyPaths(spec.parameters.texts("paths"), folder);

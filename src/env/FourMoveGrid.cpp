@@ -57,6 +57,10 @@ Mdp buildFourMoveGridMdp(const GridLayout& layout, const Matrix& cellFeatures, c
     spec.features.row(s) = cellFeatures.row(cell);
     const bool terminal = layout.at(label.x, label.y) == Cell::Goal;
     if (terminal) spec.terminals.push_back(s);
+    // What a person sees: the goal, passable lava (a hazard), or floor.
+    spec.kinds.push_back(terminal ? StateKind::Goal
+                         : layout.at(label.x, label.y) == Cell::Lava ? StateKind::Hazard
+                                                                     : StateKind::Floor);
     for (ActionId a = 0; a < 4; ++a) {
       auto& list = spec.transitions[static_cast<std::size_t>(s) * 4 + static_cast<std::size_t>(a)];
       if (terminal) {

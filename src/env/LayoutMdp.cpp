@@ -120,6 +120,14 @@ LayoutMdp mdpFromLayoutText(std::string_view text, const LayoutMdpOptions& optio
     }
   }
   if (layout.agent && rules != LayoutRules::MinigridLava) *mdp = startAtAgent(*mdp, *layout.agent, false);
+  if (!options.featureNames.empty()) {
+    if (static_cast<int>(options.featureNames.size()) != mdp->featureDim())
+      throwInvalid("feature_names: {} names, expected d = {} ({} rules)", options.featureNames.size(),
+                   mdp->featureDim(), toString(rules));
+    MdpSpec spec = mdp->spec();
+    spec.featureNames = options.featureNames;
+    *mdp = Mdp(std::move(spec));
+  }
   return LayoutMdp{std::move(*mdp), std::move(layout), format, rules, std::move(trueReward)};
 }
 

@@ -119,6 +119,11 @@ nlohmann::ordered_json toJson(const MdpDocument& document) {
     for (const StateLabel& label : spec.labels) labels.push_back(MdpJsonValue::array({label.x, label.y, label.direction}));
     out["labels"] = std::move(labels);
   }
+  if (!spec.kinds.empty()) {
+    MdpJsonValue kinds = MdpJsonValue::array();
+    for (const StateKind kind : spec.kinds) kinds.push_back(std::string(toString(kind)));
+    out["state_kinds"] = std::move(kinds);
+  }
   if (document.layout && hasAsciiForm(*document.layout)) {  // colours above 9 have no ASCII character
     MdpJsonValue rows = MdpJsonValue::array();
     const std::string ascii = toAsciiLayout(*document.layout);
@@ -137,7 +142,7 @@ MdpDocument mdpDocumentFromJson(const nlohmann::json& json) {
   requireKnownKeys(json,
                    {"format", "version", "name", "family", "index", "seed", "true_reward", "num_states", "num_actions",
                     "action_names", "gamma", "feature_names", "features", "transitions", "terminals",
-                    "start_distribution", "labels", "layout"},
+                    "start_distribution", "labels", "state_kinds", "layout"},
                    "document");
   const std::string format = asString(member(json, "format", ""), "format");
   if (format != kMdpJsonFormat) throwInvalid("format: got \"{}\", expected \"{}\"", format, kMdpJsonFormat);
@@ -214,6 +219,18 @@ MdpDocument mdpDocumentFromJson(const nlohmann::json& json) {
         return static_cast<int>(v);
       };
       spec.labels.push_back({entry(0, 0, kMaxLabelCoordinate), entry(1, 0, kMaxLabelCoordinate), entry(2, -1, 3)});
+    }
+  }
+  if (json.contains("state_kinds")) {
+    const MdpJsonValue& kinds = requireArray(json["state_kinds"], "state_kinds");
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+      const std::string path = child("state_kinds", i);
+      if (!kinds[i].is_string()) throwInvalid("{}: expected a string ({} or unspecified)", path, stateKindNames());
+      const std::optional<StateKind> kind = stateKindFromString(kinds[i].get<std::string>());
+      if (!kind)
+        throwInvalid("{}: unknown state kind '{}' (expected {} or unspecified)", path, kinds[i].get<std::string>(),
+                     stateKindNames());
+      spec.kinds.push_back(*kind);
     }
   }
 

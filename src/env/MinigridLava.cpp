@@ -148,6 +148,10 @@ Mdp buildMinigridLavaMdp(const GridLayout& layout, const MinigridLavaParams& par
     const Cell cell = layout.at(at.x, at.y);
     const bool terminal = cell == Cell::Goal || (cell == Cell::Lava && params.lavaIsTerminal);
     if (terminal) spec.terminals.push_back(s);
+    // Terminal lava ends the episode badly (a failure); passable lava is a hazard.
+    spec.kinds.push_back(cell == Cell::Goal   ? StateKind::Goal
+                         : cell == Cell::Lava ? (params.lavaIsTerminal ? StateKind::Failure : StateKind::Hazard)
+                                              : StateKind::Floor);
     for (ActionId a = 0; a < A; ++a) {
       StateId next = s;
       if (!terminal) {

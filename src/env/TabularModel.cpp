@@ -91,6 +91,8 @@ Mdp mdpFromTabularModel(const TabularModel& model, const Matrix& features, const
     }
   }
   if (options.startDistribution) spec.startDistribution = *options.startDistribution;
+  spec.labels = options.labels;
+  spec.kinds = options.kinds;
   try {
     return Mdp(std::move(spec));
   } catch (const std::invalid_argument& error) {

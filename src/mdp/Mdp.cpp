@@ -4,7 +4,9 @@
 #include "hscot/core/Tolerances.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 namespace hscot {
 namespace {
@@ -112,6 +114,49 @@ Mdp::Mdp(MdpSpec spec) : spec_(std::move(spec)) {
       throwInvalid("{}: the label of state {} faces direction {}, expected −1 (none) or 0..3", place, s,
                    label.direction);
   }
+
+  if (!spec_.kinds.empty() && spec_.kinds.size() != static_cast<std::size_t>(S))
+    throwInvalid("{}: {} state kinds, expected none or S = {}", place, spec_.kinds.size(), S);
+  for (std::size_t s = 0; s < spec_.kinds.size(); ++s) {
+    const StateKind kind = spec_.kinds[s];
+    const bool terminal = terminal_[s] != 0;
+    if ((kind == StateKind::Goal || kind == StateKind::Failure) && !terminal)
+      throwInvalid("{}: state {} is a {} but not terminal (goals and failures end the episode)", place, s,
+                   toString(kind));
+    if ((kind == StateKind::Floor || kind == StateKind::Hazard) && terminal)
+      throwInvalid("{}: state {} is terminal but its kind is {} (a terminal is a goal, a failure or unspecified)",
+                   place, s, toString(kind));
+  }
+}
+
+namespace {
+constexpr std::array<std::pair<StateKind, std::string_view>, 5> kStateKindNames{{{StateKind::Unspecified, "unspecified"},
+                                                                                 {StateKind::Floor, "floor"},
+                                                                                 {StateKind::Goal, "goal"},
+                                                                                 {StateKind::Failure, "failure"},
+                                                                                 {StateKind::Hazard, "hazard"}}};
+}  // namespace
+
+std::string_view toString(StateKind kind) {
+  for (const auto& [k, name] : kStateKindNames)
+    if (k == kind) return name;
+  return "unknown";
+}
+
+std::optional<StateKind> stateKindFromString(std::string_view name) {
+  for (const auto& [k, text] : kStateKindNames)
+    if (text == name) return k;
+  return std::nullopt;
+}
+
+std::string stateKindNames() {
+  std::string out;
+  for (const auto& [k, name] : kStateKindNames) {
+    if (k == StateKind::Unspecified) continue;
+    if (!out.empty()) out += ", ";
+    out += name;
+  }
+  return out;
 }
 
 Vector Mdp::stateRewards(const Vector& w) const {
@@ -135,7 +180,7 @@ bool Mdp::operator==(const Mdp& other) const {
          a.actionNames == b.actionNames && a.transitions == b.transitions && sameShape(a.features, b.features) &&
          a.features == b.features && sameShape(a.startDistribution, b.startDistribution) &&
          a.featureNames == b.featureNames && a.gamma == b.gamma && a.terminals == b.terminals &&
-         a.startDistribution == b.startDistribution && a.labels == b.labels;
+         a.startDistribution == b.startDistribution && a.labels == b.labels && a.kinds == b.kinds;
 }
 
 void requireRewardWeights(const Mdp& mdp, const Vector& w, std::string_view what) {

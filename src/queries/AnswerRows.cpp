@@ -30,12 +30,13 @@ Vector queryFeatureCount(const QuerySet& set, const Query& query, const Trajecto
 
 std::vector<std::pair<StateId, ActionId>> demonstratedPairs(const QueryAnswer& answer, const Query& query) {
   const QuestionDescriptor& question = questionDescriptor(query.modality);
-  if (!question.demonstrated) return {};
+  if (!question.demonstrated || answer.kind == QueryAnswer::Kind::Skip) return {};
   return question.demonstrated(answer, query);
 }
 
 std::vector<Vector> answerRows(const QueryAnswer& answer, const Query& query, const QuerySet& set,
                                const SolvedEnvironment* solved) {
+  if (answer.kind == QueryAnswer::Kind::Skip) return {};  // an abstention says nothing about w
   return questionDescriptor(query.modality).rows(answer, query, {set.environmentOf(query).mdp, set.settings, solved});
 }
 

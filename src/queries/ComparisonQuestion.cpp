@@ -2,7 +2,7 @@
 //
 //   shows    the atom's two pool trajectories in a random order (a "can't tell" pair keeps the teacher's order, so
 //            its rows come in the atom's order)
-//   answer   "A", "B" or "equal" (can't tell)
+//   answer   "A", "B" or "equal" (equally good; "can't tell" is a skip, queries/Query.hpp, and gives no row)
 //   rows     A: Φ(A) − Φ(B);  B: Φ(B) − Φ(A);  "equal": both (EqualAnswers::Pair) or none (feedback/Comparison.hpp)
 //   options  A and B, with values Φ(A) and Φ(B)
 //   respond  the teacher model's binary decision on g = R(A) − R(B) (a tie, g = 0, is "equal")
@@ -85,7 +85,8 @@ const QuestionDescriptor& questionDescriptorOf<ComparisonAtom>() {
       .modality = Modality::Comparison,
       .prompt = "Which is better?",
       .title = "Comparison",
-      .instructions = "Two paths of the robot, A and B. Which is better? Choose \"Can't tell\" if you cannot decide.",
+      .instructions = "Two paths of the robot, A and B. Which is better? \"Equally good\" if they are worth the same; "
+                      "\"Skip\" if you cannot tell.",
       .answerKind = "choice",
       .askedAtState = false,
       .minTrajectories = 2,

@@ -96,8 +96,8 @@ const QuestionDescriptor& questionDescriptorOf<EStopAtom>() {
       .modality = Modality::EStop,
       .prompt = "Where would you stop this?",
       .title = "Stop",
-      .instructions = "The robot follows the numbered steps. Would you stop it, and before which step? Click a step "
-                      "number, or \"Never stop it\" if the whole path is fine.",
+      .instructions = "Play the robot's path (Space). Where should it stop? Press \"Stop here\" when it is where it "
+                      "should stop, or \"Never stop it\" if the whole path is fine.",
       .answerKind = "stop",
       .askedAtState = false,
       .minTrajectories = 1,

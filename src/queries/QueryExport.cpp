@@ -2,6 +2,8 @@
 
 #include "hscot/queries/QueryExport.hpp"
 
+#include "hscot/queries/AttentionChecks.hpp"
+
 #include "hscot/config/CostEstimate.hpp"
 #include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
@@ -73,9 +75,28 @@ QueryExport exportQueries(const CellResult& cell, const std::string& method, std
                                      root.child("query-order", {i})))
       drafts.push_back(std::move(d));
   }
+  // Attention checks (queries/AttentionChecks.hpp), each put at a place drawn from the cell's seed.
+  std::vector<bool> isCheck(drafts.size(), false);
+  const std::optional<StudySettings>& study = cell.config.study;
+  if (study && study->attentionChecks > 0 && !out.candidatePool) {
+    const std::vector<ChosenAtom> checks = attentionCheckAtoms(cell, chosen, study->attentionChecks);
+    Rng places = root.child("attention-checks");
+    for (std::size_t j = 0; j < checks.size(); ++j) {
+      const EnvironmentCandidates& env = cell.candidates.environments[static_cast<std::size_t>(checks[j].environment)];
+      std::vector<QuestionDraft> check = atomQueries(atomOf(cell.candidates, checks[j]), env,
+                                                     cell.config.base.feedback.rolloutHorizon(),
+                                                     root.child("attention-check-order", {j}));
+      const auto at = static_cast<std::ptrdiff_t>(places.below(drafts.size() + 1));
+      isCheck.insert(isCheck.begin() + at, check.size(), true);
+      drafts.insert(drafts.begin() + at, std::make_move_iterator(check.begin()), std::make_move_iterator(check.end()));
+    }
+  }
 
   QuerySet& set = out.queries;
-  set.title = fmt::format("{} seed {}: {}", cellName(cell.config), cell.config.base.seed, method);
+  set.title = study && !study->title.empty()
+                  ? study->title
+                  : fmt::format("{} seed {}: {}", cellName(cell.config), cell.config.base.seed, method);
+  if (study) set.study = QueryStudy{study->instructions, study->consent, study->shuffle};
   set.source = source;
   set.source["cell"] = cellName(cell.config);
   set.source["seed"] = cell.config.base.seed;
@@ -101,6 +122,7 @@ QueryExport exportQueries(const CellResult& cell, const std::string& method, std
     drafts[i].designed.id = drafts[i].query.id;
     set.queries.push_back(drafts[i].query);
     out.design.answers.push_back(drafts[i].designed);
+    if (isCheck[i]) out.design.attentionChecks.push_back(drafts[i].query.id);
   }
   set.exportId = queriesExportId(set);
 

@@ -84,30 +84,47 @@ bool validId(std::string_view id) {
   });
 }
 
+/// The kind a picture draws state s as: the MDP's own kind when it says one, else "terminal" (an end of unknown
+/// meaning, never drawn as a goal) or "floor".
+std::string_view drawnKind(const Mdp& mdp, StateId s) {
+  const StateKind kind = mdp.kind(s);
+  if (kind != StateKind::Unspecified) return toString(kind);
+  return mdp.isTerminal(s) ? "terminal" : "floor";
+}
+
 /// The picture block of an environment: where each state is drawn, the walls, each action's likely successor.
+/// The drawn grid is the labels' bounding box with one ring of walls around it, so that every boundary the robot can
+/// bump into is drawn: state (x, y) is drawn at (x − min x + 1, y − min y + 1).
 nlohmann::ordered_json pictureJson(const QueryEnvironment& env) {
   const Mdp& mdp = env.mdp;
   if (!mdp.hasLabels())
     throwInvalid("queries: environment {} ({}) has no state labels (x, y), so its queries cannot be drawn",
                  env.environment, mdp.name());
-  int width = 0, height = 0;
+  int minX = kMaxLabelCoordinate, minY = kMaxLabelCoordinate, maxX = 0, maxY = 0;
   for (StateId s = 0; s < mdp.numStates(); ++s) {
-    width = std::max(width, mdp.label(s).x + 1);
-    height = std::max(height, mdp.label(s).y + 1);
+    minX = std::min(minX, mdp.label(s).x), maxX = std::max(maxX, mdp.label(s).x);
+    minY = std::min(minY, mdp.label(s).y), maxY = std::max(maxY, mdp.label(s).y);
   }
+  const int width = maxX - minX + 3, height = maxY - minY + 3;
   if (static_cast<std::int64_t>(width) * height > 1'000'000)
     throwInvalid("queries: environment {} is {}×{} cells, too large to draw", env.environment, width, height);
+  // The start states are marked only when they are a proper part of the non-terminal states (a fixed start).
+  int startStates = 0;
+  for (StateId s = 0; s < mdp.numStates(); ++s) startStates += mdp.startDistribution()(s) > 0.0 ? 1 : 0;
+  const bool markStart = startStates < mdp.numNonTerminal();
   std::vector<char> occupied(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
   nlohmann::ordered_json states = nlohmann::ordered_json::array();
   nlohmann::ordered_json moves = nlohmann::ordered_json::array();
   for (StateId s = 0; s < mdp.numStates(); ++s) {
     const StateLabel& l = mdp.label(s);
-    occupied[static_cast<std::size_t>(l.y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(l.x)] = 1;
+    const int x = l.x - minX + 1, y = l.y - minY + 1;
+    occupied[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)] = 1;
     int color = -1;  // the index of the largest feature, −1 when every feature is 0
     double best = 0.0;
     for (int k = 0; k < mdp.featureDim(); ++k)
       if (std::abs(mdp.features()(s, k)) > best) best = std::abs(mdp.features()(s, k)), color = k;
-    states.push_back({l.x, l.y, color, mdp.isTerminal(s) ? 1 : 0, l.direction});
+    const bool start = markStart && mdp.startDistribution()(s) > 0.0;
+    states.push_back({x, y, color, mdp.isTerminal(s) ? 1 : 0, l.direction, drawnKind(mdp, s), start ? 1 : 0});
     nlohmann::ordered_json row = nlohmann::ordered_json::array();
     for (ActionId a = 0; a < mdp.numActions(); ++a) {
       int next = -1;
@@ -246,6 +263,10 @@ nlohmann::ordered_json queriesBody(const QuerySet& set) {
   nlohmann::ordered_json queries = nlohmann::ordered_json::array();
   for (const Query& q : set.queries) queries.push_back(queryJson(q));
   out["queries"] = std::move(queries);
+  if (set.study)
+    out["study"] = {{"instructions", set.study->instructions},
+                    {"consent", set.study->consent},
+                    {"shuffle", set.study->shuffle}};
   return out;
 }
 }  // namespace
@@ -272,7 +293,7 @@ QuerySet querySetFromJson(const nlohmann::json& json, std::string_view source) {
   requireFormat(json, kQueriesFormat, source);
   const std::string where(source);
   requireKnownKeys(json, {"format", "version", "export_id", "title", "source", "family", "settings", "feature_names",
-                          "environments", "queries"}, where);
+                          "environments", "queries", "study"}, where);
   QuerySet set;
   set.exportId = stringMember(json, "export_id", where);
   set.title = stringMember(json, "title", where);
@@ -305,6 +326,19 @@ QuerySet querySetFromJson(const nlohmann::json& json, std::string_view source) {
     if (!ids.insert(set.queries.back().id).second)
       throwInvalid("{}: queries[{}]: id \"{}\" is used twice", where, i, set.queries.back().id);
   }
+  if (json.contains("study")) {
+    const nlohmann::json& study = json["study"];
+    const std::string at = where + ".study";
+    if (!study.is_object()) throwInvalid("{}: expected an object", at);
+    requireKnownKeys(study, {"instructions", "consent", "shuffle"}, at);
+    QueryStudy text;
+    text.instructions = stringMember(study, "instructions", at);
+    text.consent = stringMember(study, "consent", at);
+    const nlohmann::json& shuffle = member(study, "shuffle", at);
+    if (!shuffle.is_boolean()) throwInvalid("{}.shuffle: expected true or false", at);
+    text.shuffle = shuffle.get<bool>();
+    set.study = std::move(text);
+  }
   if (queriesExportId(set) != set.exportId)
     throwInvalid("{}: export_id {} does not match the contents (the file was edited)", where, set.exportId);
   return set;
@@ -320,6 +354,7 @@ nlohmann::ordered_json answerJson(const QueryAnswer& a) {
     case QueryAnswer::Kind::Stop: out["stop"] = a.stop; break;
     case QueryAnswer::Kind::Never: out["stop"] = "never"; break;
     case QueryAnswer::Kind::Keep: out["keep"] = true; break;
+    case QueryAnswer::Kind::Skip: out["skip"] = true; break;
     case QueryAnswer::Kind::Order: {
       nlohmann::ordered_json order = nlohmann::ordered_json::array();
       for (const int i : a.order) order.push_back(std::string(1, static_cast<char>('A' + i)));
@@ -334,6 +369,8 @@ nlohmann::ordered_json answerJson(const QueryAnswer& a) {
 nlohmann::ordered_json answerSheetJson(const AnswerSheet& sheet) {
   nlohmann::ordered_json out = queriesFileHeader(kAnswersFormat, sheet.exportId);
   if (!sheet.respondent.empty()) out["respondent"] = sheet.respondent;
+  if (sheet.orderSeed) out["order_seed"] = *sheet.orderSeed;
+  if (!sheet.shownOrder.empty()) out["shown_order"] = sheet.shownOrder;
   nlohmann::ordered_json answers = nlohmann::ordered_json::array();
   for (const QueryAnswer& a : sheet.answers) answers.push_back(answerJson(a));
   out["answers"] = std::move(answers);
@@ -341,6 +378,7 @@ nlohmann::ordered_json answerSheetJson(const AnswerSheet& sheet) {
 }
 
 void validateAnswer(const QueryAnswer& a, const Query& q, const QuerySet& set, std::string_view where) {
+  if (a.kind == QueryAnswer::Kind::Skip) return;  // any question may be skipped
   questionDescriptor(q.modality).validate(a, q, set.environmentOf(q).mdp, where);
   if (a.kind == QueryAnswer::Kind::Path && (a.path->length() < 1 || a.path->length() > q.maxLength))
     throwInvalid("{} ({}): the path has {} steps (1..{} accepted)", where, q.id, a.path->length(), q.maxLength);
@@ -349,16 +387,17 @@ void validateAnswer(const QueryAnswer& a, const Query& q, const QuerySet& set, s
 namespace {
 QueryAnswer answerFromJson(const nlohmann::json& json, const QuerySet& set, const std::string& where) {
   if (!json.is_object()) throwInvalid("{}: expected an object", where);
-  requireKnownKeys(json, {"id", "action", "path", "choice", "stop", "keep", "order", "seconds"}, where);
+  requireKnownKeys(json, {"id", "action", "path", "choice", "stop", "keep", "order", "skip", "seconds"}, where);
   QueryAnswer a;
   a.id = stringMember(json, "id", where);
   const Query* q = set.find(a.id);
   if (!q) throwInvalid("{}: unknown query id \"{}\" (not in this export)", where, a.id);
   int keys = 0;
-  for (const char* key : {"action", "path", "choice", "stop", "keep", "order"}) keys += json.contains(key) ? 1 : 0;
+  for (const char* key : {"action", "path", "choice", "stop", "keep", "order", "skip"})
+    keys += json.contains(key) ? 1 : 0;
   if (keys != 1)
     throwInvalid("{} ({}): an answer has exactly one of \"action\", \"path\", \"choice\", \"stop\", \"keep\", "
-                 "\"order\"", where, a.id);
+                 "\"order\", \"skip\"", where, a.id);
   const Mdp& mdp = set.environmentOf(*q).mdp;
   if (json.contains("action")) {
     a.kind = QueryAnswer::Kind::Action;
@@ -392,6 +431,10 @@ QueryAnswer answerFromJson(const nlohmann::json& json, const QuerySet& set, cons
       a.order.push_back(label.get<std::string>()[0] - 'A');
     }
     a.kind = QueryAnswer::Kind::Order;
+  } else if (json.contains("skip")) {
+    if (!json["skip"].is_boolean() || !json["skip"].get<bool>())
+      throwInvalid("{} ({}).skip: expected true", where, a.id);
+    a.kind = QueryAnswer::Kind::Skip;
   } else {
     if (!json["keep"].is_boolean() || !json["keep"].get<bool>())
       throwInvalid("{} ({}).keep: expected true", where, a.id);
@@ -423,13 +466,29 @@ std::vector<QueryAnswer> answersFromJson(const nlohmann::json& json, const Query
 AnswerSheet answerSheetFromJson(const nlohmann::json& json, std::string_view source, const QuerySet& set) {
   requireFormat(json, kAnswersFormat, source);
   const std::string where(source);
-  requireKnownKeys(json, {"format", "version", "export_id", "respondent", "answers"}, where);
+  requireKnownKeys(json, {"format", "version", "export_id", "respondent", "order_seed", "shown_order", "answers"},
+                   where);
   AnswerSheet sheet;
   sheet.exportId = stringMember(json, "export_id", where);
   if (sheet.exportId != set.exportId)
     throwInvalid("{}: these answers are for export {}, not for this folder's export {}", where, sheet.exportId,
                  set.exportId);
   if (json.contains("respondent")) sheet.respondent = stringMember(json, "respondent", where);
+  if (json.contains("order_seed"))
+    sheet.orderSeed = static_cast<std::uint64_t>(
+        jsonInteger(json["order_seed"], where + ".order_seed", 0, std::int64_t{1} << 53));
+  if (json.contains("shown_order")) {
+    const nlohmann::json& order = json["shown_order"];
+    if (!order.is_array() || order.size() != set.queries.size())
+      throwInvalid("{}.shown_order: expected an array of this export's {} query ids", where, set.queries.size());
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      if (!order[i].is_string() || !set.find(order[i].get<std::string>()) ||
+          !seen.insert(order[i].get<std::string>()).second)
+        throwInvalid("{}.shown_order[{}]: expected each query id of this export once", where, i);
+      sheet.shownOrder.push_back(order[i].get<std::string>());
+    }
+  }
   sheet.answers = answersFromJson(member(json, "answers", where), set, where + ": answers");
   return sheet;
 }
@@ -442,6 +501,7 @@ nlohmann::ordered_json designJson(const QueryDesign& design) {
   nlohmann::ordered_json answers = nlohmann::ordered_json::array();
   for (const QueryAnswer& a : design.answers) answers.push_back(answerJson(a));
   out["answers"] = std::move(answers);
+  if (!design.attentionChecks.empty()) out["attention_checks"] = design.attentionChecks;
   nlohmann::ordered_json heldOut = nlohmann::ordered_json::array();
   for (const QueryEnvironment& env : design.heldOut)
     heldOut.push_back({{"family_index", env.familyIndex},
@@ -454,7 +514,7 @@ QueryDesign designFromJson(const nlohmann::json& json, std::string_view source, 
   requireFormat(json, kDesignFormat, source);
   const std::string where(source);
   requireKnownKeys(json, {"format", "version", "export_id", "method", "teaching_set_atoms", "true_reward", "answers",
-                          "heldout_environments"}, where);
+                          "attention_checks", "heldout_environments"}, where);
   QueryDesign design;
   design.exportId = stringMember(json, "export_id", where);
   if (design.exportId != set.exportId)
@@ -475,6 +535,22 @@ QueryDesign designFromJson(const nlohmann::json& json, std::string_view source, 
     design.trueReward = v;
   }
   design.answers = answersFromJson(member(json, "answers", where), set, where + ": answers");
+  if (json.contains("attention_checks")) {
+    const nlohmann::json& checks = json["attention_checks"];
+    if (!checks.is_array()) throwInvalid("{}.attention_checks: expected an array of query ids", where);
+    for (std::size_t i = 0; i < checks.size(); ++i) {
+      const std::string at = fmt::format("{}.attention_checks[{}]", where, i);
+      if (!checks[i].is_string() || !set.find(checks[i].get<std::string>()))
+        throwInvalid("{}: expected a query id of this export", at);
+      const std::string id = checks[i].get<std::string>();
+      const auto designed = std::find_if(design.answers.begin(), design.answers.end(),
+                                         [&](const QueryAnswer& a) { return a.id == id; });
+      if (designed == design.answers.end()) throwInvalid("{}: query {} has no designed answer", at, id);
+      if (std::find(design.attentionChecks.begin(), design.attentionChecks.end(), id) != design.attentionChecks.end())
+        throwInvalid("{}: query {} is listed twice", at, id);
+      design.attentionChecks.push_back(id);
+    }
+  }
   const nlohmann::json& heldOut = member(json, "heldout_environments", where);
   if (!heldOut.is_array()) throwInvalid("{}.heldout_environments: expected an array", where);
   for (std::size_t i = 0; i < heldOut.size(); ++i) {

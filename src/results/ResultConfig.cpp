@@ -125,7 +125,7 @@ CellConfig cellConfigFromResult(const nlohmann::json& result, std::string_view s
     for (const auto& [key, value] : echo.at("settings").at("environment").items())
       toml << key << " = " << tomlValue(value, "settings.environment." + key) << "\n";
     writeTable(toml, "feedback", echo.at("settings").at("feedback"));
-    for (const char* table : {"teaching", "learner", "evaluation", "constraints"})
+    for (const char* table : {"teaching", "learner", "evaluation", "constraints", "study"})
       if (echo.contains(table)) writeTable(toml, table, echo.at(table));
   } catch (const nlohmann::json::exception& e) {
     throwInvalid("{}: not a complete result file ({})", source, e.what());

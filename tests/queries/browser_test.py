@@ -334,15 +334,20 @@ class Page:
                 self.click("#stop-never")
             elif t == "never":
                 self.key("n")
-            elif even:
-                self.click('svg .step-label[data-step="%d"]' % t)  # the step's number on the picture
             else:
+                # The playback's step keys (".") or the arrow keys; the first press marks `first`.
                 first = query["answer"].get("first", 0)
-                self.key(*[self.Keys.ARROW_RIGHT] * (t - first + 1))
+                self.key(*["." if even else self.Keys.ARROW_RIGHT] * (t - first + 1))
                 marked = self.text("marker-text")
-                check(marked == "Marked: stop before step %d." % (t + 1),
-                      "%s: the stop marker reads %r" % (query["id"], marked))
-                self.key(self.Keys.ENTER)
+                want = "Marked: the robot stops after %d step%s." % (t, "" if t == 1 else "s")
+                check(marked == want, "%s: the stop marker reads %r, not %r" % (query["id"], marked, want))
+                check(self.find("#play-range").get_attribute("value") == str(t),
+                      "%s: the timeline shows step %s, not %d" % (query["id"],
+                                                                 self.find("#play-range").get_attribute("value"), t))
+                if even:
+                    self.click("#stop-here")
+                else:
+                    self.key(self.Keys.ENTER)
         elif m == "path" and designed.get("keep") is True:
             if even:
                 self.key("k")

@@ -31,6 +31,19 @@
 
 namespace hscot {
 
+/// [study]: what the answering page of an export of this cell tells and asks a person (docs/queries.md "Running a
+/// study"). Texts are shown as text (never as HTML); a blank line starts a new paragraph.
+struct StudySettings {
+  std::string title;         ///< the page's heading (empty: the export's title)
+  std::string instructions;  ///< shown before the first question, and on request
+  std::string consent;       ///< shown before the first question; the respondent agrees before answering
+  bool shuffle = true;       ///< each respondent sees the questions in their own seeded order
+  int attentionChecks = 0;   ///< comparisons with an answer every consistent reward agrees on, mixed in
+  bool operator==(const StudySettings&) const = default;
+};
+inline constexpr std::size_t kMaxStudyTextLength = 20'000;  ///< characters of one study text
+inline constexpr int kMaxAttentionChecks = 20;
+
 struct CellConfig {
   std::string name;  ///< empty: cellName() derives it
   FeedbackConfig base;
@@ -46,6 +59,8 @@ struct CellConfig {
   /// (constraints/CanonicalKey.hpp KeySign::MergeOpposite): a defect kept only so that the reference profile
   /// reproduces the published demonstration bars (docs/reproduction.md).
   bool mergeOppositeRows = false;
+  /// [study], when the config has one (echoed only then, so other configs hash as before).
+  std::optional<StudySettings> study;
 };
 
 /// The options the [teaching] and [learner] tables hold besides "methods" and "objective": every teacher's and every

@@ -9,8 +9,10 @@
 
 #include "hscot/core/Types.hpp"
 
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hscot {
@@ -34,6 +36,19 @@ struct StateLabel {
   bool operator==(const StateLabel&) const = default;
 };
 
+/// What a state's cell is, for pictures and for a person reading them: an ordinary cell (drawn by its features), a
+/// goal (a terminal the task is about reaching), a failure terminal (lava, a hole: a terminal that ends the episode
+/// badly), or a hazard (a passable cell to avoid, such as LavaWorld's lava). Unspecified: not said; a picture then
+/// draws a terminal as a plain "end" and any other state as an ordinary cell. Goals and failures must be terminal, and
+/// floors and hazards must not (checked when an Mdp is built).
+enum class StateKind : unsigned char { Unspecified, Floor, Goal, Failure, Hazard };
+
+/// The file spelling of a kind ("unspecified", "floor", "goal", "failure", "hazard") and back (nullopt if unknown).
+[[nodiscard]] std::string_view toString(StateKind kind);
+[[nodiscard]] std::optional<StateKind> stateKindFromString(std::string_view name);
+/// "floor, goal, failure, hazard": the kinds a file may name.
+[[nodiscard]] std::string stateKindNames();
+
 /// The plain data an Mdp is built from. Optional fields may be left empty.
 struct MdpSpec {
   std::string name;                                ///< optional, e.g. "gridworld[3]"
@@ -47,6 +62,7 @@ struct MdpSpec {
   std::vector<StateId> terminals;                  ///< absorbing states (each action a self-loop with p = 1)
   Vector startDistribution;                        ///< S entries; empty → uniform over non-terminal states
   std::vector<StateLabel> labels;                  ///< empty or S labels
+  std::vector<StateKind> kinds;                    ///< empty or S kinds (what each state's cell is)
 };
 
 class Mdp {
@@ -75,6 +91,10 @@ class Mdp {
   [[nodiscard]] const Vector& startDistribution() const { return spec_.startDistribution; }
   [[nodiscard]] bool hasLabels() const { return !spec_.labels.empty(); }
   [[nodiscard]] const StateLabel& label(StateId s) const { return spec_.labels[static_cast<std::size_t>(s)]; }
+  /// The kind of state s's cell (Unspecified when the MDP does not say).
+  [[nodiscard]] StateKind kind(StateId s) const {
+    return spec_.kinds.empty() ? StateKind::Unspecified : spec_.kinds[static_cast<std::size_t>(s)];
+  }
   [[nodiscard]] const std::vector<std::string>& actionNames() const { return spec_.actionNames; }
   [[nodiscard]] const std::vector<std::string>& featureNames() const { return spec_.featureNames; }
 

@@ -64,6 +64,15 @@ struct QueryRowSettings {
   bool demoTieRows = false;
 };
 
+/// What the answering page tells a respondent before the first question, and whether it shuffles the questions
+/// (from the cell config's [study]: config/CellConfig.hpp StudySettings). Shown as text, never as HTML.
+struct QueryStudy {
+  std::string instructions;
+  std::string consent;
+  bool shuffle = true;
+  bool operator==(const QueryStudy&) const = default;
+};
+
 /// The contents of queries.json (docs/queries.md).
 struct QuerySet {
   std::string exportId;  ///< 16 hex digits: FNV-1a of the file's other contents (queriesJson computes it)
@@ -74,6 +83,7 @@ struct QuerySet {
   std::vector<std::string> featureNames;
   std::vector<QueryEnvironment> environments;
   std::vector<Query> queries;
+  std::optional<QueryStudy> study;  ///< the study's texts, when the cell config has a [study]
 
   /// The environment a query refers to, and its position in `environments`; throw std::invalid_argument when there
   /// is none.
@@ -92,7 +102,8 @@ struct QuerySet {
 /// An answer, as an answers file holds it: one of the answer vocabulary's kinds (which a query takes, its question
 /// says).
 struct QueryAnswer {
-  enum class Kind { Action, Path, Choice, Stop, Never, Keep, Order };
+  /// Skip: the respondent could not tell or did not want to answer (an abstention: no rows, any question).
+  enum class Kind { Action, Path, Choice, Stop, Never, Keep, Order, Skip };
   std::string id;
   Kind kind = Kind::Choice;
   ActionId action = 0;               ///< Kind::Action
@@ -109,6 +120,9 @@ struct AnswerSheet {
   std::string exportId;
   std::string respondent;  ///< free text, may be empty
   std::vector<QueryAnswer> answers;
+  /// The order the page showed the questions in (query ids) and the seed it was drawn from, when it shuffled them.
+  std::vector<std::string> shownOrder;
+  std::optional<std::uint64_t> orderSeed;
 };
 
 /// What the designer of the queries knows (design.json): the true reward when there is one, the designed answer of
@@ -121,6 +135,9 @@ struct QueryDesign {
   std::vector<QueryEnvironment> heldOut;
   std::string method;  ///< the teacher whose teaching set was exported ("candidates": every candidate)
   std::size_t teachingSetAtoms = 0;  ///< |D| of that teacher (0 for "candidates")
+  /// The attention checks among the queries (ids): comparisons outside the teaching set whose designed answer every
+  /// reward consistent with all candidates gives (queries/AttentionChecks.hpp).
+  std::vector<std::string> attentionChecks;
 };
 
 }  // namespace hscot

@@ -4,8 +4,9 @@ Usage: python3 -m hscot.plots.queries DIR
 
 For every query of DIR/queries.json (format hscot-queries, version 1; docs/queries.md) this draws
   DIR/pictures/<id>.png and DIR/pictures/<id>.svg
-in the answering page's conventions: the environment's grid (walls dark, each cell in its state's colour, goals,
-i.e. terminal cells, outlined with a "G"), the robot at the query's start (a triangle shows where it faces in
+in the answering page's conventions: the environment's grid (walls dark, each cell in its state's colour, and each
+cell drawn as what it is: a goal outlined green with a "G", a failure terminal such as lava or a hole dark red and
+striped with an "X", a passable hazard striped with a "!", a terminal of unknown meaning dashed with an "E"), the robot at the query's start (a triangle shows where it faces in
 oriented worlds), the trajectories as arrows from cell centre to cell centre with their steps numbered from 1 (the
 arrow from states[t] to states[t+1] reads t + 1; repeated moves are offset, a step that stays in its cell is a ring),
 lettered trajectories (a choice between A and B, an order of A, B, C, ...) as panels side by side in their own
@@ -51,6 +52,12 @@ LETTERED_KINDS = ("choice", "order")
 PALETTE = ["#E69F00", "#56B4E9", "#009E73", "#F0E442", "#0072B2", "#D55E00", "#CC79A7", "#8C6D46", "#A6D854",
            "#8E8E8E"]
 FLOOR, WALL, GRID_LINE, BORDER = "#f4f2ec", "#34363b", "#c8c4b8", "#77736a"
+# Cell kinds (queries.json states[s][5]), as the page draws them: failure terminals, goals, the rest by their letter.
+FAILURE, FAILURE_EDGE, GOAL_EDGE = "#b2182b", "#67001f", "#00603d"
+CELL_KINDS = ("goal", "failure", "hazard", "terminal", "floor")  # a cell's kind: the first of its states' in this order
+KIND_LETTERS = {"goal": "G", "failure": "X", "hazard": "!", "terminal": "E"}
+KIND_LABELS = {"goal": "goal (the episode ends there)", "failure": "failure: ends badly (lava, a hole)",
+               "hazard": "hazard: passable, to avoid", "terminal": "end: the episode ends there"}
 # Panel A (or the rollout), B, then any further ones (as the answering page's trace colours).
 PATH_COLOURS = ["#1f4fd1", "#c2185b", "#2a7d2e", "#6a3d9a", "#b45309", "#0e7490", "#4d7c0f", "#9f1239"]
 PANELS_PER_ROW = 3  # more panels than this wrap onto further rows
@@ -113,13 +120,21 @@ def _check_environment(env: Any, where: str, colours: int) -> Dict[str, Any]:
     width = _int(env.get("width"), f"{where}.width", 1, 1000)
     height = _int(env.get("height"), f"{where}.height", 1, 1000)
     states: List[State] = []
+    kinds: List[str] = []
     for s, row in enumerate(_list(env.get("states"), f"{where}.states")):
         at = f"{where}.states[{s}]"
-        if not isinstance(row, list) or len(row) != 5:
-            raise QueryFileError(f"{at}: expected [x, y, color, terminal, direction]")
+        if not isinstance(row, list) or len(row) not in (5, 7):
+            raise QueryFileError(f"{at}: expected [x, y, color, terminal, direction, kind, start]")
         states.append((_int(row[0], f"{at}[0] (x)", 0, width - 1), _int(row[1], f"{at}[1] (y)", 0, height - 1),
                        _int(row[2], f"{at}[2] (color)", -1, max(colours - 1, -1)),
                        _int(row[3], f"{at}[3] (terminal)", 0, 1), _int(row[4], f"{at}[4] (direction)", -1, 3)))
+        if len(row) == 7:
+            if row[5] not in CELL_KINDS:
+                raise QueryFileError(f"{at}[5] (kind): expected one of {', '.join(CELL_KINDS)}")
+            _int(row[6], f"{at}[6] (start)", 0, 1)
+            kinds.append(row[5])
+        else:
+            kinds.append("terminal" if row[3] else "floor")
     if not states:
         raise QueryFileError(f"{where}.states: empty")
     walls = set()
@@ -132,7 +147,7 @@ def _check_environment(env: Any, where: str, colours: int) -> Dict[str, Any]:
                for k, a in enumerate(_list(env.get("action_names", []), f"{where}.action_names"))]
     name = env.get("name")
     return {"index": _int(env.get("environment"), f"{where}.environment", 0), "width": width, "height": height,
-            "states": states, "walls": walls, "action_names": actions,
+            "states": states, "kinds": kinds, "walls": walls, "action_names": actions,
             "name": name if isinstance(name, str) else f"environment {env.get('environment')}"}
 
 
@@ -242,6 +257,15 @@ def _cells(env: Dict[str, Any]) -> Dict[Tuple[int, int], Tuple[int, bool]]:
     return cells
 
 
+def _cell_kinds(env: Dict[str, Any]) -> Dict[Tuple[int, int], str]:
+    """(x, y) -> what the cell is: the first of CELL_KINDS among its states' kinds."""
+    out: Dict[Tuple[int, int], str] = {}
+    for (x, y, _, _, _), kind in zip(env["states"], env["kinds"]):
+        old = out.get((x, y))
+        out[(x, y)] = kind if old is None or CELL_KINDS.index(kind) < CELL_KINDS.index(old) else old
+    return out
+
+
 def _square(x: float, y: float, half: float = 0.5) -> List[Tuple[float, float]]:
     return [(x - half, y - half), (x + half, y - half), (x + half, y + half), (x - half, y + half)]
 
@@ -255,17 +279,20 @@ def _squares(centres: List[Tuple[int, int]], half: float = 0.5) -> "Path":
 
 
 def _draw_grid(ax: Any, env: Dict[str, Any], cell_points: float) -> None:
-    """Floor, colours, walls, grid lines and the goals (terminal cells: outlined, "G")."""
+    """Floor, colours, walls, grid lines and what each cell is (goal, failure, hazard, end: outlined and lettered)."""
     w, h = env["width"], env["height"]
     cells = _cells(env)
+    kinds = _cell_kinds(env)
     groups: Dict[str, List[Tuple[int, int]]] = {}
     hatched: List[Tuple[int, int]] = []
     for y in range(h):
         for x in range(w):
             colour = cells.get((x, y), (-1, False))[0]
-            wall = (x, y) in env["walls"]
-            groups.setdefault(WALL if wall else colour_of(colour), []).append((x, y))
-            if not wall and colour >= len(PALETTE):
+            wall = (x, y) in env["walls"] or (x, y) not in cells
+            kind = kinds.get((x, y), "floor")
+            face = WALL if wall else FAILURE if kind == "failure" else colour_of(colour)
+            groups.setdefault(face, []).append((x, y))
+            if not wall and (colour >= len(PALETTE) or kind in ("failure", "hazard")):
                 hatched.append((x, y))
     for face, centres in groups.items():
         ax.add_artist(PathPatch(_squares(centres), facecolor=face, edgecolor="none", linewidth=0, zorder=1))
@@ -277,15 +304,19 @@ def _draw_grid(ax: Any, env: Dict[str, Any], cell_points: float) -> None:
     if lines:
         grid = Path([p for line in lines for p in line], [Path.MOVETO, Path.LINETO] * len(lines))
         ax.add_artist(PathPatch(grid, fill=False, edgecolor=GRID_LINE, linewidth=0.6, zorder=1.5))
-    terminals = [c for c, (_, terminal) in sorted(cells.items()) if terminal and c not in env["walls"]]
-    if terminals:
-        ax.add_artist(PathPatch(_squares(terminals, 0.44), fill=False, edgecolor="#111111",
-                                linewidth=min(2.2, cell_points / 18.0), zorder=2))
     size = max(5.0, min(10.0, 0.24 * cell_points))
     halo = [patheffects.withStroke(linewidth=2.5, foreground="white")]
-    for x, y in terminals:
-        ax.text(x + 0.24, y - 0.22, "G", ha="center", va="center", fontsize=size, fontweight="bold", color="#111111",
-                zorder=2, path_effects=halo)
+    for kind, letter in KIND_LETTERS.items():
+        marked = [c for c, k in sorted(kinds.items()) if k == kind and c not in env["walls"]]
+        if not marked:
+            continue
+        edge = GOAL_EDGE if kind == "goal" else FAILURE_EDGE if kind in ("failure", "hazard") else "#111111"
+        ax.add_artist(PathPatch(_squares(marked, 0.44), fill=False, edgecolor=edge,
+                                linewidth=min(2.2, cell_points / 18.0), zorder=2,
+                                linestyle="solid" if kind in ("goal", "failure") else "dashed"))
+        for x, y in marked:
+            ax.text(x + 0.24, y - 0.22, letter, ha="center", va="center", fontsize=size, fontweight="bold",
+                    color=edge, zorder=2, path_effects=halo)
     ax.add_artist(Rectangle((-0.5, -0.5), w, h, fill=False, edgecolor=BORDER, linewidth=1.5, zorder=2))
 
 
@@ -488,8 +519,10 @@ def _legend_entries(env: Dict[str, Any], names: List[str], oriented: bool, stays
         entries.append(("hatched" if c >= len(PALETTE) else "cell", colour_of(c), label))
     if env["walls"]:
         entries.append(("cell", WALL, "wall"))
-    if any(t for (_, t) in cells):
-        entries.append(("goal", "white", "goal (ends there)"))
+    present = set(_cell_kinds(env).values())
+    for kind in KIND_LETTERS:
+        if kind in present:
+            entries.append(("kind-" + kind, FAILURE if kind == "failure" else "white", KIND_LABELS[kind]))
     entries.append(("robot-oriented", "white", "the robot (triangle: where it faces)") if oriented
                    else ("robot", "white", "the robot"))
     if paths:
@@ -524,13 +557,16 @@ def _draw_legend(fig: Any, entries: List[Tuple[str, str, str]], widths: List[flo
         row, column = divmod(k, len(widths))
         x, y = x0 + sum(widths[:column]), height - (row + 0.5) * LEGEND_ROW
         key_x = x + 0.11
-        if kind in ("cell", "hatched", "goal"):
-            ax.add_artist(Rectangle((x, y - 0.055), 0.22, 0.11, facecolor=colour,
-                                    edgecolor="#111111" if kind == "goal" else BORDER,
-                                    linewidth=1.8 if kind == "goal" else 0.8,
-                                    hatch="////" if kind == "hatched" else None))
-            if kind == "goal":
-                ax.text(key_x, y, "G", ha="center", va="center", fontsize=6.5, fontweight="bold")
+        if kind in ("cell", "hatched") or kind.startswith("kind-"):
+            cell_kind = kind[len("kind-"):] if kind.startswith("kind-") else ""
+            edge = (GOAL_EDGE if cell_kind == "goal" else FAILURE_EDGE if cell_kind in ("failure", "hazard")
+                    else "#111111" if cell_kind else BORDER)
+            ax.add_artist(Rectangle((x, y - 0.055), 0.22, 0.11, facecolor=colour, edgecolor=edge,
+                                    linewidth=1.8 if cell_kind else 0.8,
+                                    hatch="////" if kind == "hatched" or cell_kind in ("failure", "hazard") else None))
+            if cell_kind:
+                ax.text(key_x, y, KIND_LETTERS[cell_kind], ha="center", va="center", fontsize=6.5,
+                        fontweight="bold", color="white" if cell_kind == "failure" else edge)
         elif kind.startswith("robot"):
             ax.add_artist(Circle((key_x, y), 0.065, facecolor=colour, edgecolor="#111111", linewidth=1.2))
             if kind == "robot-oriented":
