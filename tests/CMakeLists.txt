@@ -60,6 +60,21 @@ if(NOT HSCOT_SANITIZE)
                    ${CMAKE_CURRENT_BINARY_DIR}/queries-browser-ranking)
   set_tests_properties(queries.browser.ranking PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
                        ENVIRONMENT "HSCOT_PYTHON_DIR=${PROJECT_SOURCE_DIR}/python")
+  # The people profile in a 1366x768 viewport (browser_test.py --people 15): short paths, cells drawn as their kind,
+  # the study's instructions and shuffle, playback keys, skip and "equally good". GridWorld and LavaGap from configs;
+  # the Python-built lake is in tests/python (it needs the module).
+  foreach(people_case gridworld lavagap)
+    if(people_case STREQUAL gridworld)
+      set(people_config ${PROJECT_SOURCE_DIR}/configs/queries/people.toml)
+    else()
+      set(people_config ${CMAKE_CURRENT_SOURCE_DIR}/data/queries/people-lavagap.toml)
+    endif()
+    add_test(NAME queries.browser.people-${people_case}
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/queries/browser_test.py $<TARGET_FILE:hscot_cli>
+                     ${people_config} ${CMAKE_CURRENT_BINARY_DIR}/queries-browser-people-${people_case} --people 15)
+    set_tests_properties(queries.browser.people-${people_case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                         ENVIRONMENT "HSCOT_PYTHON_DIR=${PROJECT_SOURCE_DIR}/python")
+  endforeach()
 endif()
 
 # The bad-input table (tests/cli/hardening_test.sh): one test per class of hostile input.

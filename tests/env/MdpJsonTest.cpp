@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 
 namespace hscot {
 namespace {
@@ -136,6 +137,21 @@ TEST_F(TempDir, FailedWriteLeavesNoFile) {
   writeFileAtomically(dir_ / "plain", "x");
   EXPECT_THROW(writeMdpDocument(documentOf("two-mdp", 0), dir_ / "plain" / "out.json"), std::runtime_error);
   EXPECT_FALSE(fs::exists(dir_ / "plain" / "out.json"));
+}
+
+TEST(MdpJson, StateKindsReadBackAndBadOnesNameTheEntry) {
+  // Minigrid's lava rooms: lava is a failure terminal, the goal a goal, the rest floor.
+  const MdpDocument lava = documentOf("lavagap-s6", 0);
+  std::set<StateKind> kinds(lava.mdp.spec().kinds.begin(), lava.mdp.spec().kinds.end());
+  EXPECT_EQ(kinds, (std::set<StateKind>{StateKind::Floor, StateKind::Goal, StateKind::Failure}));
+  nlohmann::json json = nlohmann::json::parse(toJson(lava).dump());
+  EXPECT_EQ(mdpDocumentFromJson(json).mdp, lava.mdp);
+  json["state_kinds"][0] = "lava";
+  EXPECT_NE(expectError(json).find("state_kinds[0]: unknown state kind 'lava'"), std::string::npos);
+  json["state_kinds"][0] = 3;
+  EXPECT_NE(expectError(json).find("state_kinds[0]: expected a string"), std::string::npos);
+  json["state_kinds"] = {"floor"};
+  EXPECT_NE(expectError(json).find("state kinds, expected none or S"), std::string::npos);
 }
 
 TEST(MdpJson, UnknownAndDuplicateKeysAreErrors) {

@@ -100,6 +100,28 @@ TEST(Mdp, RejectsLabelsOffTheGridOrFacingNowhere) {
   EXPECT_NO_THROW(Mdp{std::move(fine)});
 }
 
+TEST(Mdp, StateKindsMustMatchTheTerminals) {
+  // Goals and failures end the episode; floors and hazards do not.
+  expectInvalid([](MdpSpec& s) { s.kinds = {StateKind::Goal, StateKind::Floor, StateKind::Goal}; },
+                "state 0 is a goal but not terminal");
+  expectInvalid([](MdpSpec& s) { s.kinds = {StateKind::Floor, StateKind::Failure, StateKind::Goal}; },
+                "state 1 is a failure but not terminal");
+  expectInvalid([](MdpSpec& s) { s.kinds = {StateKind::Floor, StateKind::Floor, StateKind::Hazard}; },
+                "state 2 is terminal but its kind is hazard");
+  expectInvalid([](MdpSpec& s) { s.kinds = {StateKind::Floor}; }, "1 state kinds, expected none or S = 3");
+  MdpSpec fine = validSpec();
+  fine.kinds = {StateKind::Hazard, StateKind::Unspecified, StateKind::Failure};
+  const Mdp mdp{std::move(fine)};
+  EXPECT_EQ(mdp.kind(0), StateKind::Hazard);
+  EXPECT_EQ(mdp.kind(2), StateKind::Failure);
+  EXPECT_EQ(Mdp(validSpec()).kind(2), StateKind::Unspecified) << "no kinds: unspecified";
+  EXPECT_FALSE(mdp == Mdp(validSpec())) << "kinds are part of an MDP";
+  for (const StateKind kind : {StateKind::Unspecified, StateKind::Floor, StateKind::Goal, StateKind::Failure,
+                               StateKind::Hazard})
+    EXPECT_EQ(stateKindFromString(toString(kind)), kind);
+  EXPECT_FALSE(stateKindFromString("lava").has_value());
+}
+
 TEST(Mdp, RejectsRepeatedSuccessor) {
   expectInvalid([](MdpSpec& s) { s.transitions[1] = {{0, 0.5}, {0, 0.5}}; }, "successor 0 twice");
 }

@@ -22,3 +22,13 @@ add_test(NAME python.example
 set_tests_properties(python.example PROPERTIES
   ENVIRONMENT "PYTHONPATH=${HSCOT_PYTHON_BUILD_DIR};PYTHONDONTWRITEBYTECODE=1"
   PASS_REGULAR_EXPRESSION "wrote .*teaching_tour.png")
+
+# The answering page on a family built in Python from P dicts (tests/queries/make_lake.py), exported by the CLI from
+# its result file and answered in headless Chromium with the people profile's checks (skipped, 77, without Chromium).
+if(NOT HSCOT_SANITIZE)
+  add_test(NAME queries.browser.people-lake
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/queries/browser_test.py $<TARGET_FILE:hscot_cli> lake
+                   ${CMAKE_CURRENT_BINARY_DIR}/queries-browser-people-lake --people 15)
+  set_tests_properties(queries.browser.people-lake PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${HSCOT_PYTHON_BUILD_DIR};HSCOT_PYTHON_DIR=${PROJECT_SOURCE_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+endif()

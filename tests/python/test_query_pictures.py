@@ -40,11 +40,13 @@ MOVES = [(1, 0), (0, 1), (-1, 0), (0, -1)]  # right, down, left, up
 
 
 def environment() -> dict:
-    """A 4×4 grid with two walls, one terminal, three colours and plain floor, four moves."""
+    """A 4×4 grid with two walls, one goal, three colours and plain floor, four moves (states[s] = [x, y, colour,
+    terminal, direction, kind, start])."""
     cells = [(x, y) for y in range(HEIGHT) for x in range(WIDTH) if (x, y) not in WALLS]
     index = {cell: s for s, cell in enumerate(cells)}
     colours = {(0, 0): 0, (1, 0): 0, (3, 0): 1, (0, 2): 2, (3, 3): 1}
-    states = [[x, y, colours.get((x, y), -1), int((x, y) == GOAL), -1] for x, y in cells]
+    states = [[x, y, colours.get((x, y), -1), int((x, y) == GOAL), -1, "goal" if (x, y) == GOAL else "floor", 0]
+              for x, y in cells]
     moves = [[-1] * 4 if (x, y) == GOAL else [index.get((x + dx, y + dy), index[(x, y)]) for dx, dy in MOVES]
              for x, y in cells]
     return {"environment": 3, "family_index": 3, "name": "grid[3]", "gamma": 0.9, "width": WIDTH, "height": HEIGHT,
@@ -128,7 +130,7 @@ def check_pictures(folder: pathlib.Path, document: dict) -> None:
         for trajectory in query["trajectories"]:
             for t in range(len(trajectory["actions"])):  # step t reads t + 1, as on the answering page
                 assert str(t + 1) in texts, f"{query['id']}: step {t} is not drawn as text"
-        assert "color 1" in texts and "goal (ends there)" in texts and "G" in texts
+        assert "color 1" in texts and "goal (the episode ends there)" in texts and "G" in texts
     comparison = svg_texts(pictures / "q02.svg")
     assert "A" in comparison and "B" in comparison
     # A has 6 steps and B 11: every number of both is there as its own label.
@@ -173,7 +175,7 @@ def test_oriented_states_share_cells(tmp_path):
     env = document["environments"][0]
     # Four facings per cell: states 4s..4s+3 share the cell of the plain state s.
     plain = env["states"]
-    env["states"] = [[x, y, c, t, d] for x, y, c, t, _ in plain for d in range(4)]
+    env["states"] = [[x, y, c, t, d] + rest for x, y, c, t, _, *rest in plain for d in range(4)]
     env["action_names"] = ["left", "right", "forward"]
     env["moves"] = [[-1] * 3] * len(env["states"])
     # Turn right and back at (0, 0), forward to (1, 0), turn right there.

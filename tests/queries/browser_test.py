@@ -3,9 +3,17 @@
 
 Usage:
   browser_test.py HSCOT_BINARY CONFIG WORKDIR   plan CONFIG, export its queries, answer them in the page, import
+  browser_test.py HSCOT_BINARY lake WORKDIR     the same on make_lake.py's family of lakes built in Python from P
+                                                dicts (PYTHONPATH must hold the compiled module), exported by the CLI
+                                                from the result file
   browser_test.py --fixture WORKDIR             the same on the hand-written export of make_fixture.py, without
                                                 hscot (no run, export or import)
-Option: --all-screenshots also saves a picture of every question in WORKDIR/shots/<id>.png.
+Options: --all-screenshots also saves a picture of every question in WORKDIR/shots/<id>.png.
+  --people L: the people profile's checks, in a 1366x768 viewport: no path longer than L steps; every cell drawn as
+  its kind (data-kind, from queries.json), failure terminals never as goals; the pictures and the answer controls
+  inside the viewport on every question; the playback driven by its keys; the study's instructions shown as text
+  before the first question; the shuffled order recorded in answers.json; then a second round where a skip gives no
+  row and "equally good" an equality pair.
 
 Every question is answered with the designed answer of design.json through the page's own controls (mouse clicks,
 key presses and dragging, a mix across the questions of each answer kind), the page is reloaded midway (answers must
@@ -96,6 +104,33 @@ def order_labels(query):
 # The browser
 # ---------------------------------------------------------------------------------------------------------------
 
+def mulberry32_order(ids, seed):
+    """The page's shuffle (index.html): Fisher-Yates driven by mulberry32(seed)."""
+    a = seed & 0xFFFFFFFF
+    out = list(ids)
+
+    def imul(x, y):
+        return (x * y) & 0xFFFFFFFF
+
+    def random():
+        nonlocal a
+        a = (a + 0x6D2B79F5) & 0xFFFFFFFF
+        t = a
+        t = imul(t ^ (t >> 15), t | 1)
+        t ^= (t + imul(t ^ (t >> 7), t | 61)) & 0xFFFFFFFF
+        return ((t ^ (t >> 14)) & 0xFFFFFFFF) / 4294967296.0
+
+    for i in range(len(out) - 1, 0, -1):
+        j = int(random() * (i + 1))
+        out[i], out[j] = out[j], out[i]
+    return out
+
+
+def cell_kind(state):
+    """The kind a queries.json state is drawn as (states[s][5]; older files: terminal or floor)."""
+    return state[5] if len(state) > 5 else ("terminal" if state[3] else "floor")
+
+
 def start_browser(webdriver, workdir, downloads):
     from selenium.webdriver.chrome.service import Service
     from selenium.common.exceptions import WebDriverException
@@ -124,6 +159,12 @@ def start_browser(webdriver, workdir, downloads):
     return driver
 
 
+def laptop_viewport(driver):
+    """A 1366 x 768 viewport (a laptop's window), whatever the window's frame."""
+    driver.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                           {"width": 1366, "height": 768, "deviceScaleFactor": 1, "mobile": False})
+
+
 class Page:
     """The answering page, driven like a person: clicks and key presses."""
 
@@ -138,6 +179,10 @@ class Page:
     def open(self):
         self.driver.get(self.url)
         self.wait_ready()
+
+    def intro_shown(self):
+        found = self.driver.find_elements(self.By.ID, "intro")
+        return bool(found) and found[0].is_displayed()
 
     def stored_answers(self):
         """How many answers the browser process holds for this page (DevTools DOMStorage, not the page's own view),
@@ -166,7 +211,8 @@ class Page:
 
     def wait_ready(self):
         from selenium.webdriver.support.ui import WebDriverWait
-        WebDriverWait(self.driver, 10).until(lambda d: d.find_element(self.By.ID, "query-id").text.strip() != "")
+        WebDriverWait(self.driver, 10).until(
+            lambda d: d.find_element(self.By.ID, "query-id").text.strip() != "" or self.intro_shown())
 
     def find(self, css):
         found = self.driver.find_elements(self.By.CSS_SELECTOR, css)
@@ -200,8 +246,10 @@ class Page:
         return int(words[0])
 
     def pressed(self, css):
-        found = self.driver.find_elements(self.By.CSS_SELECTOR, css)
-        return bool(found) and found[0].get_attribute("aria-pressed") == "true"
+        # Read in one script: the playback redraws its bar while it runs, so a found element can go stale.
+        return self.driver.execute_script(
+            "const e = document.querySelector(arguments[0]); return !!e && e.getAttribute('aria-pressed') === 'true';",
+            css)
 
     # --- answering ------------------------------------------------------------------------------------------
 
@@ -369,6 +417,69 @@ class Page:
         else:
             self.key(self.Keys.PAGE_DOWN if turn % 3 == 1 else "]")
 
+    # --- the people profile's checks ---------------------------------------------------------------------------
+
+    def check_fits(self, query):
+        """The pictures, the playback bar and every answer control inside the viewport, with no scrolling."""
+        box = self.driver.execute_script("""
+            const bottom = (e) => e.getBoundingClientRect().bottom;
+            const shown = (e) => e.offsetParent !== null;
+            const controls = [...document.querySelectorAll('#controls button, #timeline button, #timeline input')]
+                .filter(shown);
+            return {pictures: bottom(document.getElementById('pictures')), scrolled: window.scrollY,
+                    controls: Math.max(0, ...controls.map(bottom)), right: Math.max(0, ...controls.map(
+                        (e) => e.getBoundingClientRect().right)), width: innerWidth, height: innerHeight};""")
+        check(box["scrolled"] == 0, "%s: the page is scrolled by %r" % (query["id"], box["scrolled"]))
+        for part in ["pictures", "controls"]:
+            check(box[part] <= box["height"], "%s: the %s reach %.0f px, below the %d px viewport"
+                  % (query["id"], part, box[part], box["height"]))
+        check(box["right"] <= box["width"], "%s: the controls reach %.0f px, right of the %d px viewport"
+              % (query["id"], box["right"], box["width"]))
+
+    def check_kinds(self, query):
+        """Every cell of the pictures drawn as its kind in queries.json; failure terminals never as goals."""
+        env = self.envs[query["environment"]]
+        want = {}
+        order = ["goal", "failure", "hazard", "terminal", "floor"]
+        for state in env["states"]:
+            key, kind = (state[0], state[1]), cell_kind(state)
+            want[key] = kind if key not in want or order.index(kind) < order.index(want[key]) else want[key]
+        cells = self.driver.execute_script("""
+            const svg = document.querySelector('#pictures svg.map');
+            return [...svg.querySelectorAll('rect.cell')].map((r) => [Number(r.dataset.x), Number(r.dataset.y),
+                                                                       r.dataset.kind]);""")
+        check(len(cells) == env["width"] * env["height"], "%s: %d cells drawn, not %d x %d"
+              % (query["id"], len(cells), env["width"], env["height"]))
+        for x, y, kind in cells:
+            expected = want.get((x, y), "wall")
+            check(kind == expected, "%s: cell (%d, %d) is drawn as %r, not %r" % (query["id"], x, y, kind, expected))
+        legend = self.find("#legend").text
+        for kind, words in [("failure", "failure"), ("goal", "goal")]:
+            if kind in want.values():
+                check(words in legend, "%s: the legend does not name the %s cells: %r" % (query["id"], kind, legend))
+        return sum(1 for kind in want.values() if kind == "failure")
+
+    def check_playback(self, query):
+        """The playback keys: a step back, a step on, then play to the end (bounded, not timed)."""
+        if not self.driver.find_elements(self.By.ID, "play-range") or answer_kind(query) == "stop":
+            return False
+        n = int(self.find("#play-range").get_attribute("max"))
+        self.key(",")
+        check(self.text("play-text") == "Step %d of %d." % (n - 1, n),
+              "%s: after ',' the playback reads %r" % (query["id"], self.text("play-text")))
+        self.key(".")
+        check(self.text("play-text").startswith("The whole path"),
+              "%s: after '.' the playback reads %r" % (query["id"], self.text("play-text")))
+        self.key(" ")
+        check(self.pressed("#play"), "%s: Space did not start the playback" % query["id"])
+        deadline = time.monotonic() + 30
+        while self.pressed("#play") and time.monotonic() < deadline:
+            time.sleep(0.1)
+        check(not self.pressed("#play") and self.driver.execute_script(
+            "return document.getElementById('play-text').textContent").startswith("The whole path"),
+              "%s: the playback did not reach the end: %r" % (query["id"], self.text("play-text")))
+        return True
+
     def console_errors(self):
         """Errors in the browser console, or None when the driver cannot read the console."""
         try:
@@ -382,12 +493,49 @@ class Page:
 # The test
 # ---------------------------------------------------------------------------------------------------------------
 
-def answer_everything(page, queries, design, workdir, all_screenshots):
-    questions = queries["queries"]
+def check_intro(page, queries):
+    """The study's instructions and consent before the first question, as text; then start."""
+    study = queries.get("study")
+    if not study or not (study.get("instructions", "").strip() or study.get("consent", "").strip()):
+        check(not page.intro_shown(), "the page shows instructions, but the export has none")
+        return
+    check(page.intro_shown(), "the page does not show the study's instructions before the first question")
+    shown = page.find("#intro").get_attribute("textContent")
+    for part in (study["instructions"] + "\n\n" + study["consent"]).split("\n\n"):
+        check(part.strip() in shown, "the instructions lack %r" % part.strip())
+    markup = page.driver.find_elements(page.By.CSS_SELECTOR, "#intro b, #intro script")
+    check(not markup, "the study's text was read as HTML")
+    page.click("#start")
+    check(not page.intro_shown(), "the instructions stay after \"Start\"")
+
+
+def answer_everything(page, queries, design, workdir, all_screenshots, people=None):
+    by_id = {q["id"]: q for q in queries["queries"]}
     designed = {a["id"]: a for a in design["answers"]}
-    check([q["id"] for q in questions] == [a["id"] for a in design["answers"]],
+    check(list(by_id) == [a["id"] for a in design["answers"]],
           "design.json's answers are not one per question in query order")
     page.open()
+    if people is not None:
+        check_intro(page, queries)
+    # The questions in the order the page shows them (the study's shuffle, or query order).
+    questions = []
+    for i in range(len(by_id)):
+        page.click('#query-list button[data-index="%d"]' % i)
+        check(page.text("query-id") in by_id, "question %d shows %r" % (i + 1, page.text("query-id")))
+        questions.append(by_id[page.text("query-id")])
+    check(sorted(q["id"] for q in questions) == sorted(by_id), "the page does not show every question once")
+    shuffled = bool(queries.get("study", {}).get("shuffle"))
+    check(shuffled or [q["id"] for q in questions] == list(by_id), "the page shuffled an export without a study")
+    page.click('#query-list button[data-index="0"]')
+    failures = played = 0
+    if people is not None:
+        for q in questions:
+            for t in q.get("trajectories", []):
+                check(len(t["actions"]) <= people, "%s: a path of %d steps, more than L = %d"
+                      % (q["id"], len(t["actions"]), people))
+            length = q.get("answer", {}).get("max_length")
+            check(length is None or length <= people, "%s: answers of up to %r steps, more than L = %d"
+                  % (q["id"], length, people))
     check(page.answered() == 0, "a fresh page shows %r" % page.text("progress"))
     check(page.text("progress") == "0 of %d answered" % len(questions), "progress reads %r" % page.text("progress"))
 
@@ -406,6 +554,11 @@ def answer_everything(page, queries, design, workdir, all_screenshots):
         kind = answer_kind(q) + ("-path" if "path" in designed[q["id"]] else "")
         turn = turns.get(kind, 0)
         turns[kind] = turn + 1
+        if people is not None:
+            page.check_fits(q)
+            failures += page.check_kinds(q)
+            if not played:
+                played = page.check_playback(q)
         before = page.answered()
         page.answer(q, designed[q["id"]], turn)
         check(page.answered() == before + 1, "%s: progress is %r after answering" % (q["id"], page.text("progress")))
@@ -429,6 +582,10 @@ def answer_everything(page, queries, design, workdir, all_screenshots):
             page.next(i)
     check(page.text("progress") == "%d of %d answered" % (len(questions), len(questions)),
           "at the end the progress reads %r" % page.text("progress"))
+    if people is not None:
+        check(played, "no question could be played back")
+        if any(cell_kind(st) == "failure" for env in queries["environments"] for st in env["states"]):
+            check(failures > 0, "the environments have failure cells, but no picture showed one")
 
     # Going back shows the saved answer; "Clear answers", dismissed, keeps everything.
     if len(questions) > 1:
@@ -451,6 +608,7 @@ def answer_everything(page, queries, design, workdir, all_screenshots):
             page.click('#query-list button[data-index="%d"]' % i)
             check(page.text("query-id") == questions[i]["id"], "the list did not go to %s" % questions[i]["id"])
             page.check_order_shown(questions[i], designed[questions[i]["id"]]["order"])
+    return questions
 
 
 def download_answers(page, downloads, timeout=20):
@@ -466,25 +624,63 @@ def download_answers(page, downloads, timeout=20):
     raise Failure("answers.json was not downloaded within %d s (downloads: %s)" % (timeout, present or "none"))
 
 
-def check_answers(answers, queries, design):
+def check_answers(answers, queries, design, shown=None):
     check(answers.get("format") == "hscot-answers" and answers.get("version") == 1,
           "answers.json has format %r version %r" % (answers.get("format"), answers.get("version")))
     check(answers.get("export_id") == queries["export_id"],
           "answers.json has export_id %r, not %r" % (answers.get("export_id"), queries["export_id"]))
     check(answers.get("respondent") == "browser test, best seen",
           "answers.json has respondent %r" % answers.get("respondent"))
-    extra = set(answers) - {"format", "version", "export_id", "respondent", "answers"}
+    extra = set(answers) - {"format", "version", "export_id", "respondent", "order_seed", "shown_order", "answers"}
     check(not extra, "answers.json has unexpected keys %s" % sorted(extra))
+    if queries.get("study", {}).get("shuffle"):
+        ids = [q["id"] for q in queries["queries"]]
+        check(answers.get("shown_order") == [q["id"] for q in shown],
+              "answers.json's shown_order %r is not the page's order" % answers.get("shown_order"))
+        check(isinstance(answers.get("order_seed"), int) and mulberry32_order(ids, answers["order_seed"]) ==
+              answers["shown_order"], "shown_order is not the shuffle of order_seed %r" % answers.get("order_seed"))
+    else:
+        check("shown_order" not in answers, "answers.json records a shuffle the page did not make")
     got, want = answers.get("answers", []), design["answers"]
     for entry in got:
         seconds = entry.get("seconds")
         check(isinstance(seconds, (int, float)) and seconds >= 0 and abs(seconds * 10 - round(seconds * 10)) < 1e-9,
               "%s: seconds is %r, not a number >= 0 rounded to 0.1" % (entry.get("id"), seconds))
-    got = [without_seconds(e) for e in got]
+    got = {e.get("id"): without_seconds(e) for e in got}
     want = [without_seconds(e) for e in want]
-    for g, w in zip(got, want):
+    for w in want:
+        g = got.get(w["id"])
         check(g == w, "%s: answers.json has %s, the design %s" % (w["id"], json.dumps(g), json.dumps(w)))
     check(len(got) == len(want), "answers.json has %d answers, the design %d" % (len(got), len(want)))
+
+
+def skip_and_equal(page, questions, downloads, hscot, study, workdir):
+    """A second round: "equally good" on a comparison, "skip" on another question; the import must give the equal
+    answer its pair of rows v, -v and the skip none."""
+    choice = next((i for i, q in enumerate(questions) if answer_kind(q) == "choice"), None)
+    check(choice is not None, "the export has no comparison to answer \"equally good\"")
+    other = next(i for i in range(len(questions)) if i != choice)
+    page.click('#query-list button[data-index="%d"]' % choice)
+    page.key("e")
+    check(page.pressed('button[data-choice="equal"]'), "%s: 'e' did not answer equally good" % questions[choice]["id"])
+    page.click('#query-list button[data-index="%d"]' % other)
+    page.key("x")
+    check(page.pressed("#skip") and page.text("answer-status").startswith("You skipped"),
+          "%s: 'x' did not skip: %r" % (questions[other]["id"], page.text("answer-status")))
+    (downloads / "answers.json").rename(downloads / "answers-designed.json")
+    answers = download_answers(page, downloads)
+    entries = {e["id"]: e for e in answers["answers"]}
+    check(entries[questions[other]["id"]].get("skip") is True, "answers.json does not record the skip")
+    check(entries[questions[choice]["id"]].get("choice") == "equal", "answers.json does not record the equal answer")
+    learned_path = workdir / "learned-skip.json"
+    run([hscot, "answers", "import", str(study), str(downloads / "answers.json"), "--out", str(learned_path)],
+        timeout=600)
+    learned = {a["id"]: a for a in load_json(learned_path)["answers"]}
+    skipped, equal = learned[questions[other]["id"]], learned[questions[choice]["id"]]
+    check(skipped["answer"].get("skip") is True and skipped["rows"] == [],
+          "the skip gave rows: %s" % json.dumps(skipped["rows"]))
+    check(len(equal["rows"]) == 2 and all(abs(a + b) < 1e-12 for a, b in zip(*equal["rows"])),
+          "\"equally good\" did not give an equality pair v, -v: %s" % json.dumps(equal["rows"]))
 
 
 def prepare(workdir):
@@ -492,7 +688,7 @@ def prepare(workdir):
     workdir.mkdir(parents=True, exist_ok=True)
     for name in ["results", "study", "downloads", "chrome-profile", "shots"]:
         shutil.rmtree(workdir / name, ignore_errors=True)
-    for name in ["learned.json", "screenshot.png", "screenshot-query.png"]:
+    for name in ["learned.json", "learned-skip.json", "screenshot.png", "screenshot-query.png"]:
         (workdir / name).unlink(missing_ok=True)
     (workdir / "downloads").mkdir()
 
@@ -502,6 +698,7 @@ def main():
     parser.add_argument("args", nargs="*", metavar="HSCOT_BINARY CONFIG WORKDIR")
     parser.add_argument("--fixture", metavar="WORKDIR", help="answer make_fixture.py's export; no hscot")
     parser.add_argument("--all-screenshots", action="store_true", help="also WORKDIR/shots/<id>.png per question")
+    parser.add_argument("--people", type=int, metavar="L", help="the people profile's checks (paths of <= L steps)")
     options = parser.parse_args()
     if options.fixture is None and len(options.args) != 3:
         parser.error("give HSCOT_BINARY CONFIG WORKDIR, or --fixture WORKDIR")
@@ -529,7 +726,13 @@ def main():
             make_fixture.write_fixture(study)
         else:
             hscot, config = options.args[0], options.args[1]
-            run([hscot, "run", config, "--out", str(workdir / "results"), "--threads", "2"], timeout=1800)
+            if config == "lake":  # a family built in Python from P dicts, run through the module
+                done = subprocess.run([sys.executable, str(Path(__file__).resolve().parent / "make_lake.py"),
+                                       str(workdir / "results")], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                      text=True, timeout=600)
+                check(done.returncode == 0, "make_lake.py failed: %s" % (done.stderr.strip().splitlines() or ["?"])[-1])
+            else:
+                run([hscot, "run", config, "--out", str(workdir / "results"), "--threads", "2"], timeout=1800)
             seeds = sorted(p for p in (workdir / "results").rglob("seed_*.json")
                            if not p.name.endswith(".timings.json"))
             check(len(seeds) == 1, "expected one seed_*.json under %s, found %d" % (workdir / "results", len(seeds)))
@@ -540,17 +743,12 @@ def main():
         check(design.get("export_id") == queries.get("export_id"), "design.json and queries.json differ in export_id")
 
         driver = start_browser(webdriver, workdir, downloads)
+        if options.people is not None:
+            laptop_viewport(driver)
         page = Page(driver, (study / "index.html").as_uri(), queries)
-        answer_everything(page, queries, design, workdir, options.all_screenshots)
+        shown = answer_everything(page, queries, design, workdir, options.all_screenshots, options.people)
         answers = download_answers(page, downloads)
-        check_answers(answers, queries, design)
-        errors = page.console_errors()
-        if errors is None:
-            print("note: the browser console cannot be read; not checked")
-        else:
-            check(not errors, "the browser console has errors: %s" % " | ".join(errors))
-        driver.quit()
-        driver = None
+        check_answers(answers, queries, design, shown)
 
         if options.fixture is None:
             learned_path = workdir / "learned.json"
@@ -559,10 +757,22 @@ def main():
             regret = heldout_regret(load_json(learned_path))
             check(isinstance(regret, (int, float)) and regret <= REGRET_TOLERANCE,
                   "the held-out regret of the learnt reward is %r, above %g" % (regret, REGRET_TOLERANCE))
+            if options.people is not None:
+                skip_and_equal(page, shown, downloads, hscot, study, workdir)
+        errors = page.console_errors()
+        if errors is None:
+            print("note: the browser console cannot be read; not checked")
+        else:
+            check(not errors, "the browser console has errors: %s" % " | ".join(errors))
+        driver.quit()
+        driver = None
     except Failure as e:
         print("FAIL: %s" % e)
         return 1
     except Exception as e:  # a selenium error or a bug: one line, then fail
+        if os.environ.get("HSCOT_TEST_TRACEBACK"):
+            import traceback
+            traceback.print_exc()
         print("FAIL: %s: %s" % (type(e).__name__, (str(e).strip().splitlines() or [""])[0]))
         return 1
     finally:

@@ -60,7 +60,7 @@ struct CellConfig {
   /// reproduces the published demonstration bars (docs/reproduction.md).
   bool mergeOppositeRows = false;
   /// [study], when the config has one (echoed only then, so other configs hash as before).
-  std::optional<StudySettings> study;
+  std::optional<StudySettings> study{};
 };
 
 /// The options the [teaching] and [learner] tables hold besides "methods" and "objective": every teacher's and every

@@ -39,7 +39,7 @@ struct LayoutMdpOptions {
   double gamma = 0.99;
   double slip = 0.0;   ///< gridworld, lavaworld: probability of each perpendicular move
   std::string name;    ///< the MDP's name
-  std::vector<std::string> featureNames;  ///< empty: the rules' names; else d names (e.g. what each colour means)
+  std::vector<std::string> featureNames{};  ///< empty: the rules' names; else d names (e.g. what each colour means)
 };
 
 struct LayoutMdp {

@@ -40,8 +40,8 @@ struct TabularMdpOptions {
   std::string name;
   std::vector<std::string> actionNames;
   std::vector<std::string> featureNames;
-  std::vector<StateLabel> labels;  ///< empty or S: where each state is drawn
-  std::vector<StateKind> kinds;    ///< empty or S: what each state's cell is (a hole is a failure)
+  std::vector<StateLabel> labels{};  ///< empty or S: where each state is drawn
+  std::vector<StateKind> kinds{};    ///< empty or S: what each state's cell is (a hole is a failure)
 };
 
 /// Throws std::invalid_argument naming P[s][a][k] (or the state, or the shape) at fault.

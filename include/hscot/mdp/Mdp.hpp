@@ -62,7 +62,7 @@ struct MdpSpec {
   std::vector<StateId> terminals;                  ///< absorbing states (each action a self-loop with p = 1)
   Vector startDistribution;                        ///< S entries; empty → uniform over non-terminal states
   std::vector<StateLabel> labels;                  ///< empty or S labels
-  std::vector<StateKind> kinds;                    ///< empty or S kinds (what each state's cell is)
+  std::vector<StateKind> kinds{};                  ///< empty or S kinds (what each state's cell is)
 };
 
 class Mdp {

@@ -83,7 +83,7 @@ struct QuerySet {
   std::vector<std::string> featureNames;
   std::vector<QueryEnvironment> environments;
   std::vector<Query> queries;
-  std::optional<QueryStudy> study;  ///< the study's texts, when the cell config has a [study]
+  std::optional<QueryStudy> study{};  ///< the study's texts, when the cell config has a [study]
 
   /// The environment a query refers to, and its position in `environments`; throw std::invalid_argument when there
   /// is none.
@@ -121,8 +121,8 @@ struct AnswerSheet {
   std::string respondent;  ///< free text, may be empty
   std::vector<QueryAnswer> answers;
   /// The order the page showed the questions in (query ids) and the seed it was drawn from, when it shuffled them.
-  std::vector<std::string> shownOrder;
-  std::optional<std::uint64_t> orderSeed;
+  std::vector<std::string> shownOrder{};
+  std::optional<std::uint64_t> orderSeed{};
 };
 
 /// What the designer of the queries knows (design.json): the true reward when there is one, the designed answer of
@@ -137,7 +137,7 @@ struct QueryDesign {
   std::size_t teachingSetAtoms = 0;  ///< |D| of that teacher (0 for "candidates")
   /// The attention checks among the queries (ids): comparisons outside the teaching set whose designed answer every
   /// reward consistent with all candidates gives (queries/AttentionChecks.hpp).
-  std::vector<std::string> attentionChecks;
+  std::vector<std::string> attentionChecks{};
 };
 
 }  // namespace hscot

@@ -512,9 +512,11 @@ def _legend_entries(env: Dict[str, Any], names: List[str], oriented: bool, stays
                     traces: Sequence[Tuple[str, str]] = ()) -> List[Tuple[str, str, str]]:
     """(kind, colour, label) of every legend entry: the colours that occur, walls, terminals, the marks, and the
     (label, colour) of each panel's trajectory in `traces`."""
-    cells = _cells(env).values()
+    kinds = _cell_kinds(env)
+    cells = _cells(env)
     entries = []
-    for c in sorted({c for (c, _) in cells}):
+    # The colours cells show (a failure cell shows its kind instead of its feature's colour).
+    for c in sorted({c for key, (c, _) in cells.items() if kinds.get(key) != "failure"}):
         label = "floor" if c < 0 else (names[c] if c < len(names) else f"colour {c}")
         entries.append(("hatched" if c >= len(PALETTE) else "cell", colour_of(c), label))
     if env["walls"]:
