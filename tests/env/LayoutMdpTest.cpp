@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 namespace hscot {
 namespace {
 
@@ -67,6 +69,32 @@ TEST(LayoutMdp, BadLayoutsAreErrors) {
   EXPECT_NE(errorOf("01.\n01A\n", grid).find("cell (2, 0) (line 1, column 3) has no colour"), std::string::npos);
   EXPECT_NE(errorOf("WGWGWG\nWG??WG\nWGWGWG").find("row 2 cell 2: unsupported object"), std::string::npos);
   EXPECT_NE(errorOf("#####\n#>.G#\n####\n").find("line 3 has 4 cells"), std::string::npos);
+}
+
+TEST(LayoutMdp, FeatureNamesAndCellKindsComeFromTheText) {
+  LayoutMdpOptions options;
+  options.rules = LayoutRules::GridWorld;
+  options.colors = 2;
+  options.featureNames = {"grass", "mud"};
+  const LayoutMdp grid = mdpFromLayoutText("0011\n01A1\n", options);
+  EXPECT_EQ(grid.mdp.featureNames(), (std::vector<std::string>{"grass", "mud"}));
+  for (StateId s = 0; s < grid.mdp.numStates(); ++s)
+    EXPECT_EQ(grid.mdp.kind(s), grid.mdp.isTerminal(s) ? StateKind::Goal : StateKind::Floor) << s;
+  options.featureNames = {"grass"};
+  EXPECT_NE(errorOf("0011\n01A1\n", options).find("feature_names: 1 names, expected d = 2"), std::string::npos);
+  // Passable lava is a hazard under lavaworld rules, terminal lava a failure under minigrid-lava rules.
+  LayoutMdpOptions lava;
+  lava.rules = LayoutRules::LavaWorld;
+  const LayoutMdp passable = mdpFromLayoutText("#####\n#.LG#\n#####\n", lava);
+  lava.rules = LayoutRules::MinigridLava;
+  const LayoutMdp terminal = mdpFromLayoutText("#####\n#>LG#\n#####\n", lava);
+  const auto kinds = [](const Mdp& mdp) {
+    std::set<StateKind> out;
+    for (StateId s = 0; s < mdp.numStates(); ++s) out.insert(mdp.kind(s));
+    return out;
+  };
+  EXPECT_EQ(kinds(passable.mdp), (std::set<StateKind>{StateKind::Floor, StateKind::Hazard, StateKind::Goal}));
+  EXPECT_EQ(kinds(terminal.mdp), (std::set<StateKind>{StateKind::Floor, StateKind::Failure, StateKind::Goal}));
 }
 
 TEST(LayoutConsistency, AJsonLayoutThatContradictsTheTransitionsIsRejected) {
