@@ -45,7 +45,7 @@ BENCHMARK(BM_ImportAnswers)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 void BM_NextQueries(benchmark::State& state) {
   const hscot::QueryExport pool = hscot::exportQueries(queriesCell(), "candidates", 0, {{"kind", "bench"}});
   const std::string strategy(hscot::queryStrategyRegistry()[static_cast<std::size_t>(state.range(0))].name);
-  hscot::QuestionPool asked{pool.queries, {}, std::nullopt};
+  hscot::QuestionPool asked{pool.queries, {}, std::nullopt, {}};
   const hscot::AnswerSheet all =
       hscot::simulateAnswers(pool.queries, *pool.design.trueReward, hscot::TeacherModel::rational(), 1);
   for (std::size_t i = 0; i < 20; ++i) asked.answered.push_back(all.answers[i * 16]);

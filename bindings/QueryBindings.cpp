@@ -162,32 +162,43 @@ The cell is run, then its teaching set exported (queries.json records the source
   m.def(
       "import_answers",
       [](const py::object& folder, const py::object& answers, const py::object& out, const py::object& learner,
-         const py::object& seed, const py::object& threads, const py::object& volume) {
+         const py::object& seed, const py::object& threads, const py::object& volume, const py::object& pool) {
         const std::filesystem::path dir = queryPath(folder, "import_answers: folder");
-        const std::filesystem::path sheet = queryPath(answers, "import_answers: answers");
+        std::vector<std::filesystem::path> sheets;
+        if (py::isinstance<py::list>(answers) || py::isinstance<py::tuple>(answers)) {
+          for (const py::handle item : answers)
+            sheets.push_back(queryPath(item, "import_answers: answers[" + std::to_string(sheets.size()) + "]"));
+          if (sheets.empty()) throwInvalid("import_answers: answers: the list is empty");
+        } else {
+          sheets.push_back(queryPath(answers, "import_answers: answers"));
+        }
         const std::filesystem::path file = queryPath(out, "import_answers: out");
         AnswerLearningOptions options;
         options.learner = queryText(learner, "import_answers: learner");
         (void)learnerNamed(options.learner);  // an unknown learner is an error before anything is read
+        options.pool = parseAnswerPooling(queryText(pool, "import_answers: pool"));
         options.seed = querySeed(seed, "import_answers: seed");
         options.threads = threadsArgument(threads, "import_answers: threads");
         options.volume = queryFlag(volume, "import_answers: volume");
         nlohmann::ordered_json json;
         {
           const py::gil_scoped_release release;
-          json = toJson(importAnswers(dir, sheet, file, options));
+          json = toJson(importAnswerFiles(dir, sheets, file, options));
         }
         return toPython(json);
       },
       py::arg("folder"), py::arg("answers"), py::arg("out"), py::kw_only(), py::arg("learner") = "max-margin",
-      py::arg("seed") = 1, py::arg("threads") = 0, py::arg("volume") = true,
-      "import_answers(folder: str | os.PathLike, answers: str | os.PathLike, out: str | os.PathLike, *, "
-      "learner: str = 'max-margin', seed: int = 1, threads: int = 0, volume: bool = True) -> dict\n\n"
+      py::arg("seed") = 1, py::arg("threads") = 0, py::arg("volume") = true, py::arg("pool") = "all",
+      "import_answers(folder: str | os.PathLike, answers: str | os.PathLike | list[str | os.PathLike], "
+      "out: str | os.PathLike, *, learner: str = 'max-margin', seed: int = 1, threads: int = 0, volume: bool = True, "
+      "pool: str = 'all') -> dict\n\n"
       R"(Learns a reward from answers to a folder's queries and writes out (LEARNED.json), as `hscot answers import`.
 
-Returns the file's contents as a dict: the answers with their rows, the learner's weights and status, G(D) (unless
-volume=False), the blind spots and, with a known reward, agreement and regret. In a question pool the answers are
-added to folder/answered.json. A bad answers file raises HscotError and writes nothing.)");
+answers is one answers file or a list of them, one per respondent; pool ("all", "majority" or "noise-weighted") says
+how several respondents' answers become one reward. Returns the file's contents as a dict: the answers with their
+rows, the learner's weights and status, G(D) (unless volume=False), the blind spots, with a known reward agreement
+and regret, and per respondent ("respondents") and between them ("agreement": Krippendorff's alpha). In a question
+pool the answers are added to folder/answered.json. A bad answers file raises HscotError and writes nothing.)");
   m.def(
       "simulate_answers",
       [](const py::object& folder, const py::object& out, const py::object& teacher, const py::object& seed) {

@@ -40,7 +40,7 @@ endif()
 # End-to-end tests of the CLI binary.
 foreach(cli_case help env-list env-show export-import solve demo-determinism feedback run sweep-kill shard slurm bad-input
                  own-families own-families-errors tabular golden
-                 analyze blind-spots queries queries-people noise)
+                 analyze blind-spots queries queries-people noise respondents)
   add_test(NAME cli.${cli_case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:hscot_cli> ${cli_case})
 endforeach()
 

@@ -18,22 +18,59 @@ namespace {
 
 struct ImportOptions {
   std::string folder;
-  std::string answers;
+  std::vector<std::string> answers;
   std::string out;
+  std::string pool = "all";
   std::string learner = "max-margin";
   std::uint64_t seed = 1;
   unsigned threads = 0;
   bool volume = true;
 };
 
+std::string noiseLine(const NoiseCalibration& noise) {
+  const std::string against =
+      noise.against == "true_reward" ? "the true reward" : "the learned reward (noise underestimated)";
+  if (!noise.unavailable.empty()) return fmt::format("not estimated ({})", noise.unavailable);
+  return fmt::format("boltzmann {}, mistake {} from {} comparisons against {}", summary(*noise.boltzmann),
+                     summary(*noise.mistake), noise.boltzmann->answersUsed, against);
+}
+
 void runImport(const ImportOptions& o) {
   AnswerLearningOptions options;
   options.learner = o.learner;
   (void)learnerNamed(o.learner);  // an unknown learner is an error before anything is read
+  options.pool = parseAnswerPooling(o.pool);
   options.seed = o.seed;
   options.threads = o.threads;
   options.volume = o.volume;
-  const AnswerLearning learned = importAnswers(o.folder, o.answers, o.out, options);
+  std::vector<std::filesystem::path> files(o.answers.begin(), o.answers.end());
+  const RespondentsLearning all = importAnswerFiles(o.folder, files, o.out, options);
+  if (all.respondents.size() > 1) {
+    for (const RespondentLearning& r : all.respondents) {
+      fmt::print("respondent \"{}\": {} answers", r.name, r.answers);
+      if (r.answersWithDesign)
+        fmt::print(", agreement with the design {:.4g} ({} of {})",
+                   static_cast<double>(r.agreeing) / static_cast<double>(r.answersWithDesign), r.agreeing,
+                   r.answersWithDesign);
+      if (r.learning.heldOutRegret) fmt::print(", held-out regret alone {:.6g}", r.learning.heldOutRegret->meanRegret);
+      if (all.pool == AnswerPooling::NoiseWeighted) fmt::print(", β scale {:.4g}", r.betaScale);
+      fmt::print("\n  noise: {}\n", noiseLine(r.learning.noise));
+    }
+    const NominalAlpha& a = all.agreement;
+    if (a.alpha)
+      fmt::print("agreement between respondents: Krippendorff's alpha = {:.4g} over {} questions ({} answers)\n",
+                 *a.alpha, a.units, a.pairableValues);
+    else
+      fmt::print("agreement between respondents: Krippendorff's alpha undefined ({})\n", a.undefined);
+    if (all.pool == AnswerPooling::Majority) {
+      fmt::print("majority: {} answers, {} ties\n", all.majority.answers.size(), all.majority.ties.size());
+      for (const MajorityTie& t : all.majority.ties)
+        fmt::print("  tie on {}: {} answers tied, took {}'s\n", t.id, t.tied.size(),
+                   all.respondents[t.chosenRespondent].name);
+    }
+    fmt::print("pooled ({}):\n", toString(all.pool));
+  }
+  const AnswerLearning& learned = all.pooled;
   std::size_t rows = 0;
   for (const LearnedAnswer& a : learned.answers) rows += a.rows.size();
   fmt::print("{} answers of {} queries: {} rows; learner {} status {}\n", learned.answers.size(), learned.queries,
@@ -44,13 +81,7 @@ void runImport(const ImportOptions& o) {
   if (learned.volume) fmt::print("G(D) = {:.4g}", learned.volume->value);
   fmt::print("; blind directions {}\n", learned.blindSpots.linealityDimension);
   if (learned.heldOutRegret) fmt::print("held-out regret {:.6g}\n", learned.heldOutRegret->meanRegret);
-  const NoiseCalibration& noise = learned.noise;
-  const std::string against = noise.against == "true_reward" ? "the true reward" : "the learned reward (noise underestimated)";
-  if (noise.unavailable.empty())
-    fmt::print("noise: boltzmann {}, mistake {} from {} comparisons against {}\n", summary(*noise.boltzmann),
-               summary(*noise.mistake), noise.boltzmann->answersUsed, against);
-  else
-    fmt::print("noise: not estimated ({})\n", noise.unavailable);
+  fmt::print("noise: {}\n", noiseLine(learned.noise));
   fmt::print("wrote {}\n", o.out);
 }
 
@@ -75,9 +106,12 @@ void addAnswersCommand(CLI::App& app) {
   auto i = std::make_shared<ImportOptions>();
   CLI::App* imp = answers->add_subcommand("import", "validate answers, turn them into rows and learn a reward");
   imp->add_option("DIR", i->folder, "the folder of hscot queries export")->required()->check(kNonEmptyPath);
-  imp->add_option("ANSWERS", i->answers, "the answers file (answers.json)")->required()->check(kNonEmptyPath);
+  imp->add_option("ANSWERS", i->answers, "the answers files (answers.json), one per respondent")
+      ->required()
+      ->check(kNonEmptyPath);
   imp->add_option("--out", i->out, "the learned reward's file (LEARNED.json)")->required()->check(kNonEmptyPath);
   imp->add_option("--learner", i->learner, "the learner: " + learnerNames());
+  imp->add_option("--pool", i->pool, "several respondents: all, majority or noise-weighted (Bayesian, own β each)");
   imp->add_option("--seed", i->seed, "the G(D) estimate's and a stochastic learner's stream")->check(seedValue());
   imp->add_option("--threads", i->threads, "0 = every core")->check(threadCount());
   imp->add_flag("!--no-volume", i->volume, "do not estimate G(D) (the slowest part of an import)");

@@ -47,7 +47,7 @@ std::vector<ActiveCurvePoint> activeLoop(const PreparedCell& cell, const Teacher
   const QuerySet& pool = cell.pool.queries;
   const QueryDesign& design = cell.pool.design;
   const std::uint64_t respondentSeed = Rng(cell.seed).child("respondent", {respondentIndex}).nextU64();
-  QuestionPool state{pool, {}, std::nullopt};
+  QuestionPool state{pool, {}, std::nullopt, {}};
   AnswerLearningOptions learning;
   learning.demonstratorKnowsTruth = false;
   learning.volume = false;

@@ -3,6 +3,7 @@
 
 #include "hscot/queries/ActiveQueries.hpp"
 
+#include "hscot/core/AtomicFile.hpp"
 #include "hscot/core/Error.hpp"
 #include "hscot/core/InputFile.hpp"
 #include "hscot/env/SolvedFamily.hpp"
@@ -129,6 +130,8 @@ NextQueries askNextQueries(const std::filesystem::path& folder, std::string_view
     throwInvalid("queries next: {} is not a question pool (no candidates.json; make one with hscot queries export "
                  "... --method candidates)", folder.string());
   NextQueries next = nextQueries(readQuestionPool(folder), strategy, batch, seed);
+  // Every batch asked is kept (batches/<export id>.json), so answers to an earlier one can still be imported.
+  writeFileAtomically(folder / "batches" / (next.batch.exportId + ".json"), queriesJson(next.batch).dump(1) + "\n");
   std::vector<std::string> written = writeQueryPage(next.batch, folder, {pictures});
   if (lines) *lines = std::move(written);
   return next;

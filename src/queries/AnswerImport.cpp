@@ -24,6 +24,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
 #include <numeric>
 #include <set>
 #include <thread>
@@ -83,7 +86,7 @@ std::vector<Vector> demonstratedRows(const QueryAnswer& answer, const Query& que
 }
 
 Matrix stack(const std::vector<LearnedAnswer>& answers, int d, std::vector<LearnerRowSource>* sources,
-             const std::vector<std::size_t>* only = nullptr) {
+             const std::vector<std::size_t>* only = nullptr, const std::vector<double>* scales = nullptr) {
   std::size_t n = 0;
   const auto included = [&](std::size_t i) {
     return !only || std::find(only->begin(), only->end(), i) != only->end();
@@ -94,8 +97,9 @@ Matrix stack(const std::vector<LearnedAnswer>& answers, int d, std::vector<Learn
   Eigen::Index r = 0;
   for (std::size_t i = 0; i < answers.size(); ++i) {
     if (!included(i)) continue;
+    const double scale = scales && !scales->empty() ? (*scales)[i] : 1.0;
     for (const Vector& v : answers[i].rows) {
-      V.row(r++) = v.transpose();
+      V.row(r++) = scale * v.transpose();
       if (sources) sources->push_back({i, answers[i].modality});
     }
   }
@@ -105,7 +109,7 @@ Matrix stack(const std::vector<LearnedAnswer>& answers, int d, std::vector<Learn
 LearnerResult learnWith(const LearnerEntry& learner, const std::vector<LearnedAnswer>& answers, int d,
                         const AnswerLearningOptions& options, LpSolver& solver) {
   std::vector<LearnerRowSource> sources;
-  const Matrix V = stack(answers, d, learner.atomRows ? &sources : nullptr);
+  const Matrix V = stack(answers, d, learner.atomRows ? &sources : nullptr, nullptr, &options.answerScales);
   const std::uint64_t seed = Rng(options.seed).child("learner").nextU64();
   const unsigned threads = options.threads ? options.threads : std::max(1U, std::thread::hardware_concurrency());
   return learner.learn(LearnerInput{V, sources, seed, threads}, solver, options.learnerOptions);
@@ -149,6 +153,8 @@ ConeVolumeOptions answerVolumeOptions() {
 AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnswer>& answers,
                                 const QueryDesign* design, const AnswerLearningOptions& options) {
   if (set.featureNames.empty()) throwInvalid("answers: the queries have no features");
+  if (!options.answerScales.empty() && options.answerScales.size() != answers.size())
+    throwInvalid("answers: {} row scales for {} answers", options.answerScales.size(), answers.size());
   const int d = static_cast<int>(set.featureNames.size());
   AnswerLearning out;
   out.exportId = set.exportId;
@@ -164,7 +170,7 @@ AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnsw
     if (!q) throwInvalid("answers: unknown query id \"{}\"", a.id);
     queries.push_back(q);
     demonstrations = demonstrations || demonstrates(*q);
-    out.answers.push_back({a, q->modality, {}, std::nullopt, std::nullopt});
+    out.answers.push_back({a, q->modality, {}, std::nullopt, std::nullopt, {}});
   }
   // The rows of every answer but demonstrations, whose ψ depends on the demonstrator's policy (below).
   for (std::size_t i = 0; i < answers.size(); ++i)
@@ -216,6 +222,7 @@ AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnsw
       if (!consistentSubset(out.answers, without, d, *solver)) kept = std::move(without);
     }
     for (const std::size_t k : kept) out.conflict.push_back(out.answers[k].answer.id);
+    out.conflictAnswers = kept;
     if (learner.name != "soft-margin" && learner.name != "bayesian") used = &learnerNamed("soft-margin");
   }
   out.learner = std::string(used->name);
@@ -283,6 +290,7 @@ nlohmann::ordered_json toJson(const AnswerLearning& learning) {
     j["modality"] = toString(a.modality);
     j["answer"] = answerJson(a.answer);
     j["provenance"] = "answered";
+    if (!a.respondent.empty()) j["respondent"] = a.respondent;
     Json r = Json::array();
     for (const Vector& v : a.rows) r.push_back(vectorJson(v));
     j["rows"] = std::move(r);
@@ -303,6 +311,12 @@ nlohmann::ordered_json toJson(const AnswerLearning& learning) {
   out["learner"] = learnerResultJson(learning.learned, rows);
   out["contradictory"] = learning.contradictory;
   out["conflicting_answers"] = learning.conflict;
+  if (std::any_of(learning.answers.begin(), learning.answers.end(),
+                  [](const LearnedAnswer& a) { return !a.respondent.empty(); })) {
+    Json whose = Json::array();
+    for (const std::size_t k : learning.conflictAnswers) whose.push_back(learning.answers[k].respondent);
+    out["conflicting_respondents"] = std::move(whose);
+  }
   if (learning.volume) {
     Json g;
     g["value"] = learning.volume->value;
@@ -334,12 +348,283 @@ nlohmann::ordered_json toJson(const AnswerLearning& learning) {
   return out;
 }
 
+AnswerPooling parseAnswerPooling(std::string_view name) {
+  if (name == "all") return AnswerPooling::All;
+  if (name == "majority") return AnswerPooling::Majority;
+  if (name == "noise-weighted") return AnswerPooling::NoiseWeighted;
+  throwInvalid("unknown pooling \"{}\" (known: all, majority, noise-weighted)", name);
+}
+
+std::string_view toString(AnswerPooling pooling) {
+  switch (pooling) {
+    case AnswerPooling::All: return "all";
+    case AnswerPooling::Majority: return "majority";
+    case AnswerPooling::NoiseWeighted: return "noise-weighted";
+  }
+  return "all";
+}
+
+namespace respondents_detail {
+
+std::string respondentName(const AnswerSheet& sheet, std::size_t position) {
+  return sheet.respondent.empty() ? fmt::format("respondent {}", position + 1) : sheet.respondent;
+}
+
+/// β_r/β of the noise-weighted pooling (AnswerPooling): the respondent's β for a unit reward over the learner's.
+double betaScale(const AnswerLearning& alone, const LearnerOptions& learner) {
+  const NoiseCalibration& noise = alone.noise;
+  if (!noise.unavailable.empty() || !noise.boltzmann) return 1.0;
+  const NoiseEstimate& b = *noise.boltzmann;
+  double beta = b.highOpen ? b.low : b.estimate;
+  if (noise.against == "true_reward" && alone.trueReward) beta *= alone.trueReward->norm();
+  if (!(beta > 0.0) || !std::isfinite(beta)) return 1.0;
+  return beta / learner.bayesBeta;
+}
+
+}  // namespace respondents_detail
+
+RespondentsLearning learnFromRespondents(const QuerySet& set, const std::vector<AnswerSheet>& sheets,
+                                         const QueryDesign* design, const AnswerLearningOptions& options) {
+  using namespace respondents_detail;
+  if (sheets.empty()) throwInvalid("answers import: no answers to import");
+  RespondentsLearning out;
+  out.pool = options.pool;
+  std::set<std::string> names;
+  for (std::size_t r = 0; r < sheets.size(); ++r) {
+    if (!sheets[r].respondent.empty() && !names.insert(sheets[r].respondent).second)
+      throwInvalid("answers import: respondent \"{}\" appears twice (one answer sheet per respondent)",
+                   sheets[r].respondent);
+  }
+  // Each respondent alone: agreement, noise, held-out regret (no G(D): that is the pooled result's).
+  AnswerLearningOptions alone = options;
+  alone.volume = false;
+  alone.answerScales.clear();
+  for (std::size_t r = 0; r < sheets.size(); ++r) {
+    RespondentLearning one;
+    one.name = respondentName(sheets[r], r);
+    one.answers = sheets[r].answers.size();
+    one.learning = learnFromAnswers(set, sheets[r].answers, design, alone);
+    for (const LearnedAnswer& a : one.learning.answers)
+      if (a.agreesWithDesign && !isAbstention(a.answer)) {
+        ++one.answersWithDesign;
+        one.agreeing += *a.agreesWithDesign ? 1 : 0;
+      }
+    if (options.pool == AnswerPooling::NoiseWeighted) one.betaScale = betaScale(one.learning, options.learnerOptions);
+    out.respondents.push_back(std::move(one));
+  }
+  // α over the queries (set order), each unit the categories its respondents gave.
+  std::vector<std::vector<std::string>> units;
+  std::vector<std::string> order;
+  for (const Query& q : set.queries) {
+    order.push_back(q.id);
+    std::vector<std::string> unit;
+    for (const AnswerSheet& sheet : sheets)
+      for (const QueryAnswer& a : sheet.answers)
+        if (a.id == q.id && !isAbstention(a)) unit.push_back(answerCategory(a));
+    units.push_back(std::move(unit));
+  }
+  out.agreement = krippendorffAlphaNominal(units);
+
+  // The pooled answers.
+  const bool several = sheets.size() > 1;
+  std::vector<QueryAnswer> pooled;
+  std::vector<std::string> owners;
+  AnswerLearningOptions pooling = options;
+  pooling.answerScales.clear();
+  if (options.pool == AnswerPooling::Majority) {
+    std::vector<std::vector<QueryAnswer>> all;
+    for (const AnswerSheet& sheet : sheets) all.push_back(sheet.answers);
+    out.majority = majorityAnswers(all, order);
+    pooled = out.majority.answers;
+  } else {
+    for (std::size_t r = 0; r < sheets.size(); ++r)
+      for (const QueryAnswer& a : sheets[r].answers) {
+        pooled.push_back(a);
+        owners.push_back(out.respondents[r].name);
+        if (options.pool == AnswerPooling::NoiseWeighted) pooling.answerScales.push_back(out.respondents[r].betaScale);
+      }
+    if (options.pool == AnswerPooling::NoiseWeighted) pooling.learner = "bayesian";
+  }
+  out.pooled = learnFromAnswers(set, pooled, design, pooling);
+  if (several && !owners.empty())
+    for (std::size_t i = 0; i < owners.size(); ++i) out.pooled.answers[i].respondent = owners[i];
+  return out;
+}
+
+nlohmann::ordered_json toJson(const RespondentsLearning& learning) {
+  using Json = nlohmann::ordered_json;
+  Json out = toJson(learning.pooled);
+  out["pool"] = std::string(toString(learning.pool));
+  Json respondents = Json::array();
+  for (const RespondentLearning& r : learning.respondents) {
+    Json j;
+    j["name"] = r.name;
+    j["answers"] = r.answers;
+    j["answers_with_design"] = r.answersWithDesign;
+    j["agreeing_with_design"] = r.agreeing;
+    j["agreement"] = r.answersWithDesign
+                         ? Json(static_cast<double>(r.agreeing) / static_cast<double>(r.answersWithDesign))
+                         : Json();
+    j["learner_name"] = r.learning.learner;
+    j["weights"] = vectorJson(r.learning.learned.weights);
+    j["contradictory"] = r.learning.contradictory;
+    j["noise"] = toJson(r.learning.noise);
+    if (learning.pool == AnswerPooling::NoiseWeighted) j["beta_scale"] = r.betaScale;
+    j["heldout"] = r.learning.heldOutRegret ? regretJson(*r.learning.heldOutRegret) : Json();
+    respondents.push_back(std::move(j));
+  }
+  out["respondents"] = std::move(respondents);
+  const NominalAlpha& a = learning.agreement;
+  Json agreement;
+  agreement["measure"] = "krippendorff-alpha-nominal";
+  agreement["alpha"] = a.alpha ? Json(*a.alpha) : Json();
+  if (!a.alpha) agreement["undefined"] = a.undefined;
+  agreement["questions"] = a.units;
+  agreement["pairable_answers"] = a.pairableValues;
+  agreement["observed_disagreement"] = a.observedDisagreement;
+  agreement["expected_disagreement"] = a.expectedDisagreement;
+  out["agreement"] = std::move(agreement);
+  if (learning.pool == AnswerPooling::Majority) {
+    Json ties = Json::array();
+    for (const MajorityTie& t : learning.majority.ties)
+      ties.push_back({{"id", t.id}, {"tied", t.tied}, {"chosen", learning.respondents[t.chosenRespondent].name}});
+    Json majority;
+    majority["answers"] = learning.majority.answers.size();
+    majority["ties"] = std::move(ties);
+    out["majority"] = std::move(majority);
+  }
+  return out;
+}
+
+namespace respondents_detail {
+
+inline constexpr std::string_view kPoolAnswersFormat = "hscot-pool-answers";
+
+/// answered.json: one respondent's answers file, or the per-respondent file (QuestionPool).
+std::string answeredJson(const QuestionPool& pool) {
+  if (pool.sheets.size() == 1) return answerSheetJson(pool.sheets.front()).dump(1) + "\n";
+  nlohmann::ordered_json out = queriesFileHeader(kPoolAnswersFormat, pool.candidates.exportId);
+  nlohmann::ordered_json sheets = nlohmann::ordered_json::array();
+  for (const AnswerSheet& sheet : pool.sheets) sheets.push_back(answerSheetJson(sheet));
+  out["respondents"] = std::move(sheets);
+  return out.dump(1) + "\n";
+}
+
+/// The queries an answer sheet of export `exportId` answers in `folder`: queries.json, or in a question pool an
+/// earlier batch of `queries next` (batches/<export id>.json); queries.json when neither matches (its reader then
+/// names the mismatch).
+const QuerySet& answeredSet(const std::filesystem::path& folder, const QuerySet& shown, const std::string& exportId,
+                            std::map<std::string, QuerySet>& batches) {
+  if (exportId == shown.exportId) return shown;
+  if (const auto it = batches.find(exportId); it != batches.end()) return it->second;
+  const bool safe = !exportId.empty() && exportId.size() <= 64 &&
+                    std::all_of(exportId.begin(), exportId.end(), [](char c) { return std::isalnum(
+                        static_cast<unsigned char>(c)) != 0; });
+  const std::filesystem::path file = folder / "batches" / (exportId + ".json");
+  if (!safe || !isPresent(folder / "candidates.json") || !isPresent(file)) return shown;
+  return batches.emplace(exportId, readQuerySet(file)).first->second;
+}
+
+/// Validated sheets: each read back from its JSON against the queries it answers (`sources` name them).
+std::vector<std::pair<AnswerSheet, const QuerySet*>> validatedSheets(
+    const std::filesystem::path& folder, const QuerySet& shown, const std::vector<AnswerSheet>& sheets,
+    const std::vector<std::string>& sources, std::map<std::string, QuerySet>& batches) {
+  std::vector<std::pair<AnswerSheet, const QuerySet*>> out;
+  for (std::size_t r = 0; r < sheets.size(); ++r) {
+    const QuerySet& set = answeredSet(folder, shown, sheets[r].exportId, batches);
+    nlohmann::json json = nlohmann::json::parse(answerSheetJson(sheets[r]).dump());
+    out.emplace_back(answerSheetFromJson(json, sources[r], set), &set);
+  }
+  return out;
+}
+
+RespondentsLearning importSheets(const std::filesystem::path& folder, const std::vector<AnswerSheet>& sheets,
+                                 const std::vector<std::string>& sources, const std::filesystem::path& out,
+                                 const AnswerLearningOptions& options) {
+  if (!isPresent(folder / "queries.json"))
+    throwInvalid("answers import: {} has no queries.json (export queries first: hscot queries export)",
+                 folder.string());
+  if (sheets.empty()) throwInvalid("answers import: no answers to import");
+  const QuerySet shown = readQuerySet(folder / "queries.json");
+  std::map<std::string, QuerySet> batches;
+  const auto valid = validatedSheets(folder, shown, sheets, sources, batches);
+  std::set<std::string> names;
+  for (std::size_t r = 0; r < valid.size(); ++r)
+    if (!valid[r].first.respondent.empty() && !names.insert(valid[r].first.respondent).second)
+      throwInvalid("{}: respondent \"{}\" appears twice (one answer sheet per respondent)", sources[r],
+                   valid[r].first.respondent);
+  if (isPresent(folder / "candidates.json")) {
+    QuestionPool pool = readQuestionPool(folder);
+    for (std::size_t r = 0; r < valid.size(); ++r) {
+      const auto& [sheet, set] = valid[r];
+      // The same respondent (by name; the unnamed one) as before gets the answers added.
+      auto it = std::find_if(pool.sheets.begin(), pool.sheets.end(),
+                             [&](const AnswerSheet& s) { return s.respondent == sheet.respondent; });
+      if (it == pool.sheets.end()) {
+        pool.sheets.push_back({pool.candidates.exportId, sheet.respondent, {}});
+        it = std::prev(pool.sheets.end());
+      }
+      for (const QueryAnswer& a : sheet.answers) {
+        if (std::any_of(it->answers.begin(), it->answers.end(), [&](const QueryAnswer& b) { return b.id == a.id; }))
+          throwInvalid("{}: query \"{}\" was answered in an earlier round by {} (answered.json)", sources[r], a.id,
+                       sheet.respondent.empty() ? "this respondent" : "\"" + sheet.respondent + "\"");
+        const Query* q = pool.candidates.find(a.id);
+        if (!q || !(*q == *set->find(a.id)))
+          throwInvalid("{}: query \"{}\" is not the pool's query of that id", sources[r], a.id);
+        it->answers.push_back(a);
+      }
+    }
+    AnswerLearningOptions pooled = options;
+    pooled.demonstratorKnowsTruth = false;
+    const RespondentsLearning learning =
+        learnFromRespondents(pool.candidates, pool.sheets, pool.design ? &*pool.design : nullptr, pooled);
+    writeFilesAtomically({{folder / "answered.json", answeredJson(pool)}, {out, toJson(learning).dump(1) + "\n"}});
+    return learning;
+  }
+  std::optional<QueryDesign> design;
+  if (isPresent(folder / "design.json")) {
+    const std::filesystem::path file = folder / "design.json";
+    design = designFromJson(parseJsonDocument(readTextFile(file), file.string()), file.string(), shown);
+  }
+  std::vector<AnswerSheet> plain;
+  for (const auto& v : valid) plain.push_back(v.first);
+  const RespondentsLearning learning = learnFromRespondents(shown, plain, design ? &*design : nullptr, options);
+  writeFileAtomically(out, toJson(learning).dump(1) + "\n");
+  return learning;
+}
+
+}  // namespace respondents_detail
+
 QuestionPool readQuestionPool(const std::filesystem::path& folder) {
-  QuestionPool pool{readQuerySet(folder / "candidates.json"), {}, std::nullopt};
+  QuestionPool pool{readQuerySet(folder / "candidates.json"), {}, std::nullopt, {}};
   const std::filesystem::path answered = folder / "answered.json";
-  if (isPresent(answered))
-    pool.answered = answerSheetFromJson(parseJsonDocument(readTextFile(answered), answered.string()),
-                                        answered.string(), pool.candidates).answers;
+  if (isPresent(answered)) {
+    const nlohmann::json json = parseJsonDocument(readTextFile(answered), answered.string());
+    if (json.is_object() && json.contains("format") && json["format"] == respondents_detail::kPoolAnswersFormat) {
+      const std::string where = answered.string();
+      requireKnownKeys(json, {"format", "version", "export_id", "respondents"}, where);
+      const auto version = json.find("version");
+      if (version == json.end() || *version != 1)
+        throwInvalid("{}: unsupported {} version {} (this hscot reads version 1)", where,
+                     respondents_detail::kPoolAnswersFormat, version == json.end() ? "(none)" : version->dump());
+      const auto id = json.find("export_id");
+      if (id == json.end() || !id->is_string() || id->get<std::string>() != pool.candidates.exportId)
+        throwInvalid("{}: the answers are not for the pool's export {}", where, pool.candidates.exportId);
+      const auto sheets = json.find("respondents");
+      if (sheets == json.end() || !sheets->is_array()) throwInvalid("{}.respondents: expected an array", where);
+      std::set<std::string> names;
+      for (std::size_t r = 0; r < sheets->size(); ++r) {
+        const std::string at = fmt::format("{}: respondents[{}]", where, r);
+        pool.sheets.push_back(answerSheetFromJson((*sheets)[r], at, pool.candidates));
+        if (!names.insert(pool.sheets.back().respondent).second)
+          throwInvalid("{}: respondent \"{}\" appears twice", at, pool.sheets.back().respondent);
+      }
+    } else {
+      pool.sheets.push_back(answerSheetFromJson(json, answered.string(), pool.candidates));
+    }
+    for (const AnswerSheet& sheet : pool.sheets)
+      pool.answered.insert(pool.answered.end(), sheet.answers.begin(), sheet.answers.end());
+  }
   const std::filesystem::path design = folder / "design.json";
   if (isPresent(design))
     pool.design = designFromJson(parseJsonDocument(readTextFile(design), design.string()), design.string(),
@@ -347,46 +632,49 @@ QuestionPool readQuestionPool(const std::filesystem::path& folder) {
   return pool;
 }
 
-AnswerLearning importAnswers(const std::filesystem::path& folder, const std::filesystem::path& answersFile,
-                             const std::filesystem::path& out, const AnswerLearningOptions& options) {
+RespondentsLearning importAnswerSheets(const std::filesystem::path& folder, const std::vector<AnswerSheet>& sheets,
+                                       const std::filesystem::path& out, const AnswerLearningOptions& options) {
+  std::vector<std::string> sources;
+  for (std::size_t r = 0; r < sheets.size(); ++r)
+    sources.push_back(fmt::format("answer sheet {} ({})", r + 1, respondents_detail::respondentName(sheets[r], r)));
+  return respondents_detail::importSheets(folder, sheets, sources, out, options);
+}
+
+RespondentsLearning importAnswerFiles(const std::filesystem::path& folder,
+                                      const std::vector<std::filesystem::path>& answers,
+                                      const std::filesystem::path& out, const AnswerLearningOptions& options) {
   namespace fs = std::filesystem;
-  (void)requireInputFile(answersFile);  // a FIFO, a device or a huge file is refused before any work
+  if (answers.empty()) throwInvalid("answers import: no answers file given");
+  std::set<fs::path> seen;
+  for (const fs::path& file : answers) {
+    (void)requireInputFile(file);  // a FIFO, a device or a huge file is refused before any work
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(file, ec);
+    if (!seen.insert(ec ? file : canonical).second)
+      throwInvalid("answers import: {} is given twice (one answers file per respondent)", file.string());
+  }
   if (!isPresent(folder / "queries.json"))
     throwInvalid("answers import: {} has no queries.json (export queries first: hscot queries export)",
                  folder.string());
   const QuerySet shown = readQuerySet(folder / "queries.json");
-  const AnswerSheet sheet =
-      answerSheetFromJson(parseJsonDocument(readTextFile(answersFile), answersFile.string()), answersFile.string(),
-                          shown);
-  if (isPresent(folder / "candidates.json")) {
-    QuestionPool pool = readQuestionPool(folder);
-    std::set<std::string> before;
-    for (const QueryAnswer& a : pool.answered) before.insert(a.id);
-    for (const QueryAnswer& a : sheet.answers) {
-      if (before.count(a.id))
-        throwInvalid("{}: query \"{}\" was answered in an earlier round (answered.json)", answersFile.string(), a.id);
-      const Query* q = pool.candidates.find(a.id);
-      if (!q || !(*q == *shown.find(a.id)))
-        throwInvalid("{}: query \"{}\" is not the pool's query of that id", answersFile.string(), a.id);
-      pool.answered.push_back(a);
-    }
-    AnswerLearningOptions pooled = options;
-    pooled.demonstratorKnowsTruth = false;
-    const AnswerLearning learning =
-        learnFromAnswers(pool.candidates, pool.answered, pool.design ? &*pool.design : nullptr, pooled);
-    const AnswerSheet merged{pool.candidates.exportId, sheet.respondent, pool.answered};
-    writeFilesAtomically({{folder / "answered.json", answerSheetJson(merged).dump(1) + "\n"},
-                          {out, toJson(learning).dump(1) + "\n"}});
-    return learning;
+  std::map<std::string, QuerySet> batches;
+  std::vector<AnswerSheet> sheets;
+  std::vector<std::string> sources;
+  for (const fs::path& file : answers) {
+    const nlohmann::json json = parseJsonDocument(readTextFile(file), file.string());
+    std::string exportId;
+    if (json.is_object() && json.contains("export_id") && json["export_id"].is_string())
+      exportId = json["export_id"].get<std::string>();
+    sheets.push_back(answerSheetFromJson(json, file.string(),
+                                         respondents_detail::answeredSet(folder, shown, exportId, batches)));
+    sources.push_back(file.string());
   }
-  std::optional<QueryDesign> design;
-  if (isPresent(folder / "design.json")) {
-    const fs::path file = folder / "design.json";
-    design = designFromJson(parseJsonDocument(readTextFile(file), file.string()), file.string(), shown);
-  }
-  const AnswerLearning learning = learnFromAnswers(shown, sheet.answers, design ? &*design : nullptr, options);
-  writeFileAtomically(out, toJson(learning).dump(1) + "\n");
-  return learning;
+  return respondents_detail::importSheets(folder, sheets, sources, out, options);
+}
+
+AnswerLearning importAnswers(const std::filesystem::path& folder, const std::filesystem::path& answersFile,
+                             const std::filesystem::path& out, const AnswerLearningOptions& options) {
+  return importAnswerFiles(folder, {answersFile}, out, options).pooled;
 }
 
 }  // namespace hscot

@@ -729,6 +729,96 @@ PY
     grep -q '^| max-min |' "$work/bench1/active-queries.md" || fail "no benchmark table"
     expect_error "not a respondent model" queries benchmark "$config" --out "$work/bad" --respondents skip:0.1
     ;;
+  respondents)
+    # Several respondents: three simulated ones imported together under each pooling (each respondent's agreement,
+    # Krippendorff's α, the pooled ŵ's regret); duplicates refused; a question pool takes answers to earlier batches.
+    config="$(dirname "$0")/../data/queries/gridworld.toml"
+    "$hscot" run "$config" --out "$work/r" --threads 2 --quiet >/dev/null || fail "run"
+    result="$work/r/gridworld-queries/seed_3.json"
+    "$hscot" queries export "$result" --method hscot --out "$work/q" --no-pictures >/dev/null || fail "export"
+    seed=11
+    for teacher in rational boltzmann:2 mistake:0.2; do
+      "$hscot" answers simulate "$work/q" --teacher "$teacher" --seed $seed --out "$work/$teacher.json" >/dev/null ||
+        fail "simulate $teacher"
+      seed=$((seed + 1))
+    done
+    for pool in all majority noise-weighted; do
+      out=$("$hscot" answers import "$work/q" "$work/rational.json" "$work/boltzmann:2.json" "$work/mistake:0.2.json" \
+        --pool $pool --out "$work/l-$pool.json" --threads 1 --no-volume) || fail "import three respondents ($pool)"
+      echo "$out" >"$work/out-$pool.txt"
+      [ "$(grep -c '^respondent "simulated .* seed 1[123]": [0-9]* answers, agreement with the design [0-9.]* ([0-9]* of [0-9]*), held-out regret alone ' <<<"$out")" -eq 3 ] ||
+        fail "$pool: not three respondent lines: $out"
+      grep -qE "^agreement between respondents: Krippendorff's alpha (= -?[0-9.e-]+ over [0-9]+ questions \([0-9]+ answers\)|undefined \(.*\))$" \
+        <<<"$out" || fail "$pool: no alpha line: $out"
+      grep -qx "pooled ($pool):" <<<"$out" && grep -qE '^held-out regret [0-9.e-]+$' <<<"$out" ||
+        fail "$pool: no pooled regret: $out"
+      /usr/bin/python3 - "$work/l-$pool.json" "$pool" <<'PY' || fail "$pool: LEARNED.json"
+import json, sys
+learned, pool = json.load(open(sys.argv[1])), sys.argv[2]
+assert learned["format"] == "hscot-learned" and learned["pool"] == pool, learned.get("pool")
+rs = learned["respondents"]
+assert [r["name"] for r in rs] == ["simulated rational seed 11", "simulated boltzmann:2 seed 12",
+                                   "simulated mistake:0.2 seed 13"], [r["name"] for r in rs]
+assert rs[0]["agreement"] >= 0.75, rs[0]  # a rational respondent breaks ties at random
+for r in rs:
+    assert r["answers"] == r["answers_with_design"] > 0 and 0 <= r["agreement"] <= 1, r
+    assert r["heldout"]["mean_regret"] >= 0 and "noise" in r, r
+a = learned["agreement"]
+assert a["measure"] == "krippendorff-alpha-nominal" and a["questions"] == rs[0]["answers"], a
+assert a["pairable_answers"] == 3 * a["questions"], a
+assert a["alpha"] is None or a["alpha"] <= 1, a
+assert learned["truth"]["heldout"]["mean_regret"] >= 0
+answered = 3 * rs[0]["answers"] if pool != "majority" else rs[0]["answers"]
+assert learned["answered"] == answered, (learned["answered"], answered)
+if pool == "majority":
+    assert "ties" in learned["majority"]
+if pool == "noise-weighted":
+    assert learned["learner_name"] == "bayesian" and all(r["beta_scale"] > 0 for r in rs), learned["learner_name"]
+if pool != "majority":
+    assert {x["respondent"] for x in learned["answers"]} == {r["name"] for r in rs}
+PY
+    done
+    # One file is still one respondent, and the output of one respondent is unchanged.
+    out=$("$hscot" answers import "$work/q" "$work/rational.json" --out "$work/l1.json" --threads 1 --no-volume) ||
+      fail "import one respondent"
+    ! grep -q '^respondent ' <<<"$out" || fail "one respondent printed respondent lines: $out"
+    grep -q '"respondents": \[' "$work/l1.json" || fail "one respondent: no respondents array"
+    expect_error "is given twice" answers import "$work/q" "$work/rational.json" "$work/rational.json" \
+      --out "$work/bad.json"
+    cp "$work/rational.json" "$work/again.json"
+    expect_error "appears twice" answers import "$work/q" "$work/rational.json" "$work/again.json" --out "$work/bad.json"
+    expect_error "unknown pooling \"best\"" answers import "$work/q" "$work/rational.json" --pool best \
+      --out "$work/bad.json"
+    [ ! -e "$work/bad.json" ] || fail "a refused import wrote output"
+    # A question pool: answers to an earlier batch are accepted after the next one was asked; the same respondent
+    # answering again is an error; a second respondent may answer the same questions.
+    "$hscot" queries export "$result" --method candidates --out "$work/pool" --no-pictures >/dev/null ||
+      fail "export candidates"
+    "$hscot" queries next "$work/pool" --strategy random --batch 3 --no-pictures >/dev/null || fail "next 1"
+    "$hscot" answers simulate "$work/pool" --seed 2 --out "$work/b1.json" >/dev/null || fail "simulate batch 1"
+    "$hscot" queries next "$work/pool" --strategy random --batch 3 --seed 5 --no-pictures >/dev/null || fail "next 2"
+    "$hscot" answers simulate "$work/pool" --seed 2 --out "$work/b2.json" >/dev/null || fail "simulate batch 2"
+    "$hscot" answers import "$work/pool" "$work/b2.json" --out "$work/p2.json" --threads 1 --no-volume >/dev/null ||
+      fail "import batch 2"
+    "$hscot" answers import "$work/pool" "$work/b1.json" --out "$work/p1.json" --threads 1 --no-volume >/dev/null ||
+      fail "import the earlier batch 1"
+    expect_error "answered in an earlier round" answers import "$work/pool" "$work/b1.json" --out "$work/bad.json"
+    sed 's/"respondent": "[^"]*"/"respondent": "second"/' "$work/b1.json" >"$work/second.json"
+    "$hscot" answers import "$work/pool" "$work/second.json" --out "$work/p3.json" --threads 1 --no-volume \
+      >"$work/p3.txt" || fail "a second respondent"
+    /usr/bin/python3 - "$work/pool/answered.json" "$work/p1.json" "$work/p3.json" <<'PY' || fail "the pool's respondents"
+import json, sys
+answered, p1, p3 = (json.load(open(f)) for f in sys.argv[1:])
+assert p1["answered"] == 6 and len(p1["respondents"]) == 1, p1["answered"]
+assert answered["format"] == "hscot-pool-answers", answered["format"]
+sheets = answered["respondents"]
+assert [s.get("respondent") for s in sheets] == ["simulated rational seed 2", "second"], sheets
+assert len(sheets[0]["answers"]) == 6 and len(sheets[1]["answers"]) == 3
+assert p3["answered"] == 9 and len(p3["respondents"]) == 2 and p3["agreement"]["questions"] == 3, p3["agreement"]
+PY
+    "$hscot" queries next "$work/pool" --strategy random --batch 3 --no-pictures >/dev/null ||
+      fail "next after two respondents"
+    ;;
   noise)
     # A simulated respondent's noise is estimated on import (printed and in LEARNED.json); no usable answer is one
     # line saying so, not an error.

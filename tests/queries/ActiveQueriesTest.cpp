@@ -31,7 +31,7 @@ TEST(ActiveQueries, EveryStrategyPicksDistinctUnansweredQueriesReproducibly) {
   ASSERT_EQ(modalities.size(), kModalityCount);
   for (const QueryStrategyEntry& strategy : queryStrategyRegistry()) {
     SCOPED_TRACE(std::string(strategy.name));
-    QuestionPool pool{sample, {}, std::nullopt};
+    QuestionPool pool{sample, {}, std::nullopt, {}};
     std::set<std::string> asked;
     for (int round = 0; round < 2; ++round) {
       const NextQueries next = nextQueries(pool, strategy.name, 4, 11);
@@ -55,7 +55,7 @@ TEST(ActiveQueries, AnExhaustedPoolAsksNothingMore) {
   const QueryExport& exported = queriesTestPool();
   QuerySet small = exported.queries;
   small.queries.resize(5);
-  QuestionPool pool{small, {}, std::nullopt};
+  QuestionPool pool{small, {}, std::nullopt, {}};
   pool.answered = simulateAnswers(small, *exported.design.trueReward, TeacherModel::rational(), 1).answers;
   for (const QueryStrategyEntry& strategy : queryStrategyRegistry())
     EXPECT_TRUE(nextQueries(pool, strategy.name, 3, 1).picked.empty()) << strategy.name;

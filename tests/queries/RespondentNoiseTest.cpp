@@ -83,7 +83,7 @@ NoiseCalibration noiseAgainstTruth(const TeacherModel& teacher, std::uint64_t se
   learning.trueReward = comparisonPool().design.trueReward;
   for (const QueryAnswer& a : sheet.answers) {
     const Query& q = *asked.find(a.id);
-    learning.answers.push_back({a, q.modality, answerRows(a, q, asked, nullptr), std::nullopt, std::nullopt});
+    learning.answers.push_back({a, q.modality, answerRows(a, q, asked, nullptr), std::nullopt, std::nullopt, {}});
   }
   return respondentNoise(learning);
 }

@@ -25,6 +25,10 @@
 //
 // Noise: the respondent's β (boltzmann:β) and mistake rate p (mistake:p) from their comparisons, by
 // feedback/NoiseCalibration.hpp (respondentNoise below).
+//
+// Many respondents (importAnswerSheets; docs/queries.md "Many respondents"): every sheet is one respondent, learnt
+// from alone (its agreement with the design, noise and held-out regret) and pooled (AnswerPooling), with Krippendorff's
+// α between them (queries/RespondentAgreement.hpp).
 
 #include "hscot/analysis/ConeVolume.hpp"
 #include "hscot/constraints/BlindSpots.hpp"
@@ -32,13 +36,31 @@
 #include "hscot/feedback/NoiseCalibration.hpp"
 #include "hscot/learning/MaxMarginLearner.hpp"
 #include "hscot/queries/Query.hpp"
+#include "hscot/queries/RespondentAgreement.hpp"
 
 #include <filesystem>
 #include <optional>
+#include <string_view>
 
 namespace hscot {
 
 inline constexpr int kDemonstrationRounds = 4;
+
+/// How the answers of several respondents become one ŵ (`--pool`):
+///   All            every respondent's answers together (contradictions as for one respondent: a minimal conflicting
+///                  set and the soft-margin learner)
+///   Majority       per query the most common answer (RespondentAgreement.hpp majorityAnswers; ties to the first
+///                  respondent among the tied), learnt as one respondent's
+///   NoiseWeighted  every answer, under the Bayesian learner with each respondent's own β: the rows of respondent r
+///                  are scaled by β_r/β (β the learner's bayes_beta). Every factor of that likelihood is a function
+///                  of β·w·v (Bradley–Terry σ(β w·v), a demonstration's softmax over β w·v_b, Plackett–Luce over sums
+///                  of rows), so the scaled rows give each respondent's factors at β_r exactly. β_r is the
+///                  respondent's Boltzmann estimate for a unit reward (β̂·‖w*‖ against w*, β̂ against ŵ/‖ŵ‖); its
+///                  lower 95% bound when the interval is open above (no disagreeing answer); the learner's β when
+///                  the respondent answered no usable comparison.
+enum class AnswerPooling { All, Majority, NoiseWeighted };
+[[nodiscard]] AnswerPooling parseAnswerPooling(std::string_view name);
+[[nodiscard]] std::string_view toString(AnswerPooling pooling);
 
 struct AnswerLearningOptions {
   std::string learner = "max-margin";  ///< a learner's name
@@ -48,6 +70,10 @@ struct AnswerLearningOptions {
   /// Demonstration ψ from the design's w* (exports of a teaching set) instead of the current estimate.
   bool demonstratorKnowsTruth = true;
   bool volume = true;  ///< estimate G(D)
+  AnswerPooling pool = AnswerPooling::All;  ///< several respondents (importAnswerSheets)
+  /// Per answer of learnFromAnswers: its rows are multiplied by this before the learner sees them (empty: 1 each;
+  /// the noise-weighted pooling's β_r/β). Only the Bayesian learner's likelihood depends on a row's length.
+  std::vector<double> answerScales;
 };
 
 struct LearnedAnswer {
@@ -56,6 +82,7 @@ struct LearnedAnswer {
   std::vector<Vector> rows;
   std::optional<bool> agreesWithDesign;     ///< when the design has an answer for the query
   std::optional<bool> consistentWithTruth;  ///< when w* is known: every row holds for it
+  std::string respondent;  ///< whose answer, when several respondents are pooled (else empty)
 };
 
 struct AnswerLearning {
@@ -66,6 +93,7 @@ struct AnswerLearning {
   LearnerResult learned;
   bool contradictory = false;
   std::vector<std::string> conflict;  ///< a minimal set of contradicting answers' ids (deletion filter)
+  std::vector<std::size_t> conflictAnswers;  ///< their positions in `answers`
   BlindSpots blindSpots;
   std::optional<VolumeEstimate> volume;
   std::optional<Vector> trueReward;
@@ -88,19 +116,62 @@ struct AnswerLearning {
 
 [[nodiscard]] nlohmann::ordered_json toJson(const AnswerLearning& learning);
 
-/// The folder-level import: reads DIR's queries.json (and design.json when present), validates ANSWERS against it,
-/// and learns. In a question pool (DIR has candidates.json) the answers are also added to DIR/answered.json (an answer
-/// to a query already answered is an error), and learning uses every answer collected so far. Writes `out`
-/// atomically; on any error nothing is written.
+/// One respondent of a many-respondent import: their answers learnt from alone.
+struct RespondentLearning {
+  std::string name;          ///< the sheet's respondent, or "respondent K" (K its 1-based position)
+  std::size_t answers = 0;   ///< answers given (abstentions included)
+  std::size_t answersWithDesign = 0;  ///< of them (abstentions left out), those whose query has a designed answer
+  std::size_t agreeing = 0;           ///< of those, equal to the designed answer
+  double betaScale = 1.0;    ///< the noise-weighted pooling's β_r/β (1 in the other poolings)
+  AnswerLearning learning;   ///< ŵ, noise and regrets from this respondent's answers alone (no G(D))
+};
+
+struct RespondentsLearning {
+  AnswerPooling pool = AnswerPooling::All;
+  std::vector<RespondentLearning> respondents;
+  NominalAlpha agreement;  ///< Krippendorff's α over the queries answered by at least two respondents
+  MajorityAnswers majority;  ///< the majority pooling's answers and ties (empty in the other poolings)
+  AnswerLearning pooled;   ///< the pooled ŵ (answers labelled with their respondent when there are several)
+};
+
+/// Learns from each sheet alone and from them pooled (options.pool). Sheets already validated against `set`; the
+/// same non-empty respondent name twice is an error.
+[[nodiscard]] RespondentsLearning learnFromRespondents(const QuerySet& set, const std::vector<AnswerSheet>& sheets,
+                                                       const QueryDesign* design, const AnswerLearningOptions& options);
+
+/// LEARNED.json: toJson(pooled) with "pool", "respondents" and "agreement".
+[[nodiscard]] nlohmann::ordered_json toJson(const RespondentsLearning& learning);
+
+/// The folder-level import of several respondents' answer sheets (each one respondent; from files, or from a
+/// study's database): each sheet is validated against the queries it answers (DIR/queries.json, or in a question
+/// pool the batch of `queries next` its export id names), then learnt from (learnFromRespondents). In a question pool
+/// the sheets are added to DIR/answered.json, per respondent (a respondent of the same name, or the unnamed one, gets
+/// their answers added; an answer to a query they answered before is an error), and learning uses every respondent's
+/// answers so far. Writes `out` atomically; on any error nothing is written.
+[[nodiscard]] RespondentsLearning importAnswerSheets(const std::filesystem::path& folder,
+                                                     const std::vector<AnswerSheet>& sheets,
+                                                     const std::filesystem::path& out,
+                                                     const AnswerLearningOptions& options);
+
+/// importAnswerSheets of answers files (each one respondent); the same file twice is an error.
+[[nodiscard]] RespondentsLearning importAnswerFiles(const std::filesystem::path& folder,
+                                                    const std::vector<std::filesystem::path>& answers,
+                                                    const std::filesystem::path& out,
+                                                    const AnswerLearningOptions& options);
+
+/// The folder-level import of one answers file: importAnswerFiles of it, its pooled learning.
 [[nodiscard]] AnswerLearning importAnswers(const std::filesystem::path& folder, const std::filesystem::path& answers,
                                            const std::filesystem::path& out, const AnswerLearningOptions& options);
 
 /// The folder's question pool (candidates.json) and answers so far (answered.json, empty when none), for `queries
 /// next` and imports into a pool.
+/// answered.json is an answers file (format hscot-answers) while one respondent has answered; with several it is
+/// {"format": "hscot-pool-answers", "version": 1, "export_id", "respondents": [one hscot-answers object each]}.
 struct QuestionPool {
   QuerySet candidates;
-  std::vector<QueryAnswer> answered;
+  std::vector<QueryAnswer> answered;  ///< every respondent's answers, respondent after respondent
   std::optional<QueryDesign> design;
+  std::vector<AnswerSheet> sheets;    ///< per respondent
 };
 [[nodiscard]] QuestionPool readQuestionPool(const std::filesystem::path& folder);
 
