@@ -370,15 +370,14 @@ std::string respondentName(const AnswerSheet& sheet, std::size_t position) {
   return sheet.respondent.empty() ? fmt::format("respondent {}", position + 1) : sheet.respondent;
 }
 
-/// β_r/β of the noise-weighted pooling (AnswerPooling): the respondent's β for a unit reward over the learner's.
+/// β_r/β of the noise-weighted pooling (AnswerPooling): min(β_r, β)/β, β_r the respondent's β for a unit reward.
 double betaScale(const AnswerLearning& alone, const LearnerOptions& learner) {
   const NoiseCalibration& noise = alone.noise;
   if (!noise.unavailable.empty() || !noise.boltzmann) return 1.0;
-  const NoiseEstimate& b = *noise.boltzmann;
-  double beta = b.highOpen ? b.low : b.estimate;
+  double beta = noise.boltzmann->estimate;
   if (noise.against == "true_reward" && alone.trueReward) beta *= alone.trueReward->norm();
-  if (!(beta > 0.0) || !std::isfinite(beta)) return 1.0;
-  return beta / learner.bayesBeta;
+  if (!std::isfinite(beta) || beta < 0.0) return 1.0;
+  return std::min(beta, learner.bayesBeta) / learner.bayesBeta;
 }
 
 }  // namespace respondents_detail

@@ -52,12 +52,14 @@ inline constexpr int kDemonstrationRounds = 4;
 ///   Majority       per query the most common answer (RespondentAgreement.hpp majorityAnswers; ties to the first
 ///                  respondent among the tied), learnt as one respondent's
 ///   NoiseWeighted  every answer, under the Bayesian learner with each respondent's own β: the rows of respondent r
-///                  are scaled by β_r/β (β the learner's bayes_beta). Every factor of that likelihood is a function
-///                  of β·w·v (Bradley–Terry σ(β w·v), a demonstration's softmax over β w·v_b, Plackett–Luce over sums
-///                  of rows), so the scaled rows give each respondent's factors at β_r exactly. β_r is the
-///                  respondent's Boltzmann estimate for a unit reward (β̂·‖w*‖ against w*, β̂ against ŵ/‖ŵ‖); its
-///                  lower 95% bound when the interval is open above (no disagreeing answer); the learner's β when
-///                  the respondent answered no usable comparison.
+///                  are scaled by s_r = min(β_r, β)/β (β the learner's bayes_beta). Every factor of that likelihood
+///                  is a function of β·w·v (Bradley–Terry σ(β w·v), a demonstration's softmax over β w·v_b,
+///                  Plackett–Luce over sums of rows), so the scaled rows give respondent r's factors at min(β_r, β)
+///                  exactly. β_r is the respondent's Boltzmann estimate (β̂ of their comparisons) for a unit reward:
+///                  β̂·‖w*‖ against w*, β̂ against ŵ/‖ŵ‖. The learner's β caps it: it is the most rationality the
+///                  learner credits anybody with (a respondent with no disagreeing answer has β̂ at the search
+///                  range's top), so only respondents whose answers show noise are down-weighted; one who answered no
+///                  comparison A or B keeps β (s_r = 1).
 enum class AnswerPooling { All, Majority, NoiseWeighted };
 [[nodiscard]] AnswerPooling parseAnswerPooling(std::string_view name);
 [[nodiscard]] std::string_view toString(AnswerPooling pooling);
@@ -122,7 +124,7 @@ struct RespondentLearning {
   std::size_t answers = 0;   ///< answers given (abstentions included)
   std::size_t answersWithDesign = 0;  ///< of them (abstentions left out), those whose query has a designed answer
   std::size_t agreeing = 0;           ///< of those, equal to the designed answer
-  double betaScale = 1.0;    ///< the noise-weighted pooling's β_r/β (1 in the other poolings)
+  double betaScale = 1.0;    ///< the noise-weighted pooling's s_r = min(β_r, β)/β (1 in the other poolings)
   AnswerLearning learning;   ///< ŵ, noise and regrets from this respondent's answers alone (no G(D))
 };
 
