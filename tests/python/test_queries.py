@@ -128,3 +128,33 @@ def test_bad_input_is_an_error_with_nothing_written(planned):
             call()
         assert "\n" not in str(raised.value)
     assert not bad.exists()
+
+
+def test_many_respondents(planned, cli):
+    work, _ = planned
+    files = []
+    for seed, teacher in enumerate(["rational", "boltzmann:2", "mistake:0.2"], start=11):
+        files.append(work / f"respondent{seed}.json")
+        hscot.simulate_answers(work / "q", files[-1], teacher=teacher, seed=seed)
+    for pool in ["all", "majority", "noise-weighted"]:
+        learned = hscot.import_answers(work / "q", files, work / f"many-{pool}.json", volume=False, pool=pool)
+        assert learned == json.loads((work / f"many-{pool}.json").read_text())
+        assert learned["pool"] == pool and len(learned["respondents"]) == 3
+        assert [r["name"] for r in learned["respondents"]] == [
+            "simulated rational seed 11", "simulated boltzmann:2 seed 12", "simulated mistake:0.2 seed 13"]
+        assert learned["agreement"]["questions"] > 0 and learned["truth"]["heldout"]["mean_regret"] >= 0
+        subprocess.run([str(cli), "answers", "import", str(work / "q"), *map(str, files), "--pool", pool,
+                        "--out", str(work / f"many-cli-{pool}.json"), "--no-volume"], check=True, capture_output=True)
+        assert (work / f"many-{pool}.json").read_bytes() == (work / f"many-cli-{pool}.json").read_bytes()
+    # A single path is one respondent.
+    one = hscot.import_answers(work / "q", files[0], work / "one.json", volume=False)
+    assert len(one["respondents"]) == 1 and one["agreement"]["alpha"] is None
+    bad = work / "bad-many"
+    for call, message in [
+            (lambda: hscot.import_answers(work / "q", files, bad / "l.json", pool="best"), 'unknown pooling "best"'),
+            (lambda: hscot.import_answers(work / "q", [], bad / "l.json"), "answers: the list is empty"),
+            (lambda: hscot.import_answers(work / "q", [files[0], files[0]], bad / "l.json"), "is given twice"),
+            (lambda: hscot.import_answers(work / "q", [files[0], 3], bad / "l.json"), r"answers\[1\]: expected a path")]:
+        with pytest.raises(hscot.HscotError, match=message):
+            call()
+    assert not bad.exists()
