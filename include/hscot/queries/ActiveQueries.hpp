@@ -82,7 +82,8 @@ struct NextQueries {
                                       std::uint64_t seed);
 
 /// `hscot queries next DIR`: the next batch of DIR's question pool, written as DIR's queries.json, index.html and
-/// pictures (queries/QueryExport.hpp writeQueryPage); `lines` gets what was written.
+/// pictures (queries/QueryExport.hpp writeQueryPage), and kept as DIR/batches/<export id>.json (answers to it stay
+/// importable after the next batch); `lines` gets what was written.
 [[nodiscard]] NextQueries askNextQueries(const std::filesystem::path& folder, std::string_view strategy,
                                          std::size_t batch, std::uint64_t seed, bool pictures,
                                          std::vector<std::string>* lines = nullptr);
