@@ -5,11 +5,15 @@
 
 #include "QueryTestCells.hpp"
 #include "TestSeed.hpp"
+#include "hscot/queries/ActiveQueries.hpp"
 #include "hscot/queries/AnswerImport.hpp"
 #include "hscot/queries/SimulatedRespondent.hpp"
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <stdexcept>
 
 namespace hscot {
@@ -170,6 +174,57 @@ TEST(Respondents, EveryPoolingLearnsAndReportsEachRespondent) {
       EXPECT_TRUE(json["agreement"]["alpha"].is_number());
     }
   }
+}
+
+// The library entry a study's database uses: sheets, not files. Unnamed respondents are named by position; a pool
+// takes a batch's answers after the next batch was asked, and a second respondent for the same questions.
+TEST(Respondents, ImportAnswerSheetsIntoAFolderAndAPool) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / ("hscot-respondents-" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const CellResult& cell = hscot::testing::queriesTestCell();
+  const QueryExport exported = exportQueries(cell, "hscot", 0, {{"kind", "test"}});
+  (void)writeQueryFolder(exported, root / "q", {false});
+  const Vector& w = *exported.design.trueReward;
+  AnswerSheet first = simulateAnswers(exported.queries, w, TeacherModel::rational(), 1);
+  AnswerSheet second = simulateAnswers(exported.queries, w, TeacherModel::mistake(0.3), 2);
+  first.respondent.clear();
+  second.respondent.clear();
+  AnswerLearningOptions options;
+  options.volume = false;
+  const RespondentsLearning learned = importAnswerSheets(root / "q", {first, second}, root / "l.json", options);
+  ASSERT_EQ(learned.respondents.size(), 2U);
+  EXPECT_EQ(learned.respondents[0].name, "respondent 1");
+  EXPECT_EQ(learned.respondents[1].name, "respondent 2");
+  EXPECT_TRUE(fs::is_regular_file(root / "l.json"));
+  // A sheet for another export is refused, naming the sheet; nothing is written.
+  AnswerSheet foreign = first;
+  foreign.exportId = "0123456789abcdef";
+  try {
+    (void)importAnswerSheets(root / "q", {foreign}, root / "bad.json", options);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("answer sheet 1 (respondent 1)"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(root / "bad.json"));
+
+  // A question pool: batch 1 asked, then batch 2; batch 1's answers still count.
+  const QueryExport& pool = hscot::testing::queriesTestPool();
+  (void)writeQueryFolder(pool, root / "pool", {false});
+  const NextQueries one = askNextQueries(root / "pool", "random", 3, 1, false);
+  const NextQueries two = askNextQueries(root / "pool", "random", 3, 2, false);
+  const AnswerSheet late = simulateAnswers(one.batch, w, TeacherModel::rational(), 1);
+  const RespondentsLearning after = importAnswerSheets(root / "pool", {late}, root / "p.json", options);
+  EXPECT_EQ(after.pooled.answers.size(), 3U);
+  EXPECT_THROW((void)importAnswerSheets(root / "pool", {late}, root / "bad.json", options), std::invalid_argument);
+  AnswerSheet other = simulateAnswers(one.batch, w, TeacherModel::mistake(0.5), 3);
+  other.respondent = "another";
+  const RespondentsLearning both = importAnswerSheets(root / "pool", {other}, root / "p.json", options);
+  ASSERT_EQ(both.respondents.size(), 2U);
+  EXPECT_EQ(both.agreement.units, 3U);
+  EXPECT_EQ(readQuestionPool(root / "pool").sheets.size(), 2U);
+  (void)two;
+  fs::remove_all(root);
 }
 
 }  // namespace
