@@ -555,7 +555,8 @@ RespondentsLearning importSheets(const std::filesystem::path& folder, const std:
   if (isPresent(folder / "candidates.json")) {
     QuestionPool pool = readQuestionPool(folder);
     for (std::size_t r = 0; r < valid.size(); ++r) {
-      const auto& [sheet, set] = valid[r];
+      const AnswerSheet& sheet = valid[r].first;
+      const QuerySet* set = valid[r].second;
       // The same respondent (by name; the unnamed one) as before gets the answers added.
       auto it = std::find_if(pool.sheets.begin(), pool.sheets.end(),
                              [&](const AnswerSheet& s) { return s.respondent == sheet.respondent; });
