@@ -12,6 +12,8 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace hscot::cli {
 namespace {
@@ -75,9 +77,17 @@ void runImport(const ImportOptions& o) {
   for (const LearnedAnswer& a : learned.answers) rows += a.rows.size();
   fmt::print("{} answers of {} queries: {} rows; learner {} status {}\n", learned.answers.size(), learned.queries,
              rows, learned.learner, toString(learned.learned.status));
-  if (learned.contradictory)
+  if (learned.contradictory) {
+    std::vector<std::string> conflict;  // "id" or, with several respondents, "id (respondent)"
+    for (std::size_t c = 0; c < learned.conflict.size(); ++c) {
+      const std::size_t k = c < learned.conflictAnswers.size() ? learned.conflictAnswers[c] : learned.answers.size();
+      const bool named = k < learned.answers.size() && !learned.answers[k].respondent.empty();
+      conflict.push_back(named ? fmt::format("{} ({})", learned.conflict[c], learned.answers[k].respondent)
+                               : learned.conflict[c]);
+    }
     fmt::print("the answers contradict each other (no reward satisfies them all); conflicting: {}\n",
-               fmt::join(learned.conflict, ", "));
+               fmt::join(conflict, ", "));
+  }
   if (learned.volume) fmt::print("G(D) = {:.4g}", learned.volume->value);
   fmt::print("; blind directions {}\n", learned.blindSpots.linealityDimension);
   if (learned.heldOutRegret) fmt::print("held-out regret {:.6g}\n", learned.heldOutRegret->meanRegret);
