@@ -141,7 +141,7 @@ struct RespondentsLearning {
 [[nodiscard]] RespondentsLearning learnFromRespondents(const QuerySet& set, const std::vector<AnswerSheet>& sheets,
                                                        const QueryDesign* design, const AnswerLearningOptions& options);
 
-/// LEARNED.json: toJson(pooled) with "pool", "respondents" and "agreement".
+/// LEARNED.json: toJson(pooled) with "pool", "respondents", "agreement" and, pooled by majority, "majority".
 [[nodiscard]] nlohmann::ordered_json toJson(const RespondentsLearning& learning);
 
 /// The folder-level import of several respondents' answer sheets (each one respondent; from files, or from a
