@@ -654,10 +654,11 @@ def check_answers(answers, queries, design, shown=None):
     check(len(got) == len(want), "answers.json has %d answers, the design %d" % (len(got), len(want)))
 
 
-def skip_and_equal(page, questions, downloads, hscot, study, workdir):
+def skip_and_equal(page, questions, design, downloads, hscot, study, workdir):
     """A second round: "equally good" on a comparison, "skip" on another question; the import must give the equal
-    answer its pair of rows v, -v and the skip none."""
-    choice = next((i for i, q in enumerate(questions) if answer_kind(q) == "choice"), None)
+    answer its pair of rows v, -v and the skip none. (Attention checks are scored, not learnt from: not those.)"""
+    checks = set(design.get("attention_checks", []))
+    choice = next((i for i, q in enumerate(questions) if answer_kind(q) == "choice" and q["id"] not in checks), None)
     check(choice is not None, "the export has no comparison to answer \"equally good\"")
     other = next(i for i in range(len(questions)) if i != choice)
     page.click('#query-list button[data-index="%d"]' % choice)
@@ -757,8 +758,12 @@ def main():
             regret = heldout_regret(load_json(learned_path))
             check(isinstance(regret, (int, float)) and regret <= REGRET_TOLERANCE,
                   "the held-out regret of the learnt reward is %r, above %g" % (regret, REGRET_TOLERANCE))
+            checks = len(design.get("attention_checks", []))
+            scored = load_json(learned_path).get("attention_checks", {})
+            check(scored.get("answered") == checks and scored.get("passed") == checks,
+                  "the import scores the attention checks as %r, not %d of %d passed" % (scored, checks, checks))
             if options.people is not None:
-                skip_and_equal(page, shown, downloads, hscot, study, workdir)
+                skip_and_equal(page, shown, design, downloads, hscot, study, workdir)
         errors = page.console_errors()
         if errors is None:
             print("note: the browser console cannot be read; not checked")
