@@ -294,8 +294,9 @@ indicator per cell inside the walls instead, w* the first layout's reward per ce
   m.def(
       "parse_layout",
       [](const std::string& text, const std::string& format, const std::string& rules, int colors, double gamma,
-         double slip, const std::string& name) {
+         double slip, const std::string& name, std::vector<std::string> featureNames) {
         LayoutMdpOptions options;
+        options.featureNames = std::move(featureNames);
         const auto f = layoutFormatFromString(format);
         if (!f) throwInvalid("parse_layout: format \"{}\" is not one of auto, ascii, minigrid", format);
         const auto r = layoutRulesFromString(rules);
@@ -319,6 +320,7 @@ indicator per cell inside the walls instead, w* the first layout's reward per ce
       },
       py::arg("text"), py::arg("format") = "auto", py::arg("rules") = "auto", py::arg("colors") = 4,
       py::arg("gamma") = 0.99, py::arg("slip") = 0.0, py::arg("name") = "",
+      py::arg("feature_names") = std::vector<std::string>{},
       R"(The Mdp of a layout text, ASCII or Minigrid pprint_grid (docs/layout-format.md), under the cell rules of
 "gridworld" (colours 0-9, colors = d), "lavaworld" or "minigrid-lava"; "auto" detects both.)");
 

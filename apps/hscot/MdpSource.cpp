@@ -101,6 +101,9 @@ void addMdpArgument(CLI::App& command, MdpArgument& argument, const char* what) 
   command.add_option("--slip", argument.slip, "layout texts: probability of each perpendicular move")
       ->check(parameterNumber(files.spec("slip")))
       ->capture_default_str();
+  command.add_option("--feature-names", argument.featureNames,
+                     "name1,name2,...: layout texts: a name per feature (what each colour means)")
+      ->delimiter(',');
   command.add_option("--true-reward", argument.trueReward, "w1,w2,...: the true reward w*, replacing the family's");
   command.add_option("--features", argument.features,
                      "family (the family's own) or state (one indicator per state), as environment.features")
@@ -123,6 +126,7 @@ EnvironmentFamily loadFamily(const MdpArgument& argument) {
     spec.parameters.set("colors", std::int64_t{argument.colors});
     spec.parameters.set("gamma", argument.gamma);
     spec.parameters.set("slip", argument.slip);
+    spec.parameters.set("feature_names", argument.featureNames);
     if (argument.format != "auto" && argument.format != "json" && argument.name.ends_with(".json"))
       throwInvalid("--format {}: {} is a JSON file", argument.format, argument.name);
   } else {

@@ -29,6 +29,7 @@ struct MdpArgument {
   double slip = 0.0;                   ///< layout texts: perpendicular-move probability
   std::string trueReward;              ///< "w1,w2,...": replaces w*
   std::string features = "family";     ///< family | state (environment.features)
+  std::vector<std::string> featureNames;  ///< layout texts: d feature names (empty: the rules')
 };
 
 /// Registers NAME and the options on `command`, writing into `argument`.

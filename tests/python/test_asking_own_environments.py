@@ -53,3 +53,12 @@ def test_a_result_of_an_in_memory_family_exports_from_python_and_the_cli(tmp_pat
     subprocess.run([os.environ["HSCOT_CLI"], "queries", "export", str(result), "--out", str(tmp_path / "cli"),
                     "--no-pictures"], check=True, stdout=subprocess.DEVNULL)
     assert (tmp_path / "cli" / "queries.json").read_text() == (tmp_path / "py" / "queries.json").read_text()
+
+
+def test_layout_texts_name_their_features_and_kinds():
+    grid = hscot.parse_layout("0011\n01A1\n", colors=2, feature_names=["grass", "mud"])
+    assert grid.feature_names == ["grass", "mud"] and grid.kinds.count("goal") == 1
+    room = hscot.parse_layout("#####\n#>LG#\n#####\n", rules="minigrid-lava")
+    assert set(room.kinds) == {"floor", "failure", "goal"}
+    with pytest.raises(hscot.HscotError, match="feature_names: 1 names, expected d = 2"):
+        hscot.parse_layout("0011\n01A1\n", colors=2, feature_names=["grass"])

@@ -515,6 +515,9 @@ def answer_everything(page, queries, design, workdir, all_screenshots, people=No
     check(list(by_id) == [a["id"] for a in design["answers"]],
           "design.json's answers are not one per question in query order")
     page.open()
+    if all_screenshots and page.intro_shown():
+        (workdir / "shots").mkdir(exist_ok=True)
+        page.driver.save_screenshot(str(workdir / "shots" / "intro.png"))
     if people is not None:
         check_intro(page, queries)
     # The questions in the order the page shows them (the study's shuffle, or query order).
