@@ -11,21 +11,10 @@
 namespace hscot {
 namespace {
 
+using hscot::testing::errorOf;
+using hscot::testing::parsed;
 using hscot::testing::queriesTestCell;
 using hscot::testing::queriesTestPool;
-
-nlohmann::json parsed(const nlohmann::ordered_json& json) { return nlohmann::json::parse(json.dump()); }
-
-/// The message of the std::invalid_argument `f` throws (fails when it throws none).
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "no error";
-  return "";
-}
 
 TEST(QueryJson, AnExportReadsBackAsTheSameQueriesAnswersAndDesign) {
   const QueryExport& exported = hscot::testing::queriesTestPool();  // every candidate of the test cell

@@ -6,9 +6,27 @@
 #include "hscot/queries/QueryExport.hpp"
 #include "hscot/run/CellRun.hpp"
 
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <stdexcept>
 #include <string>
 
 namespace hscot::testing {
+
+/// An ordered JSON document as the reader sees a file: parsed again, keys unordered.
+inline nlohmann::json parsed(const nlohmann::ordered_json& json) { return nlohmann::json::parse(json.dump()); }
+
+/// The message of the std::invalid_argument `f` throws (fails the test when it throws none).
+inline std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << "no error";
+  return "";
+}
 
 /// The cell with `extraFeedback` lines appended to its [feedback] table (e.g. a teacher model).
 inline CellConfig queriesTestConfig(const std::string& extraFeedback = "") {

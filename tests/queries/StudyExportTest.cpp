@@ -17,6 +17,8 @@
 namespace hscot {
 namespace study_export_test {
 
+using hscot::testing::errorOf;
+using hscot::testing::parsed;
 using hscot::testing::queriesTestPool;
 
 const std::string kStudyCell = R"([environment]
@@ -40,18 +42,6 @@ instructions = "Read this.\n\n<b>Not markup.</b>"
 consent = "I agree."
 attention_checks = 3
 )";
-
-nlohmann::json parsedJson(const nlohmann::ordered_json& json) { return nlohmann::json::parse(json.dump()); }
-
-std::string studyErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "no error";
-  return "";
-}
 
 TEST(StudyExport, AttentionChecksAreComparisonsTheTeachingSetsConeAnswersAsDesigned) {
   const CellResult cell = runCell(parseCellConfig(kStudyCell, "study.toml"));
@@ -90,27 +80,27 @@ TEST(StudyExport, AttentionChecksAreComparisonsTheTeachingSetsConeAnswersAsDesig
   }
 
   // design.json keeps the checks; an unknown id there is refused.
-  const QuerySet back = querySetFromJson(parsedJson(queriesJson(set)), "queries.json");
+  const QuerySet back = querySetFromJson(parsed(queriesJson(set)), "queries.json");
   EXPECT_EQ(back.study, set.study);
-  const QueryDesign design = designFromJson(parsedJson(designJson(exported.design)), "design.json", back);
+  const QueryDesign design = designFromJson(parsed(designJson(exported.design)), "design.json", back);
   EXPECT_EQ(design.attentionChecks, exported.design.attentionChecks);
-  nlohmann::json bad = parsedJson(designJson(exported.design));
+  nlohmann::json bad = parsed(designJson(exported.design));
   bad["attention_checks"][0] = "nope";
-  EXPECT_NE(studyErrorOf([&] { (void)designFromJson(bad, "design.json", back); }).find("attention_checks[0]"),
+  EXPECT_NE(errorOf([&] { (void)designFromJson(bad, "design.json", back); }).find("attention_checks[0]"),
             std::string::npos);
 
   // More checks than the cell has comparisons outside the teaching set (an E-stop cell has none): a one-line error.
   std::string stops = kStudyCell;
   stops.replace(stops.find("[\"comparison\", \"estop\"]"), 23, "[\"estop\"]");
   const CellResult small = runCell(parseCellConfig(stops, "study.toml"));
-  EXPECT_NE(studyErrorOf([&] { (void)exportQueries(small, "hscot", 0, {{"kind", "test"}}); })
+  EXPECT_NE(errorOf([&] { (void)exportQueries(small, "hscot", 0, {{"kind", "test"}}); })
                 .find("study.attention_checks: 3 asked, but the cell has 0"),
             std::string::npos);
 }
 
 TEST(StudyExport, StudyTablesAreCheckedWhenRead) {
   const auto error = [](const std::string& study) {
-    return studyErrorOf([&] { (void)parseCellConfig("[study]\n" + study, "study.toml"); });
+    return errorOf([&] { (void)parseCellConfig("[study]\n" + study, "study.toml"); });
   };
   EXPECT_NE(error("colour = 1\n").find("colour"), std::string::npos);
   EXPECT_NE(error("attention_checks = 21\n").find("attention_checks"), std::string::npos);
@@ -135,7 +125,7 @@ TEST(StudyExport, SkipsGiveNoRowsAndAShownOrderMustBeTheExportsQueries) {
   for (const Query& q : set.queries) sheet.shownOrder.push_back(q.id);
   std::reverse(sheet.shownOrder.begin(), sheet.shownOrder.end());
   sheet.orderSeed = 12345;
-  const AnswerSheet read = answerSheetFromJson(parsedJson(answerSheetJson(sheet)), "answers.json", set);
+  const AnswerSheet read = answerSheetFromJson(parsed(answerSheetJson(sheet)), "answers.json", set);
   EXPECT_EQ(read.answers, sheet.answers);
   EXPECT_EQ(read.shownOrder, sheet.shownOrder);
   EXPECT_EQ(read.orderSeed, sheet.orderSeed);
@@ -143,9 +133,9 @@ TEST(StudyExport, SkipsGiveNoRowsAndAShownOrderMustBeTheExportsQueries) {
     EXPECT_TRUE(answerRows(read.answers[i], set.queries[i], set, nullptr).empty()) << set.queries[i].id;
 
   const auto readEdited = [&](const std::function<void(nlohmann::json&)>& edit) {
-    nlohmann::json doc = parsedJson(answerSheetJson(sheet));
+    nlohmann::json doc = parsed(answerSheetJson(sheet));
     edit(doc);
-    return studyErrorOf([&] { (void)answerSheetFromJson(doc, "answers.json", set); });
+    return errorOf([&] { (void)answerSheetFromJson(doc, "answers.json", set); });
   };
   EXPECT_NE(readEdited([](nlohmann::json& d) { d["shown_order"].erase(0); }).find("shown_order"), std::string::npos);
   EXPECT_NE(readEdited([](nlohmann::json& d) { d["shown_order"][1] = d["shown_order"][0]; }).find("shown_order[1]"),
