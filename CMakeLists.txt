@@ -42,6 +42,9 @@ find_package(Threads REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)  # COIN-OR CLP (EPL): the LP solver the library ships
+# The study server (src/study/, `hscot queries serve`): Debian's cpp-httplib (a compiled library) and SQLite.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 
 add_subdirectory(src)
 add_subdirectory(apps/hscot)

@@ -1,5 +1,7 @@
 # The hscot library: every stage of the pipeline (one folder per stage). The CLI and the tests link hscot::hscot.
 file(GLOB HSCOT_LIBRARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+# The study server is its own library (study/CMakeLists.txt): only the CLI and the tests link HTTP and SQLite.
+list(FILTER HSCOT_LIBRARY_SOURCES EXCLUDE REGEX "/study/[^/]*$")
 # The reference numbers (the paper's, the authors'), embedded from their one source, the data file.
 set(HSCOT_REFERENCE_NUMBERS_FILE ${PROJECT_SOURCE_DIR}/data/reference/reference-numbers.json)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HSCOT_REFERENCE_NUMBERS_FILE})
@@ -44,3 +46,5 @@ set(HSCOT_LP_BACKEND "clp" CACHE STRING "Default LP backend (lp/LpBackends.hpp):
 set_property(CACHE HSCOT_LP_BACKEND PROPERTY STRINGS clp)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lp/LpBackends.cpp PROPERTIES
   COMPILE_DEFINITIONS HSCOT_DEFAULT_LP_BACKEND="${HSCOT_LP_BACKEND}")
+
+add_subdirectory(study)

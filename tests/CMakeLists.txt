@@ -16,7 +16,7 @@ target_include_directories(hscot_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(hscot_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(hscot_tests PRIVATE HSCOT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                HSCOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(hscot_tests PRIVATE hscot::hscot GTest::gtest_main ${GLPK_LIBRARY} PkgConfig::CDD)
+target_link_libraries(hscot_tests PRIVATE hscot::hscot hscot::study GTest::gtest_main ${GLPK_LIBRARY} PkgConfig::CDD)
 hscot_set_warnings(hscot_tests)
 hscot_precompile_headers(hscot_tests <gtest/gtest.h>)
 if(HSCOT_SANITIZE)

@@ -15,6 +15,8 @@ void addReportCommand(CLI::App& app);
 void addAnalyzeCommand(CLI::App& app);
 void addSlurmCommand(CLI::App& app);
 void addQueriesCommand(CLI::App& app);
+/// `queries serve`, added to the `queries` subcommand (call after addQueriesCommand).
+void addQueriesServeCommand(CLI::App& app);
 void addAnswersCommand(CLI::App& app);
 
 }  // namespace hscot::cli

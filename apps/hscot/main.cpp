@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   hscot::cli::addSlurmCommand(app);
   hscot::cli::addAnalyzeCommand(app);
   hscot::cli::addQueriesCommand(app);
+  hscot::cli::addQueriesServeCommand(app);
   hscot::cli::addAnswersCommand(app);
   hscot::cli::handleInterrupts();
   try {
