@@ -62,6 +62,22 @@ if(NOT HSCOT_SANITIZE)
                        ENVIRONMENT "HSCOT_PYTHON_DIR=${PROJECT_SOURCE_DIR}/python")
 endif()
 
+# The study server (hscot queries serve) on loopback: 200 simulated respondents over HTTP with a SIGKILL midway (every
+# acknowledged answer stored once), refused requests, the bind and database checks; and two Chromium sessions answering
+# through the served page (skipped, exit 77, where Chromium cannot start; not under the sanitizers).
+add_test(NAME queries.server
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/queries/server_test.py $<TARGET_FILE:hscot_cli>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/queries/gridworld.toml ${CMAKE_CURRENT_BINARY_DIR}/queries-server)
+set_tests_properties(queries.server PROPERTIES TIMEOUT 600)
+if(NOT HSCOT_SANITIZE)
+  add_test(NAME queries.server.browser
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/queries/server_test.py --browser
+                   $<TARGET_FILE:hscot_cli> ${CMAKE_CURRENT_SOURCE_DIR}/data/queries/gridworld.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/queries-server-browser)
+  set_tests_properties(queries.server.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                       ENVIRONMENT "HSCOT_PYTHON_DIR=${PROJECT_SOURCE_DIR}/python")
+endif()
+
 # The bad-input table (tests/cli/hardening_test.sh): one test per class of hostile input.
 # The sanitized build runs the classes without a virtual-memory limit (HSCOT_SANITIZED).
 foreach(hardening_class overflow silent-acceptance output-after-error memory cost messages concurrency signals
