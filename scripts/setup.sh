@@ -9,11 +9,12 @@ targets=("$@")
 cd "$(dirname "$0")/.."
 
 # Debian (bookworm) packages hscot builds and tests with. The main job (scripts/run.sh: the release binary alone and
-# its figures) needs only the first group; every other build also needs the second (tests, benchmarks, the Python
-# module, the Slurm tests).
+# its figures) needs only the first group (the binary links cpp-httplib and SQLite for `hscot queries serve`); every
+# other build also needs the second (tests, benchmarks, the Python module, the Slurm tests).
 packages=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev nlohmann-json3-dev libfmt-dev libcli11-dev libtomlplusplus-dev coinor-libclp-dev
+  libcpp-httplib-dev libsqlite3-dev
   python3-matplotlib python3-numpy
 )
 main_job_only=false
