@@ -10,6 +10,7 @@
 #include "hscot/study/StudyServer.hpp"
 
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 #include <httplib.h>
 #include <unistd.h>
 
@@ -35,8 +36,8 @@ void BM_StudyStore(benchmark::State& state) {
     hscot::StudyDatabase db(folder / "answers.sqlite", "0123456789abcdef", hscot::StudyDatabase::Mode::OpenOrCreate);
     long n = 0;
     for (auto _ : state) {
-      const std::string id = std::to_string(n++);
-      db.store({"s" + id, "r" + std::to_string(n % 200), "q" + std::to_string(n % 10),
+      ++n;
+      db.store({fmt::format("s{}", n), fmt::format("r{}", n % 200), fmt::format("q{}", n % 10),
                 R"({"id":"q1","choice":"A","seconds":2.5})", 2.5});
     }
     state.SetItemsProcessed(n);
@@ -78,12 +79,13 @@ void BM_StudyStoreHttp(benchmark::State& state) {
       clients.emplace_back([&, t] {
         httplib::Client client("127.0.0.1", server.port());
         client.set_keep_alive(true);
+        client.set_tcp_nodelay(true);
         for (int i = 0; i < 50; ++i) {
           const hscot::QueryAnswer& answer = exported.design.answers[static_cast<std::size_t>(i) %
                                                                       exported.design.answers.size()];
           const nlohmann::json body = {{"export_id", exported.queries.exportId},
-                                       {"respondent", "bench-" + std::to_string(t)},
-                                       {"submission", "b" + std::to_string(submissionCounter++)},
+                                       {"respondent", fmt::format("bench-{}", t)},
+                                       {"submission", fmt::format("b{}", submissionCounter++)},
                                        {"answer", hscot::answerJson(answer)}};
           const auto reply = client.Post("/api/answers", body.dump(), "application/json");
           if (reply && reply->status == 200) ++ok;

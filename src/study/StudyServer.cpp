@@ -182,6 +182,7 @@ StudyServer::StudyServer(const StudyServerOptions& options, Log log) : impl_(std
   const unsigned threads = std::max(2u, options.threads);
   s.server.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
   s.server.set_payload_max_length(kStudyBodyLimit);
+  s.server.set_tcp_nodelay(true);  // a reply is two writes (head, body): no 40 ms Nagle wait on a kept-alive connection
   s.server.set_keep_alive_max_count(100);
   s.server.set_keep_alive_timeout(2);
   s.server.set_read_timeout(10);

@@ -9,6 +9,7 @@
 #include "hscot/study/StudyAnswers.hpp"
 #include "hscot/study/StudyRequests.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -120,7 +121,7 @@ TEST(StudyDatabase, RefusesADamagedOrMissingFileAndLeavesItAsItWas) {
   const std::filesystem::path other = folder / "other.sqlite";
   {
     StudyDatabase db(other, "0123456789abcdef", StudyDatabase::Mode::OpenOrCreate);
-    for (int i = 0; i < 200; ++i) db.store(answerOf("s" + std::to_string(i), "r" + std::to_string(i), "q01", "A"));
+    for (int i = 0; i < 200; ++i) db.store(answerOf(fmt::format("s{}", i), fmt::format("r{}", i), "q01", "A"));
   }
   std::filesystem::remove(folder / "other.sqlite-wal");
   std::filesystem::remove(folder / "other.sqlite-shm");
@@ -157,7 +158,7 @@ TEST(StudyRequests, ValidatesAnswersAgainstTheQueriesAndReadsSheetsBack) {
       for (const QueryAnswer& designed : exported.design.answers) {
         nlohmann::json entry = answerJson(designed);
         entry["seconds"] = 2.5;
-        const StudySubmission s = parseStudySubmission(body(respondent, "sub" + std::to_string(n++), entry), set);
+        const StudySubmission s = parseStudySubmission(body(respondent, fmt::format("sub{}", n++), entry), set);
         EXPECT_EQ(s.queryId, designed.id);
         db.store(s);
       }
