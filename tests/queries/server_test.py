@@ -160,7 +160,7 @@ def load_test(hscot, config, workdir):
         work.put(s)
     acknowledged, repeated, errors = {}, [0], []
     total = len(submissions)
-    deadline = started + DEADLINE_SECONDS
+    deadline = time.monotonic() + DEADLINE_SECONDS
 
     def client():
         while time.monotonic() < deadline:
