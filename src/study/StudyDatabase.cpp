@@ -264,6 +264,16 @@ std::vector<RespondentProgress> StudyDatabase::progress() const {
   return out;
 }
 
+std::vector<std::string> StudyDatabase::answeredQueries(const std::string& respondent) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  study_database_detail::Statement select(
+      db_, file_, "SELECT DISTINCT query_id FROM answers WHERE respondent = ?1 ORDER BY query_id");
+  select.text(1, respondent);
+  std::vector<std::string> ids;
+  while (select.step()) ids.push_back(select.columnText(0));
+  return ids;
+}
+
 std::size_t StudyDatabase::rowCount() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   study_database_detail::Statement count(db_, file_, "SELECT count(*) FROM answers");

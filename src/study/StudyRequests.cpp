@@ -100,8 +100,9 @@ StudySubmission parseStudySubmission(std::string_view body, const QuerySet& set)
   return submission;
 }
 
-nlohmann::ordered_json studyDescriptor(const std::string& respondent, const std::string& exportId) {
-  return {{"respondent", respondent}, {"export_id", exportId}, {"answer_url", "/api/answers"}};
+nlohmann::ordered_json studyDescriptor(const std::string& respondent, const std::string& exportId,
+                                       const std::vector<std::string>& saved) {
+  return {{"respondent", respondent}, {"export_id", exportId}, {"answer_url", "/api/answers"}, {"saved", saved}};
 }
 
 nlohmann::ordered_json studyProgressJson(const std::vector<RespondentProgress>& progress, const QuerySet& set) {

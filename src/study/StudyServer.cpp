@@ -83,7 +83,8 @@ void StudyServer::Impl::routes() {
     if (!isStudyId(respondent))
       return refuse(res, 400, fmt::format("a respondent id is 1 to {} letters, digits, '-' or '_'", kStudyIdLength));
     res.set_header("Cache-Control", "no-store");
-    res.set_content(queryPageHtml(queriesJson, studyDescriptor(respondent, set.exportId)), "text/html; charset=utf-8");
+    res.set_content(queryPageHtml(queriesJson, studyDescriptor(respondent, set.exportId,
+                                                                database->answeredQueries(respondent))), "text/html; charset=utf-8");
   };
   server.Get("/", page);
   server.Get("/index.html", page);

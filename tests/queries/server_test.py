@@ -354,6 +354,12 @@ def browser_test(hscot, config, workdir):
                 page.key("]")
         for page in pages:
             wait_status(page, "saved", "%d of %d" % (n, n))
+        # Reloaded, a respondent's page learns from the server which answers it holds.
+        address = drivers[1].current_url
+        drivers[1].get("about:blank")
+        drivers[1].get(address)
+        pages[1].wait_ready()
+        wait_status(pages[1], "saved", "%d of %d" % (n, n))
         rows = stored_rows(study)
         for respondent in respondents:
             answered = {q for _, r, q, _ in rows if r == respondent}

@@ -82,6 +82,8 @@ class StudyDatabase {
   /// Per respondent (by id): queries answered, submissions, the last answer's time.
   [[nodiscard]] std::vector<RespondentProgress> progress() const;
   [[nodiscard]] std::size_t rowCount() const;
+  /// The queries `respondent` has answered (ids, sorted).
+  [[nodiscard]] std::vector<std::string> answeredQueries(const std::string& respondent) const;
 
   [[nodiscard]] const std::filesystem::path& file() const { return file_; }
   [[nodiscard]] const std::string& exportId() const { return exportId_; }

@@ -42,8 +42,9 @@ class StudyRefusal : public std::invalid_argument {
 [[nodiscard]] StudySubmission parseStudySubmission(std::string_view body, const QuerySet& set);
 
 /// The study descriptor the page is served with (its element #hscot-study):
-/// {"respondent": id, "export_id": ..., "answer_url": "/api/answers"}.
-[[nodiscard]] nlohmann::ordered_json studyDescriptor(const std::string& respondent, const std::string& exportId);
+/// {"respondent": id, "export_id": ..., "answer_url": "/api/answers", "saved": [the query ids it has answered]}.
+[[nodiscard]] nlohmann::ordered_json studyDescriptor(const std::string& respondent, const std::string& exportId,
+                                                     const std::vector<std::string>& saved);
 
 /// GET /api/progress: {"export_id", "queries": N, "respondents": [{"respondent", "answered", "submissions",
 /// "last_answer_at"}], "finished": respondents with every query answered}.
