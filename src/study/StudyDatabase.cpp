@@ -138,24 +138,19 @@ StudyDatabase::StudyDatabase(const std::filesystem::path& file, const std::strin
   try {
     sqlite3_busy_timeout(db_, 10'000);
     sqlite3_extended_result_codes(db_, 0);
-    // Read before anything is written: a file that is not a database fails here and stays as it was.
+    // Nothing is written before the file has been read as this export's study database (a checkpoint when the
+    // connection closes would write too: off until then), so a refused file stays as it was.
+    sqlite3_db_config(db_, SQLITE_DBCONFIG_NO_CKPT_ON_CLOSE, 1, nullptr);
     std::int64_t tables = 0;
     {
-      Statement count(db_, file_, "SELECT count(*) FROM sqlite_master");
+      Statement count(db_, file_, "SELECT count(*) FROM sqlite_master");  // fails on a file that is not SQLite's
       if (count.step()) tables = count.columnInteger(0);
     }
-    if (tables > 0) {
-      Statement check(db_, file_, "PRAGMA quick_check");
-      while (check.step()) {
-        const std::string line = check.columnText(0);
-        if (line != "ok") throwInvalid("{}: the study database is damaged: {}", file.string(), line);
-      }
-    }
-    execute(db_, file_, "PRAGMA journal_mode = WAL");
-    execute(db_, file_, "PRAGMA synchronous = FULL");
     if (tables == 0) {
       if (mode == Mode::OpenExisting)
         throwInvalid("{}: an empty database, not a study database", file.string());
+      execute(db_, file_, "PRAGMA journal_mode = WAL");
+      execute(db_, file_, "PRAGMA synchronous = FULL");
       execute(db_, file_, "BEGIN IMMEDIATE");
       execute(db_, file_, study_database_detail::kSchema);
       Statement insert(db_, file_, "INSERT INTO study (key, value) VALUES ('format', ?1), ('version', '1'), "
@@ -164,6 +159,12 @@ StudyDatabase::StudyDatabase(const std::filesystem::path& file, const std::strin
       insert.text(2, exportId);
       insert.step();
       execute(db_, file_, "COMMIT");
+    } else {
+      Statement check(db_, file_, "PRAGMA quick_check");
+      while (check.step()) {
+        const std::string line = check.columnText(0);
+        if (line != "ok") throwInvalid("{}: the study database is damaged: {}", file.string(), line);
+      }
     }
     std::string format;
     std::string version;
@@ -184,6 +185,11 @@ StudyDatabase::StudyDatabase(const std::filesystem::path& file, const std::strin
       throwInvalid("{}: the stored answers are for export {}, not for this folder's export {} (queries.json changed; "
                    "serve the new queries from another folder)",
                    file.string(), stored, exportId);
+    if (tables > 0) {
+      execute(db_, file_, "PRAGMA journal_mode = WAL");
+      execute(db_, file_, "PRAGMA synchronous = FULL");
+    }
+    sqlite3_db_config(db_, SQLITE_DBCONFIG_NO_CKPT_ON_CLOSE, 0, nullptr);
   } catch (...) {
     sqlite3_close(db_);
     db_ = nullptr;

@@ -69,7 +69,7 @@ StudySubmission parseStudySubmission(std::string_view body, const QuerySet& set)
   if (!json.is_object()) throw StudyRefusal(400, "the body is not a JSON object");
   for (const auto& [key, value] : json.items())
     if (key != "export_id" && key != "respondent" && key != "submission" && key != "answer")
-      throw StudyRefusal(400, fmt::format("unknown key \"{}\"", printableText(key)));
+      throw StudyRefusal(400, fmt::format("unknown key \"{}\"", printableText(key.substr(0, 40))));
   const nlohmann::json& exportId = requiredMember(json, "export_id");
   if (!exportId.is_string()) throw StudyRefusal(400, "\"export_id\" is not a string");
   if (exportId.get_ref<const std::string&>() != set.exportId)

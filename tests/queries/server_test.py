@@ -277,6 +277,21 @@ def load_test(hscot, config, workdir):
     check(hashlib.sha256((other / "answers.sqlite").read_bytes()).hexdigest() == before,
           "the refused database was changed")
 
+    # So is an SQLite database that is not a study's (it keeps its rollback journal mode: nothing written).
+    (other / "answers.sqlite").unlink()
+    plain = sqlite3.connect(str(other / "answers.sqlite"))
+    plain.execute("CREATE TABLE notes (text TEXT)")
+    plain.execute("INSERT INTO notes VALUES ('mine')")
+    plain.commit()
+    plain.close()
+    before = hashlib.sha256((other / "answers.sqlite").read_bytes()).hexdigest()
+    done = subprocess.run([hscot, "queries", "serve", str(other), "--port", "0"], stdout=subprocess.PIPE,
+                          stderr=subprocess.PIPE, text=True, timeout=60)
+    check(done.returncode != 0 and len(done.stderr.strip().splitlines()) == 1 and "answers.sqlite" in done.stderr,
+          "a database that is not a study's: exit %d, %r" % (done.returncode, done.stderr))
+    check(hashlib.sha256((other / "answers.sqlite").read_bytes()).hexdigest() == before,
+          "the refused database was changed")
+
     print("PASS: %d respondents x %d answers over HTTP with %d threads, SIGKILL after %d acknowledged, %d retried "
           "submissions acknowledged as repeats; every acknowledged submission stored once (%.1f s)"
           % (RESPONDENTS, len(answers), CLIENT_THREADS, in_flight, repeated[0], time.monotonic() - started))
