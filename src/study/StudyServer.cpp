@@ -14,7 +14,6 @@
 #include <fmt/format.h>
 
 #include <mutex>
-#include <regex>
 #include <shared_mutex>
 
 namespace hscot {

@@ -17,7 +17,7 @@
 #include <fstream>
 
 namespace hscot {
-namespace {
+namespace study_database_test {
 
 /// An empty temporary folder of this test process.
 std::filesystem::path studyFolder(const std::string& name) {
@@ -225,5 +225,5 @@ TEST(StudyRequests, RespondentIds) {
   EXPECT_NE(id, newRespondentId());
 }
 
-}  // namespace
+}  // namespace study_database_test
 }  // namespace hscot
