@@ -16,7 +16,7 @@ target_include_directories(hscot_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(hscot_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(hscot_tests PRIVATE HSCOT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                HSCOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(hscot_tests PRIVATE hscot::hscot GTest::gtest_main ${GLPK_LIBRARY} PkgConfig::CDD)
+target_link_libraries(hscot_tests PRIVATE hscot::hscot hscot::study GTest::gtest_main ${GLPK_LIBRARY} PkgConfig::CDD)
 hscot_set_warnings(hscot_tests)
 hscot_precompile_headers(hscot_tests <gtest/gtest.h>)
 if(HSCOT_SANITIZE)
@@ -75,6 +75,22 @@ if(NOT HSCOT_SANITIZE)
     set_tests_properties(queries.browser.people-${people_case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
                          ENVIRONMENT "HSCOT_PYTHON_DIR=${PROJECT_SOURCE_DIR}/python")
   endforeach()
+endif()
+
+# The study server (hscot queries serve) on loopback: 200 simulated respondents over HTTP with a SIGKILL midway (every
+# acknowledged answer stored once), refused requests, the bind and database checks; and two Chromium sessions answering
+# through the served page (skipped, exit 77, where Chromium cannot start; not under the sanitizers).
+add_test(NAME queries.server
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/queries/server_test.py $<TARGET_FILE:hscot_cli>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/queries/gridworld.toml ${CMAKE_CURRENT_BINARY_DIR}/queries-server)
+set_tests_properties(queries.server PROPERTIES TIMEOUT 600)
+if(NOT HSCOT_SANITIZE)
+  add_test(NAME queries.server.browser
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/queries/server_test.py --browser
+                   $<TARGET_FILE:hscot_cli> ${CMAKE_CURRENT_SOURCE_DIR}/data/queries/gridworld.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/queries-server-browser)
+  set_tests_properties(queries.server.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                       ENVIRONMENT "HSCOT_PYTHON_DIR=${PROJECT_SOURCE_DIR}/python")
 endif()
 
 # The bad-input table (tests/cli/hardening_test.sh): one test per class of hostile input.

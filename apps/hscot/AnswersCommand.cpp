@@ -3,9 +3,12 @@
 #include "Commands.hpp"
 #include "OptionChecks.hpp"
 
+#include "hscot/core/Error.hpp"
 #include "hscot/learning/LearnerRegistry.hpp"
 #include "hscot/queries/AnswerImport.hpp"
 #include "hscot/queries/SimulatedRespondent.hpp"
+#include "hscot/study/StudyAnswers.hpp"
+#include "hscot/study/StudyDatabase.hpp"
 
 #include <fmt/format.h>
 
@@ -45,8 +48,16 @@ void runImport(const ImportOptions& o) {
   options.seed = o.seed;
   options.threads = o.threads;
   options.volume = o.volume;
+  // No answers files: the study server's database in DIR (every respondent's current answers).
+  const std::filesystem::path database = std::filesystem::path(o.folder) / kStudyDatabaseFile;
+  if (o.answers.empty() && !std::filesystem::exists(database))
+    throwInvalid("answers import: give the answers files, or serve {} first (hscot queries serve): it has no {}",
+                 o.folder, kStudyDatabaseFile);
   std::vector<std::filesystem::path> files(o.answers.begin(), o.answers.end());
-  const RespondentsLearning all = importAnswerFiles(o.folder, files, o.out, options);
+  const RespondentsLearning all = o.answers.empty()
+                                      ? importAnswerSheets(o.folder, readStudyAnswers(o.folder), o.out, options)
+                                      : importAnswerFiles(o.folder, files, o.out, options);
+  if (o.answers.empty()) fmt::print("read {} respondents' answers from {}\n", all.respondents.size(), database.string());
   if (all.respondents.size() > 1) {
     for (const RespondentLearning& r : all.respondents) {
       fmt::print("respondent \"{}\": {} answers", r.name, r.answers);
@@ -123,8 +134,8 @@ void addAnswersCommand(CLI::App& app) {
   auto i = std::make_shared<ImportOptions>();
   CLI::App* imp = answers->add_subcommand("import", "validate answers, turn them into rows and learn a reward");
   imp->add_option("DIR", i->folder, "the folder of hscot queries export")->required()->check(kNonEmptyPath);
-  imp->add_option("ANSWERS", i->answers, "the answers files (answers.json), one per respondent")
-      ->required()
+  imp->add_option("ANSWERS", i->answers,
+                  "the answers files (answers.json), one per respondent; none: DIR's study database (answers.sqlite)")
       ->check(kNonEmptyPath);
   imp->add_option("--out", i->out, "the learned reward's file (LEARNED.json)")->required()->check(kNonEmptyPath);
   imp->add_option("--learner", i->learner, "the learner: " + learnerNames());
