@@ -3,6 +3,7 @@
 #include "hscot/queries/AttentionChecks.hpp"
 
 #include "hscot/core/Error.hpp"
+#include "hscot/queries/QuestionDescriptor.hpp"
 
 #include <algorithm>
 #include <set>
@@ -24,7 +25,9 @@ std::vector<ChosenAtom> attentionCheckAtoms(const CellResult& cell, const std::v
     for (std::size_t a = 0; a < env.atoms.size(); ++a) {
       const Atom& atom = env.atoms[a];
       const ChosenAtom chosen{env.environment, static_cast<int>(a)};
-      if (atom.modality() != Modality::Comparison || skip.count(chosen) || atom.rows.size() != 1 ||
+      // A check is a choice between two paths (its question's answer kind), answered strictly by the rational
+      // teacher: one row, consistent with w*.
+      if (questionDescriptor(atom.modality()).answerKind != "choice" || skip.count(chosen) || atom.rows.size() != 1 ||
           atom.answer != TeacherAnswer::AsRational || !atom.consistentWithTruth)
         continue;
       const Vector& v = atom.rows.front();

@@ -58,6 +58,7 @@ EnvironmentFamily transformed(const EnvironmentFamily& family, double featureSca
         }
         if (spec.startDistribution.size() == S) moved.startDistribution(to) = spec.startDistribution(s);
         if (!spec.labels.empty()) moved.labels[static_cast<std::size_t>(to)] = spec.labels[static_cast<std::size_t>(s)];
+        if (!spec.kinds.empty()) moved.kinds[static_cast<std::size_t>(to)] = spec.kinds[static_cast<std::size_t>(s)];
       }
       for (StateId& t : moved.terminals) t = permutation[static_cast<std::size_t>(t)];
       std::sort(moved.terminals.begin(), moved.terminals.end());

@@ -2,7 +2,8 @@
 // Attention checks: questions whose answer a respondent who pays attention cannot miss (docs/queries.md "Running a
 // study").
 //
-// Every candidate comparison's row v (preferred minus other, as the rational teacher answered under w*) holds for
+// Checks are comparisons (the questions answered by a choice between two paths, QuestionDescriptor::answerKind
+// "choice"). Every candidate comparison's row v (preferred minus other, as the rational teacher answered under w*) holds for
 // every reward consistent with all the teacher's feedback: the consistent set is the cone C = {w : U w ≥ 0} of the
 // universe U, the non-redundant part of all candidate rows, so each candidate row is implied by U and w·v ≥ 0 on all
 // of C. Its designed answer is therefore the answer of every reward in the cone, not just of w*. Among the candidate
