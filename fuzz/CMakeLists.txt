@@ -2,7 +2,8 @@
 # With HSCOT_BUILD_FUZZERS (clang, the asan preset) each links libFuzzer, and ctest fuzzes it for HSCOT_FUZZ_SECONDS
 # (fuzz.<Target>). Without it (gcc) each links ReplayMain.cpp instead. In both, fuzz.<Target>.replay runs every input
 # of corpus/<Target>/ and regressions/<Target>/ once.
-set(HSCOT_FUZZ_TARGETS MdpJsonFuzzer FamilyPackFuzzer LayoutTextFuzzer TomlConfigFuzzer AnswersFuzzer)
+set(HSCOT_FUZZ_TARGETS MdpJsonFuzzer FamilyPackFuzzer LayoutTextFuzzer TomlConfigFuzzer AnswersFuzzer
+                       StudyRequestFuzzer)
 set(HSCOT_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz.<Target> test fuzzes (HSCOT_BUILD_FUZZERS)")
 
 if(NOT HSCOT_BUILD_FUZZERS)
@@ -14,6 +15,9 @@ endif()
 foreach(target ${HSCOT_FUZZ_TARGETS})
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE hscot::hscot)
+  if(target STREQUAL StudyRequestFuzzer)  # the study server's request parser (study/StudyRequests.hpp)
+    target_link_libraries(${target} PRIVATE hscot::study)
+  endif()
   hscot_set_warnings(${target})
   if(HSCOT_BUILD_FUZZERS)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
