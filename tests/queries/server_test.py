@@ -127,6 +127,17 @@ def stored_rows(folder):
 # The load test
 # ---------------------------------------------------------------------------------------------------------------
 
+def refused_unchanged(hscot, folder, what):
+    """`hscot queries serve FOLDER` refuses FOLDER's answers.sqlite with one line naming it, and leaves it as it was."""
+    before = hashlib.sha256((folder / "answers.sqlite").read_bytes()).hexdigest()
+    done = subprocess.run([hscot, "queries", "serve", str(folder), "--port", "0"], stdout=subprocess.PIPE,
+                          stderr=subprocess.PIPE, text=True, timeout=60)
+    check(done.returncode != 0 and len(done.stderr.strip().splitlines()) == 1 and "answers.sqlite" in done.stderr,
+          "%s: exit %d, %r" % (what, done.returncode, done.stderr))
+    check(hashlib.sha256((folder / "answers.sqlite").read_bytes()).hexdigest() == before,
+          "%s: the refused database was changed" % what)
+
+
 def load_test(hscot, config, workdir):
     started = time.monotonic()
     study = workdir / "study"
@@ -279,13 +290,7 @@ def load_test(hscot, config, workdir):
     other = workdir / "other"
     export(hscot, config, other, "uniform")
     shutil.copy(study / "answers.sqlite", other / "answers.sqlite")
-    before = hashlib.sha256((other / "answers.sqlite").read_bytes()).hexdigest()
-    done = subprocess.run([hscot, "queries", "serve", str(other), "--port", "0"], stdout=subprocess.PIPE,
-                          stderr=subprocess.PIPE, text=True, timeout=60)
-    check(done.returncode != 0 and len(done.stderr.strip().splitlines()) == 1 and "answers.sqlite" in done.stderr,
-          "another export's database: exit %d, %r" % (done.returncode, done.stderr))
-    check(hashlib.sha256((other / "answers.sqlite").read_bytes()).hexdigest() == before,
-          "the refused database was changed")
+    refused_unchanged(hscot, other, "another export's database")
 
     # So is an SQLite database that is not a study's (it keeps its rollback journal mode: nothing written).
     (other / "answers.sqlite").unlink()
@@ -294,13 +299,17 @@ def load_test(hscot, config, workdir):
     plain.execute("INSERT INTO notes VALUES ('mine')")
     plain.commit()
     plain.close()
-    before = hashlib.sha256((other / "answers.sqlite").read_bytes()).hexdigest()
-    done = subprocess.run([hscot, "queries", "serve", str(other), "--port", "0"], stdout=subprocess.PIPE,
-                          stderr=subprocess.PIPE, text=True, timeout=60)
-    check(done.returncode != 0 and len(done.stderr.strip().splitlines()) == 1 and "answers.sqlite" in done.stderr,
-          "a database that is not a study's: exit %d, %r" % (done.returncode, done.stderr))
-    check(hashlib.sha256((other / "answers.sqlite").read_bytes()).hexdigest() == before,
-          "the refused database was changed")
+    refused_unchanged(hscot, other, "a database that is not a study's")
+
+    # A corrupt file (not SQLite at all) is refused by the server and by the import alike, and left as it was.
+    (other / "answers.sqlite").write_bytes(b"SQLite format 3\x00" + bytes(range(256)) * 8)
+    refused_unchanged(hscot, other, "a corrupt database")
+    before = (other / "answers.sqlite").read_bytes()
+    done = subprocess.run([hscot, "answers", "import", str(other), "--out", str(workdir / "never.json")],
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=60)
+    check(done.returncode != 0 and len(done.stderr.strip().splitlines()) == 1 and "answers.sqlite" in done.stderr
+          and not (workdir / "never.json").exists() and (other / "answers.sqlite").read_bytes() == before,
+          "answers import of a corrupt database: exit %d, %r" % (done.returncode, done.stderr))
 
     print("PASS: %d respondents x %d answers over HTTP with %d threads, SIGKILL after %d acknowledged, %d retried "
           "submissions acknowledged as repeats; every acknowledged submission stored once (%.1f s)"
