@@ -25,11 +25,12 @@ struct NextOptions {
   std::size_t batch = 5;
   std::uint64_t seed = 1;
   bool pictures = true;
+  std::string learner = "max-margin";
 };
 
 void runNext(const NextOptions& o) {
   std::vector<std::string> lines;
-  const NextQueries next = askNextQueries(o.folder, o.strategy, o.batch, o.seed, o.pictures, &lines);
+  const NextQueries next = askNextQueries(o.folder, o.strategy, o.batch, o.seed, o.pictures, &lines, o.learner);
   for (const std::string& line : lines) fmt::print("{}\n", line);
   fmt::print("{} of {} pool questions answered so far; next by {}:", next.answered, next.poolSize, o.strategy);
   for (const Query& q : next.batch.queries) fmt::print(" {}", q.id);
@@ -88,6 +89,7 @@ void addQueriesCommand(CLI::App& app) {
   next->add_option("--batch", n->batch, "questions to ask")->check(integerIn(1, 10'000));
   next->add_option("--seed", n->seed, "the strategy's stream")->check(seedValue());
   next->add_flag("!--no-pictures", n->pictures, "do not draw pictures/");
+  next->add_option("--learner", n->learner, "the learner of the estimate the strategy reads (default max-margin)");
   next->callback([n] { runNext(*n); });
 
   auto b = std::make_shared<BenchmarkOptions>();
@@ -103,6 +105,7 @@ void addQueriesCommand(CLI::App& app) {
   bench->add_option("--questions", b->options.questions, "questions asked per loop")->check(integerIn(1, 100'000));
   bench->add_option("--batch", b->options.batch, "questions per round")->check(integerIn(1, 10'000));
   bench->add_option("--target", b->options.regretTarget, "the held-out regret to reach")->check(numberIn(0, 1e300));
+  bench->add_option("--learner", b->options.learner, "the learner of every loop (default max-margin)");
   bench->add_option("--threads", b->options.threads, "0 = every core")->check(threadCount());
   b->cost.add(*bench);
   bench->callback([b] { runBenchmark(*b); });

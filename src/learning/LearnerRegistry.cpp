@@ -3,6 +3,7 @@
 #include "hscot/core/Error.hpp"
 #include "hscot/core/NamedEntries.hpp"
 #include "hscot/learning/BayesianLearner.hpp"
+#include "hscot/learning/RobustEmLearner.hpp"
 #include "hscot/learning/SoftMarginLearner.hpp"
 
 #include <array>
@@ -15,13 +16,13 @@ namespace {
 
 /// The learners, the default first (each entry is defined in its learner's source file).
 constexpr std::array kLearners{&maxMarginLearner, &softMarginLearner, &bayesianLearner, &referenceMeanMarginLearner,
-                               &referenceMaximinLearner};
+                               &referenceMaximinLearner, &robustEmLearner};
 
 /// Every learner once, in the order their options are collected: the order of the config echo, which result files
 /// record and config_hash hashes. The echo has always begun with the reference objectives' options, so they come
 /// first; a new learner goes at the end.
 constexpr std::array<std::string_view, kLearners.size()> kOptionOrder{
-    "reference-mean-margin", "reference-maximin", "max-margin", "soft-margin", "bayesian"};
+    "reference-mean-margin", "reference-maximin", "max-margin", "soft-margin", "bayesian", "robust-em"};
 
 OptionList<LearnerOptions> collectLearnerOptions() {
   std::vector<OptionOwner<LearnerOptions>> owners;

@@ -9,6 +9,7 @@
 #include "hscot/core/MarkdownText.hpp"
 #include "hscot/core/Parallel.hpp"
 #include "hscot/feedback/TeacherModel.hpp"
+#include "hscot/learning/LearnerRegistry.hpp"
 #include "hscot/queries/ActiveQueries.hpp"
 #include "hscot/queries/QueryExport.hpp"
 #include "hscot/queries/SimulatedRespondent.hpp"
@@ -49,12 +50,13 @@ std::vector<ActiveCurvePoint> activeLoop(const PreparedCell& cell, const Teacher
   const std::uint64_t respondentSeed = Rng(cell.seed).child("respondent", {respondentIndex}).nextU64();
   QuestionPool state{pool, {}, std::nullopt, {}};
   AnswerLearningOptions learning;
+  learning.learner = options.learner;
   learning.demonstratorKnowsTruth = false;
   learning.volume = false;
   std::vector<ActiveCurvePoint> curve;
   while (state.answered.size() < std::min(options.questions, pool.queries.size())) {
     const std::size_t batch = std::min(options.batch, options.questions - state.answered.size());
-    const NextQueries next = nextQueries(state, strategy, batch, cell.seed);
+    const NextQueries next = nextQueries(state, strategy, batch, cell.seed, options.learner);
     if (next.picked.empty()) break;
     const AnswerSheet answers = simulateAnswers(next.batch, *design.trueReward, respondent, respondentSeed,
                                                 next.picked);
@@ -77,6 +79,7 @@ ActiveBenchmark runActiveBenchmark(const SweepConfig& config, const ActiveBenchm
     (void)queryStrategyNamed(s);
     if (!strategies.insert(s).second) throwInvalid("queries benchmark: --strategies: '{}' is given twice", s);
   }
+  (void)learnerNamed(out.options.learner);
   std::vector<TeacherModel> respondents;
   for (const std::string& r : out.options.respondents) respondents.push_back(parseTeacherModel(r));
   if (respondents.empty()) throwInvalid("queries benchmark: name at least one respondent");
@@ -154,6 +157,8 @@ std::string activeBenchmarkMarkdown(const ActiveBenchmark& benchmark) {
       "the first such n; \"not reached\" when a seed never does within {}).\n",
       benchmark.options.batch, benchmark.options.regretTarget, benchmark.options.regretTarget,
       benchmark.options.questions);
+  if (benchmark.options.learner != "max-margin")
+    out += fmt::format("\nŵ is learnt by the {} learner.\n", markdownText(benchmark.options.learner));
   std::map<std::pair<std::string, std::string>, std::vector<const ActiveRun*>> groups;  // (modality, respondent)
   std::vector<std::pair<std::string, std::string>> order;
   for (const ActiveRun& run : benchmark.runs) {

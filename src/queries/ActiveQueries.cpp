@@ -7,6 +7,7 @@
 #include "hscot/core/Error.hpp"
 #include "hscot/core/InputFile.hpp"
 #include "hscot/env/SolvedFamily.hpp"
+#include "hscot/learning/LearnerRegistry.hpp"
 #include "hscot/lp/LpBackends.hpp"
 #include "hscot/queries/AnswerRows.hpp"
 #include "hscot/queries/QueryExport.hpp"
@@ -21,9 +22,10 @@
 namespace hscot {
 namespace {
 
-const std::array<QueryStrategyEntry, 4>& strategies() {
-  static const std::array<QueryStrategyEntry, 4> kStrategies{detail::randomQueries(), detail::volumeRemovalQueries(),
-                                                             detail::maxMinQueries(), detail::hscotEstimateQueries()};
+const std::array<QueryStrategyEntry, 5>& strategies() {
+  static const std::array<QueryStrategyEntry, 5> kStrategies{detail::randomQueries(), detail::volumeRemovalQueries(),
+                                                             detail::maxMinQueries(), detail::hscotEstimateQueries(),
+                                                             detail::verifyQueries()};
   return kStrategies;
 }
 
@@ -66,8 +68,10 @@ std::vector<std::size_t> randomUnanswered(const ActiveState& state, std::size_t 
   return out;
 }
 
-NextQueries nextQueries(const QuestionPool& pool, std::string_view strategy, std::size_t batch, std::uint64_t seed) {
+NextQueries nextQueries(const QuestionPool& pool, std::string_view strategy, std::size_t batch, std::uint64_t seed,
+                        std::string_view learner) {
   const QueryStrategyEntry& entry = queryStrategyNamed(strategy);
+  (void)learnerNamed(learner);
   if (batch < 1) throwInvalid("queries next: the batch must be at least 1 question");
   const QuerySet& set = pool.candidates;
   NextQueries out;
@@ -83,8 +87,17 @@ NextQueries nextQueries(const QuestionPool& pool, std::string_view strategy, std
   Vector estimate = Vector::Zero(d);
   Matrix rows(0, d);
   std::vector<std::vector<AnswerOption>> options(set.queries.size());
+  std::vector<std::size_t> rowAnswer, answerQuery;
+  std::vector<Vector> withoutAnswer;
+  for (const QueryAnswer& a : pool.answered) {
+    std::size_t at = set.queries.size();
+    for (std::size_t i = 0; i < set.queries.size() && at == set.queries.size(); ++i)
+      if (set.queries[i].id == a.id) at = i;
+    answerQuery.push_back(at);
+  }
   if (entry.informed) {
     AnswerLearningOptions learning;
+    learning.learner = std::string(learner);
     learning.demonstratorKnowsTruth = false;
     learning.volume = false;
     learning.seed = seed;
@@ -94,8 +107,19 @@ NextQueries nextQueries(const QuestionPool& pool, std::string_view strategy, std
     for (const LearnedAnswer& a : current.answers) rowCount += a.rows.size();
     rows.resize(static_cast<Eigen::Index>(rowCount), d);
     Eigen::Index r = 0;
-    for (const LearnedAnswer& a : current.answers)
-      for (const Vector& v : a.rows) rows.row(r++) = v.transpose();
+    for (std::size_t k = 0; k < current.answers.size(); ++k)
+      for (const Vector& v : current.answers[k].rows) {
+        rows.row(r++) = v.transpose();
+        rowAnswer.push_back(k);
+      }
+    // The single-answer dependence: ŵ relearnt without each answer in turn.
+    if (entry.dependence && estimate.norm() > 0.0)
+      for (std::size_t k = 0; k < pool.answered.size(); ++k) {
+        std::vector<QueryAnswer> others = pool.answered;
+        others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
+        const Vector w = learnFromAnswers(set, others, nullptr, learning).learned.weights;
+        withoutAnswer.push_back(w.size() == d && w.allFinite() ? w : Vector(Vector::Zero(d)));
+      }
     std::vector<SolvedEnvironment> solved;
     if (estimate.norm() > 0.0) solved = solveQueryEnvironments(set.environments, estimate, 1);
     for (std::size_t i = 0; i < set.queries.size(); ++i)
@@ -105,7 +129,8 @@ NextQueries nextQueries(const QuestionPool& pool, std::string_view strategy, std
   }
   Rng rng = Rng(seed).child("next", {out.answered});
   const std::unique_ptr<LpSolver> solver = makeDefaultLpSolver();
-  const ActiveState state{set, options, answered, rows, estimate, batch, rng, *solver};
+  const ActiveState state{set, options, answered, rows, estimate, batch, rng, *solver, rowAnswer, answerQuery,
+                          withoutAnswer};
   out.picked = !entry.informed || estimate.norm() > 0.0 ? entry.pick(state) : randomUnanswered(state, batch);
 
   out.batch = set;
@@ -119,17 +144,19 @@ NextQueries nextQueries(const QuestionPool& pool, std::string_view strategy, std
   for (const QueryEnvironment& env : set.environments)
     if (environments.count(env.environment)) out.batch.environments.push_back(env);
   out.batch.source["strategy"] = std::string(strategy);
+  if (learner != "max-margin") out.batch.source["learner"] = std::string(learner);
   out.batch.source["round_after_answers"] = out.answered;
   out.batch.exportId = queriesExportId(out.batch);
   return out;
 }
 
 NextQueries askNextQueries(const std::filesystem::path& folder, std::string_view strategy, std::size_t batch,
-                           std::uint64_t seed, bool pictures, std::vector<std::string>* lines) {
+                           std::uint64_t seed, bool pictures, std::vector<std::string>* lines,
+                           std::string_view learner) {
   if (!isPresent(folder / "candidates.json"))
     throwInvalid("queries next: {} is not a question pool (no candidates.json; make one with hscot queries export "
                  "... --method candidates)", folder.string());
-  NextQueries next = nextQueries(readQuestionPool(folder), strategy, batch, seed);
+  NextQueries next = nextQueries(readQuestionPool(folder), strategy, batch, seed, learner);
   // Every batch asked is kept (batches/<export id>.json), so answers to an earlier one can still be imported.
   writeFileAtomically(folder / "batches" / (next.batch.exportId + ".json"), queriesJson(next.batch).dump(1) + "\n");
   std::vector<std::string> written = writeQueryPage(next.batch, folder, {pictures});

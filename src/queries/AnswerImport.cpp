@@ -228,7 +228,8 @@ AnswerLearning learnFromAnswers(const QuerySet& set, const std::vector<QueryAnsw
     }
     for (const std::size_t k : kept) out.conflict.push_back(out.answers[k].answer.id);
     out.conflictAnswers = kept;
-    if (learner.name != "soft-margin" && learner.name != "bayesian") used = &learnerNamed("soft-margin");
+    if (learner.name != "soft-margin" && learner.name != "bayesian" && learner.name != "robust-em")
+      used = &learnerNamed("soft-margin");
   }
   out.learner = std::string(used->name);
   out.learned = learnWith(*used, out.answers, d, options, *solver);
@@ -297,7 +298,17 @@ nlohmann::ordered_json toJson(const AnswerLearning& learning) {
   out["answered"] = learning.answers.size();
   std::size_t rows = 0, agreeing = 0, withDesign = 0, consistent = 0;
   Json answers = Json::array();
-  for (const LearnedAnswer& a : learning.answers) {
+  // The robust-EM learner's posterior that each answer is a mistake (its atoms are the answers' positions).
+  const auto robustPosterior = [&](std::size_t i) -> std::optional<double> {
+    if (!learning.learned.robust) return std::nullopt;
+    const RobustSummary& r = *learning.learned.robust;
+    for (std::size_t k = 0; k < r.atoms.size(); ++k)
+      if (r.atoms[k] == i) return r.mistakePosterior[k];
+    return std::nullopt;
+  };
+  Json distrusted = Json::array();
+  for (std::size_t i = 0; i < learning.answers.size(); ++i) {
+    const LearnedAnswer& a = learning.answers[i];
     Json j;
     j["id"] = a.answer.id;
     j["modality"] = toString(a.modality);
@@ -318,6 +329,13 @@ nlohmann::ordered_json toJson(const AnswerLearning& learning) {
       j["consistent_with_truth"] = *a.consistentWithTruth;
       consistent += *a.consistentWithTruth ? 1 : 0;
     }
+    if (const std::optional<double> rho = robustPosterior(i)) {
+      j["mistake_posterior"] = *rho;
+      const std::vector<std::size_t>& left = learning.learned.robust->distrusted;
+      const bool leftOut = std::find(left.begin(), left.end(), i) != left.end();
+      j["distrusted"] = leftOut;
+      if (leftOut) distrusted.push_back(a.answer.id);
+    }
     answers.push_back(std::move(j));
   }
   out["rows"] = rows;
@@ -327,6 +345,7 @@ nlohmann::ordered_json toJson(const AnswerLearning& learning) {
   out["learner"] = learnerResultJson(learning.learned, rows);
   out["contradictory"] = learning.contradictory;
   out["conflicting_answers"] = learning.conflict;
+  if (learning.learned.robust) out["distrusted_answers"] = std::move(distrusted);
   if (std::any_of(learning.answers.begin(), learning.answers.end(),
                   [](const LearnedAnswer& a) { return !a.respondent.empty(); })) {
     Json whose = Json::array();

@@ -29,6 +29,8 @@ double expectedRemoval(const std::vector<AnswerOption>& options, const std::vect
   return removal;
 }
 
+}  // namespace
+
 std::vector<std::size_t> pickByVolumeRemoval(const ActiveState& state) {
   const std::vector<Vector> points = coneSamples(state.rows, static_cast<int>(state.estimate.size()), state.solver,
                                                  state.rng, kVolumeSamples);
@@ -42,8 +44,6 @@ std::vector<std::size_t> pickByVolumeRemoval(const ActiveState& state) {
   for (std::size_t k = 0; k < scored.size() && out.size() < state.batch; ++k) out.push_back(scored[k].second);
   return out;
 }
-
-}  // namespace
 
 QueryStrategyEntry volumeRemovalQueries() {
   return {"volume-removal", "the queries expected to remove the most of the feasible cone (sampled)",

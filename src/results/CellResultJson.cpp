@@ -69,6 +69,16 @@ Json learnerResultJson(const LearnerResult& learned, std::size_t rows) {
     p["seed"] = posterior->seed;
     learner["posterior"] = std::move(p);
   }
+  if (const auto& robust = learned.robust) {
+    Json r;
+    r["mistake_rate"] = robust->mistakeRate;
+    r["iterations"] = robust->iterations;
+    r["converged"] = robust->converged;
+    r["atoms"] = robust->atoms;
+    r["mistake_posterior"] = robust->mistakePosterior;
+    r["distrusted"] = robust->distrusted;
+    learner["robust"] = std::move(r);
+  }
   return learner;
 }
 

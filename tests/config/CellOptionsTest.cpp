@@ -95,7 +95,7 @@ TEST(CellOptions, EveryLearnersAndTeachersOptionIsInItsSectionsList) {
   for (const DeclaredOption<LearnerOptions>& option : learnerOptions()) learner.push_back(option.spec.name);
   EXPECT_EQ(learner, (std::vector<std::string_view>{"epsilon", "uniform_epsilon", "zero_on_failure", "unique",
                                                     "penalty", "beta", "mistake_rate", "samples", "burn_in",
-                                                    "chains"}));
+                                                    "chains", "em_mistake_rate", "em_beta", "em_iterations"}));
   std::vector<std::string_view> teaching;
   for (const DeclaredOption<TeacherOptions>& option : teacherOptions()) teaching.push_back(option.spec.name);
   EXPECT_EQ(teaching, (std::vector<std::string_view>{"uniform_trials", "cover_multiplicity", "support_degrees",

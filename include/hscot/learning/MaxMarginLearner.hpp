@@ -77,6 +77,7 @@
 #include <optional>
 #include <limits>
 #include <string_view>
+#include <vector>
 
 namespace hscot {
 
@@ -121,6 +122,11 @@ struct LearnerOptions {
   int bayesSamples = 1'000;
   int bayesBurnIn = 1'000;
   int bayesChains = 4;
+  /// The robust-EM learner (learning/RobustEmLearner.hpp): the prior chance p that an answer is a mistake, the
+  /// slope β of its margin likelihood (margins in units of their median |v̂·ŵ|), and its iteration bound.
+  double robustMistakeRate = 0.2;
+  double robustBeta = 4.0;
+  int robustIterations = 20;
   /// ε of the reference objectives for a cell's uniform baseline only (learner.uniform_epsilon; the authors'
   /// GridWorld baseline hard-codes 1e-3: docs/reference-behaviour.md §8.2, §12.3). Unset: the same learner for every
   /// method. No learner reads it: the cell runner sets referenceEpsilon from it for that teacher.
@@ -166,6 +172,16 @@ struct PosteriorSummary {
   std::uint64_t seed = 0;             ///< the chains' root seed
 };
 
+/// What the robust-EM learner reports besides ŵ (learning/RobustEmLearner.hpp).
+struct RobustSummary {
+  std::vector<std::size_t> atoms{};            ///< the atoms (answers) with a non-zero row, ascending
+  std::vector<double> mistakePosterior{};      ///< per entry of atoms: P(z = mistake | ŵ) at the fixed point
+  std::vector<std::size_t> distrusted{};       ///< the atoms with posterior > 1/2 (left out of the final fit)
+  int iterations = 0;                          ///< E/M rounds run
+  bool converged = false;                      ///< the trusted set stopped changing within the bound
+  double mistakeRate = 0.0;                    ///< the prior p used
+};
+
 struct LearnerResult {
   LearnerStatus status = LearnerStatus::EmptyInput;
   Vector weights;  ///< ŵ, d entries (0 for ReferenceZero, Failed, EmptyInput)
@@ -188,6 +204,7 @@ struct LearnerResult {
   bool centred = false;  ///< ŵ is the centre of the max-margin optimal face (LearnerOptions::uniqueOptimum)
   int faceDimension = -1;  ///< dim of that face when it was found (0: a unique optimum), −1 otherwise
   std::optional<PosteriorSummary> posterior;  ///< set by a Bayesian learner
+  std::optional<RobustSummary> robust{};      ///< set by the robust-EM learner
   /// ŵ ≠ 0 lies in the lineality space of the rows' cone: |v̂_i·ŵ| ≤ violationTolerance·‖ŵ‖₁ for every row, so ŵ
   /// says nothing the rows taught (any learner; the max-margin chain then reports NotIdentified).
   bool degenerate = false;

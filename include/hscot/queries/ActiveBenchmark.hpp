@@ -8,7 +8,7 @@
 // respondent model and strategy, one loop from no answers: ask `batch` questions (nextQueries, streams
 // Rng(cell seed).child("next", {answered})), let the simulated respondent answer them (SimulatedRespondent.hpp, its
 // stream Rng(cell seed).child("respondent", {r}) per respondent r, the question's pool place inside), learn ŵ from
-// every answer so far (AnswerImport.hpp, max-margin, no known reward) and record the held-out regret of ŵ under w*;
+// every answer so far (AnswerImport.hpp, the options' learner, default max-margin, no known reward) and record the held-out regret of ŵ under w*;
 // until `questions` have been answered or the pool is exhausted. Loops run in parallel, one slot each, so the
 // result does not depend on the thread count.
 
@@ -26,6 +26,8 @@ struct ActiveBenchmarkOptions {
   std::size_t questions = 30;
   std::size_t batch = 1;
   double regretTarget = 0.01;  ///< "questions to reach held-out regret ≤ this"
+  /// The learner of every loop: it learns ŵ from the answers so far, for the strategy and for the regret.
+  std::string learner = "max-margin";
   unsigned threads = 0;
 };
 

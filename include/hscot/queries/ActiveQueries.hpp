@@ -21,7 +21,15 @@
 //   hscot-estimate  HSCOT planned as if ŵ were true: the rational answers under ŵ of every pool query become atoms,
 //                   their universe is built and HSCOT run on it; its first B atoms not yet answered are asked (then
 //                   random ones, when HSCOT's set is exhausted)
+//   verify          volume removal that checks the answers ŵ hangs on (src/queries/VerifyQueries.cpp has the rule):
+//                   an answer i is suspect when relearning without it turns ŵ by more than kVerifyAngleDegrees;
+//                   every second question asked (by the count of answers so far) goes to the most suspect answer
+//                   not yet checked, as the unanswered pool question whose answer best predicts, over points of the
+//                   cone of the other answers, on which side of answer i's rows w lies (a corroborating question);
+//                   the other questions are volume removal's
 // With no estimate yet (ŵ = 0) every strategy but random has nothing to go on and draws at random.
+// The estimate (and the leave-one-out estimates of a strategy that asks for them) comes from the learner named to
+// nextQueries (`queries next --learner`, default max-margin), as `answers import` would learn it.
 
 #include "hscot/core/Rng.hpp"
 #include "hscot/lp/LpSolver.hpp"
@@ -48,7 +56,17 @@ struct ActiveState {
   std::size_t batch = 1;
   Rng& rng;
   LpSolver& solver;
+  /// Per row of `rows`: the position of its answer in the pool's answers so far.
+  std::span<const std::size_t> rowAnswer{};
+  /// Per answer so far: the pool index of the query it answers.
+  std::span<const std::size_t> answerQuery{};
+  /// Per answer so far, for a strategy with `dependence`: ŵ learnt from every answer but that one (zero when
+  /// nothing is learnt without it).
+  std::span<const Vector> withoutAnswer{};
 };
+
+/// A verifying strategy's "materially": relearning without one answer turns ŵ by more than this angle.
+inline constexpr double kVerifyAngleDegrees = 5.0;
 
 struct QueryStrategyEntry {
   std::string_view name;
@@ -58,6 +76,8 @@ struct QueryStrategyEntry {
   /// It reads the estimate, the answered rows and the answer options (all but random): nextQueries computes them,
   /// and draws at random instead while there is no estimate.
   bool informed = true;
+  /// It reads ActiveState::withoutAnswer (one relearning per answer so far; informed strategies only).
+  bool dependence = false;
 };
 
 [[nodiscard]] std::span<const QueryStrategyEntry> queryStrategyRegistry();
@@ -78,15 +98,17 @@ struct NextQueries {
 };
 
 /// The next `batch` questions by `strategy`, streams from Rng(seed).child("next", {answered}).
+/// `learner` (learning/LearnerRegistry.hpp) learns the estimate from the answers so far.
 [[nodiscard]] NextQueries nextQueries(const QuestionPool& pool, std::string_view strategy, std::size_t batch,
-                                      std::uint64_t seed);
+                                      std::uint64_t seed, std::string_view learner = "max-margin");
 
 /// `hscot queries next DIR`: the next batch of DIR's question pool, written as DIR's queries.json, index.html and
 /// pictures (queries/QueryExport.hpp writeQueryPage), and kept as DIR/batches/<export id>.json (answers to it stay
 /// importable after the next batch); `lines` gets what was written.
 [[nodiscard]] NextQueries askNextQueries(const std::filesystem::path& folder, std::string_view strategy,
                                          std::size_t batch, std::uint64_t seed, bool pictures,
-                                         std::vector<std::string>* lines = nullptr);
+                                         std::vector<std::string>* lines = nullptr,
+                                         std::string_view learner = "max-margin");
 
 namespace detail {
 /// The entries of kStrategies (one file each).
@@ -94,6 +116,9 @@ QueryStrategyEntry randomQueries();
 QueryStrategyEntry volumeRemovalQueries();
 QueryStrategyEntry maxMinQueries();
 QueryStrategyEntry hscotEstimateQueries();
+QueryStrategyEntry verifyQueries();
+/// Volume removal's pick (src/queries/VolumeRemovalQueries.cpp), for strategies built on it.
+std::vector<std::size_t> pickByVolumeRemoval(const ActiveState& state);
 }  // namespace detail
 
 }  // namespace hscot

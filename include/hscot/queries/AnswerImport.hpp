@@ -9,7 +9,8 @@
 // Contradictions: when the rows admit no non-zero w (the cone is {0}), the answers contradict each other. A small
 // conflicting set is named by the deletion filter: go through the answers in order and drop each one whose removal
 // leaves the rest still contradictory; what remains is a minimal set of answers that cannot all hold (removing any
-// one of them makes the rest consistent). ŵ then comes from the soft-margin learner.
+// one of them makes the rest consistent). ŵ then comes from the soft-margin learner (unless the learner tolerates
+// contradictions itself: soft-margin, bayesian, robust-em).
 //
 // With a known w* (design.json): each answer's agreement with the designed one (the same action, choice, stop step or
 // path) and whether its rows hold for w*, and ŵ's regret on the query environments and the held-out ones.
