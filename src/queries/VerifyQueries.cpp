@@ -14,11 +14,14 @@
 // slot. For suspect a_i with rows R_i, the points w_1..w_N of C_{−i} ∩ B (the cone of every other answer,
 // analysis/ConeVolume.hpp coneSamples, N = kVolumeSamples) are split by s(w) = [w·v ≥ 0 for all v ∈ R_i], the side
 // a_i says w* lies on. For every unanswered pool question q with options o and rational answer o(w),
-//     agreement(q) = max_o ( #{j : s(w_j), o(w_j) = o} + #{j : ¬s(w_j), o(w_j) ≠ o} ) / N,
-// how well q's answer predicts a_i's over the rewards the other answers still allow; the corroborating question is
-// the unanswered q of highest agreement (lowest pool index among equals). It is asked when the agreement is at least
-// kVerifyAgreement and both sides hold at least kVerifySide of the points (else a_i cuts nothing the other answers
-// leave open, and the slot goes to the next suspect). A corroborating answer that agrees with a_i backs it (a_i stops
+//     agreement(q, o) = ( #{j : s(w_j), o(w_j) = o} + #{j : ¬s(w_j), o(w_j) ≠ o} ) / N,
+// how well "q is answered o" predicts a_i over the rewards the other answers still allow. (q, o) is implied by a_i
+// when o(w_j) = o at every point with s(w_j), i.e. on the samples of the current cone C = C_{−i} ∩ {s}: answering
+// anything else then contradicts a_i (up to the sampling), so a disagreement is a contradiction the learner sees, not
+// a thin sliver of the cone that it would trust. The corroborating question is the unanswered q of an implied (q, o)
+// of highest agreement, or, when no (q, o) is implied, the q of highest agreement (lowest pool index among equals).
+// It is asked when that agreement is at least kVerifyAgreement and both sides hold at least kVerifySide of the points
+// (else a_i cuts nothing the other answers leave open, and the slot goes to the next suspect). A corroborating answer that agrees with a_i backs it (a_i stops
 // being suspect); one that disagrees makes the answers contradict each other, and the learner decides by the rest
 // (soft-margin, or robust-em: learning/RobustEmLearner.hpp) — the next verifying slot then asks about the suspect
 // again, so a one-against-one conflict gets a third answer. Slots without a suspect, and the non-verifying ones, get
@@ -77,6 +80,7 @@ std::size_t corroborate(const ActiveState& state, std::size_t suspect, const std
   if (share < kVerifySide || share > 1.0 - kVerifySide) return none;
   std::size_t best = none;
   double bestAgreement = -1.0;
+  bool bestImplied = false;
   for (std::size_t q = 0; q < state.options.size(); ++q) {
     if (state.answered[q] || state.options[q].empty() || std::find(taken.begin(), taken.end(), q) != taken.end())
       continue;
@@ -87,7 +91,12 @@ std::size_t corroborate(const ActiveState& state, std::size_t suspect, const std
     const double totalOff = n - static_cast<double>(sideCount);
     for (std::size_t o = 0; o < m; ++o) {
       const double agreement = (onSide[o] + (totalOff - offSide[o])) / n;
-      if (agreement > bestAgreement) bestAgreement = agreement, best = q;
+      const bool implied = onSide[o] == static_cast<double>(sideCount);
+      if ((implied && !bestImplied) || (implied == bestImplied && agreement > bestAgreement)) {
+        bestAgreement = agreement;
+        best = q;
+        bestImplied = implied;
+      }
     }
   }
   return bestAgreement >= kVerifyAgreement ? best : none;

@@ -161,7 +161,7 @@ TEST(CellConfig, ErrorsNameTheFileAndTheKey) {
   EXPECT_NE(cellConfigError("[teaching]\nmethods = []\n").find("is empty"), std::string::npos);
   EXPECT_NE(cellConfigError("[teaching]\nuniform_trials = 0\n").find("teaching.uniform_trials: 0 is out of range"),
             std::string::npos);
-  EXPECT_NE(cellConfigError("[learner]\nobjective = \"bayes\"\n").find("learner.objective: unknown learner \"bayes\" (known: max-margin, soft-margin, bayesian, reference-mean-margin, reference-maximin)"),
+  EXPECT_NE(cellConfigError("[learner]\nobjective = \"bayes\"\n").find("learner.objective: unknown learner \"bayes\" (known: max-margin, soft-margin, bayesian, reference-mean-margin, reference-maximin, robust-em)"),
             std::string::npos);
   EXPECT_NE(cellConfigError("[learner]\nepsilon = 0\n").find("learner.epsilon"), std::string::npos);
   EXPECT_NE(cellConfigError("[evaluation]\nstart = \"first\"\n").find("evaluation.start"), std::string::npos);

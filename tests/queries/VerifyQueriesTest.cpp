@@ -39,7 +39,10 @@ SyntheticPool syntheticPool(std::uint64_t seed) {
   Rng rng(seed);
   for (int q = 3; q < 14; ++q) {
     Vector a(3), b(3);
-    for (int j = 0; j < 3; ++j) a(j) = rng.uniform(), b(j) = rng.uniform();
+    for (int j = 0; j < 3; ++j) {
+      a(j) = rng.uniform();
+      b(j) = rng.uniform();
+    }
     p.options.push_back(comparison(a, b));
   }
   p.answered.assign(p.options.size(), 0);

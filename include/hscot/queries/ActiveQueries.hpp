@@ -23,10 +23,10 @@
 //                   random ones, when HSCOT's set is exhausted)
 //   verify          volume removal that checks the answers ŵ hangs on (src/queries/VerifyQueries.cpp has the rule):
 //                   an answer i is suspect when relearning without it turns ŵ by more than kVerifyAngleDegrees;
-//                   every second question asked (by the count of answers so far) goes to the most suspect answer
-//                   not yet checked, as the unanswered pool question whose answer best predicts, over points of the
-//                   cone of the other answers, on which side of answer i's rows w lies (a corroborating question);
-//                   the other questions are volume removal's
+//                   every second question asked (by the count of answers so far) goes to the most suspect answer,
+//                   as the unanswered pool question whose answer is implied by it on the current cone and best
+//                   predicts, over points of the cone of the other answers, on which side of answer i's rows w lies
+//                   (a corroborating question); the other questions are volume removal's
 // With no estimate yet (ŵ = 0) every strategy but random has nothing to go on and draws at random.
 // The estimate (and the leave-one-out estimates of a strategy that asks for them) comes from the learner named to
 // nextQueries (`queries next --learner`, default max-margin), as `answers import` would learn it.
