@@ -454,7 +454,8 @@ def learner_options() -> List[Dict[str, Any]]: ...
 def options_markdown(section: str) -> str: ...
 def learn_reward(rows: ArrayLike, objective: str = "max-margin", *, epsilon: float = 1e-06,
                  zero_on_failure: bool = False, unique: bool = True, penalty: float = 4.0, beta: float = 10.0,
-                 mistake_rate: float = 0.0, samples: int = 1000, burn_in: int = 1000, chains: int = 4, seed: int = 0,
+                 mistake_rate: float = 0.0, samples: int = 1000, burn_in: int = 1000, chains: int = 4,
+                 em_mistake_rate: float = 0.2, em_beta: float = 4.0, em_iterations: int = 20, seed: int = 0,
                  threads: int = 1) -> LearnerResult: ...
 
 class RegretResult:

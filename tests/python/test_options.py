@@ -87,14 +87,17 @@ def test_the_defaults_are_the_configs():
     specs = {spec["name"]: spec for spec in hscot.learner_options()}
     keywords = {name: spec["default"] for name, spec in specs.items() if spec["keyword"]}
     assert set(keywords) == {"epsilon", "zero_on_failure", "unique", "penalty", "beta", "mistake_rate", "samples",
-                             "burn_in", "chains"}
+                             "burn_in", "chains", "em_mistake_rate", "em_beta", "em_iterations"}
     for objective in ("max-margin", "soft-margin", "reference-maximin"):
         assert list(hscot.learn_reward(ROWS, objective=objective, **keywords).weights) == \
             list(hscot.learn_reward(ROWS, objective=objective).weights)
     # The echo of a config that sets nothing holds the same defaults.
     cell = hscot.read_sweep(ROOT / "configs/run/default.toml")[0]["config"]
     for name, spec in specs.items():
-        assert cell["learner"][name] == spec["default"], name
+        if spec["echo"] == "always":
+            assert cell["learner"][name] == spec["default"], name
+        else:  # echoed only when a config sets it to another value
+            assert name not in cell["learner"], name
     for spec in hscot.teacher_options():
         assert cell["teaching"][spec["name"]] == spec["default"], spec["name"]
     # Each learner's keys are the options that name it.

@@ -32,7 +32,7 @@ def planned(tmp_path_factory):
 
 
 def test_strategies():
-    assert hscot.query_strategies() == ["random", "volume-removal", "max-min", "hscot-estimate"]
+    assert hscot.query_strategies() == ["random", "volume-removal", "max-min", "hscot-estimate", "verify"]
 
 
 def test_designed_answers_teach_the_cells_reward(planned, cli):
