@@ -224,28 +224,32 @@ answers.)");
   m.def(
       "next_queries",
       [](const py::object& folder, const py::object& strategy, const py::object& batch, const py::object& seed,
-         const py::object& pictures) {
+         const py::object& pictures, const py::object& learner) {
         const std::filesystem::path dir = queryPath(folder, "next_queries: folder");
         const std::string name = queryText(strategy, "next_queries: strategy");
+        const std::string estimator = queryText(learner, "next_queries: learner");
+        if (findLearner(estimator) == nullptr)
+          throwInvalid("next_queries: learner: unknown learner \"{}\" (known: {})", estimator, learnerNames());
         const std::size_t count = integerArgument(batch, "next_queries: batch", 1, kQueryMaxBatch);
         const std::uint64_t stream = querySeed(seed, "next_queries: seed");
         const bool draw = queryFlag(pictures, "next_queries: pictures");
         std::vector<std::string> ids;
         {
           const py::gil_scoped_release release;
-          const NextQueries next = askNextQueries(dir, name, count, stream, draw);
+          const NextQueries next = askNextQueries(dir, name, count, stream, draw, nullptr, estimator);
           for (const Query& query : next.batch.queries) ids.push_back(query.id);
         }
         return ids;
       },
       py::arg("folder"), py::kw_only(), py::arg("strategy") = "volume-removal", py::arg("batch") = 5,
-      py::arg("seed") = 1, py::arg("pictures") = true,
+      py::arg("seed") = 1, py::arg("pictures") = true, py::arg("learner") = "max-margin",
       "next_queries(folder: str | os.PathLike, *, strategy: str = 'volume-removal', batch: int = 5, seed: int = 1, "
-      "pictures: bool = True) -> list[str]\n\n"
+      "pictures: bool = True, learner: str = 'max-margin') -> list[str]\n\n"
       R"(Picks the next questions of a question pool (export_queries(method="candidates")), as `hscot queries next`.
 
 Writes them as folder/queries.json (with index.html and pictures) and returns their ids in asking order.
-strategy: one of query_strategies().)");
+strategy: one of query_strategies(). learner: the learner of the estimate the strategy reads (as `hscot queries
+next --learner`, e.g. "robust-em").)");
   m.def(
       "query_strategies",
       [] {

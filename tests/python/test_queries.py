@@ -84,12 +84,17 @@ def test_a_question_pool_asked_in_rounds(planned):
     before = {f.name: f.read_bytes() for f in pool.iterdir() if f.is_file()}
     with pytest.raises(hscot.HscotError, match='unknown query strategy "best"'):
         hscot.next_queries(pool, strategy="best")
+    with pytest.raises(hscot.HscotError, match='next_queries: learner: unknown learner "nope"'):
+        hscot.next_queries(pool, learner="nope")
     with pytest.raises(hscot.HscotError, match="answered in an earlier round"):
         hscot.import_answers(pool, work / "round1.json", work / "bad.json", volume=False)
     # The pool's last batch has an export id of its own: its answers are not for the teaching set's folder.
     with pytest.raises(hscot.HscotError, match="are for export"):
         hscot.import_answers(work / "q", work / "round1.json", work / "bad.json", volume=False)
     assert {f.name: f.read_bytes() for f in pool.iterdir() if f.is_file()} == before
+    # The estimate the strategy reads may come from another learner, as `queries next --learner`.
+    ids = hscot.next_queries(pool, strategy="verify", batch=2, learner="robust-em", pictures=False)
+    assert len(ids) == 2 and not set(ids) & set(answered)
     assert not (work / "bad.json").exists()
 
 
