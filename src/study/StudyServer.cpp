@@ -10,7 +10,9 @@
 #include "hscot/study/StudyDatabase.hpp"
 #include "hscot/study/StudyRequests.hpp"
 
+#include <arpa/inet.h>
 #include <httplib.h>
+#include <netinet/in.h>
 #include <fmt/format.h>
 
 #include <mutex>
@@ -48,8 +50,16 @@ std::string refusalReason(const httplib::Response& res) {
 }  // namespace study_server_detail
 
 bool isLoopbackAddress(const std::string& address) {
-  return address == "localhost" || address == "::1" || address.rfind("127.", 0) == 0;
+  // Numeric addresses only (a host name such as "127.example.com" may resolve anywhere); "localhost" is served on
+  // 127.0.0.1 itself (listenAddress), never through the resolver.
+  if (address == "localhost") return true;
+  in_addr v4{};
+  if (inet_pton(AF_INET, address.c_str(), &v4) == 1) return (ntohl(v4.s_addr) >> 24) == 127;
+  in6_addr v6{};
+  return inet_pton(AF_INET6, address.c_str(), &v6) == 1 && IN6_IS_ADDR_LOOPBACK(&v6);
 }
+
+std::string listenAddress(const std::string& bind) { return bind == "localhost" ? "127.0.0.1" : bind; }
 
 struct StudyServer::Impl {
   StudyServerOptions options;
@@ -188,8 +198,9 @@ StudyServer::StudyServer(const StudyServerOptions& options, Log log) : impl_(std
   s.server.set_read_timeout(10);
   s.server.set_write_timeout(10);
   s.routes();
-  s.port = options.port == 0 ? s.server.bind_to_any_port(options.bind) : options.port;
-  if (options.port != 0 && !s.server.bind_to_port(options.bind, options.port)) s.port = -1;
+  const std::string address = listenAddress(options.bind);
+  s.port = options.port == 0 ? s.server.bind_to_any_port(address) : options.port;
+  if (options.port != 0 && !s.server.bind_to_port(address, options.port)) s.port = -1;
   if (s.port <= 0)
     throwInvalid("queries serve: cannot listen on {} port {} (in use, or not an address of this machine)",
                  options.bind, options.port);

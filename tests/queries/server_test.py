@@ -146,11 +146,13 @@ def load_test(hscot, config, workdir):
     answers = [a for a in design["answers"]][:ANSWERS_PER_RESPONDENT]
     check(answers, "the export has no designed answers")
 
-    # A non-loopback address needs the explicit flag: a one-line error, nothing served.
-    done = subprocess.run([hscot, "queries", "serve", str(study), "--bind", "0.0.0.0", "--port", "0"],
-                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=60)
-    check(done.returncode != 0 and len(done.stderr.strip().splitlines()) == 1 and "--allow-remote" in done.stderr,
-          "--bind 0.0.0.0 without --allow-remote: exit %d, %r" % (done.returncode, done.stderr))
+    # A non-loopback address needs the explicit flag: a one-line error, nothing served. (A documentation address and a
+    # host name that only looks like loopback: even were the check broken, nothing would listen beyond loopback.)
+    for address in ["192.0.2.1", "127.example.invalid"]:
+        done = subprocess.run([hscot, "queries", "serve", str(study), "--bind", address, "--port", "0"],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=60)
+        check(done.returncode != 0 and len(done.stderr.strip().splitlines()) == 1 and "--allow-remote" in done.stderr,
+              "--bind %s without --allow-remote: exit %d, %r" % (address, done.returncode, done.stderr))
     check(not (study / "answers.sqlite").exists(), "the refused server created answers.sqlite")
 
     log = workdir / "server.log"

@@ -29,8 +29,11 @@ struct StudyServerOptions {
   unsigned threads = 16;  ///< connections served at once
 };
 
-/// 127.0.0.0/8, ::1 or "localhost".
+/// A numeric address of 127.0.0.0/8 or ::1, or "localhost" (served on 127.0.0.1, not looked up): the addresses a
+/// server may bind without --allow-remote. A host name is never loopback here, whatever it resolves to.
 [[nodiscard]] bool isLoopbackAddress(const std::string& address);
+/// The address actually bound: "localhost" is 127.0.0.1, any other address as given.
+[[nodiscard]] std::string listenAddress(const std::string& bind);
 
 class StudyServer {
  public:
