@@ -61,10 +61,10 @@ void runImport(const ImportOptions& o) {
   if (all.respondents.size() > 1) {
     for (const RespondentLearning& r : all.respondents) {
       fmt::print("respondent \"{}\": {} answers", r.name, r.answers);
-      if (r.answersWithDesign)
+      if (const DesignAgreement agreement = designAgreement(r.learning); agreement.answers)
         fmt::print(", agreement with the design {:.4g} ({} of {})",
-                   static_cast<double>(r.agreeing) / static_cast<double>(r.answersWithDesign), r.agreeing,
-                   r.answersWithDesign);
+                   static_cast<double>(agreement.agreeing) / static_cast<double>(agreement.answers),
+                   agreement.agreeing, agreement.answers);
       if (r.learning.skipped) fmt::print(", {} skipped", r.learning.skipped);
       if (r.learning.attentionChecks)
         fmt::print(", attention checks passed {} of {}", r.learning.attentionPassed, r.learning.attentionChecks);

@@ -291,12 +291,22 @@ NoiseCalibration respondentNoise(const AnswerLearning& learning) {
   return c;
 }
 
+DesignAgreement designAgreement(const AnswerLearning& learning) {
+  DesignAgreement out;
+  for (const LearnedAnswer& a : learning.answers)
+    if (a.agreesWithDesign) {  // never set for a skip
+      ++out.answers;
+      out.agreeing += *a.agreesWithDesign ? 1 : 0;
+    }
+  return out;
+}
+
 nlohmann::ordered_json toJson(const AnswerLearning& learning) {
   using Json = nlohmann::ordered_json;
   Json out = queriesFileHeader(kLearnedFormat, learning.exportId);
   out["queries"] = learning.queries;
   out["answered"] = learning.answers.size();
-  std::size_t rows = 0, agreeing = 0, withDesign = 0, consistent = 0;
+  std::size_t rows = 0, consistent = 0;
   Json answers = Json::array();
   // The robust-EM learner's posterior that each answer is a mistake (its atoms are the answers' positions).
   const auto robustPosterior = [&](std::size_t i) -> std::optional<double> {
@@ -320,11 +330,7 @@ nlohmann::ordered_json toJson(const AnswerLearning& learning) {
     for (const Vector& v : a.rows) r.push_back(vectorJson(v));
     j["rows"] = std::move(r);
     rows += a.rows.size();
-    if (a.agreesWithDesign) {
-      j["agrees_with_design"] = *a.agreesWithDesign;
-      ++withDesign;
-      agreeing += *a.agreesWithDesign ? 1 : 0;
-    }
+    if (a.agreesWithDesign) j["agrees_with_design"] = *a.agreesWithDesign;
     if (a.consistentWithTruth) {
       j["consistent_with_truth"] = *a.consistentWithTruth;
       consistent += *a.consistentWithTruth ? 1 : 0;
@@ -368,9 +374,12 @@ nlohmann::ordered_json toJson(const AnswerLearning& learning) {
   truth["known"] = learning.trueReward.has_value();
   if (learning.trueReward) {
     truth["true_reward"] = vectorJson(*learning.trueReward);
-    truth["answers_with_design"] = withDesign;
-    truth["agreeing_with_design"] = agreeing;
-    truth["agreement"] = withDesign ? static_cast<double>(agreeing) / static_cast<double>(withDesign) : 0.0;
+    const DesignAgreement agreement = designAgreement(learning);
+    truth["answers_with_design"] = agreement.answers;
+    truth["agreeing_with_design"] = agreement.agreeing;
+    truth["agreement"] = agreement.answers
+                             ? static_cast<double>(agreement.agreeing) / static_cast<double>(agreement.answers)
+                             : 0.0;
     truth["consistent_with_truth"] = consistent;
     const Vector& w = learning.learned.weights;
     const double norms = w.size() == learning.trueReward->size() ? w.norm() * learning.trueReward->norm() : 0.0;
@@ -429,7 +438,9 @@ RespondentsLearning learnFromRespondents(const QuerySet& set, const std::vector<
       throwInvalid("answers import: respondent \"{}\" appears twice (one answer sheet per respondent)",
                    sheets[r].respondent);
   }
-  // Each respondent alone: agreement, noise, held-out regret (no G(D): that is the pooled result's).
+  // Each respondent alone: agreement, noise, held-out regret (no G(D): that is the pooled result's). One respondent
+  // pooled by "all" is that respondent alone, the same answers in the same order: learnt once, below.
+  const bool alonePooled = sheets.size() == 1 && options.pool == AnswerPooling::All;
   AnswerLearningOptions alone = options;
   alone.volume = false;
   alone.answerScales.clear();
@@ -437,12 +448,7 @@ RespondentsLearning learnFromRespondents(const QuerySet& set, const std::vector<
     RespondentLearning one;
     one.name = respondentName(sheets[r], r);
     one.answers = sheets[r].answers.size();
-    one.learning = learnFromAnswers(set, sheets[r].answers, design, alone);
-    for (const LearnedAnswer& a : one.learning.answers)
-      if (a.agreesWithDesign && !isAbstention(a.answer)) {
-        ++one.answersWithDesign;
-        one.agreeing += *a.agreesWithDesign ? 1 : 0;
-      }
+    if (!alonePooled) one.learning = learnFromAnswers(set, sheets[r].answers, design, alone);
     if (options.pool == AnswerPooling::NoiseWeighted) one.betaScale = betaScale(one.learning, options.learnerOptions);
     out.respondents.push_back(std::move(one));
   }
@@ -480,6 +486,10 @@ RespondentsLearning learnFromRespondents(const QuerySet& set, const std::vector<
     if (options.pool == AnswerPooling::NoiseWeighted) pooling.learner = "bayesian";
   }
   out.pooled = learnFromAnswers(set, pooled, design, pooling);
+  if (alonePooled) {
+    out.respondents.front().learning = out.pooled;
+    out.respondents.front().learning.volume.reset();
+  }
   if (several && !owners.empty())
     for (std::size_t i = 0; i < owners.size(); ++i) out.pooled.answers[i].respondent = owners[i];
   return out;
@@ -494,10 +504,11 @@ nlohmann::ordered_json toJson(const RespondentsLearning& learning) {
     Json j;
     j["name"] = r.name;
     j["answers"] = r.answers;
-    j["answers_with_design"] = r.answersWithDesign;
-    j["agreeing_with_design"] = r.agreeing;
-    j["agreement"] = r.answersWithDesign
-                         ? Json(static_cast<double>(r.agreeing) / static_cast<double>(r.answersWithDesign))
+    const DesignAgreement agreement = designAgreement(r.learning);
+    j["answers_with_design"] = agreement.answers;
+    j["agreeing_with_design"] = agreement.agreeing;
+    j["agreement"] = agreement.answers
+                         ? Json(static_cast<double>(agreement.agreeing) / static_cast<double>(agreement.answers))
                          : Json();
     j["skipped"] = r.learning.skipped;
     j["attention_checks"] = {{"answered", r.learning.attentionChecks}, {"passed", r.learning.attentionPassed}};
@@ -574,16 +585,20 @@ std::vector<std::pair<AnswerSheet, const QuerySet*>> validatedSheets(
   return out;
 }
 
-RespondentsLearning importSheets(const std::filesystem::path& folder, const std::vector<AnswerSheet>& sheets,
-                                 const std::vector<std::string>& sources, const std::filesystem::path& out,
-                                 const AnswerLearningOptions& options) {
+/// DIR's queries.json, or a one-line error when DIR is no export.
+QuerySet shownQueries(const std::filesystem::path& folder) {
   if (!isPresent(folder / "queries.json"))
     throwInvalid("answers import: {} has no queries.json (export queries first: hscot queries export)",
                  folder.string());
-  if (sheets.empty()) throwInvalid("answers import: no answers to import");
-  const QuerySet shown = readQuerySet(folder / "queries.json");
-  std::map<std::string, QuerySet> batches;
-  const auto valid = validatedSheets(folder, shown, sheets, sources, batches);
+  return readQuerySet(folder / "queries.json");
+}
+
+/// The import of sheets already validated against the queries they answer (`valid`; `shown` is DIR's queries.json).
+RespondentsLearning importValidSheets(const std::filesystem::path& folder, const QuerySet& shown,
+                                      const std::vector<std::pair<AnswerSheet, const QuerySet*>>& valid,
+                                      const std::vector<std::string>& sources, const std::filesystem::path& out,
+                                      const AnswerLearningOptions& options) {
+  if (valid.empty()) throwInvalid("answers import: no answers to import");
   std::set<std::string> names;
   for (std::size_t r = 0; r < valid.size(); ++r)
     if (!valid[r].first.respondent.empty() && !names.insert(valid[r].first.respondent).second)
@@ -671,10 +686,14 @@ QuestionPool readQuestionPool(const std::filesystem::path& folder) {
 
 RespondentsLearning importAnswerSheets(const std::filesystem::path& folder, const std::vector<AnswerSheet>& sheets,
                                        const std::filesystem::path& out, const AnswerLearningOptions& options) {
+  using namespace respondents_detail;
   std::vector<std::string> sources;
   for (std::size_t r = 0; r < sheets.size(); ++r)
-    sources.push_back(fmt::format("answer sheet {} ({})", r + 1, respondents_detail::respondentName(sheets[r], r)));
-  return respondents_detail::importSheets(folder, sheets, sources, out, options);
+    sources.push_back(fmt::format("answer sheet {} ({})", r + 1, respondentName(sheets[r], r)));
+  const QuerySet shown = shownQueries(folder);
+  std::map<std::string, QuerySet> batches;  // the earlier batches the sheets answer (valid points into it)
+  const auto valid = validatedSheets(folder, shown, sheets, sources, batches);
+  return importValidSheets(folder, shown, valid, sources, out, options);
 }
 
 RespondentsLearning importAnswerFiles(const std::filesystem::path& folder,
@@ -690,23 +709,20 @@ RespondentsLearning importAnswerFiles(const std::filesystem::path& folder,
     if (!seen.insert(ec ? file : canonical).second)
       throwInvalid("answers import: {} is given twice (one answers file per respondent)", file.string());
   }
-  if (!isPresent(folder / "queries.json"))
-    throwInvalid("answers import: {} has no queries.json (export queries first: hscot queries export)",
-                 folder.string());
-  const QuerySet shown = readQuerySet(folder / "queries.json");
-  std::map<std::string, QuerySet> batches;
-  std::vector<AnswerSheet> sheets;
+  const QuerySet shown = respondents_detail::shownQueries(folder);
+  std::map<std::string, QuerySet> batches;  // the earlier batches the files answer (valid points into it)
+  std::vector<std::pair<AnswerSheet, const QuerySet*>> valid;
   std::vector<std::string> sources;
   for (const fs::path& file : answers) {
     const nlohmann::json json = parseJsonDocument(readTextFile(file), file.string());
     std::string exportId;
     if (json.is_object() && json.contains("export_id") && json["export_id"].is_string())
       exportId = json["export_id"].get<std::string>();
-    sheets.push_back(answerSheetFromJson(json, file.string(),
-                                         respondents_detail::answeredSet(folder, shown, exportId, batches)));
+    const QuerySet& set = respondents_detail::answeredSet(folder, shown, exportId, batches);
+    valid.emplace_back(answerSheetFromJson(json, file.string(), set), &set);
     sources.push_back(file.string());
   }
-  return respondents_detail::importSheets(folder, sheets, sources, out, options);
+  return respondents_detail::importValidSheets(folder, shown, valid, sources, out, options);
 }
 
 AnswerLearning importAnswers(const std::filesystem::path& folder, const std::filesystem::path& answersFile,

@@ -43,9 +43,9 @@ def test_a_result_of_an_in_memory_family_exports_from_python_and_the_cli(tmp_pat
     result = tmp_path / "results" / "lake-people" / "seed_1.json"
     lines = hscot.export_queries(result, tmp_path / "py")
     assert any("queries.json" in line for line in lines)
-    if any(line.startswith("drew") for line in lines):  # matplotlib is there: holes are drawn as failures
-        svg = (tmp_path / "py" / "pictures" / "q1.svg").read_text()
-        assert "failure: ends badly (lava, a hole)" in svg and ">X<" in svg.replace(" ", "")
+    assert any(line.startswith("drew") for line in lines), lines  # matplotlib is a dependency: pictures are drawn
+    svg = (tmp_path / "py" / "pictures" / "q1.svg").read_text()  # with the holes as failures
+    assert "failure: ends badly (lava, a hole)" in svg and ">X<" in svg.replace(" ", "")
     queries = json.loads((tmp_path / "py" / "queries.json").read_text())
     kinds = {state[5] for env in queries["environments"] for state in env["states"]}
     assert {"failure", "goal", "floor"} <= kinds

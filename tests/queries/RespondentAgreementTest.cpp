@@ -155,7 +155,8 @@ TEST(Respondents, EveryPoolingLearnsAndReportsEachRespondent) {
       options.learnerOptions.bayesBurnIn = 200;
       const RespondentsLearning learned = learnFromRespondents(comparisons, sheets, &design, options);
       ASSERT_EQ(learned.respondents.size(), 3U);
-      EXPECT_EQ(learned.respondents[0].agreeing, learned.respondents[0].answersWithDesign);
+      EXPECT_EQ(designAgreement(learned.respondents[0].learning).agreeing,
+                designAgreement(learned.respondents[0].learning).answers);
       EXPECT_EQ(learned.respondents[0].answers, comparisons.queries.size());
       ASSERT_TRUE(learned.agreement.alpha.has_value()) << learned.agreement.undefined;
       EXPECT_LT(*learned.agreement.alpha, 1.0);

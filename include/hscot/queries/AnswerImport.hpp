@@ -125,12 +125,18 @@ struct AnswerLearning {
 
 [[nodiscard]] nlohmann::ordered_json toJson(const AnswerLearning& learning);
 
+/// The answers of a learning that have a designed answer to compare with (skips have none), and of those the ones
+/// equal to it.
+struct DesignAgreement {
+  std::size_t answers = 0;
+  std::size_t agreeing = 0;
+};
+[[nodiscard]] DesignAgreement designAgreement(const AnswerLearning& learning);
+
 /// One respondent of a many-respondent import: their answers learnt from alone.
 struct RespondentLearning {
   std::string name;          ///< the sheet's respondent, or "respondent K" (K its 1-based position)
-  std::size_t answers = 0;   ///< answers given (abstentions included)
-  std::size_t answersWithDesign = 0;  ///< of them (abstentions left out), those whose query has a designed answer
-  std::size_t agreeing = 0;           ///< of those, equal to the designed answer
+  std::size_t answers = 0;   ///< answers given (abstentions included); their agreement: designAgreement(learning)
   double betaScale = 1.0;    ///< the noise-weighted pooling's s_r = min(β_r, β)/β (1 in the other poolings)
   AnswerLearning learning;   ///< ŵ, noise and regrets from this respondent's answers alone (no G(D))
 };
